@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+# C as well as CXX: Debian's VTK config needs MPI::MPI_C (see ARCHITECTURE.md).
+project(sarsnap VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "SAR snapshot simulation workstation")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# GeographicLib ships a Find module, not a config file.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+
+include(GNUInstallDirs)
+find_package(GDAL CONFIG REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
+qt_standard_project_setup()
+
+# Default tables (materials, reflectivity, mappings) live in resources/ and are looked up at
+# run time: first $SARSNAP_RESOURCES, then the install location, then this source tree.
+set(SARSNAP_SOURCE_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+set(SARSNAP_INSTALL_RESOURCES "${CMAKE_INSTALL_FULL_DATADIR}/sarsnap")
+
+add_subdirectory(sim_core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+add_subdirectory(resources)
+add_subdirectory(translations)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,47 @@
+// sarsnap-cli: the command line tool. Uses sim_core only, so batch runs need no display.
+#include "Commands.h"
+
+#include "Error.h"
+
+#include <cpl_error.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: sarsnap-cli COMMAND [options]   (COMMAND --help for its options)\n"
+    "commands:\n"
+    "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
+    "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n";
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::cout << kUsage;
+        return args.empty() ? 2 : 0;
+    }
+    // GDAL's own warnings would interleave with our output; our errors carry GDAL's message.
+    CPLSetErrorHandler(CPLQuietErrorHandler);
+    const std::string cmd = args[0];
+    args.erase(args.begin());
+    try {
+        if (cmd == "scene") return sarsnap::cli::sceneCommand(args);
+        if (cmd == "patch") return sarsnap::cli::patchCommand(args);
+        std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
+        return 2;
+    } catch (const sarsnap::core::InputError& e) {
+        std::cerr << "sarsnap-cli: error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "sarsnap-cli: internal error: " << e.what() << "\n";
+        return 3;
+    }
+}

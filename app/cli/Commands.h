@@ -1,0 +1,12 @@
+#pragma once
+// The sub-commands of sarsnap-cli; each gets the arguments after its name and returns the exit
+// code. Input errors are thrown as core::InputError and reported by main().
+#include <string>
+#include <vector>
+
+namespace sarsnap::cli {
+
+int sceneCommand(const std::vector<std::string>& args);
+int patchCommand(const std::vector<std::string>& args);
+
+} // namespace sarsnap::cli

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs what sarsnap needs to build, run and test on Debian 12, and nothing more.
+# Idempotent: packages already present are not touched, so a second run takes a second.
+# Runs apt-get as root directly, or through sudo when not root.
+set -euo pipefail
+
+# Build and run: Qt 6, VTK, GDAL, GeographicLib, OpenCV, a GL stack for Xvfb.
+packages=(
+  build-essential cmake pkg-config
+  qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
+  libvtk9-dev libgdal-dev gdal-bin libgeographiclib-dev libopencv-dev
+  nlohmann-json3-dev libgl-dev libxkbcommon-dev libgl1-mesa-dri
+  # tests: GUI tests run under Xvfb
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

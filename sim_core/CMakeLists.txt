@@ -1,0 +1,25 @@
+# sarsnap_core: the simulation library. No Qt, no VTK (see ARCHITECTURE in README.md).
+add_library(sarsnap_core STATIC)
+target_sources(sarsnap_core PRIVATE
+  DefaultScene.cpp
+  Dem.cpp
+  FeatureMapping.cpp
+  FeatureSource.cpp
+  Geo.cpp
+  JsonUtil.cpp
+  LandCover.cpp
+  MaterialTable.cpp
+  PatchGeometry.cpp
+  Resources.cpp
+  Scene.cpp
+  VoidFill.cpp
+)
+target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sarsnap_core PRIVATE
+  SARSNAP_SOURCE_RESOURCES="${SARSNAP_SOURCE_RESOURCES}"
+  SARSNAP_INSTALL_RESOURCES="${SARSNAP_INSTALL_RESOURCES}")
+target_compile_options(sarsnap_core PRIVATE -Wall -Wextra)
+target_link_libraries(sarsnap_core
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE GDAL::GDAL ${GeographicLib_LIBRARIES} ${OpenCV_LIBS})
+target_include_directories(sarsnap_core PRIVATE ${GeographicLib_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,26 @@
+#include "Resources.h"
+
+#include "Error.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+namespace sarsnap::core {
+
+std::string resourcePath(const std::string& relative)
+{
+    std::vector<std::string> dirs;
+    if (const char* env = std::getenv("SARSNAP_RESOURCES"); env && *env) dirs.emplace_back(env);
+    dirs.emplace_back(SARSNAP_INSTALL_RESOURCES);
+    dirs.emplace_back(SARSNAP_SOURCE_RESOURCES);
+    std::string searched;
+    for (const auto& d : dirs) {
+        const std::filesystem::path p = std::filesystem::path(d) / relative;
+        if (std::filesystem::exists(p)) return p.string();
+        searched += (searched.empty() ? "" : ", ") + d;
+    }
+    throw InputError(describe(relative, "", "resource not found in " + searched));
+}
+
+} // namespace sarsnap::core
