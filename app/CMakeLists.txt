@@ -12,9 +12,15 @@ target_link_libraries(sarsnap-cli PRIVATE sarsnap_core GDAL::GDAL)
 target_compile_options(sarsnap-cli PRIVATE -Wall -Wextra)
 
 # sarsnap: the workstation GUI.
+# The window and its wiring are a library so GUI tests drive the very same code.
+add_library(sarsnap_app STATIC)
+target_sources(sarsnap_app PRIVATE MainWindow.cpp MainWindow.h)
+target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
+
 qt_add_executable(sarsnap)
-target_sources(sarsnap PRIVATE main.cpp MainWindow.cpp MainWindow.h)
+target_sources(sarsnap PRIVATE main.cpp)
 target_compile_definitions(sarsnap PRIVATE SARSNAP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sarsnap PRIVATE sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(sarsnap PRIVATE sarsnap_app)
 
 install(TARGETS sarsnap sarsnap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,8 +19,8 @@ namespace sarsnap::core {
 
 struct VoidPolicy {
     /// A void region is "small" when its bounding box spans at most this many posts in rows and
-    /// in columns (16 posts = 1.5 km at 3 arc-seconds); small voids are filled by interpolation.
-    int maxFillSpanPosts = 16;
+    /// in columns (32 posts = 2.9 km at 3 arc-seconds); small voids are filled by interpolation.
+    int maxFillSpanPosts = 32;
     /// Elevation given to larger void regions (SRTM stores the ocean as void): sea level unless
     /// the scene says otherwise. Also used for terrain off the DEM.
     double fallbackElevationM = 0.0;

@@ -1,1 +1,31 @@
+# One Qt Test executable per unit, registered with CTest by sarsnap_add_test(). Every test runs
+# with QT_QPA_PLATFORM=offscreen, its own default-scene cache and the path to ../shared/data
+# (tests needing that data skip with a message where it is absent).
+set(SARSNAP_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+set(SARSNAP_TEST_TMP "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
+add_library(sarsnap_test_support STATIC TestSupport.cpp TestSupport.h)
+target_include_directories(sarsnap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sarsnap_test_support PUBLIC
+  SARSNAP_DEFAULT_DATA_DIR="${SARSNAP_DEFAULT_DATA_DIR}"
+  SARSNAP_TEST_TMP="${SARSNAP_TEST_TMP}")
+target_link_libraries(sarsnap_test_support PUBLIC Qt6::Test GDAL::GDAL)
+
+function(sarsnap_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sarsnap_test_support sarsnap_core ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${T_LABELS}"
+    TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+endfunction()
+
+sarsnap_add_test(test_dem SOURCES test_dem.cpp LABELS core)
+sarsnap_add_test(test_features SOURCES test_features.cpp LABELS core)
+sarsnap_add_test(test_geometry SOURCES test_geometry.cpp LIBS ${GeographicLib_LIBRARIES} LABELS core)
+sarsnap_add_test(test_scene SOURCES test_scene.cpp LABELS core)
+sarsnap_add_test(test_cli SOURCES test_cli.cpp LABELS cli)
+sarsnap_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBS sarsnap_app LABELS gui)

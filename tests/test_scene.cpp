@@ -1,0 +1,138 @@
+// Scenes: the embedded default scene (deterministic bytes, under 10 s, what it contains),
+// manifests and their errors.
+#include "DefaultScene.h"
+#include "Error.h"
+#include "Scene.h"
+#include "TestSupport.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QTest>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace sarsnap::core;
+using namespace sarsnap::test;
+
+namespace {
+std::string readAll(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void expectError(const std::string& manifest, const QStringList& mustContain)
+{
+    try {
+        Scene::loadManifest(manifest);
+        QFAIL(qPrintable("no error for " + QString::fromStdString(manifest)));
+    } catch (const InputError& e) {
+        for (const QString& s : mustContain) QVERIFY2(QString(e.what()).contains(s), e.what());
+    }
+}
+} // namespace
+
+class TestScene : public QObject {
+    Q_OBJECT
+private slots:
+    void defaultSceneIsDeterministicAndQuick();
+    void defaultSceneContents();
+    void defaultSceneIsReusedFromCache();
+    void manifestErrorsNameFileAndField();
+    void bareDemScene();
+};
+
+void TestScene::defaultSceneIsDeterministicAndQuick()
+{
+    const std::string a = tempDir("scene_a"), b = tempDir("scene_b");
+    QElapsedTimer t;
+    t.start();
+    writeDefaultScene(a);
+    const qint64 ms = t.elapsed();
+    qInfo("default scene generated in %lld ms", ms);
+    QVERIFY2(ms < 10000, qPrintable(QString("%1 ms").arg(ms)));
+    writeDefaultScene(b);
+    for (const char* f : {"terrain.tif", "features.gpkg", "scene.json"}) {
+        const std::string x = readAll(a + "/" + f), y = readAll(b + "/" + f);
+        QVERIFY2(!x.empty(), f);
+        QVERIFY2(x == y, qPrintable(QString("%1 differs between two builds").arg(f)));
+    }
+}
+
+void TestScene::defaultSceneContents()
+{
+    const auto s = Scene::loadManifest(defaultSceneManifest());
+    const MaterialTable& m = s->materials();
+    std::set<std::string> codes;
+    std::set<double> buildingHeights;
+    for (const auto& f : s->features()) {
+        codes.insert(f.code);
+        if (f.code == "building") buildingHeights.insert(f.heightM);
+    }
+    for (const char* c : {"building", "lake", "river", "road", "main_road", "forest", "field"})
+        QVERIFY2(codes.count(c), c);
+    QVERIFY2(buildingHeights.size() >= 10, "buildings of several heights");
+    QVERIFY(*buildingHeights.rbegin() >= 40);
+    // Coast: the west is sea by the sea rule, the town is land, the lake is water but not sea.
+    QVERIFY(s->isSea({47.3, -40.5}));
+    const LatLon town = s->defaults().patchCenter;
+    QVERIFY(!s->isSea(town));
+    QVERIFY(s->elevation(town).elevationM > 0);
+    // Ridges steep enough for long shadows: more than 1000 m of relief inland.
+    QVERIFY(s->dems().front()->overviewMaxM() > 1500);
+    // The default request is valid: within 40 nmi, the ownship above the terrain and the sea.
+    const auto& own = s->defaults().ownship;
+    QVERIFY(s->isSea(own.position));
+    QVERIFY(geodesicInverse(own.position, town).distanceM < 40 * 1852);
+    QVERIFY(m.find("building_concrete") >= 0);
+}
+
+void TestScene::defaultSceneIsReusedFromCache()
+{
+    const std::string m1 = defaultSceneManifest();
+    const auto t1 = std::filesystem::last_write_time(m1);
+    const std::string m2 = defaultSceneManifest();
+    QCOMPARE(m1, m2);
+    QCOMPARE(std::filesystem::last_write_time(m2), t1);
+}
+
+void TestScene::manifestErrorsNameFileAndField()
+{
+    const std::string dir = tempDir("scene_errors");
+    const std::string good = defaultSceneManifest();
+    const std::string demPath = (std::filesystem::path(good).parent_path() / "terrain.tif").string();
+    std::ofstream(dir + "/noname.json") << R"({"dems":[{"path":")" << demPath << R"("}]})";
+    expectError(dir + "/noname.json", {"noname.json", "name", "missing"});
+    std::ofstream(dir + "/nodempath.json") << R"({"name":"x","dems":[{"file":"a.tif"}]})";
+    expectError(dir + "/nodempath.json", {"nodempath.json", "dems[0].path", "missing"});
+    std::ofstream(dir + "/baddem.json") << R"({"name":"x","dems":[{"path":"nowhere.dt1"}]})";
+    expectError(dir + "/baddem.json", {"baddem.json", "dems[0].path", "nowhere.dt1"});
+    std::ofstream(dir + "/badjson.json") << R"({"name": "x", )";
+    expectError(dir + "/badjson.json", {"badjson.json", "JSON"});
+    std::ofstream(dir + "/badtype.json") << R"({"name":"x","dems":[{"path":")" << demPath
+                                         << R"("}],"defaults":{"patch":{"lat":"north","lon":1},"ownship":{}}})";
+    expectError(dir + "/badtype.json", {"badtype.json", "defaults.patch.lat", "number"});
+    std::ofstream(dir + "/badfeatures.json") << R"({"name":"x","dems":[{"path":")" << demPath
+                                             << R"("}],"features":[{"path":"none.gpkg","mapping":"osm"}]})";
+    expectError(dir + "/badfeatures.json", {"badfeatures.json", "features[0]", "none.gpkg"});
+    expectError(dir + "/absent.json", {"absent.json", "cannot open"});
+}
+
+void TestScene::bareDemScene()
+{
+    SARSNAP_REQUIRE_DATA("sao_tome/n00_e006_3arc_v2.dt1");
+    const auto s = Scene::fromFiles((dataDir_ + "/sao_tome/n00_e006_3arc_v2.dt1").toStdString(), {});
+    QVERIFY(s->features().empty());
+    // Defaults derived from the data: patch at the DEM centre, ownship 10 nmi south, above it.
+    const auto& d = s->defaults();
+    QVERIFY(std::abs(d.patchCenter.latDeg - 0.5) < 0.01);
+    QVERIFY(d.ownship.altFt * 0.3048 > s->dems().front()->overviewMaxM());
+}
+
+QTEST_GUILESS_MAIN(TestScene)
+#include "test_scene.moc"
