@@ -9,4 +9,4 @@ top="$(dirname "$here")"
 cd "$top/build"
 # A fresh default-scene cache per run: the tests must show it builds from nothing.
 rm -rf tests/cache
-exec xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure -j"$(nproc)"
+exec xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure --no-label-summary -j"$(nproc)"

@@ -1,5 +1,5 @@
 # One Qt Test executable per unit, registered with CTest by sarsnap_add_test(). Every test runs
-# with QT_QPA_PLATFORM=offscreen, its own default-scene cache and the path to ../shared/data
+# with its own default-scene cache and the path to ../shared/data
 # (tests needing that data skip with a message where it is absent).
 set(SARSNAP_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
 set(SARSNAP_TEST_TMP "${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -17,10 +17,17 @@ function(sarsnap_add_test name)
   target_link_libraries(${name} PRIVATE sarsnap_test_support sarsnap_core ${T_LIBS})
   target_include_directories(${name} PRIVATE ${GeographicLib_INCLUDE_DIRS})
   add_test(NAME ${name} COMMAND ${name})
+  # GUI tests draw in a real X window (the README's test command runs ctest under xvfb-run);
+  # the others need no display at all.
+  if("gui" IN_LIST T_LABELS)
+    set(platform xcb)
+  else()
+    set(platform offscreen)
+  endif()
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
     TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+    ENVIRONMENT "QT_QPA_PLATFORM=${platform};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 endfunction()
 
 sarsnap_add_test(test_dem SOURCES test_dem.cpp LABELS core)
