@@ -6,6 +6,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliRequest.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
+  cli/SnapshotCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
 target_link_libraries(sarsnap-cli PRIVATE sarsnap_core GDAL::GDAL)

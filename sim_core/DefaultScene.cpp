@@ -403,7 +403,7 @@ void writeManifest(const std::string& path, LatLon townCentre)
         {"terrain", {{"fallbackElevationM", 0.0}, {"seaRule", true}}},
         {"defaults",
          {{"patch", {{"lat", townCentre.latDeg}, {"lon", townCentre.lonDeg}, {"scaleNmi", 1.3}, {"grid", 256}}},
-          {"ownship", {{"lat", own.latDeg}, {"lon", own.lonDeg}, {"altFt", 6000.0}, {"headingDeg", 330.0}}}}},
+          {"ownship", {{"lat", own.latDeg}, {"lon", own.lonDeg}, {"altFt", 15000.0}, {"headingDeg", 330.0}}}}},
     };
     std::ofstream out(path);
     out << m.dump(2) << "\n";

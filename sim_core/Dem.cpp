@@ -367,14 +367,39 @@ float Dem::post(int col, int row, PostState* state) const
     return impl_->postLocked(col, row, state);
 }
 
-bool Dem::isSea(LatLon p) const
+void Dem::fillWindow(DemWindow& w) const
 {
-    double col = 0, row = 0;
-    if (!toPost(p, col, row)) return false;
+    std::lock_guard lock(impl_->mutex);
+    const int c0 = std::max(0, w.col0), r0 = std::max(0, w.row0);
+    const int c1 = std::min(width_, w.col0 + w.width), r1 = std::min(height_, w.row0 + w.height);
+    if (c0 >= c1 || r0 >= r1) return;
+    for (int by = r0 / kBlockPosts; by <= (r1 - 1) / kBlockPosts; ++by)
+        for (int bx = c0 / kBlockPosts; bx <= (c1 - 1) / kBlockPosts; ++bx) {
+            const Block& b = impl_->block(bx, by);
+            const int ya = std::max(r0, b.y0), yb = std::min(r1, b.y0 + b.h);
+            const int xa = std::max(c0, b.x0), xb = std::min(c1, b.x0 + b.w);
+            for (int y = ya; y < yb; ++y) {
+                const std::size_t src = static_cast<std::size_t>(y - b.y0) * b.w + (xa - b.x0);
+                const std::size_t dst = static_cast<std::size_t>(y - w.row0) * w.width + (xa - w.col0);
+                std::copy(b.values.begin() + src, b.values.begin() + src + (xb - xa), w.values.begin() + dst);
+                std::copy(b.state.begin() + src, b.state.begin() + src + (xb - xa), w.state.begin() + dst);
+            }
+        }
+}
+
+bool Dem::isSeaAtPost(double col, double row) const
+{
     if (col < -0.5 || row < -0.5 || col > width_ - 0.5 || row > height_ - 0.5) return false;
     const int x = std::clamp(static_cast<int>((col + 0.5) / impl_->seaStepX), 0, impl_->seaW - 1);
     const int y = std::clamp(static_cast<int>((row + 0.5) / impl_->seaStepY), 0, impl_->seaH - 1);
     return impl_->sea[static_cast<std::size_t>(y) * impl_->seaW + x] != 0;
+}
+
+bool Dem::isSea(LatLon p) const
+{
+    double col = 0, row = 0;
+    if (!toPost(p, col, row)) return false;
+    return isSeaAtPost(col, row);
 }
 
 std::string Dem::crsName() const
@@ -426,6 +451,52 @@ DemScan scanDem(const std::string& path)
         }
     }
     return scan;
+}
+
+} // namespace sarsnap::core
+
+namespace sarsnap::core {
+
+DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height)
+{
+    DemWindow w;
+    w.col0 = col0;
+    w.row0 = row0;
+    w.width = std::max(1, width);
+    w.height = std::max(1, height);
+    w.values.assign(static_cast<std::size_t>(w.width) * w.height, static_cast<float>(dem.voidPolicy().fallbackElevationM));
+    w.state.assign(w.values.size(), PostState::Fallback);
+    dem.fillWindow(w);
+    return w;
+}
+
+double DemWindow::bilinear(double col, double row, bool& fallback) const
+{
+    const double c = col - col0, r = row - row0;
+    if (!(c >= 0 && r >= 0 && c <= width - 1 && r <= height - 1)) {
+        fallback = true;
+        const int ci = std::clamp(static_cast<int>(std::lround(c)), 0, width - 1);
+        const int ri = std::clamp(static_cast<int>(std::lround(r)), 0, height - 1);
+        return values[static_cast<std::size_t>(ri) * width + ci];
+    }
+    const int ci = std::min(static_cast<int>(c), std::max(0, width - 2));
+    const int ri = std::min(static_cast<int>(r), std::max(0, height - 2));
+    const int cj = std::min(ci + 1, width - 1), rj = std::min(ri + 1, height - 1);
+    const double fx = c - ci, fy = r - ri;
+    const std::size_t i00 = static_cast<std::size_t>(ri) * width + ci, i10 = static_cast<std::size_t>(ri) * width + cj;
+    const std::size_t i01 = static_cast<std::size_t>(rj) * width + ci, i11 = static_cast<std::size_t>(rj) * width + cj;
+    const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+    if ((w00 > 1e-12 && state[i00] == PostState::Fallback) || (w10 > 1e-12 && state[i10] == PostState::Fallback) ||
+        (w01 > 1e-12 && state[i01] == PostState::Fallback) || (w11 > 1e-12 && state[i11] == PostState::Fallback))
+        fallback = true;
+    return w00 * values[i00] + w10 * values[i10] + w01 * values[i01] + w11 * values[i11];
+}
+
+float DemWindow::nearest(double col, double row) const
+{
+    const int ci = std::clamp(static_cast<int>(std::lround(col - col0)), 0, width - 1);
+    const int ri = std::clamp(static_cast<int>(std::lround(row - row0)), 0, height - 1);
+    return values[static_cast<std::size_t>(ri) * width + ci];
 }
 
 } // namespace sarsnap::core

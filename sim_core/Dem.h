@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sarsnap::core {
 
@@ -44,6 +45,7 @@ struct ElevationSample {
 };
 
 class DemBlockCache;
+struct DemWindow;
 
 class Dem {
 public:
@@ -67,6 +69,8 @@ public:
     /// posts (or void) to the DEM's edge. Evaluated on an overview grid of at most
     /// kSeaMaskMaxPosts a side. Off the DEM: false.
     bool isSea(LatLon p) const;
+    /// The sea rule at fractional post coordinates (no CRS transformation).
+    bool isSeaAtPost(double col, double row) const;
 
     /// WGS84 -> fractional post coordinates (column, row; post centres at integers). Returns false
     /// where the CRS transformation fails.
@@ -92,6 +96,8 @@ public:
     double overviewMaxM() const { return overviewMax_; }
     const VoidPolicy& voidPolicy() const { return policy_; }
     DemStats stats() const;
+    /// Copies the void-handled posts of w's rectangle into w (one lock, block by block).
+    void fillWindow(DemWindow& w) const;
     static constexpr int kSeaMaskMaxPosts = 4096;
 
 private:
@@ -115,5 +121,25 @@ struct DemScan {
     std::int64_t validPosts = 0;
 };
 DemScan scanDem(const std::string& path);
+
+} // namespace sarsnap::core
+
+namespace sarsnap::core {
+
+/// A dense copy of a rectangle of posts after void handling, for hot loops that would otherwise
+/// lock the block cache per sample. Posts outside the raster hold the fallback elevation and
+/// state Fallback.
+struct DemWindow {
+    int col0 = 0, row0 = 0, width = 0, height = 0;
+    std::vector<float> values;
+    std::vector<PostState> state;
+    /// Bilinear elevation at fractional post coordinates; `fallback` set when any post used is a
+    /// fallback post or the point is off the raster.
+    double bilinear(double col, double row, bool& fallback) const;
+    float nearest(double col, double row) const;
+};
+
+/// Reads posts [col0, col0 + width) x [row0, row0 + height) (clipped posts take the fallback).
+DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height);
 
 } // namespace sarsnap::core

@@ -1,5 +1,6 @@
 #include "Scene.h"
 
+#include "DefaultScene.h"
 #include "JsonUtil.h"
 #include "Units.h"
 
@@ -117,6 +118,13 @@ std::shared_ptr<Scene> Scene::loadManifest(const std::string& manifestPath)
     }
     s->finish();
     return s;
+}
+
+std::shared_ptr<Scene> Scene::load(const SceneRef& ref)
+{
+    if (!ref.dem.empty()) return fromFiles(ref.dem, ref.features);
+    if (ref.manifest.empty()) throw InputError(describe("request", "scene", "no scene given (a manifest, 'default', or a DEM)"));
+    return loadManifest(ref.manifest == "default" ? defaultSceneManifest() : ref.manifest);
 }
 
 std::shared_ptr<Scene> Scene::fromFiles(const std::string& demPath, const std::vector<std::string>& featurePaths,

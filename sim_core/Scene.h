@@ -35,8 +35,19 @@ struct TerrainOptions {
     bool seaRule = true; ///< elevation <= 0 m connected to a DEM edge is sea
 };
 
+/// Which scene: a manifest path or "default"; or a bare DEM with feature sources.
+struct SceneRef {
+    std::string manifest;               ///< "default", a manifest path, or empty when dem is set
+    std::string dem;
+    std::vector<std::string> features;
+    bool operator==(const SceneRef&) const = default;
+};
+
 class Scene {
 public:
+    /// Loads what a SceneRef names ("default" generates the embedded scene when absent).
+    static std::shared_ptr<Scene> load(const SceneRef& ref);
+
     /// Loads a manifest. Every error names the file and field (see Error.h).
     static std::shared_ptr<Scene> loadManifest(const std::string& manifestPath);
     /// A scene from a bare DEM and optional feature sources (mapping guessed per source).

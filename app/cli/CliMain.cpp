@@ -17,7 +17,8 @@ const char* kUsage =
     "usage: sarsnap-cli COMMAND [options]   (COMMAND --help for its options)\n"
     "commands:\n"
     "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
-    "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n";
+    "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
+    "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n";
 
 } // namespace
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv)
     try {
         if (cmd == "scene") return sarsnap::cli::sceneCommand(args);
         if (cmd == "patch") return sarsnap::cli::patchCommand(args);
+        if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

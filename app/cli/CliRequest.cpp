@@ -43,7 +43,7 @@ std::shared_ptr<Scene> loadScene(const CliArgs& args, bool required)
     return nullptr;
 }
 
-PatchRequest buildRequest(const CliArgs& args, const Scene* scene)
+PatchRequest sceneDefaults(const Scene* scene)
 {
     PatchRequest r;
     if (scene) {
@@ -53,10 +53,15 @@ PatchRequest buildRequest(const CliArgs& args, const Scene* scene)
         r.grid = d.grid;
         r.ownship = d.ownship;
     }
+    return r;
+}
+
+void applyRequestOptions(const CliArgs& args, PatchRequest& r, bool complete)
+{
     if (auto c = args.value("center")) {
         const auto v = CliArgs::numbers("center", *c, 2);
         r.center = {v[0], v[1]};
-    } else if (!scene) {
+    } else if (!complete) {
         throw InputError("--center LAT,LON is required without a scene");
     }
     if (auto s = args.value("scale")) r.scaleNmi = CliArgs::number("scale", *s);
@@ -81,21 +86,8 @@ PatchRequest buildRequest(const CliArgs& args, const Scene* scene)
         const double bearing = CliArgs::number("bearing", *args.value("bearing"));
         r.ownship.position = pointAtRangeBearingTo(r.center, nmiToM(rangeNmi), bearing);
         r.ownship.altFt = CliArgs::number("alt", *args.value("alt"));
-    } else if (!scene) {
+    } else if (!complete) {
         throw InputError("the ownship is required without a scene: --ownship LAT,LON,ALT_FT or --range/--bearing/--alt");
-    }
-    return r;
-}
-
-void checkOwnshipAboveTerrain(const Scene& scene, const Ownship& own)
-{
-    const ElevationSample e = scene.elevation(own.position);
-    const double altM = ftToM(own.altFt);
-    if (e.onDem && altM <= e.elevationM) {
-        std::ostringstream s;
-        s << "request: ownship.altFt: the ownship at " << own.altFt << " ft (" << altM
-          << " m) MSL is below the terrain at its position (" << e.elevationM << " m)";
-        throw InputError(s.str());
     }
 }
 

@@ -20,10 +20,11 @@ extern const char* const kRequestHelp;
 /// and `required` is false.
 std::shared_ptr<core::Scene> loadScene(const CliArgs& args, bool required);
 
-/// The request from the options, with the scene's defaults where options are omitted.
-core::PatchRequest buildRequest(const CliArgs& args, const core::Scene* scene);
+/// The scene's default request (patch and ownship), or an empty one without a scene.
+core::PatchRequest sceneDefaults(const core::Scene* scene);
 
-/// Refuses an ownship below the terrain at its position (clear message naming both heights).
-void checkOwnshipAboveTerrain(const core::Scene& scene, const core::Ownship& own);
+/// Applies the patch and ownship options over `r`. `complete` says whether r already holds a
+/// usable patch and ownship (from a scene or a request file); if not, the options must give them.
+void applyRequestOptions(const CliArgs& args, core::PatchRequest& r, bool complete);
 
 } // namespace sarsnap::cli

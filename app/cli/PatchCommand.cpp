@@ -5,6 +5,7 @@
 #include "CliRequest.h"
 #include "Error.h"
 #include "PatchGeometry.h"
+#include "Snapshot.h"
 #include "Units.h"
 
 #include <algorithm>
@@ -31,7 +32,8 @@ int patchCommand(const std::vector<std::string>& argv)
     }
     if (!args.positional().empty()) throw InputError("unexpected argument '" + args.positional()[0] + "'");
     const auto scene = loadScene(args, false);
-    const PatchRequest req = buildRequest(args, scene.get());
+    PatchRequest req = sceneDefaults(scene.get());
+    applyRequestOptions(args, req, scene != nullptr);
     GeometryLimits limits;
     if (auto m = args.value("max-range")) limits.maxRangeNmi = CliArgs::number("max-range", *m);
     if (scene) checkOwnshipAboveTerrain(*scene, req.ownship);

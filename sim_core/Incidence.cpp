@@ -1,0 +1,143 @@
+#include "Incidence.h"
+
+#include "Error.h"
+#include "Units.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sarsnap::core {
+
+double lookupTlu(const std::vector<double>& tlu, double v)
+{
+    if (tlu.empty()) return std::clamp(v, 0.0, 1.0);
+    if (tlu.size() == 1) return tlu[0];
+    const double x = std::clamp(v, 0.0, 1.0) * (tlu.size() - 1);
+    const std::size_t a = std::min(static_cast<std::size_t>(x), tlu.size() - 2);
+    const double f = x - a;
+    return tlu[a] + f * (tlu[a + 1] - tlu[a]);
+}
+
+cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
+{
+    const int N = surface.rows;
+    const double pix = g.sideM() / N;
+    cv::Mat out(N, N, CV_32F);
+    auto z = [&](int r, int c) {
+        return static_cast<double>(surface.at<float>(std::clamp(r, 0, N - 1), std::clamp(c, 0, N - 1)));
+    };
+    // Collimated: one direction for all, from the patch centre.
+    double cx = 0, cy = 0;
+    const double cd = std::hypot(g.radarX(), g.radarY());
+    const double cel = g.grazingDeg(cd, z(N / 2, N / 2), earth) * kDegToRad;
+    if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+        for (int r = rows.start; r < rows.end; ++r)
+            for (int c = 0; c < N; ++c) {
+                // Horn's gradient; x to the right (columns), y up-range (decreasing rows).
+                const double dzdx = ((z(r - 1, c + 1) + 2 * z(r, c + 1) + z(r + 1, c + 1)) -
+                                     (z(r - 1, c - 1) + 2 * z(r, c - 1) + z(r + 1, c - 1))) / (8 * pix);
+                const double dzdy = ((z(r - 1, c - 1) + 2 * z(r - 1, c) + z(r - 1, c + 1)) -
+                                     (z(r + 1, c - 1) + 2 * z(r + 1, c) + z(r + 1, c + 1))) / (8 * pix);
+                const double nn = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
+                double ix, iy, iz;
+                if (p.collimated) {
+                    // Unit vector towards the radar: opposite of the line of sight, up by the
+                    // grazing angle at the centre.
+                    ix = -cx * std::cos(cel);
+                    iy = -cy * std::cos(cel);
+                    iz = std::sin(cel);
+                } else {
+                    double x = 0, y = 0;
+                    g.pixelToXY(r + 0.5, c + 0.5, x, y);
+                    const double hx = g.radarX() - x, hy = g.radarY() - y;
+                    const double d = std::hypot(hx, hy);
+                    const double el = d < 1e-6 ? kPi / 2 : g.grazingDeg(d, z(r, c), earth) * kDegToRad;
+                    const double ce = std::cos(el);
+                    ix = d < 1e-6 ? 0 : ce * hx / d;
+                    iy = d < 1e-6 ? 0 : ce * hy / d;
+                    iz = std::sin(el);
+                }
+                out.at<float>(r, c) = static_cast<float>((-dzdx * ix - dzdy * iy + iz) / nn);
+            }
+    });
+    return out;
+}
+
+cv::Mat brighteningMask(const cv::Mat& height, const BrighteningParams& p)
+{
+    const int N = height.rows;
+    cv::Mat mask(N, N, CV_8U, cv::Scalar(0));
+    if (!p.enabled || p.pixels <= 0) return mask;
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
+        for (int c = cols.start; c < cols.end; ++c)
+            for (int r = N - 1; r >= 1; --r) {
+                // Vertical difference [-1; +1]: height rising from the radar side (row r) to
+                // the far side (row r - 1) marks a leading edge facing the radar.
+                const float rise = height.at<float>(r - 1, c) - height.at<float>(r, c);
+                if (rise < p.stepM) continue;
+                for (int k = 0; k < p.pixels && r - 1 - k >= 0; ++k) mask.at<std::uint8_t>(r - 1 - k, c) = 1;
+            }
+    });
+    return mask;
+}
+
+cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p)
+{
+    const int N = water.rows;
+    cv::Mat mask(N, N, CV_8U, cv::Scalar(0));
+    if (!p.enabled || p.pixels <= 0) return mask;
+    auto isWater = [&](int r, int c) {
+        // The report's test on the pre-shadow reflectivity (0..threshold is water), and the
+        // water flag: never the shadowed image, whose shadow edges would look like shores.
+        return water.at<std::uint8_t>(r, c) != 0 || reflectivity.at<float>(r, c) <= p.waterThreshold + 0.5f;
+    };
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
+        for (int c = cols.start; c < cols.end; ++c)
+            for (int r = N - 1; r >= 1; --r) {
+                if (!isWater(r, c) || isWater(r - 1, c)) continue;
+                // Water at row r (radar side), land at r - 1: enhance land pixels behind it.
+                for (int k = 0; k < p.pixels && r - 1 - k >= 0 && !isWater(r - 1 - k, c); ++k)
+                    mask.at<std::uint8_t>(r - 1 - k, c) = 1;
+            }
+    });
+    return mask;
+}
+
+IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows,
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp,
+                               const EarthModel& earth)
+{
+    for (double v : ip.tlu)
+        if (!std::isfinite(v)) throw InputError(describe("params", "incidence.tlu", "holds a value that is not finite"));
+    if (!std::isfinite(ip.k1) || !std::isfinite(ip.k2))
+        throw InputError(describe("params", "incidence.k1/k2", "must be finite"));
+    if (bp.shift < 0 || bp.shift > 8) throw InputError(describe("params", "brightening.shift", "must be 0..8"));
+    if (fp.shift < 0 || fp.shift > 8) throw InputError(describe("params", "farShore.shift", "must be 0..8"));
+    const int N = g.grid();
+    IncidenceResult res;
+    cv::Mat surface = pv.elevation + pv.height;
+    res.iDotN = incidenceDot(g, surface, ip, earth);
+    res.brighteningSkipped = !pv.any3d || !bp.enabled;
+    res.farShoreSkipped = !pv.anyWater || !fp.enabled;
+    res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
+    res.shoreMask = res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
+    res.incidence.create(N, N, CV_32F);
+    res.image.create(N, N, CV_32F);
+    const float brightGain = static_cast<float>(1 << bp.shift), shoreGain = static_cast<float>(1 << fp.shift);
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+        for (int r = rows.start; r < rows.end; ++r)
+            for (int c = 0; c < N; ++c) {
+                const double ri = pv.reflectivity.at<float>(r, c);
+                const double ro = std::clamp(ri * (ip.k1 + lookupTlu(ip.tlu, ip.k2 * res.iDotN.at<float>(r, c))), 0.0, 255.0);
+                res.incidence.at<float>(r, c) = static_cast<float>(ro);
+                float v = static_cast<float>(ro);
+                if (res.brightMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * brightGain);
+                if (res.shoreMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * shoreGain);
+                res.image.at<float>(r, c) = v * shadows.smoothed.at<float>(r, c);
+            }
+    });
+    return res;
+}
+
+} // namespace sarsnap::core

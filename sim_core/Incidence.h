@@ -1,0 +1,43 @@
+#pragma once
+// Stage 3, incidence (report section IV): Ro = Ri (k1 + TLU(k2 I.N)) with I the unit vector to
+// the antenna per pixel and N the surface normal of terrain + features (Horn's 3x3 gradient, as
+// gdaldem); vertical-surface brightening at leading edges of feature-height steps; far-shore
+// enhancement behind water-to-land transitions; then the smoothed shadow mask is merged.
+#include "PatchGeometry.h"
+#include "PlanView.h"
+#include "Shadows.h"
+#include "SnapshotParams.h"
+
+#include <opencv2/core.hpp>
+
+namespace sarsnap::core {
+
+struct IncidenceResult {
+    cv::Mat iDotN;       ///< CV_32F, I.N per pixel (-1..1)
+    cv::Mat incidence;   ///< CV_32F, Ro before brightening and shadow (0..255)
+    cv::Mat brightMask;  ///< CV_8U, 1 where vertical-surface brightening applied
+    cv::Mat shoreMask;   ///< CV_8U, 1 where far-shore enhancement applied
+    cv::Mat image;       ///< CV_32F, after brightening, far shore and shadow merge (0..255)
+    bool brighteningSkipped = false; ///< no 3-D features in the patch
+    bool farShoreSkipped = false;    ///< no water in the patch
+};
+
+/// I.N per pixel. Normals from z = elevation + height on the pixel grid; I from the pixel to the
+/// radar (4/3 earth unless flat), or from the patch centre for every pixel when collimated.
+cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth);
+
+/// TLU lookup: linear between entries equally spaced over [0, 1]; inputs clamped to [0, 1].
+double lookupTlu(const std::vector<double>& tlu, double v);
+
+/// Leading edges of positive feature-height steps seen from the radar (bottom rows), and the
+/// pixels beyond them (towards far range) to brighten.
+cv::Mat brighteningMask(const cv::Mat& height, const BrighteningParams& p);
+/// Water-to-land transitions along range (radar-side water), on the water flag and the
+/// pre-shadow reflectivity; the land pixels behind them to enhance.
+cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p);
+
+IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows,
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp,
+                               const EarthModel& earth);
+
+} // namespace sarsnap::core

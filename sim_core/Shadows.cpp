@@ -1,0 +1,192 @@
+#include "Shadows.h"
+
+#include "Error.h"
+#include "PatchSampling.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sarsnap::core {
+
+namespace {
+
+double twoEffectiveRadius(const PatchGeometry& g, const ShadowParams& p)
+{
+    if (!p.curvature) return 0.0;
+    EarthModel e;
+    e.kFactor = p.kFactor;
+    return 2.0 * g.effectiveRadiusM(e);
+}
+
+cv::Mat kernelOf(int rows, int cols, const std::vector<double>& k, const char* name)
+{
+    if (rows < 1 || cols < 1 || static_cast<int>(k.size()) != rows * cols)
+        throw InputError(describe("params", name, "kernel needs rows x cols = " + std::to_string(rows * cols) +
+                                                      " values, got " + std::to_string(k.size())));
+    double sum = 0;
+    for (double v : k) {
+        if (!std::isfinite(v)) throw InputError(describe("params", name, "kernel holds a value that is not finite"));
+        sum += v;
+    }
+    if (std::abs(sum) < 1e-12) throw InputError(describe("params", name, "kernel sums to zero (it would black out the image)"));
+    cv::Mat m(rows, cols, CV_64F);
+    for (int i = 0; i < rows * cols; ++i) m.at<double>(i / cols, i % cols) = k[i] / sum;
+    return m;
+}
+
+} // namespace
+
+InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p, const Progress* progress)
+{
+    const int N = g.grid();
+    const int rays = p.rays <= 0 ? N : std::max(2, p.rays);
+    const double half = g.sideM() / 2;
+    const double altM = g.radarAltM();
+    const double twoRe = twoEffectiveRadius(g, p);
+    const Dem& dem = demForPatch(scene, g);
+    const double step = dem.postSpacingM() / std::max(0.1, p.raySamplesPerPost);
+
+    InterveningResult res;
+    res.rayTangents.assign(rays, 1e300);
+    // Ray end points on the near edge (y = -half): the report's equally spaced rays span the
+    // edge corner to corner; one ray per column ends at each column centre.
+    std::vector<double> endX(rays);
+    for (int j = 0; j < rays; ++j)
+        endX[j] = p.rays <= 0 ? g.crossRangeOfColumnM(j) : -half + j * (2 * half) / (rays - 1);
+    std::vector<double> offLen(rays, 0.0), totalLen(rays, 0.0);
+    std::vector<int> samples(rays, 0);
+    cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
+        std::vector<LatLon> pts;
+        std::vector<ElevationSample> el;
+        std::vector<double> dist;
+        for (int j = range.start; j < range.end; ++j) {
+            const double ex = endX[j], ey = -half;
+            const double L = std::hypot(ex - g.radarX(), ey - g.radarY());
+            if (L <= step) continue; // the radar is at (or inside) the near edge: nothing between
+            const int n = static_cast<int>(std::floor(L / step));
+            pts.resize(n);
+            dist.resize(n);
+            // Exact positions every 32 samples, linear in between (the projection is smooth).
+            constexpr int kExactEvery = 32;
+            LatLon prev{};
+            for (int k = 0; k < n; ++k) {
+                const double d = (k + 1) * step;
+                dist[k] = d;
+                if (k % kExactEvery == 0 || k == n - 1) {
+                    const double t = d / L;
+                    pts[k] = g.xyToLatLon(g.radarX() + t * (ex - g.radarX()), g.radarY() + t * (ey - g.radarY()));
+                }
+                (void)prev;
+            }
+            for (int k = 0; k < n; ++k) {
+                if (k % kExactEvery == 0 || k == n - 1) continue;
+                const int a = (k / kExactEvery) * kExactEvery, b = std::min(a + kExactEvery, n - 1);
+                const double f = static_cast<double>(k - a) / (b - a);
+                const double dlon = wrap180(pts[b].lonDeg - pts[a].lonDeg);
+                pts[k] = {pts[a].latDeg + f * (pts[b].latDeg - pts[a].latDeg), wrapLon(pts[a].lonDeg + f * dlon)};
+            }
+            el.resize(n);
+            scene.elevations(pts.data(), n, el.data());
+            double tmin = 1e300, off = 0;
+            for (int k = 0; k < n; ++k) {
+                tmin = std::min(tmin, depressionTangent(altM, el[k].elevationM, dist[k], twoRe));
+                if (!el[k].onDem) off += step;
+            }
+            res.rayTangents[j] = tmin;
+            offLen[j] = off;
+            totalLen[j] = n * step;
+            samples[j] = n;
+            checkCancel(progress);
+        }
+    });
+    double off = 0, tot = 0;
+    for (int j = 0; j < rays; ++j) {
+        off += offLen[j];
+        tot += totalLen[j];
+        res.samples += samples[j];
+    }
+    res.offDemFraction = tot > 0 ? off / tot : 0.0;
+    // Interpolate the ray tangents to the column centres (linear across the near edge).
+    res.columnTangents.resize(N);
+    for (int c = 0; c < N; ++c) {
+        if (p.rays <= 0) { res.columnTangents[c] = res.rayTangents[c]; continue; }
+        const double x = g.crossRangeOfColumnM(c);
+        const double f = (x + half) / (2 * half) * (rays - 1);
+        const int a = std::clamp(static_cast<int>(std::floor(f)), 0, rays - 2);
+        const double t = f - a;
+        const double ta = res.rayTangents[a], tb = res.rayTangents[a + 1];
+        res.columnTangents[c] = (ta > 1e299 || tb > 1e299) ? std::min(ta, tb) : ta + t * (tb - ta);
+    }
+    return res;
+}
+
+ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const PlanView& pv, const ShadowParams& p,
+                            const Progress* progress)
+{
+    const int N = g.grid();
+    ShadowResult res;
+    res.intervening = traceIntervening(scene, g, p, progress);
+    checkCancel(progress);
+
+    // Intrapatch terrain: the report's coarse nearest-post grid expanded by bilinear
+    // interpolation, or the plan view's full-resolution bilinear terrain.
+    if (p.intrapatchGrid > 0) {
+        const int m = std::clamp(p.intrapatchGrid, 2, N);
+        const Dem& dem = demForPatch(scene, g);
+        cv::Mat coarse(m, m, CV_32F);
+        for (int a = 0; a < m; ++a)
+            for (int b = 0; b < m; ++b) {
+                const LatLon q = g.pixelToLatLon((a + 0.5) * N / m, (b + 0.5) * N / m);
+                double col = 0, row = 0;
+                dem.toPost(q, col, row);
+                const int ci = static_cast<int>(std::lround(col)), ri = static_cast<int>(std::lround(row));
+                const bool on = ci >= 0 && ri >= 0 && ci < dem.width() && ri < dem.height();
+                coarse.at<float>(a, b) = on ? dem.post(ci, ri) : static_cast<float>(dem.voidPolicy().fallbackElevationM);
+            }
+        cv::resize(coarse, res.intrapatchTerrain, cv::Size(N, N), 0, 0, cv::INTER_LINEAR);
+    } else {
+        res.intrapatchTerrain = pv.elevation;
+    }
+    cv::Mat surface = res.intrapatchTerrain + pv.height;
+
+    const double altM = g.radarAltM();
+    const double twoRe = twoEffectiveRadius(g, p);
+    res.mask.create(N, N, CV_8U);
+    std::vector<int> byIntervening(N, 0);
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
+        for (int c = cols.start; c < cols.end; ++c) {
+            double tanMin = res.intervening.columnTangents[c];
+            const double x = g.crossRangeOfColumnM(c);
+            const double startTan = tanMin;
+            for (int r = N - 1; r >= 0; --r) {
+                double xx = 0, y = 0;
+                g.pixelToXY(r + 0.5, c + 0.5, xx, y);
+                // The report's Dp is the range-only distance; the true distance adds cross-range.
+                const double dy = y - g.radarY();
+                const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
+                if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // beside or under the radar
+                const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
+                if (t > tanMin) {
+                    res.mask.at<std::uint8_t>(r, c) = 0;
+                    if (t > startTan) ++byIntervening[c]; // hidden by the intervening horizon alone
+                } else {
+                    tanMin = t;
+                    res.mask.at<std::uint8_t>(r, c) = 1;
+                }
+            }
+        }
+    });
+    for (int c = 0; c < N; ++c) res.shadowedByIntervening += byIntervening[c];
+    res.shadowedPixels = N * N - cv::countNonZero(res.mask);
+    res.interveningOccludes = res.shadowedByIntervening > 0;
+
+    cv::Mat mf;
+    res.mask.convertTo(mf, CV_32F);
+    cv::filter2D(mf, res.smoothed, CV_32F, kernelOf(p.smoothRows, p.smoothCols, p.smoothKernel, "shadow.smoothKernel"),
+                 cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+    return res;
+}
+
+} // namespace sarsnap::core

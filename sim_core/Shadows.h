@@ -1,0 +1,48 @@
+#pragma once
+// Stage 2, shadows (report section III): intervening terrain rays from the radar to the patch's
+// near edge (minimum depression tangent per ray, interpolated to the columns), then the
+// intrapatch front-to-back tangent sweep per column over terrain + feature heights, starting from
+// the intervening result. Earth curvature with k-factor refraction, or the report's flat earth.
+#include "PatchGeometry.h"
+#include "PlanView.h"
+#include "Progress.h"
+#include "Scene.h"
+#include "SnapshotParams.h"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace sarsnap::core {
+
+struct InterveningResult {
+    std::vector<double> rayTangents;    ///< minimum depression tangent per ray
+    std::vector<double> columnTangents; ///< interpolated to the N columns
+    double offDemFraction = 0.0;        ///< of ray length off the loaded DEM (fallback elevation)
+    int samples = 0;                    ///< terrain samples taken along all rays
+};
+
+struct ShadowResult {
+    InterveningResult intervening;
+    cv::Mat mask;     ///< CV_8U, 1 lit, 0 shadow (before smoothing)
+    cv::Mat smoothed; ///< CV_32F 0..1, the mask after the low-pass kernel
+    cv::Mat intrapatchTerrain; ///< CV_32F, the terrain the sweep used (32x32 expanded, or full)
+    int shadowedPixels = 0;
+    int shadowedByIntervening = 0; ///< shadow pixels already hidden at the sweep's start tangent
+    bool interveningOccludes = false; ///< false: nothing in the radar's path rises above the rays
+};
+
+/// Depression tangent from the radar (altitude altM) to a point at ground distance d and
+/// elevation h; with curvature the point drops by d^2 / (2 k R).
+inline double depressionTangent(double altM, double h, double d, double twoRe)
+{
+    return (altM - h + (twoRe > 0 ? d * d / twoRe : 0.0)) / d;
+}
+
+InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p,
+                                   const Progress* progress = nullptr);
+
+ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const PlanView& pv, const ShadowParams& p,
+                            const Progress* progress = nullptr);
+
+} // namespace sarsnap::core
