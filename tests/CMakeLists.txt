@@ -4,12 +4,12 @@
 set(SARSNAP_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
 set(SARSNAP_TEST_TMP "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
-add_library(sarsnap_test_support STATIC TestSupport.cpp TestSupport.h)
+add_library(sarsnap_test_support STATIC TestSupport.cpp TestSupport.h PipelineFixtures.cpp PipelineFixtures.h)
 target_include_directories(sarsnap_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sarsnap_test_support PUBLIC
   SARSNAP_DEFAULT_DATA_DIR="${SARSNAP_DEFAULT_DATA_DIR}"
   SARSNAP_TEST_TMP="${SARSNAP_TEST_TMP}")
-target_link_libraries(sarsnap_test_support PUBLIC Qt6::Test GDAL::GDAL)
+target_link_libraries(sarsnap_test_support PUBLIC Qt6::Test GDAL::GDAL sarsnap_core)
 
 function(sarsnap_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -34,5 +34,6 @@ sarsnap_add_test(test_dem SOURCES test_dem.cpp LABELS core)
 sarsnap_add_test(test_features SOURCES test_features.cpp LABELS core)
 sarsnap_add_test(test_geometry SOURCES test_geometry.cpp LIBS ${GeographicLib_LIBRARIES} LABELS core)
 sarsnap_add_test(test_scene SOURCES test_scene.cpp LABELS core)
+sarsnap_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS core)
 sarsnap_add_test(test_cli SOURCES test_cli.cpp LABELS cli)
 sarsnap_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBS sarsnap_app LABELS gui)

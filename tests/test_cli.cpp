@@ -2,6 +2,7 @@
 // and clear errors with a non-zero exit for bad input.
 #include "TestSupport.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QTest>
@@ -38,6 +39,10 @@ private slots:
     void sceneInfoRealData();
     void patchGeometry();
     void errorsAreClear();
+    void snapshotDefaultScene();
+    void snapshotRealData();
+    void snapshotParamsRoundTrip();
+    void snapshotBadRequests();
 };
 
 void TestCli::help()
@@ -113,6 +118,86 @@ void TestCli::errorsAreClear()
     for (const Case& c : cases) {
         const Run r = cli(c.args);
         QVERIFY2(r.code > 0 && r.code < 3, qPrintable(c.args.join(' ') + " -> exit " + QString::number(r.code)));
+        QVERIFY2(r.err.contains(c.mustSay), qPrintable(c.args.join(' ') + ": " + r.err));
+    }
+}
+
+void TestCli::snapshotDefaultScene()
+{
+    const QString out = QString::fromStdString(tempDir("cli_snapshot_default"));
+    const Run r = cli({"snapshot", "--scene", "default", "--out", out + "/snap", "--layers", "--gain", "1.5,10"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    for (const char* f : {".png", ".tif", ".json", "_elevation.tif", "_height.tif", "_reflectivity.tif", "_shadow.tif",
+                          "_incidence.tif", "_prenoise.tif"})
+        QVERIFY2(QFileInfo(out + "/snap" + f).size() > 0, f);
+    QFile json(out + "/snap.json");
+    QVERIFY(json.open(QIODevice::ReadOnly));
+    const QByteArray j = json.readAll();
+    for (const char* k : {"\"squintDeg\"", "\"depressionDeg\"", "\"fallbackFraction\"", "\"timingsMs\"", "\"skippedStages\"",
+                          "\"radar\"", "\"request\""})
+        QVERIFY2(j.contains(k), k);
+    QVERIFY(r.out.contains("planView"));
+}
+
+void TestCli::snapshotRealData()
+{
+    SARSNAP_REQUIRE_DATA("sao_tome/n00_e006_3arc_v2.dt1");
+    const QString out = QString::fromStdString(tempDir("cli_snapshot_real"));
+    // São Tomé from the north at 20 nmi: DTED alone, the island in the sea.
+    Run r = cli({"snapshot", "--dem", dataDir_ + "/sao_tome/n00_e006_3arc_v2.dt1", "--center", "0.25,6.6", "--scale", "2.6",
+                 "--range", "20", "--bearing", "180", "--alt", "15000", "--heading", "90", "--out", out + "/saotome"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(QFileInfo(out + "/saotome.png").size() > 0);
+    if (QFileInfo::exists(dataDir_ + "/monaco/monaco.osm.gz")) {
+        // Monaco: SRTM through /vsizip/ with the OSM buildings, from the sea to the south.
+        r = cli({"snapshot", "--dem", "/vsizip/" + dataDir_ + "/monaco/N43E007.hgt.zip/N43E007.hgt", "--features",
+                 dataDir_ + "/monaco/monaco.osm.gz", "--center", "43.737,7.423", "--scale", "0.65", "--range", "12",
+                 "--bearing", "0", "--alt", "8000", "--heading", "60", "--out", out + "/monaco", "--layers"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("features drawn"), qPrintable(r.out));
+        QVERIFY(!r.out.contains(" 0 features drawn"));
+    }
+}
+
+void TestCli::snapshotParamsRoundTrip()
+{
+    const QString out = QString::fromStdString(tempDir("cli_snapshot_params"));
+    Run r = cli({"snapshot", "--scene", "default", "--grid", "128", "--seed", "9", "--mode", "search", "--fidelity", "fast",
+                 "--out", out + "/a", "--save-request", out + "/request.json"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    r = cli({"snapshot", "--params", out + "/request.json", "--out", out + "/b"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QFile a(out + "/a.tif"), b(out + "/b.tif");
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QVERIFY2(a.readAll() == b.readAll(), "the saved request reproduces the snapshot byte for byte");
+    // Options override the file.
+    r = cli({"snapshot", "--params", out + "/request.json", "--seed", "10", "--out", out + "/c"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QFile c2(out + "/c.tif");
+    QVERIFY(c2.open(QIODevice::ReadOnly));
+    a.seek(0);
+    QVERIFY(a.readAll() != c2.readAll());
+}
+
+void TestCli::snapshotBadRequests()
+{
+    const QString out = QString::fromStdString(tempDir("cli_snapshot_bad"));
+    struct Case { QStringList args; const char* mustSay; };
+    QList<Case> cases = {
+        {{"snapshot", "--scene", "default", "--range", "41", "--bearing", "60", "--alt", "5000", "--out", out + "/x"}, "40 nmi"},
+        {{"snapshot", "--scene", "default", "--center", "47.2,-39.5", "--range", "5", "--bearing", "90", "--alt", "50", "--out",
+          out + "/x"}, "below the terrain"},
+        {{"snapshot", "--scene", "default", "--mode", "warp", "--out", out + "/x"}, "unknown radar mode 'warp'"},
+        {{"snapshot", "--scene", "default", "--center", "10,10", "--range", "10", "--bearing", "0", "--alt", "9000", "--out",
+          out + "/x"}, "entirely off the DEM"},
+        {{"snapshot", "--scene", "default", "--fidelity", "perfect", "--out", out + "/x"}, "perfect"},
+        {{"snapshot", "--scene", "default"}, "--out"},
+        {{"snapshot", "--scene", "default", "--out", "/nonexistent/dir/x"}, "/nonexistent/dir"},
+        {{"snapshot", "--params", "/nonexistent/request.json", "--out", out + "/x"}, "/nonexistent/request.json"},
+    };
+    for (const Case& c : cases) {
+        const Run r = cli(c.args);
+        QVERIFY2(r.code > 0 && r.code < 3, qPrintable(c.args.join(' ') + " -> exit " + QString::number(r.code) + " " + r.err));
         QVERIFY2(r.err.contains(c.mustSay), qPrintable(c.args.join(' ') + ": " + r.err));
     }
 }
