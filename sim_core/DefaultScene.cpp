@@ -103,7 +103,7 @@ const std::vector<std::pair<double, double>>& riverPath()
 }
 
 constexpr double kLakeX = 68.0, kLakeY = 100.0, kLakeRx = 3.0, kLakeRy = 1.8; // km
-constexpr double kTownX0 = 2.0, kTownY = 47.0; // town starts 2 km inland of the coast at y = 47 km
+constexpr double kTownX0 = 1.2, kTownY = 49.4; // town starts 1.2 km inland of the coast, south of the river mouth
 
 double distToRiver(double x, double y, double* along = nullptr)
 {
@@ -288,7 +288,7 @@ std::vector<std::pair<double, double>> blob(double cx, double cy, double r, int 
     return p;
 }
 
-void writeFeatures(const std::string& path, LatLon& townCentre)
+void writeFeatures(const std::string& path, LatLon& patchCentre)
 {
     GpkgWriter w(path);
     Rng rng{20261212};
@@ -313,7 +313,9 @@ void writeFeatures(const std::string& path, LatLon& townCentre)
     const double tx0 = coastX(kTownY) + kTownX0, ty0 = kTownY;
     constexpr int kBlocksX = 12, kBlocksY = 10;
     constexpr double kBlock = 0.16; // km between street centre lines
-    townCentre = toLatLon(tx0 + kBlocksX * kBlock / 2, ty0 + kBlocksY * kBlock / 2);
+    // The default patch: the town's north side, the coast (sea on the radar side, for far-shore
+    // enhancement), the river mouth and the hill east of the town, all in one 2.6 nmi view.
+    patchCentre = toLatLon(coastX(50.6) + 2.0, 50.6);
     OGRLayer* roads = w.layer("roads", wkbLineString, {{"highway", OFTString}, {"name", OFTString}});
     for (int i = 0; i <= kBlocksX; ++i)
         addLine(roads, {{tx0 + i * kBlock, ty0}, {tx0 + i * kBlock, ty0 + kBlocksY * kBlock}}, "highway",
@@ -376,7 +378,7 @@ void writeFeatures(const std::string& path, LatLon& townCentre)
     OGRLayer* lu = w.layer("landuse", wkbPolygon, {{"landuse", OFTString}});
     for (int i = 0; i < 14; ++i)
         for (int j = 0; j < 10; ++j) {
-            const double x = tx0 + 3.0 + i * 0.9, y = ty0 - 4.5 + j * 0.9;
+            const double x = tx0 + 2.6 + i * 0.9, y = ty0 - 4.5 + j * 0.9;
             if (distToRiver(x + 0.4, y + 0.4) < 0.8) continue;
             if (rng.uniform(0, 1) < 0.2) continue;
             addPolygon(lu, rect(x, y, rng.uniform(0.5, 0.8), rng.uniform(0.5, 0.8), rng.uniform(-0.2, 0.2)),
@@ -402,7 +404,7 @@ void writeManifest(const std::string& path, LatLon townCentre)
         {"features", Json::array({{{"path", "features.gpkg"}, {"mapping", "osm"}}})},
         {"terrain", {{"fallbackElevationM", 0.0}, {"seaRule", true}}},
         {"defaults",
-         {{"patch", {{"lat", townCentre.latDeg}, {"lon", townCentre.lonDeg}, {"scaleNmi", 1.3}, {"grid", 256}}},
+         {{"patch", {{"lat", townCentre.latDeg}, {"lon", townCentre.lonDeg}, {"scaleNmi", 2.6}, {"grid", 512}}},
           {"ownship", {{"lat", own.latDeg}, {"lon", own.lonDeg}, {"altFt", 15000.0}, {"headingDeg", 330.0}}}}},
     };
     std::ofstream out(path);

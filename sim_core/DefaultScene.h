@@ -8,7 +8,7 @@
 namespace sarsnap::core {
 
 /// Version of the recipe; bump it when the generator changes so old caches are not reused.
-inline constexpr int kDefaultSceneVersion = 2;
+inline constexpr int kDefaultSceneVersion = 4;
 
 /// Writes the scene into `folder` (created) and returns the manifest path. Identical bytes on
 /// every run (GeoPackage timestamps fixed through OGR_CURRENT_DATE).

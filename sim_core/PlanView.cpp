@@ -12,6 +12,10 @@ namespace sarsnap::core {
 
 namespace {
 
+/// Bilinear terrain at or below this counts as sea level (DTED and SRTM store the sea as 0 m;
+/// the coast then follows the interpolated half-metre contour).
+constexpr double kSeaLevelM = 0.5;
+
 std::uint64_t mix(std::uint64_t z)
 {
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -103,7 +107,16 @@ PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanVie
                 if (off) fb = true;
                 elev.at<float>(r, c) = static_cast<float>(h);
                 fallback.at<std::uint8_t>(r, c) = fb ? 1 : 0;
-                sea.at<std::uint8_t>(r, c) = scene.terrainOptions().seaRule && !off && dem.isSeaAtPost(col, row) ? 1 : 0;
+                // The sea rule: a pixel is sea where one of its four posts is sea and the bilinear
+                // terrain is at sea level, so the coast follows the interpolated 0 m contour
+                // instead of the posts' staircase.
+                bool isSea = false;
+                if (scene.terrainOptions().seaRule && !off && h <= kSeaLevelM) {
+                    const double fc = std::floor(col), fr = std::floor(row);
+                    isSea = dem.isSeaAtPost(fc, fr) || dem.isSeaAtPost(fc + 1, fr) || dem.isSeaAtPost(fc, fr + 1) ||
+                            dem.isSeaAtPost(fc + 1, fr + 1);
+                }
+                sea.at<std::uint8_t>(r, c) = isSea ? 1 : 0;
             }
     });
 
