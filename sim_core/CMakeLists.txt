@@ -14,6 +14,7 @@ target_sources(sarsnap_core PRIVATE
   PatchGeometry.cpp
   PatchSampling.cpp
   PlanView.cpp
+  RadialShadows.cpp
   Resources.cpp
   Scene.cpp
   Shadows.cpp
@@ -21,6 +22,7 @@ target_sources(sarsnap_core PRIVATE
   SnapshotParams.cpp
   SnapshotRequest.cpp
   SnapshotWriter.cpp
+  Validation.cpp
   VoidFill.cpp
 )
 target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,6 +18,19 @@ double lookupTlu(const std::vector<double>& tlu, double v)
     return tlu[a] + f * (tlu[a + 1] - tlu[a]);
 }
 
+double hornDot(const cv::Mat& surface, int r, int c, double dx, double dy, double ix, double iy, double iz)
+{
+    const int R = surface.rows, C = surface.cols;
+    auto z = [&](int rr, int cc) {
+        return static_cast<double>(surface.at<float>(std::clamp(rr, 0, R - 1), std::clamp(cc, 0, C - 1)));
+    };
+    const double dzdx = ((z(r - 1, c + 1) + 2 * z(r, c + 1) + z(r + 1, c + 1)) - (z(r - 1, c - 1) + 2 * z(r, c - 1) + z(r + 1, c - 1))) /
+                        (8 * dx);
+    const double dzdy = ((z(r - 1, c - 1) + 2 * z(r - 1, c) + z(r - 1, c + 1)) - (z(r + 1, c - 1) + 2 * z(r + 1, c) + z(r + 1, c + 1))) /
+                        (8 * dy);
+    return (-dzdx * ix - dzdy * iy + iz) / std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
+}
+
 cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
 {
     const int N = surface.rows;
@@ -34,12 +47,6 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
         for (int r = rows.start; r < rows.end; ++r)
             for (int c = 0; c < N; ++c) {
-                // Horn's gradient; x to the right (columns), y up-range (decreasing rows).
-                const double dzdx = ((z(r - 1, c + 1) + 2 * z(r, c + 1) + z(r + 1, c + 1)) -
-                                     (z(r - 1, c - 1) + 2 * z(r, c - 1) + z(r + 1, c - 1))) / (8 * pix);
-                const double dzdy = ((z(r - 1, c - 1) + 2 * z(r - 1, c) + z(r - 1, c + 1)) -
-                                     (z(r + 1, c - 1) + 2 * z(r + 1, c) + z(r + 1, c + 1))) / (8 * pix);
-                const double nn = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
                 double ix, iy, iz;
                 if (p.collimated) {
                     // Unit vector towards the radar: opposite of the line of sight, up by the
@@ -58,7 +65,7 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
                     iy = d < 1e-6 ? 0 : ce * hy / d;
                     iz = std::sin(el);
                 }
-                out.at<float>(r, c) = static_cast<float>((-dzdx * ix - dzdy * iy + iz) / nn);
+                out.at<float>(r, c) = static_cast<float>(hornDot(surface, r, c, pix, pix, ix, iy, iz));
             }
     });
     return out;

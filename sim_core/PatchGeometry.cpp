@@ -59,7 +59,7 @@ PatchGeometry::PatchGeometry(const PatchRequest& request, const GeometryLimits& 
     pixelM_ = sideM_ / r.grid;
     const GeodesicInverse g = geodesicInverse(r.ownship.position, r.center);
     rangeM_ = g.distanceM;
-    if (rangeM_ > nmiToM(limits.maxRangeNmi))
+    if (rangeM_ > nmiToM(limits.maxRangeNmi) + 1e-3) // a millimetre of slack for ranges placed at the limit
         throw InputError(describe("request", "range", "ground range to the patch centre is " + num(mToNmi(rangeM_)) +
                                                           " nmi; the limit is " + num(limits.maxRangeNmi) + " nmi"));
     if (rangeM_ < 1.0) {

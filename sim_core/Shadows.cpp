@@ -2,6 +2,7 @@
 
 #include "Error.h"
 #include "PatchSampling.h"
+#include "RadialShadows.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,7 +37,64 @@ cv::Mat kernelOf(int rows, int cols, const std::vector<double>& k, const char* n
     return m;
 }
 
+/// The report's intrapatch sweep: one front-to-back pass per column, starting from the
+/// column's interpolated intervening tangent.
+void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p, ShadowResult& res)
+{
+    const int N = g.grid();
+    const double altM = g.radarAltM();
+    const double twoRe = twoEffectiveRadius(g, p);
+    res.mask.create(N, N, CV_8U);
+    std::vector<int> byIntervening(N, 0);
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
+        for (int c = cols.start; c < cols.end; ++c) {
+            double tanMin = res.intervening.columnTangents[c];
+            const double x = g.crossRangeOfColumnM(c);
+            const double startTan = tanMin;
+            for (int r = N - 1; r >= 0; --r) {
+                double xx = 0, y = 0;
+                g.pixelToXY(r + 0.5, c + 0.5, xx, y);
+                // The report's Dp is the range-only distance; the true distance adds cross-range.
+                const double dy = y - g.radarY();
+                const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
+                if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // beside or under the radar
+                const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
+                if (t > tanMin) {
+                    res.mask.at<std::uint8_t>(r, c) = 0;
+                    if (t > startTan) ++byIntervening[c]; // hidden by the intervening horizon alone
+                } else {
+                    tanMin = t;
+                    res.mask.at<std::uint8_t>(r, c) = 1;
+                }
+            }
+        }
+    });
+    for (int c = 0; c < N; ++c) res.shadowedByIntervening += byIntervening[c];
+
+}
+
 } // namespace
+
+void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
+               std::vector<LatLon>& out)
+{
+    out.resize(n);
+    if (n <= 0) return;
+    constexpr int kExactEvery = 32;
+    auto exact = [&](int k) { const double d = (k + 1) * step; return g.xyToLatLon(x0 + d * ux, y0 + d * uy); };
+    int a = 0;
+    out[0] = exact(0);
+    while (a < n - 1) {
+        const int b = std::min(a + kExactEvery, n - 1);
+        out[b] = exact(b);
+        const double dlon = wrap180(out[b].lonDeg - out[a].lonDeg);
+        for (int k = a + 1; k < b; ++k) {
+            const double f = static_cast<double>(k - a) / (b - a);
+            out[k] = {out[a].latDeg + f * (out[b].latDeg - out[a].latDeg), wrapLon(out[a].lonDeg + f * dlon)};
+        }
+        a = b;
+    }
+}
 
 InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p, const Progress* progress)
 {
@@ -66,27 +124,9 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
             const double L = std::hypot(ex - g.radarX(), ey - g.radarY());
             if (L <= step) continue; // the radar is at (or inside) the near edge: nothing between
             const int n = static_cast<int>(std::floor(L / step));
-            pts.resize(n);
             dist.resize(n);
-            // Exact positions every 32 samples, linear in between (the projection is smooth).
-            constexpr int kExactEvery = 32;
-            LatLon prev{};
-            for (int k = 0; k < n; ++k) {
-                const double d = (k + 1) * step;
-                dist[k] = d;
-                if (k % kExactEvery == 0 || k == n - 1) {
-                    const double t = d / L;
-                    pts[k] = g.xyToLatLon(g.radarX() + t * (ex - g.radarX()), g.radarY() + t * (ey - g.radarY()));
-                }
-                (void)prev;
-            }
-            for (int k = 0; k < n; ++k) {
-                if (k % kExactEvery == 0 || k == n - 1) continue;
-                const int a = (k / kExactEvery) * kExactEvery, b = std::min(a + kExactEvery, n - 1);
-                const double f = static_cast<double>(k - a) / (b - a);
-                const double dlon = wrap180(pts[b].lonDeg - pts[a].lonDeg);
-                pts[k] = {pts[a].latDeg + f * (pts[b].latDeg - pts[a].latDeg), wrapLon(pts[a].lonDeg + f * dlon)};
-            }
+            for (int k = 0; k < n; ++k) dist[k] = (k + 1) * step;
+            rayPoints(g, g.radarX(), g.radarY(), (ex - g.radarX()) / L, (ey - g.radarY()) / L, step, n, pts);
             el.resize(n);
             scene.elevations(pts.data(), n, el.data());
             double tmin = 1e300, off = 0;
@@ -127,8 +167,6 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
 {
     const int N = g.grid();
     ShadowResult res;
-    res.intervening = traceIntervening(scene, g, p, progress);
-    checkCancel(progress);
 
     // Intrapatch terrain: the report's coarse nearest-post grid expanded by bilinear
     // interpolation, or the plan view's full-resolution bilinear terrain.
@@ -151,34 +189,17 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     }
     cv::Mat surface = res.intrapatchTerrain + pv.height;
 
-    const double altM = g.radarAltM();
-    const double twoRe = twoEffectiveRadius(g, p);
-    res.mask.create(N, N, CV_8U);
-    std::vector<int> byIntervening(N, 0);
-    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
-        for (int c = cols.start; c < cols.end; ++c) {
-            double tanMin = res.intervening.columnTangents[c];
-            const double x = g.crossRangeOfColumnM(c);
-            const double startTan = tanMin;
-            for (int r = N - 1; r >= 0; --r) {
-                double xx = 0, y = 0;
-                g.pixelToXY(r + 0.5, c + 0.5, xx, y);
-                // The report's Dp is the range-only distance; the true distance adds cross-range.
-                const double dy = y - g.radarY();
-                const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
-                if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // beside or under the radar
-                const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
-                if (t > tanMin) {
-                    res.mask.at<std::uint8_t>(r, c) = 0;
-                    if (t > startTan) ++byIntervening[c]; // hidden by the intervening horizon alone
-                } else {
-                    tanMin = t;
-                    res.mask.at<std::uint8_t>(r, c) = 1;
-                }
-            }
-        }
-    });
-    for (int c = 0; c < N; ++c) res.shadowedByIntervening += byIntervening[c];
+    if (p.sweep == SweepKind::Radial) {
+        const RadialShadowResult rad = radialShadows(scene, g, surface, p);
+        res.mask = rad.mask;
+        res.intervening.offDemFraction = rad.offDemFraction;
+        res.intervening.rayTangents.assign(rad.rays, 0.0); // one radial ray per pixel of arc
+        res.shadowedByIntervening = rad.hiddenByIntervening;
+    } else {
+        res.intervening = traceIntervening(scene, g, p, progress);
+        parallelSweep(g, surface, p, res);
+    }
+    checkCancel(progress);
     res.shadowedPixels = N * N - cv::countNonZero(res.mask);
     res.interveningOccludes = res.shadowedByIntervening > 0;
 

@@ -39,6 +39,12 @@ inline double depressionTangent(double altM, double h, double d, double twoRe)
     return (altM - h + (twoRe > 0 ? d * d / twoRe : 0.0)) / d;
 }
 
+/// WGS84 points at distances step, 2 step, ..., n step from (x0, y0) along the unit direction
+/// (ux, uy) of the patch frame: exact every 32 samples and at the end, linear in between (the
+/// projection is smooth over such spans; the error is far below a DEM post).
+void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
+               std::vector<LatLon>& out);
+
 InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p,
                                    const Progress* progress = nullptr);
 

@@ -49,8 +49,8 @@ void applyFidelity(Fidelity f, SnapshotParams& p)
         s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Parallel;
         s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
         break;
-    case Fidelity::Reference: // the most exact path: denser ray sampling, supersampled plan view
-        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Parallel;
+    case Fidelity::Reference: // the exact path: radial sweeps, rays at half-post spacing, supersampled plan view
+        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Radial;
         s.raySamplesPerPost = 2.0; p.planView.supersample = 2;
         break;
     }

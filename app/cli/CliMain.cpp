@@ -18,7 +18,8 @@ const char* kUsage =
     "commands:\n"
     "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
     "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
-    "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n";
+    "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
+    "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n";
 
 } // namespace
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv)
         if (cmd == "scene") return sarsnap::cli::sceneCommand(args);
         if (cmd == "patch") return sarsnap::cli::patchCommand(args);
         if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);
+        if (cmd == "validate") return sarsnap::cli::validateCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

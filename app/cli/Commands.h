@@ -9,5 +9,6 @@ namespace sarsnap::cli {
 int sceneCommand(const std::vector<std::string>& args);
 int patchCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
+int validateCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli
