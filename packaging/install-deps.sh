@@ -10,8 +10,8 @@ packages=(
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
   libvtk9-dev libgdal-dev gdal-bin libgeographiclib-dev libopencv-dev
   nlohmann-json3-dev libgl-dev libxkbcommon-dev libgl1-mesa-dri
-  # tests: GUI tests run under Xvfb
-  xvfb xauth
+  # tests: GUI tests run under Xvfb; GRASS r.viewshed is the second shadow referee
+  xvfb xauth grass-core
 )
 
 missing=()

@@ -14,6 +14,8 @@
 #include <ogr_spatialref.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -85,6 +87,36 @@ GDALDatasetUniquePtr voidFilledWindow(const Dem& dem, const std::vector<LatLon>&
     return ds;
 }
 
+/// GRASS r.viewshed on a dataset whose CRS has the observer at (0, 0), in a temporary
+/// location; returns the visibility raster (1 visible, 0 not).
+GDALDatasetUniquePtr grassViewshed(GDALDataset& dem, double observerHeightM, double curvatureCoeff, double maxDistM)
+{
+    char tmpl[] = "/tmp/sarsnap-grass-XXXXXX";
+    const char* dir = mkdtemp(tmpl);
+    if (!dir) throw InputError("validate: cannot create a temporary folder for GRASS");
+    const std::string in = std::string(dir) + "/dem.tif", out = std::string(dir) + "/vis.tif";
+    GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+    GDALDatasetUniquePtr copy(gtiff->CreateCopy(in.c_str(), &dem, FALSE, nullptr, nullptr, nullptr));
+    if (!copy) throw InputError("validate: cannot write " + in);
+    copy.reset();
+    std::ostringstream cmd;
+    cmd << std::setprecision(12) << "grass --tmp-location '" << in << "' --exec bash -c \"r.in.gdal -o input='" << in
+        << "' output=dem --quiet && g.region raster=dem && r.viewshed -c -r -b input=dem output=vis coordinates=0,0"
+        << " observer_elevation=" << observerHeightM << " target_elevation=0 max_distance=" << maxDistM
+        << " refraction_coeff=" << 1.0 - curvatureCoeff << " --quiet && r.out.gdal input=vis output='" << out
+        << "' format=GTiff --quiet\" > '" << dir << "/grass.log' 2>&1";
+    if (std::system(cmd.str().c_str()) != 0)
+        throw InputError("validate: GRASS r.viewshed failed (see " + std::string(dir) + "/grass.log)");
+    GDALDatasetUniquePtr vis(GDALDataset::Open(out.c_str(), GDAL_OF_RASTER));
+    if (!vis) throw InputError("validate: GRASS wrote no " + out);
+    // Read into memory so the folder can go.
+    GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+    GDALDatasetUniquePtr m(mem->CreateCopy("", vis.get(), FALSE, nullptr, nullptr, nullptr));
+    vis.reset();
+    std::filesystem::remove_all(dir);
+    return m;
+}
+
 std::string aeqdOn(LatLon p)
 {
     std::ostringstream s;
@@ -95,7 +127,44 @@ std::string aeqdOn(LatLon p)
 
 } // namespace
 
-ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request)
+bool grassAvailable() { return std::system("command -v grass >/dev/null 2>&1") == 0; }
+
+std::string ViewshedCase::demPath(const std::string& dataDir) const
+{
+    std::string d = dem;
+    if (auto p = d.find("{DATA}"); p != std::string::npos) return d.replace(p, 6, dataDir);
+    return dataDir + "/" + d;
+}
+
+SnapshotRequest ViewshedCase::request(Fidelity f, int grid) const
+{
+    SnapshotRequest r;
+    r.patch.center = centre;
+    r.patch.scaleNmi = scaleNmi;
+    r.patch.grid = grid;
+    r.patch.ownship.position = pointAtRangeBearingTo(centre, nmiToM(rangeNmi), bearingDeg);
+    r.patch.ownship.altFt = altFt;
+    r.patch.ownship.headingDeg = bearingDeg + 90;
+    r.fidelity = f;
+    applyFidelity(f, r.params);
+    return r;
+}
+
+const std::vector<ViewshedCase>& standardViewshedCases()
+{
+    static const std::vector<ViewshedCase> cases = {
+        {"sao_tome N 20 nmi 15000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.20, 6.62}, 2.6, 20, 180, 15000},
+        {"sao_tome N 40 nmi 30000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.20, 6.62}, 2.6, 40, 180, 30000},
+        {"sao_tome NW 5 nmi 3000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.30, 6.60}, 2.6, 5, 135, 3000},
+        {"sao_tome NW 20 nmi 500 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.30, 6.60}, 2.6, 20, 135, 500},
+        {"monaco S 20 nmi 10000 ft", "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt", {43.80, 7.40}, 2.6, 20, 0, 10000},
+        {"monaco S 40 nmi 30000 ft", "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt", {43.80, 7.40}, 2.6, 40, 0, 30000},
+        {"mt_hood 5 nmi 12000 ft", "mt_hood/lf_elev_220_mt_hood_utm.tif", {45.37, -121.70}, 2.6, 5, 90, 12000},
+    };
+    return cases;
+}
+
+ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request, Referee referee)
 {
     GDALAllRegister();
     ViewshedComparison out;
@@ -143,11 +212,18 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
     const double cc = request.params.shadow.curvature ? 1.0 - 1.0 / request.params.shadow.kFactor : 0.0;
     const double maxDist = g.centerRangeM() + g.sideM() * 1.5;
     t0 = Clock::now();
-    GDALDatasetUniquePtr vis(GDALDataset::FromHandle(GDALViewshedGenerate(
-        GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, oz, 0.0, 255, 0, 0, -1, cc,
-        GVM_Edge, maxDist, nullptr, nullptr, GVOT_NORMAL, nullptr)));
+    GDALDatasetUniquePtr vis;
+    std::uint8_t visibleValue = 255;
+    if (referee == Referee::GdalViewshed) {
+        vis.reset(GDALDataset::FromHandle(GDALViewshedGenerate(
+            GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, oz, 0.0, 255, 0, 0, -1, cc,
+            GVM_Edge, maxDist, nullptr, nullptr, GVOT_NORMAL, nullptr)));
+        if (!vis) throw InputError(describe(demPath, "", std::string("gdal viewshed failed: ") + CPLGetLastErrorMsg()));
+    } else {
+        vis = grassViewshed(*warped, oz, cc, maxDist);
+        visibleValue = 1;
+    }
     out.viewshedMs = msSince(t0);
-    if (!vis) throw InputError(describe(demPath, "", std::string("gdal viewshed failed: ") + CPLGetLastErrorMsg()));
     const int vw = vis->GetRasterXSize(), vh = vis->GetRasterYSize();
     std::vector<std::uint8_t> v(static_cast<std::size_t>(vw) * vh);
     must(vis->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, vw, vh, v.data(), vw, vh, GDT_Byte, 0, 0), "reading the viewshed");
@@ -167,7 +243,7 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
             const int px = static_cast<int>(std::floor(vinv[0] + vinv[1] * x + vinv[2] * y));
             const int py = static_cast<int>(std::floor(vinv[3] + vinv[4] * x + vinv[5] * y));
             const bool in = px >= 0 && py >= 0 && px < vw && py < vh;
-            theirs.at<std::uint8_t>(r, c) = in && v[static_cast<std::size_t>(py) * vw + px] == 255 ? 1 : 0;
+            theirs.at<std::uint8_t>(r, c) = in && v[static_cast<std::size_t>(py) * vw + px] == visibleValue ? 1 : 0;
         }
     const int radius = std::max(1, static_cast<int>(std::ceil(res / g.pixelSizeM())));
     const cv::Mat near = nearBoundary(ours.mask, radius) | nearBoundary(theirs, radius);

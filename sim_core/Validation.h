@@ -5,6 +5,7 @@
 #include "SnapshotRequest.h"
 
 #include <string>
+#include <vector>
 
 namespace sarsnap::core {
 
@@ -25,7 +26,26 @@ struct ViewshedComparison {
 /// centred on the observer (so its curvature correction, -cc 0.75 for 4/3 earth or 0 for flat
 /// earth, acts in metres). Visibility is sampled at our pixel centres; pixels within one DEM post
 /// of a shadow boundary in either mask are not counted.
-ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request);
+enum class Referee {
+    GdalViewshed, ///< GDAL's viewshed (gdal_viewshed), -cc 1 - 1/k
+    GrassViewshed ///< GRASS r.viewshed -c -r refraction_coeff = 1 - 1/k, in a temporary location
+};
+ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request,
+                                       Referee referee = Referee::GdalViewshed);
+/// True when GRASS GIS (`grass`) is on the PATH.
+bool grassAvailable();
+
+/// The standard referee cases on ../shared/data: São Tomé from the north and north-west, Monaco
+/// from the sea to the south, Mt Hood at 5 nmi; 5 to 40 nmi, 500 to 30,000 ft.
+struct ViewshedCase {
+    std::string name;
+    std::string dem;   ///< relative to the data folder; "/vsizip/{DATA}/..." for zipped SRTM
+    LatLon centre;
+    double scaleNmi, rangeNmi, bearingDeg, altFt;
+    std::string demPath(const std::string& dataDir) const;
+    SnapshotRequest request(Fidelity f, int grid = 256) const;
+};
+const std::vector<ViewshedCase>& standardViewshedCases();
 
 struct HillshadeComparison {
     double maxDiffGrey = 0;   ///< max |ours - gdaldem| over interior pixels, grey levels of 255

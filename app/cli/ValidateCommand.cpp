@@ -18,7 +18,7 @@ using namespace core;
 namespace {
 
 const char* kHelp =
-    "usage: sarsnap-cli validate viewshed --dem RASTER [REQUEST] [--fidelity F] [--flat-earth]\n"
+    "usage: sarsnap-cli validate viewshed --dem RASTER [REQUEST] [--fidelity F] [--flat-earth] [--referee gdal|grass]\n"
     "       sarsnap-cli validate hillshade --dem PROJECTED_RASTER --azimuth DEG --altitude DEG [--radar-range NMI]\n"
     "       sarsnap-cli validate standard [--data DIR]\n"
     "viewshed:  our unsmoothed shadow mask (no features) against GDAL's viewshed from the radar on the same\n"
@@ -34,44 +34,12 @@ void printViewshed(const char* label, const ViewshedComparison& v)
                 v.viewshedMs, v.warpMs);
 }
 
-SnapshotRequest requestFor(LatLon centre, double scaleNmi, int grid, double rangeNmi, double bearingDeg, double altFt, Fidelity f)
-{
-    SnapshotRequest r;
-    r.patch.center = centre;
-    r.patch.scaleNmi = scaleNmi;
-    r.patch.grid = grid;
-    r.patch.ownship.position = pointAtRangeBearingTo(centre, rangeNmi * 1852.0, bearingDeg);
-    r.patch.ownship.altFt = altFt;
-    r.patch.ownship.headingDeg = bearingDeg + 90;
-    r.fidelity = f;
-    applyFidelity(f, r.params);
-    return r;
-}
-
 } // namespace
-
-/// The standard validation cases (shared with the tests through this table).
-struct StandardCase {
-    const char* name;
-    const char* dem;   ///< relative to the data folder
-    LatLon centre;
-    double scaleNmi, rangeNmi, bearingDeg, altFt;
-};
-
-static const StandardCase kCases[] = {
-    {"sao_tome N 20 nmi 15000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.20, 6.62}, 2.6, 20, 180, 15000},
-    {"sao_tome N 40 nmi 30000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.20, 6.62}, 2.6, 40, 180, 30000},
-    {"sao_tome NW 5 nmi 3000 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.30, 6.60}, 2.6, 5, 135, 3000},
-    {"sao_tome NW 20 nmi 500 ft", "sao_tome/n00_e006_3arc_v2.dt1", {0.30, 6.60}, 2.6, 20, 135, 500},
-    {"monaco S 20 nmi 10000 ft", "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt", {43.80, 7.40}, 2.6, 20, 0, 10000},
-    {"monaco S 40 nmi 30000 ft", "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt", {43.80, 7.40}, 2.6, 40, 0, 30000},
-    {"mt_hood 5 nmi 12000 ft", "mt_hood/lf_elev_220_mt_hood_utm.tif", {45.37, -121.70}, 2.6, 5, 90, 12000},
-};
 
 int validateCommand(const std::vector<std::string>& argv)
 {
     auto opts = requestOptions();
-    for (const char* o : {"dem", "fidelity", "azimuth", "altitude", "radar-range", "data"}) opts.push_back(o);
+    for (const char* o : {"dem", "fidelity", "azimuth", "altitude", "radar-range", "data", "referee"}) opts.push_back(o);
     const CliArgs args(argv, opts, {"help", "flat-earth"});
     if (args.flag("help") || args.positional().empty()) {
         std::cout << kHelp;
@@ -90,7 +58,10 @@ int validateCommand(const std::vector<std::string>& argv)
             applyFidelity(req.fidelity, req.params);
         }
         if (args.flag("flat-earth")) req.params.shadow.curvature = false;
-        printViewshed(fidelityName(req.fidelity).c_str(), compareWithViewshed(*dem, req));
+        const std::string ref = args.value("referee").value_or("gdal");
+        if (ref != "gdal" && ref != "grass") throw InputError("option --referee: gdal or grass, got '" + ref + "'");
+        printViewshed((fidelityName(req.fidelity) + " vs " + (ref == "gdal" ? "gdal_viewshed" : "r.viewshed")).c_str(),
+                      compareWithViewshed(*dem, req, ref == "gdal" ? Referee::GdalViewshed : Referee::GrassViewshed));
         return 0;
     }
     if (what == "hillshade") {
@@ -109,15 +80,16 @@ int validateCommand(const std::vector<std::string>& argv)
     if (what == "standard") {
         const std::string data = args.value("data").value_or(SARSNAP_DEFAULT_DATA_DIR);
         if (!std::filesystem::exists(data)) throw InputError("validate standard: data folder " + data + " not found");
-        for (const StandardCase& c : kCases) {
-            std::string dem = c.dem;
-            if (auto p = dem.find("{DATA}"); p != std::string::npos) dem.replace(p, 6, data);
-            else dem = data + "/" + dem;
+        for (const ViewshedCase& c : standardViewshedCases()) {
             for (Fidelity f : {Fidelity::Reference, Fidelity::Default, Fidelity::Fast, Fidelity::Report1989}) {
-                const auto req = requestFor(c.centre, c.scaleNmi, 256, c.rangeNmi, c.bearingDeg, c.altFt, f);
-                const std::string label = std::string(c.name) + " " + fidelityName(f);
-                printViewshed(label.c_str(), compareWithViewshed(dem, req));
+                const std::string label = c.name + " " + fidelityName(f);
+                printViewshed(label.c_str(), compareWithViewshed(c.demPath(data), c.request(f)));
             }
+        }
+        if (grassAvailable()) {
+            const ViewshedCase& c = standardViewshedCases().front();
+            const std::string label = c.name + " reference vs GRASS r.viewshed";
+            printViewshed(label.c_str(), compareWithViewshed(c.demPath(data), c.request(Fidelity::Reference), Referee::GrassViewshed));
         }
         const std::string hood = data + "/mt_hood/lf_elev_220_mt_hood_utm.tif";
         const HillshadeComparison h = compareWithHillshade(hood, 270, 10, 40);
