@@ -46,27 +46,37 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
     const double twoRe = twoEffectiveRadius(g, p);
     res.mask.create(N, N, CV_8U);
     std::vector<int> byIntervening(N, 0);
+    // With the radar over the patch the columns are swept outward from its row, both ways, and
+    // nothing intervenes; otherwise front to back from the near edge.
+    double rx = 0, ry = 0;
+    g.xyToPixel(g.radarX(), g.radarY(), ry, rx);
+    const bool over = ry > 0 && ry < N;
+    const int split = over ? std::clamp(static_cast<int>(std::floor(ry)), 0, N - 1) : N - 1;
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
         for (int c = cols.start; c < cols.end; ++c) {
-            double tanMin = res.intervening.columnTangents[c];
             const double x = g.crossRangeOfColumnM(c);
-            const double startTan = tanMin;
-            for (int r = N - 1; r >= 0; --r) {
-                double xx = 0, y = 0;
-                g.pixelToXY(r + 0.5, c + 0.5, xx, y);
-                // The report's Dp is the range-only distance; the true distance adds cross-range.
-                const double dy = y - g.radarY();
-                const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
-                if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // beside or under the radar
-                const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
-                if (t > tanMin) {
-                    res.mask.at<std::uint8_t>(r, c) = 0;
-                    if (t > startTan) ++byIntervening[c]; // hidden by the intervening horizon alone
-                } else {
-                    tanMin = t;
-                    res.mask.at<std::uint8_t>(r, c) = 1;
+            const double startTan = over ? 1e300 : res.intervening.columnTangents[c];
+            auto sweep = [&](int from, int to, int dir) {
+                double tanMin = startTan;
+                for (int r = from; r != to; r += dir) {
+                    double xx = 0, y = 0;
+                    g.pixelToXY(r + 0.5, c + 0.5, xx, y);
+                    // The report's Dp is the range-only distance; the true distance adds cross-range.
+                    const double dy = std::abs(y - g.radarY());
+                    const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
+                    if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // under the radar
+                    const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
+                    if (t > tanMin) {
+                        res.mask.at<std::uint8_t>(r, c) = 0;
+                        if (t > startTan) ++byIntervening[c]; // hidden by the intervening horizon alone
+                    } else {
+                        tanMin = t;
+                        res.mask.at<std::uint8_t>(r, c) = 1;
+                    }
                 }
-            }
+            };
+            sweep(split, -1, -1);              // towards far range
+            if (over) sweep(split + 1, N, +1); // towards near range, behind the radar
         }
     });
     for (int c = 0; c < N; ++c) res.shadowedByIntervening += byIntervening[c];

@@ -36,5 +36,6 @@ sarsnap_add_test(test_geometry SOURCES test_geometry.cpp LIBS ${GeographicLib_LI
 sarsnap_add_test(test_scene SOURCES test_scene.cpp LABELS core)
 sarsnap_add_test(test_pipeline SOURCES test_pipeline.cpp LABELS core)
 sarsnap_add_test(test_validation SOURCES test_validation.cpp LABELS core)
+sarsnap_add_test(test_hardcases SOURCES test_hardcases.cpp LABELS core)
 sarsnap_add_test(test_cli SOURCES test_cli.cpp LABELS cli)
 sarsnap_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBS sarsnap_app LABELS gui)
