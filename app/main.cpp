@@ -1,11 +1,13 @@
 // sarsnap: the workstation. Opens the embedded default scene unless a manifest is given.
 #include "MainWindow.h"
+#include "Memory.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 
 int main(int argc, char** argv)
 {
+    sarsnap::core::retainLayerMemory();
     QApplication app(argc, argv);
     QApplication::setApplicationName("sarsnap");
     QApplication::setOrganizationName("sarsnap");

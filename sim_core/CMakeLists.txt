@@ -11,6 +11,7 @@ target_sources(sarsnap_core PRIVATE
   JsonUtil.cpp
   LandCover.cpp
   MaterialTable.cpp
+  Memory.cpp
   PatchGeometry.cpp
   PatchSampling.cpp
   PlanView.cpp

@@ -310,8 +310,17 @@ Dem::~Dem() = default;
 
 bool Dem::toPost(LatLon p, double& col, double& row) const
 {
+    if (!impl_->toDem) return impl_->toPostLocked(p.lonDeg, p.latDeg, col, row); // pure arithmetic
     std::lock_guard lock(impl_->mutex);
     return impl_->toPostLocked(p.lonDeg, p.latDeg, col, row);
+}
+
+void Dem::toPostMany(const LatLon* points, std::size_t count, double* col, double* row) const
+{
+    std::unique_lock lock(impl_->mutex, std::defer_lock);
+    if (impl_->toDem) lock.lock();
+    for (std::size_t i = 0; i < count; ++i)
+        if (!impl_->toPostLocked(points[i].lonDeg, points[i].latDeg, col[i], row[i])) col[i] = row[i] = std::nan("");
 }
 
 LatLon Dem::fromPost(double col, double row) const

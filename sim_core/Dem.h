@@ -75,6 +75,9 @@ public:
     /// WGS84 -> fractional post coordinates (column, row; post centres at integers). Returns false
     /// where the CRS transformation fails.
     bool toPost(LatLon p, double& col, double& row) const;
+    /// Many points at once; locks only when a CRS transformation is involved (it is not
+    /// thread-safe), so geographic WGS84 DEMs convert in parallel without contention.
+    void toPostMany(const LatLon* points, std::size_t count, double* col, double* row) const;
     /// Post coordinates -> WGS84.
     LatLon fromPost(double col, double row) const;
 

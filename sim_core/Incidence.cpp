@@ -39,6 +39,8 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
     auto z = [&](int r, int c) {
         return static_cast<double>(surface.at<float>(std::clamp(r, 0, N - 1), std::clamp(c, 0, N - 1)));
     };
+    const double H = g.radarAltM();
+    const double Re = g.effectiveRadiusM(earth);
     // Collimated: one direction for all, from the patch centre.
     double cx = 0, cy = 0;
     const double cd = std::hypot(g.radarX(), g.radarY());
@@ -55,15 +57,25 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
                     iy = -cy * std::cos(cel);
                     iz = std::sin(cel);
                 } else {
+                    // Direction to the antenna in the pixel's local frame on the effective
+                    // sphere: horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with
+                    // t = d / Re (flat earth: d and H - h). No trigonometric call per pixel: t is
+                    // below 0.01 rad within 40 nmi, where the series below are exact to 1e-12.
                     double x = 0, y = 0;
                     g.pixelToXY(r + 0.5, c + 0.5, x, y);
                     const double hx = g.radarX() - x, hy = g.radarY() - y;
                     const double d = std::hypot(hx, hy);
-                    const double el = d < 1e-6 ? kPi / 2 : g.grazingDeg(d, z(r, c), earth) * kDegToRad;
-                    const double ce = std::cos(el);
-                    ix = d < 1e-6 ? 0 : ce * hx / d;
-                    iy = d < 1e-6 ? 0 : ce * hy / d;
-                    iz = std::sin(el);
+                    double horiz = d, vert = H - z(r, c);
+                    if (earth.curved) {
+                        const double t = d / Re, t2 = t * t;
+                        const double sinT = t * (1 - t2 / 6 * (1 - t2 / 20)), cosT = 1 - t2 / 2 * (1 - t2 / 12);
+                        horiz = (Re + H) * sinT;
+                        vert = (Re + H) * cosT - (Re + z(r, c));
+                    }
+                    const double n = std::hypot(horiz, vert);
+                    ix = d < 1e-6 ? 0 : horiz / n * hx / d;
+                    iy = d < 1e-6 ? 0 : horiz / n * hy / d;
+                    iz = d < 1e-6 ? 1 : vert / n;
                 }
                 out.at<float>(r, c) = static_cast<float>(hornDot(surface, r, c, pix, pix, ix, iy, iz));
             }

@@ -20,14 +20,32 @@ struct Node {
     std::array<double, 3> ecef;
 };
 
+/// Exact nodes for a list of fractional pixel positions (in the n-grid): projections in
+/// parallel, then one batched DEM coordinate conversion.
+std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::vector<std::pair<double, double>>& rc,
+                             double scale, const std::array<double, 3>& origin)
+{
+    std::vector<LatLon> ll(rc.size());
+    std::vector<Node> out(rc.size());
+    cv::parallel_for_(cv::Range(0, static_cast<int>(rc.size())), [&](const cv::Range& r) {
+        for (int i = r.start; i < r.end; ++i) {
+            ll[i] = g.pixelToLatLon(rc[i].first * scale, rc[i].second * scale);
+            const auto e = ecefOf(ll[i]);
+            for (int k = 0; k < 3; ++k) out[i].ecef[k] = e[k] - origin[k];
+        }
+    });
+    std::vector<double> col(rc.size()), row(rc.size());
+    dem.toPostMany(ll.data(), ll.size(), col.data(), row.data());
+    for (std::size_t i = 0; i < rc.size(); ++i) {
+        out[i].col = col[i];
+        out[i].row = row[i];
+    }
+    return out;
+}
+
 Node exactNode(const PatchGeometry& g, const Dem& dem, double row, double col, double scale, const std::array<double, 3>& origin)
 {
-    const LatLon p = g.pixelToLatLon(row * scale, col * scale);
-    Node nd{};
-    dem.toPost(p, nd.col, nd.row);
-    const auto e = ecefOf(p);
-    for (int k = 0; k < 3; ++k) nd.ecef[k] = e[k] - origin[k];
-    return nd;
+    return exactNodes(g, dem, {{row, col}}, scale, origin).front();
 }
 } // namespace
 
@@ -52,12 +70,15 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n)
     // Nodes at pixel centres 0, step, 2 step, ..., and the last pixel centre.
     std::vector<double> nodePos(cells + 1);
     for (int k = 0; k <= cells; ++k) nodePos[k] = std::min(k * kLatticeStep, n - 1) + 0.5;
-    std::vector<Node> nodes(static_cast<std::size_t>(cells + 1) * (cells + 1));
-    cv::parallel_for_(cv::Range(0, cells + 1), [&](const cv::Range& range) {
-        for (int a = range.start; a < range.end; ++a)
-            for (int b = 0; b <= cells; ++b) nodes[static_cast<std::size_t>(a) * (cells + 1) + b] =
-                exactNode(g, dem, nodePos[a], nodePos[b], scale, origin);
-    });
+    std::vector<std::pair<double, double>> at;
+    for (int a = 0; a <= cells; ++a)
+        for (int b = 0; b <= cells; ++b) at.emplace_back(nodePos[a], nodePos[b]);
+    const std::vector<Node> nodes = exactNodes(g, dem, at, scale, origin);
+    // Each cell is checked at its centre against the exact value.
+    at.clear();
+    for (int a = 0; a < cells; ++a)
+        for (int b = 0; b < cells; ++b) at.emplace_back((nodePos[a] + nodePos[a + 1]) / 2, (nodePos[b] + nodePos[b + 1]) / 2);
+    const std::vector<Node> centres = exactNodes(g, dem, at, scale, origin);
     int exact = 0;
     std::mutex m;
     cv::parallel_for_(cv::Range(0, cells), [&](const cv::Range& range) {
@@ -79,9 +100,9 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n)
                         o.ecef[k] = w00 * n00.ecef[k] + w01 * n01.ecef[k] + w10 * n10.ecef[k] + w11 * n11.ecef[k];
                     return o;
                 };
-                // Check the cell at its centre against the exact value.
                 const double rm = (r0 + r1) / 2, cm = (c0 + c1) / 2;
-                const Node e = exactNode(g, dem, rm, cm, scale, origin), i = interp(rm, cm);
+                const Node& e = centres[static_cast<std::size_t>(a) * cells + b];
+                const Node i = interp(rm, cm);
                 const bool ok = std::abs(e.col - i.col) < kTolerancePosts && std::abs(e.row - i.row) < kTolerancePosts &&
                                 std::abs(e.ecef[0] - i.ecef[0]) + std::abs(e.ecef[1] - i.ecef[1]) +
                                         std::abs(e.ecef[2] - i.ecef[2]) < kToleranceEcefM;

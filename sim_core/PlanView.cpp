@@ -16,19 +16,16 @@ namespace {
 /// the coast then follows the interpolated half-metre contour).
 constexpr double kSeaLevelM = 0.5;
 
-std::uint64_t mix(std::uint64_t z)
-{
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
+/// Value in [-1, 1] at an integer lattice point: one multiply-xorshift hash (the texture needs
+/// decorrelation, not cryptographic quality, and this runs 8 times per pixel).
 double latticeValue(std::int64_t x, std::int64_t y, std::int64_t z)
 {
-    const std::uint64_t h = mix(static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^
-                                mix(static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full ^
-                                    mix(static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull)));
-    return (h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+    std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full ^
+                      static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull;
+    h ^= h >> 29;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 32;
+    return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
 /// Features whose bounding box can touch the patch (longitudes compared relative to the centre,
@@ -71,10 +68,11 @@ const Dem& demForPatch(const Scene& scene, const PatchGeometry& g)
     return *scene.dems().front();
 }
 
-PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params)
+namespace {
+
+/// The plan view sampled at the centres of an n x n grid over the patch.
+PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, int n)
 {
-    const int ss = std::clamp(params.supersample, 1, 8);
-    const int n = g.grid() * ss;
     const double scale = static_cast<double>(g.grid()) / n;
     const Dem& dem = demForPatch(scene, g);
     const MaterialTable& mats = scene.materials();
@@ -213,43 +211,34 @@ PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanVie
             }
     });
 
-    if (ss == 1) {
-        pv.elevation = elev;
-        pv.height = height;
-        pv.reflectivity = refl;
-        pv.material = material;
-        pv.reflIndex = index;
-        pv.water = water;
-        pv.fallback = fallback;
-    } else {
-        // Area-average the continuous layers; categorical layers take the majority via the
-        // averaged flag (water, fallback) or the centre sub-pixel (material, index).
-        const cv::Size out(g.grid(), g.grid());
-        cv::resize(elev, pv.elevation, out, 0, 0, cv::INTER_AREA);
-        cv::resize(height, pv.height, out, 0, 0, cv::INTER_AREA);
-        cv::resize(refl, pv.reflectivity, out, 0, 0, cv::INTER_AREA);
-        cv::Mat wf, ff;
-        water.convertTo(wf, CV_32F);
-        fallback.convertTo(ff, CV_32F);
-        cv::resize(wf, wf, out, 0, 0, cv::INTER_AREA);
-        cv::resize(ff, ff, out, 0, 0, cv::INTER_AREA);
-        pv.water = wf > 0.5f;
-        pv.water /= 255;
-        pv.fallback = ff > 0.5f;
-        pv.fallback /= 255;
-        pv.material.create(out, CV_16U);
-        pv.reflIndex.create(out, CV_8U);
-        for (int r = 0; r < g.grid(); ++r)
-            for (int c = 0; c < g.grid(); ++c) {
-                pv.material.at<std::uint16_t>(r, c) = material.at<std::uint16_t>(r * ss + ss / 2, c * ss + ss / 2);
-                pv.reflIndex.at<std::uint8_t>(r, c) = index.at<std::uint8_t>(r * ss + ss / 2, c * ss + ss / 2);
-            }
-    }
-    pv.fallbackFraction = cv::countNonZero(pv.fallback) / static_cast<double>(g.grid() * g.grid());
+    pv.elevation = elev;
+    pv.height = height;
+    pv.reflectivity = refl;
+    pv.material = material;
+    pv.reflIndex = index;
+    pv.water = water;
+    pv.fallback = fallback;
+    pv.fallbackFraction = cv::countNonZero(pv.fallback) / static_cast<double>(n) / n;
     pv.anyWater = cv::countNonZero(pv.water) > 0;
     double hmax = 0;
     cv::minMaxLoc(pv.height, nullptr, &hmax);
     pv.any3d = hmax > 0;
+    return pv;
+}
+
+} // namespace
+
+PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params)
+{
+    const int ss = std::clamp(params.supersample, 1, 8);
+    PlanView pv = buildAt(scene, g, params, g.grid());
+    if (ss > 1) {
+        // Supersampling anti-aliases the reflectivity only: elevation, heights, materials and
+        // the water flag stay point samples at the pixel centres, which is what the shadow sweep
+        // and the normals must see (an averaged building edge is half a wall, not a better one).
+        const PlanView fine = buildAt(scene, g, params, g.grid() * ss);
+        cv::resize(fine.reflectivity, pv.reflectivity, pv.reflectivity.size(), 0, 0, cv::INTER_AREA);
+    }
     return pv;
 }
 

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "Error.h"
+#include "Memory.h"
 
 #include <cpl_error.h>
 
@@ -19,7 +20,8 @@ const char* kUsage =
     "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
     "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
     "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
-    "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n";
+    "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
+    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n";
 
 } // namespace
 
@@ -32,6 +34,7 @@ int main(int argc, char** argv)
     }
     // GDAL's own warnings would interleave with our output; our errors carry GDAL's message.
     CPLSetErrorHandler(CPLQuietErrorHandler);
+    sarsnap::core::retainLayerMemory();
     const std::string cmd = args[0];
     args.erase(args.begin());
     try {
@@ -39,6 +42,7 @@ int main(int argc, char** argv)
         if (cmd == "patch") return sarsnap::cli::patchCommand(args);
         if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);
         if (cmd == "validate") return sarsnap::cli::validateCommand(args);
+        if (cmd == "bench") return sarsnap::cli::benchCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

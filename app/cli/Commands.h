@@ -10,5 +10,6 @@ int sceneCommand(const std::vector<std::string>& args);
 int patchCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
+int benchCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli
