@@ -30,7 +30,6 @@ add_subdirectory(sim_core)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(resources)
-add_subdirectory(translations)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -15,12 +15,22 @@ target_link_libraries(sarsnap-cli PRIVATE sarsnap_core GDAL::GDAL)
 target_compile_options(sarsnap-cli PRIVATE -Wall -Wextra)
 target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
-# sarsnap: the workstation GUI.
-# The window and its wiring are a library so GUI tests drive the very same code.
+# The window and its wiring are a library so GUI tests drive the very same code; the German
+# translation is compiled into it (qrc :/i18n/sarsnap_de.qm).
 add_library(sarsnap_app STATIC)
-target_sources(sarsnap_app PRIVATE MainWindow.cpp MainWindow.h)
+target_sources(sarsnap_app PRIVATE
+  MainWindow.cpp MainWindow.h
+  Settings.h
+  SnapshotController.cpp SnapshotController.h
+)
 target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
+qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sarsnap_de.ts
+  RESOURCE_PREFIX /i18n
+  SOURCES MainWindow.cpp SnapshotController.cpp main.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/TerrainOverview.cpp
+  LUPDATE_OPTIONS -no-obsolete)
 
 qt_add_executable(sarsnap)
 target_sources(sarsnap PRIVATE main.cpp)

@@ -12,6 +12,10 @@ std::string resourcePath(const std::string& relative)
 {
     std::vector<std::string> dirs;
     if (const char* env = std::getenv("SARSNAP_RESOURCES"); env && *env) dirs.emplace_back(env);
+    // Installed next to the executable (bin/../share/sarsnap), wherever the package put it.
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "sarsnap").string());
     dirs.emplace_back(SARSNAP_INSTALL_RESOURCES);
     dirs.emplace_back(SARSNAP_SOURCE_RESOURCES);
     std::string searched;

@@ -1,6 +1,7 @@
 #pragma once
-// Where the default tables live: $SARSNAP_RESOURCES, else the installed share/sarsnap, else the
-// source tree's resources/ (so a build runs without installing).
+// Where the default tables live: $SARSNAP_RESOURCES, else share/sarsnap beside the executable's
+// bin/ (an installed package), else the configured install location, else the source tree's
+// resources/ (so a build runs without installing).
 #include <string>
 
 namespace sarsnap::core {

@@ -1,6 +1,8 @@
 # sarsnap_widgets: reusable Qt widgets on top of sarsnap_core.
 add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
+  MapView.cpp MapView.h
+  SarView.cpp SarView.h
   TerrainOverview.cpp TerrainOverview.h
 )
 target_include_directories(sarsnap_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

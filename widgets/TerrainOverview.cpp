@@ -2,7 +2,6 @@
 
 #include "Scene.h"
 
-#include <QPainter>
 
 #include <algorithm>
 #include <cmath>
@@ -50,31 +49,6 @@ QImage renderTerrainOverview(const core::Scene& scene, int width)
         }
     }
     return img;
-}
-
-TerrainOverview::TerrainOverview(QWidget* parent) : QWidget(parent)
-{
-    setMinimumSize(320, 240);
-    setToolTip(tr("Terrain of the loaded scene (hillshade, sea in blue)"));
-}
-
-void TerrainOverview::setImage(const QImage& image)
-{
-    image_ = image;
-    update();
-}
-
-void TerrainOverview::paintEvent(QPaintEvent*)
-{
-    QPainter p(this);
-    p.fillRect(rect(), palette().window());
-    if (image_.isNull()) {
-        p.drawText(rect(), Qt::AlignCenter, tr("Loading scene…"));
-        return;
-    }
-    const QSize s = image_.size().scaled(size(), Qt::KeepAspectRatio);
-    const QRect target(QPoint((width() - s.width()) / 2, (height() - s.height()) / 2), s);
-    p.drawImage(target, image_);
 }
 
 } // namespace sarsnap::ui
