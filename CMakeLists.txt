@@ -31,6 +31,18 @@ add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(resources)
 
+# CPack: a Debian package whose dependencies dpkg-shlibdeps derives from the binaries.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME sarsnap)
+set(CPACK_PACKAGE_CONTACT "sarsnap developers <dev@sarsnap.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SAR snapshot simulation workstation")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "gdal-data, libqt6widgets6, qt6-qpa-plugins")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -402,6 +402,7 @@ void MainWindow::onSceneLoaded()
     }
     request_.scene = sceneRef_;
     syncControls();
+    map_->frameRequest();
     setWindowTitle(tr("sarsnap — %1").arg(QString::fromStdString(scene_->name())));
     statusBar()->showMessage(tr("Scene %1: %2 features").arg(QString::fromStdString(scene_->name())).arg(scene_->features().size()), 5000);
     if (r.ref.manifest != "default") addRecent(sceneLabel(r.ref));

@@ -12,6 +12,8 @@ packages=(
   nlohmann-json3-dev libgl-dev libxkbcommon-dev libgl1-mesa-dri
   # tests: GUI tests run under Xvfb; GRASS r.viewshed is the second shadow referee
   xvfb xauth grass-core
+  # packaging: the DEB's dependencies come from dpkg-shlibdeps
+  dpkg-dev
 )
 
 missing=()

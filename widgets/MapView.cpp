@@ -104,6 +104,16 @@ void MapView::fitScene()
     update();
 }
 
+void MapView::frameRequest()
+{
+    const QPointF a = projected(request_.ownship.position), b = projected(request_.center);
+    centre_ = (a + b) / 2;
+    // The ownship-patch distance plus a margin of 5 nmi each side, in projected degrees.
+    const double spanDeg = std::hypot(a.x() - b.x(), a.y() - b.y()) + 2 * 5.0 / 60.0;
+    zoom_ = std::clamp(std::min(width(), height()) / spanDeg, 1.0, 1e7);
+    update();
+}
+
 QPointF MapView::projected(LatLon p) const
 {
     return {core::wrap180(p.lonDeg - lon0_) * cosLat0_, p.latDeg};

@@ -41,6 +41,8 @@ public:
     /// Draws the whole map (terrain, rings, ownship, patch, scale bar, north arrow).
     void paintMap(QPainter& p) const;
 
+    /// Centres the view on the ownship and the patch, with the range rings they need around them.
+    void frameRequest();
     double zoom() const { return zoom_; }
     void zoomBy(double factor, QPointF anchor);
 
