@@ -12,8 +12,12 @@ packages=(
   nlohmann-json3-dev libgl-dev libxkbcommon-dev libgl1-mesa-dri
   # tests: GUI tests run under Xvfb; GRASS r.viewshed is the second shadow referee
   xvfb xauth grass-core
+  # the German UI: Qt's own strings (standard dialogs)
+  qt6-translations-l10n
   # packaging: the DEB's dependencies come from dpkg-shlibdeps
   dpkg-dev
+  # benchmarks: Google Benchmark micro-benchmarks (tests/microbench.cpp)
+  libbenchmark-dev
 )
 
 missing=()

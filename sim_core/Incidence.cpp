@@ -36,19 +36,28 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
     const int N = surface.rows;
     const double pix = g.sideM() / N;
     cv::Mat out(N, N, CV_32F);
-    auto z = [&](int r, int c) {
-        return static_cast<double>(surface.at<float>(std::clamp(r, 0, N - 1), std::clamp(c, 0, N - 1)));
-    };
     const double H = g.radarAltM();
     const double Re = g.effectiveRadiusM(earth);
     // Collimated: one direction for all, from the patch centre.
     double cx = 0, cy = 0;
     const double cd = std::hypot(g.radarX(), g.radarY());
-    const double cel = g.grazingDeg(cd, z(N / 2, N / 2), earth) * kDegToRad;
+    const double cel = g.grazingDeg(cd, surface.at<float>(N / 2, N / 2), earth) * kDegToRad;
     if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
+    const double inv8 = 1.0 / (8 * pix);
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
-        for (int r = rows.start; r < rows.end; ++r)
+        for (int r = rows.start; r < rows.end; ++r) {
+            // Horn's 3x3 neighbourhood with edge rows and columns clamped (as hornDot does).
+            const float* up = surface.ptr<float>(std::max(r - 1, 0));
+            const float* mid = surface.ptr<float>(r);
+            const float* dn = surface.ptr<float>(std::min(r + 1, N - 1));
+            float* o = out.ptr<float>(r);
+            double x = 0, y = 0;
+            g.pixelToXY(r + 0.5, 0.5, x, y);
+            const double hy = g.radarY() - y, hy2 = hy * hy;
             for (int c = 0; c < N; ++c) {
+                const int cl = std::max(c - 1, 0), cr = std::min(c + 1, N - 1);
+                const double dzdx = ((up[cr] + 2.0 * mid[cr] + dn[cr]) - (up[cl] + 2.0 * mid[cl] + dn[cl])) * inv8;
+                const double dzdy = ((up[cl] + 2.0 * up[c] + up[cr]) - (dn[cl] + 2.0 * dn[c] + dn[cr])) * inv8;
                 double ix, iy, iz;
                 if (p.collimated) {
                     // Unit vector towards the radar: opposite of the line of sight, up by the
@@ -61,24 +70,24 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
                     // sphere: horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with
                     // t = d / Re (flat earth: d and H - h). No trigonometric call per pixel: t is
                     // below 0.01 rad within 40 nmi, where the series below are exact to 1e-12.
-                    double x = 0, y = 0;
-                    g.pixelToXY(r + 0.5, c + 0.5, x, y);
-                    const double hx = g.radarX() - x, hy = g.radarY() - y;
-                    const double d = std::hypot(hx, hy);
-                    double horiz = d, vert = H - z(r, c);
+                    const double hx = g.radarX() - (x + c * pix);
+                    const double d = std::sqrt(hx * hx + hy2);
+                    const double h = mid[c];
+                    double horiz = d, vert = H - h;
                     if (earth.curved) {
                         const double t = d / Re, t2 = t * t;
                         const double sinT = t * (1 - t2 / 6 * (1 - t2 / 20)), cosT = 1 - t2 / 2 * (1 - t2 / 12);
                         horiz = (Re + H) * sinT;
-                        vert = (Re + H) * cosT - (Re + z(r, c));
+                        vert = (Re + H) * cosT - (Re + h);
                     }
-                    const double n = std::hypot(horiz, vert);
+                    const double n = std::sqrt(horiz * horiz + vert * vert);
                     ix = d < 1e-6 ? 0 : horiz / n * hx / d;
                     iy = d < 1e-6 ? 0 : horiz / n * hy / d;
                     iz = d < 1e-6 ? 1 : vert / n;
                 }
-                out.at<float>(r, c) = static_cast<float>(hornDot(surface, r, c, pix, pix, ix, iy, iz));
+                o[c] = static_cast<float>((-dzdx * ix - dzdy * iy + iz) / std::sqrt(dzdx * dzdx + dzdy * dzdy + 1));
             }
+        }
     });
     return out;
 }
@@ -123,9 +132,8 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
     return mask;
 }
 
-IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows,
-                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp,
-                               const EarthModel& earth)
+IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp)
 {
     for (double v : ip.tlu)
         if (!std::isfinite(v)) throw InputError(describe("params", "incidence.tlu", "holds a value that is not finite"));
@@ -135,8 +143,7 @@ IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const
     if (fp.shift < 0 || fp.shift > 8) throw InputError(describe("params", "farShore.shift", "must be 0..8"));
     const int N = g.grid();
     IncidenceResult res;
-    cv::Mat surface = pv.elevation + pv.height;
-    res.iDotN = incidenceDot(g, surface, ip, earth);
+    res.iDotN = iDotN;
     res.brighteningSkipped = !pv.any3d || !bp.enabled;
     res.farShoreSkipped = !pv.anyWater || !fp.enabled;
     res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);

@@ -41,8 +41,9 @@ cv::Mat brighteningMask(const cv::Mat& height, const BrighteningParams& p);
 /// pre-shadow reflectivity; the land pixels behind them to enhance.
 cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p);
 
-IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows,
-                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp,
-                               const EarthModel& earth);
+/// Everything after I.N (computed by incidenceDot on elevation + height, and cached apart by the
+/// pipeline: it does not change with the TLU, brightening or far-shore parameters).
+IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp);
 
 } // namespace sarsnap::core

@@ -59,39 +59,52 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
     // Angular range of the patch seen from the radar (angles clockwise from +y, the line of
     // sight), the whole circle when the radar is over the patch.
     const bool inside = std::abs(ox) <= half + pix && std::abs(oy) <= half + pix;
+    // The usual case, the radar beyond the near edge: rays are spaced evenly in their slope
+    // s = dx / dy (one pixel apart at the far edge), and visiting pixels from the near row to
+    // the far row fills every ray's bin already sorted by distance. Otherwise (the radar over
+    // the patch or beside it) rays are spaced evenly in angle over whatever arc the patch covers
+    // and each bin is sorted.
+    const bool below = oy < -half - pix;
     double dmax = 0, amin = 1e9, amax = -1e9;
     for (double cx : {-half, half})
         for (double cy : {-half, half}) {
             dmax = std::max(dmax, std::hypot(cx - ox, cy - oy));
-            const double a = std::atan2(cx - ox, cy - oy);
+            const double a = below ? (cx - ox) / (cy - oy) : std::atan2(cx - ox, cy - oy);
             amin = std::min(amin, a);
             amax = std::max(amax, a);
         }
     if (inside) { amin = -kPi; amax = kPi; }
-    const double dAngle = pix / dmax; // one pixel at the farthest corner
-    const int rays = std::max(2, static_cast<int>(std::ceil((amax - amin) / dAngle)) + 1);
+    const double spacing = below ? pix / (half - oy) : pix / dmax; // one pixel at the far edge or corner
+    const int rays = std::max(2, static_cast<int>(std::ceil((amax - amin) / spacing)) + 1);
     const double step = (amax - amin) / (rays - 1);
 
-    // Bin pixels by their nearest ray, each bin sorted by distance.
     std::vector<int> rayOf(static_cast<std::size_t>(N) * N);
     std::vector<float> distOf(rayOf.size());
     std::vector<int> count(rays + 1, 0);
-    for (int r = 0; r < N; ++r)
-        for (int c = 0; c < N; ++c) {
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rr) {
+        for (int r = rr.start; r < rr.end; ++r) {
             double x = 0, y = 0;
-            g.pixelToXY(r + 0.5, c + 0.5, x, y);
-            const double a = std::atan2(x - ox, y - oy);
-            const int k = std::clamp(static_cast<int>(std::lround((a - amin) / step)), 0, rays - 1);
-            const std::size_t i = static_cast<std::size_t>(r) * N + c;
-            rayOf[i] = k;
-            distOf[i] = static_cast<float>(std::hypot(x - ox, y - oy));
-            ++count[k + 1];
+            g.pixelToXY(r + 0.5, 0.5, x, y);
+            const double dy = y - oy;
+            for (int c = 0; c < N; ++c) {
+                const double dx = x + c * pix - ox;
+                const double a = below ? dx / dy : std::atan2(dx, dy);
+                const std::size_t i = static_cast<std::size_t>(r) * N + c;
+                rayOf[i] = std::clamp(static_cast<int>(std::lround((a - amin) / step)), 0, rays - 1);
+                distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
+            }
         }
+    });
+    for (int k : rayOf) ++count[k + 1];
     std::partial_sum(count.begin(), count.end(), count.begin());
     std::vector<int> order(rayOf.size());
     {
         std::vector<int> fill(count.begin(), count.end() - 1);
-        for (std::size_t i = 0; i < rayOf.size(); ++i) order[fill[rayOf[i]]++] = static_cast<int>(i);
+        for (int r = N - 1; r >= 0; --r) // near to far
+            for (int c = 0; c < N; ++c) {
+                const int i = r * N + c;
+                order[fill[rayOf[i]]++] = i;
+            }
     }
 
     const Dem& dem = demForPatch(scene, g);
@@ -103,15 +116,17 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);
 
+    const RayTerrain terrain(scene, g);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
         std::vector<LatLon> pts;
         std::vector<ElevationSample> el;
         for (int k = range.start; k < range.end; ++k) {
             const int b = count[k], e = count[k + 1];
             if (b == e) continue;
-            std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
+            if (!below) std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
             const double a = amin + k * step;
-            const double ux = std::sin(a), uy = std::cos(a);
+            const double un = below ? 1.0 / std::sqrt(1 + a * a) : 0.0;
+            const double ux = below ? a * un : std::sin(a), uy = below ? un : std::cos(a);
             double t0 = 0, t1 = 0;
             if (!enterSquare(ox, oy, ux, uy, half, t0, t1)) { t0 = distOf[order[b]]; t1 = distOf[order[e - 1]]; }
             // Intervening terrain: DEM samples from the radar to the patch edge, exact positions
@@ -121,7 +136,7 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             if (n > 0) {
                 rayPoints(g, ox, oy, ux, uy, demStep, n, pts);
                 el.resize(n);
-                scene.elevations(pts.data(), n, el.data());
+                terrain.sample(pts.data(), n, el.data());
                 double off = 0;
                 for (int s = 0; s < n; ++s) {
                     tanMin = std::min(tanMin, depressionTangent(A, el[s].elevationM, (s + 1) * demStep, twoRe));

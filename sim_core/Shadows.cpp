@@ -85,6 +85,55 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
 
 } // namespace
 
+RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g) : scene_(scene)
+{
+    if (scene.dems().size() != 1) return;
+    dem_ = scene.dems().front().get();
+    const double half = g.sideM() / 2;
+    std::vector<LatLon> hull = {g.request().ownship.position};
+    for (double x : {-half, 0.0, half})
+        for (double y : {-half, 0.0, half}) hull.push_back(g.xyToLatLon(x, y));
+    std::vector<double> col(hull.size()), row(hull.size());
+    dem_->toPostMany(hull.data(), hull.size(), col.data(), row.data());
+    double c0 = 1e300, c1 = -1e300, r0 = 1e300, r1 = -1e300;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+        if (!std::isfinite(col[i]) || !std::isfinite(row[i])) return;
+        c0 = std::min(c0, col[i]); c1 = std::max(c1, col[i]);
+        r0 = std::min(r0, row[i]); r1 = std::max(r1, row[i]);
+    }
+    // A margin for the curvature of rays in post space (a few posts over 40 nmi).
+    const double m = 8 + 0.02 * std::max(c1 - c0, r1 - r0);
+    const int x0 = static_cast<int>(std::floor(std::max(c0 - m, -1.0))), y0 = static_cast<int>(std::floor(std::max(r0 - m, -1.0)));
+    const int x1 = static_cast<int>(std::ceil(std::min(c1 + m, dem_->width() + 0.0))), y1 = static_cast<int>(std::ceil(std::min(r1 + m, dem_->height() + 0.0)));
+    if (x1 <= x0 || y1 <= y0 || static_cast<double>(x1 - x0) * (y1 - y0) > 64e6) return;
+    window_ = readDemWindow(*dem_, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    useWindow_ = true;
+}
+
+void RayTerrain::sample(const LatLon* points, std::size_t n, ElevationSample* out) const
+{
+    if (!useWindow_) {
+        scene_.elevations(points, n, out);
+        return;
+    }
+    std::vector<double> col(n), row(n);
+    dem_->toPostMany(points, n, col.data(), row.data());
+    for (std::size_t i = 0; i < n; ++i) {
+        const double cc = col[i], rr = row[i];
+        const bool on = std::isfinite(cc) && cc >= -0.5 && rr >= -0.5 && cc <= dem_->width() - 0.5 && rr <= dem_->height() - 0.5;
+        const bool inWindow = on && cc >= window_.col0 && rr >= window_.row0 && cc <= window_.col0 + window_.width - 1 &&
+                              rr <= window_.row0 + window_.height - 1;
+        if (!inWindow) {
+            out[i] = on ? dem_->sample(points[i]) : ElevationSample{dem_->voidPolicy().fallbackElevationM, false, true};
+            continue;
+        }
+        bool fb = false;
+        out[i].elevationM = window_.bilinear(std::clamp(cc, 0.0, dem_->width() - 1.0), std::clamp(rr, 0.0, dem_->height() - 1.0), fb);
+        out[i].onDem = true;
+        out[i].fallback = fb;
+    }
+}
+
 void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
                std::vector<LatLon>& out)
 {
@@ -125,6 +174,7 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
         endX[j] = p.rays <= 0 ? g.crossRangeOfColumnM(j) : -half + j * (2 * half) / (rays - 1);
     std::vector<double> offLen(rays, 0.0), totalLen(rays, 0.0);
     std::vector<int> samples(rays, 0);
+    const RayTerrain terrain(scene, g);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
         std::vector<LatLon> pts;
         std::vector<ElevationSample> el;
@@ -138,7 +188,7 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
             for (int k = 0; k < n; ++k) dist[k] = (k + 1) * step;
             rayPoints(g, g.radarX(), g.radarY(), (ex - g.radarX()) / L, (ey - g.radarY()) / L, step, n, pts);
             el.resize(n);
-            scene.elevations(pts.data(), n, el.data());
+            terrain.sample(pts.data(), n, el.data());
             double tmin = 1e300, off = 0;
             for (int k = 0; k < n; ++k) {
                 tmin = std::min(tmin, depressionTangent(altM, el[k].elevationM, dist[k], twoRe));

@@ -39,6 +39,21 @@ inline double depressionTangent(double altM, double h, double d, double twoRe)
     return (altM - h + (twoRe > 0 ? d * d / twoRe : 0.0)) / d;
 }
 
+/// Terrain along intervening rays without the DEM's lock: the posts under the radar-to-patch fan
+/// copied once into a window (single-DEM scenes, windows up to 64 M posts), else the scene's own
+/// (locked, multi-DEM) sampling.
+class RayTerrain {
+public:
+    RayTerrain(const Scene& scene, const PatchGeometry& g);
+    void sample(const LatLon* points, std::size_t n, ElevationSample* out) const;
+
+private:
+    const Scene& scene_;
+    const Dem* dem_ = nullptr;
+    DemWindow window_;
+    bool useWindow_ = false;
+};
+
 /// WGS84 points at distances step, 2 step, ..., n step from (x0, y0) along the unit direction
 /// (ux, uy) of the patch frame: exact every 32 samples and at the end, linear in between (the
 /// projection is smooth over such spans; the error is far below a DEM post).

@@ -19,7 +19,8 @@ std::string key(const Json& j) { return j.dump(); }
 } // namespace
 
 struct SnapshotPipeline::Cache {
-    std::string geometryKey, planKey, shadowKey, incidenceKey, blurKey, noiseKey;
+    std::string geometryKey, planKey, shadowKey, dotKey, incidenceKey, blurKey, noiseKey;
+    cv::Mat iDotN; ///< I.N: depends on the surface and the earth model only
     std::shared_ptr<const PatchGeometry> geometry;
     std::shared_ptr<const PlanView> planView;
     std::shared_ptr<const ShadowResult> shadows;
@@ -127,8 +128,14 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     earth.kFactor = req.params.shadow.kFactor;
     const bool incidenceCached = iKey == c.incidenceKey;
     stage("incidence", incidenceCached, [&](StageTiming& t) {
-        auto inc = std::make_shared<IncidenceResult>(applyIncidence(g, *c.planView, *c.shadows, req.params.incidence,
-                                                                    req.params.brightening, req.params.farShore, earth));
+        const std::string dotKey = pKey + (req.params.incidence.collimated ? "c" : "r") + (earth.curved ? "k" : "f") +
+                                   std::to_string(earth.kFactor);
+        if (dotKey != c.dotKey) {
+            c.iDotN = incidenceDot(g, c.planView->elevation + c.planView->height, req.params.incidence, earth);
+            c.dotKey = dotKey;
+        }
+        auto inc = std::make_shared<IncidenceResult>(applyIncidence(g, *c.planView, *c.shadows, c.iDotN, req.params.incidence,
+                                                                    req.params.brightening, req.params.farShore));
         if (inc->brighteningSkipped) t.note += "vertical-surface brightening skipped (no 3-D features); ";
         if (inc->farShoreSkipped) t.note += "far-shore enhancement skipped (no water in the patch); ";
         c.incidence = inc;

@@ -39,3 +39,11 @@ sarsnap_add_test(test_validation SOURCES test_validation.cpp LABELS core)
 sarsnap_add_test(test_hardcases SOURCES test_hardcases.cpp LABELS core)
 sarsnap_add_test(test_cli SOURCES test_cli.cpp LABELS cli)
 sarsnap_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBS sarsnap_app LABELS gui)
+
+# Google Benchmark micro-benchmarks of the hot stages: built when the library is present, never
+# registered with CTest (timings are printed, not asserted).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(sarsnap_microbench microbench.cpp)
+  target_link_libraries(sarsnap_microbench PRIVATE sarsnap_core benchmark::benchmark)
+endif()

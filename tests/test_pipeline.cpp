@@ -167,7 +167,9 @@ void TestPipeline::ridgeShadowsTheColumnsItsRaysCross()
                                                  return on ? kGround + 300.0 : kGround;
                                              });
     const auto scene = Scene::fromFiles(dem, {});
+    // The report's parallel sweeps: intervening rays per column against 9 interpolated rays.
     SnapshotRequest perColumn = exactShadows(analyticRequest(kCentre, 5, 0.0, 3000, 2.6, 256), false);
+    perColumn.params.shadow.sweep = SweepKind::Parallel;
     SnapshotRequest nine = perColumn;
     nine.params.shadow.rays = 9;
     SnapshotPipeline pipe(scene);

@@ -275,16 +275,18 @@ int benchCommand(const std::vector<std::string>& argv)
         const auto own = pointAtRangeBearingTo(s.centre, nmiToM(range), s.bearingDeg);
         if (!s.scene->elevation(own).onDem) continue;
         for (Fidelity f : {Fidelity::Default, Fidelity::Reference}) {
-            std::vector<double> ours, theirs;
+            std::vector<double> ours, theirs, warp;
             ViewshedComparison v;
             for (int i = 0; i < runs; ++i) {
                 v = compareWithViewshed(s.demPath, requestFor(s, 256, range, f));
                 ours.push_back(v.oursMs);
-                theirs.push_back(v.viewshedMs + v.warpMs);
+                theirs.push_back(v.viewshedMs);
+                warp.push_back(v.warpMs);
             }
-            std::printf("  %s %s: our shadow stage %.1f ms, gdal_viewshed %.1f ms (incl. %.1f ms warp to AEQD): ratio ours/theirs %.2f; agreement %.3f %%\n",
-                        s.name.c_str(), fidelityName(f).c_str(), median(ours), median(theirs), v.warpMs,
-                        median(ours) / median(theirs), 100 * v.agreement);
+            std::printf("  %s %s: our shadow stage %.1f ms; gdal_viewshed %.2f ms on its warped window (+%.1f ms to warp the DEM to AEQD "
+                        "on the observer, which it needs for curvature): ours/theirs %.1f (%.2f with the warp); agreement %.3f %%\n",
+                        s.name.c_str(), fidelityName(f).c_str(), median(ours), median(theirs), median(warp),
+                        median(ours) / median(theirs), median(ours) / (median(theirs) + median(warp)), 100 * v.agreement);
         }
     }
     const std::string hood = data + "/mt_hood/lf_elev_220_mt_hood_utm.tif";

@@ -1,0 +1,95 @@
+// Google Benchmark micro-benchmarks of the hot stages at 1024 x 1024 on the embedded default
+// scene (a separate target, not part of ctest): build/tests/sarsnap_microbench.
+#include "DefaultScene.h"
+#include "ImageEffects.h"
+#include "Incidence.h"
+#include "Memory.h"
+#include "PlanView.h"
+#include "Scene.h"
+#include "Shadows.h"
+#include "SnapshotRequest.h"
+
+#include <benchmark/benchmark.h>
+
+using namespace sarsnap::core;
+
+namespace {
+
+struct Fixture {
+    std::shared_ptr<Scene> scene = Scene::loadManifest(defaultSceneManifest());
+    PatchGeometry geometry = [this] {
+        PatchRequest r;
+        r.center = scene->defaults().patchCenter;
+        r.ownship = scene->defaults().ownship;
+        r.scaleNmi = 2.6;
+        r.grid = 1024;
+        return PatchGeometry(r);
+    }();
+    PlanView plan = buildPlanView(*scene, geometry, PlanViewParams{});
+    ShadowResult shadows = computeShadows(*scene, geometry, plan, paramsFor(Fidelity::Default).shadow);
+};
+
+Fixture& fixture()
+{
+    static Fixture f;
+    return f;
+}
+
+void BM_PlanView(benchmark::State& s)
+{
+    auto& f = fixture();
+    for (auto _ : s) benchmark::DoNotOptimize(buildPlanView(*f.scene, f.geometry, PlanViewParams{}));
+}
+
+void BM_ShadowsRadial(benchmark::State& s)
+{
+    auto& f = fixture();
+    const ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
+}
+
+void BM_ShadowsReport1989(benchmark::State& s)
+{
+    auto& f = fixture();
+    const ShadowParams p = paramsFor(Fidelity::Report1989).shadow;
+    for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
+}
+
+void BM_Incidence(benchmark::State& s)
+{
+    auto& f = fixture();
+    const SnapshotParams p;
+    for (auto _ : s) {
+        const cv::Mat dot = incidenceDot(f.geometry, f.plan.elevation + f.plan.height, p.incidence, EarthModel{});
+        benchmark::DoNotOptimize(applyIncidence(f.geometry, f.plan, f.shadows, dot, p.incidence, p.brightening, p.farShore));
+    }
+}
+
+void BM_Noise(benchmark::State& s)
+{
+    const cv::Mat img(1024, 1024, CV_32F, cv::Scalar(100));
+    for (auto _ : s) benchmark::DoNotOptimize(applyNoise(img, 7, 10.0, 16.0));
+}
+
+void BM_GainLut(benchmark::State& s)
+{
+    const cv::Mat img(1024, 1024, CV_8U, cv::Scalar(100));
+    for (auto _ : s) benchmark::DoNotOptimize(applyGain(img, 1.5, 20));
+}
+
+} // namespace
+
+BENCHMARK(BM_PlanView)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsRadial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Incidence)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GainLut)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv)
+{
+    retainLayerMemory();
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    return 0;
+}
