@@ -6,8 +6,9 @@
 // once at start-up.
 namespace sarsnap::core {
 
-/// Raises glibc's mmap threshold to its maximum (32 MB) and its trim threshold to 1 GB, so
-/// layers of up to 32 MB are recycled from the heap instead of being faulted in anew.
+/// Takes every allocation from the heap (no mmap) and raises the trim threshold to 1 GB, so
+/// layers are recycled from the heap instead of being faulted in anew. The price: the process
+/// keeps up to a gigabyte it no longer uses until it exits.
 void retainLayerMemory();
 
 } // namespace sarsnap::core
