@@ -38,6 +38,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
+#include <filesystem>
 
 namespace sarsnap::app {
 
@@ -406,7 +407,6 @@ void MainWindow::onSceneLoaded()
     setWindowTitle(tr("sarsnap — %1").arg(QString::fromStdString(scene_->name())));
     statusBar()->showMessage(tr("Scene %1: %2 features").arg(QString::fromStdString(scene_->name())).arg(scene_->features().size()), 5000);
     if (r.ref.manifest != "default") addRecent(sceneLabel(r.ref));
-    QSettings().setValue(settings::kLastScene, QString::fromStdString(core::requestToJson(request_)["scene"].dump()));
     emit sceneLoaded();
 }
 
@@ -621,6 +621,10 @@ bool MainWindow::loadSession(const QString& path)
     try {
         core::SnapshotRequest r = core::readRequestFile(path.toStdString(), request_);
         if (r.scene.manifest.empty() && r.scene.dem.empty()) r.scene = sceneRef_;
+        // A manifest named relative to the session file, as the CLI reads it.
+        const std::filesystem::path m(r.scene.manifest);
+        if (!r.scene.manifest.empty() && r.scene.manifest != "default" && m.is_relative())
+            r.scene.manifest = (std::filesystem::path(path.toStdString()).parent_path() / m).string();
         if (r.scene == sceneRef_ && scene_) {
             request_ = r;
             syncControls();

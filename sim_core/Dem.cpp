@@ -21,11 +21,6 @@ namespace {
 
 constexpr int kBlockPosts = 256; // posts per block side (a 3" DEM block is 12.8 arc-minutes)
 
-struct Block {
-    std::vector<float> values;   // kBlockPosts^2 (clipped at the raster edge), void-handled
-    std::vector<PostState> state;
-    int x0 = 0, y0 = 0, w = 0, h = 0;
-};
 
 bool isVoidValue(double v, bool hasNoData, double noData)
 {
@@ -36,6 +31,13 @@ bool isVoidValue(double v, bool hasNoData, double noData)
 }
 
 } // namespace
+
+/// One cached block of void-handled posts (clipped at the raster edge).
+struct DemBlockData {
+    std::vector<float> values;   // kBlockPosts^2 (clipped at the raster edge), void-handled
+    std::vector<PostState> state;
+    int x0 = 0, y0 = 0, w = 0, h = 0;
+};
 
 struct Dem::Impl {
     GDALDatasetUniquePtr ds;
@@ -52,9 +54,14 @@ struct Dem::Impl {
     // neither of which is thread-safe.
     mutable std::mutex mutex;
     std::list<std::int64_t> lru;
-    std::unordered_map<std::int64_t, std::pair<std::shared_ptr<Block>, std::list<std::int64_t>::iterator>> blocks;
+    std::unordered_map<std::int64_t, std::pair<std::shared_ptr<DemBlockData>, std::list<std::int64_t>::iterator>> blocks;
+    std::shared_ptr<const DemBlockData> acquire(int bx, int by); // caller holds mutex
     std::size_t maxBlocks = 64;
     DemStats stats;
+
+    // Maximum elevation per coarse cell (see maxElevationAlong).
+    std::vector<float> maxGrid;
+    int maxW = 0, maxH = 0, maxCellPosts = 1;
 
     // Sea-rule mask on an overview grid.
     std::vector<std::uint8_t> sea;
@@ -65,17 +72,17 @@ struct Dem::Impl {
 
     double toMetres(double raw) const { return raw * valueScale + valueOffset; }
 
-    std::shared_ptr<Block> readBlock(int bx, int by);
-    const Block& block(int bx, int by); // caller holds mutex
+    std::shared_ptr<DemBlockData> readBlock(int bx, int by);
+    const DemBlockData& block(int bx, int by); // caller holds mutex
     float postLocked(int col, int row, PostState* st);
     bool toPostLocked(double lon, double lat, double& col, double& row) const;
 };
 
-std::shared_ptr<Block> Dem::Impl::readBlock(int bx, int by)
+std::shared_ptr<DemBlockData> Dem::Impl::readBlock(int bx, int by)
 {
     const VoidPolicy& pol = owner->policy_;
     const int W = owner->width_, H = owner->height_;
-    auto b = std::make_shared<Block>();
+    auto b = std::make_shared<DemBlockData>();
     b->x0 = bx * kBlockPosts;
     b->y0 = by * kBlockPosts;
     b->w = std::min(kBlockPosts, W - b->x0);
@@ -121,7 +128,7 @@ std::shared_ptr<Block> Dem::Impl::readBlock(int bx, int by)
     return b;
 }
 
-const Block& Dem::Impl::block(int bx, int by)
+const DemBlockData& Dem::Impl::block(int bx, int by)
 {
     const std::int64_t key = (static_cast<std::int64_t>(by) << 32) | static_cast<std::uint32_t>(bx);
     auto it = blocks.find(key);
@@ -140,11 +147,18 @@ const Block& Dem::Impl::block(int bx, int by)
     return *blocks.at(key).first;
 }
 
+std::shared_ptr<const DemBlockData> Dem::Impl::acquire(int bx, int by)
+{
+    block(bx, by);
+    const std::int64_t key = (static_cast<std::int64_t>(by) << 32) | static_cast<std::uint32_t>(bx);
+    return blocks.at(key).first;
+}
+
 float Dem::Impl::postLocked(int col, int row, PostState* st)
 {
     col = std::clamp(col, 0, owner->width_ - 1);
     row = std::clamp(row, 0, owner->height_ - 1);
-    const Block& b = block(col / kBlockPosts, row / kBlockPosts);
+    const DemBlockData& b = block(col / kBlockPosts, row / kBlockPosts);
     const std::size_t i = static_cast<std::size_t>(row - b.y0) * b.w + (col - b.x0);
     if (st) *st = b.state[i];
     return b.values[i];
@@ -285,6 +299,25 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     if (valid == 0) throw InputError(describe(path, "", "the DEM holds no valid elevation (every post is void)"));
     dem->overviewMin_ = mn;
     dem->overviewMax_ = mx;
+    // Maximum elevation per cell of 32 x 32 overview posts, for bounding what lies along a ray
+    // (exact where the overview is the full raster; decimated overviews get a generous margin).
+    {
+        constexpr int kCell = 32;
+        const float margin = step == 1 ? 0.0f : 1000.0f;
+        im.maxW = (im.seaW + kCell - 1) / kCell;
+        im.maxH = (im.seaH + kCell - 1) / kCell;
+        im.maxCellPosts = kCell * step;
+        im.maxGrid.assign(static_cast<std::size_t>(im.maxW) * im.maxH, static_cast<float>(policy.fallbackElevationM));
+        for (int y = 0; y < im.seaH; ++y)
+            for (int x = 0; x < im.seaW; ++x) {
+                const double v = ov[static_cast<std::size_t>(y) * im.seaW + x];
+                const double m = isVoidValue(v, im.hasNoData, im.noData) ? policy.fallbackElevationM : im.toMetres(v);
+                float& cell = im.maxGrid[static_cast<std::size_t>(y / kCell) * im.maxW + x / kCell];
+                cell = std::max(cell, static_cast<float>(m) + margin);
+            }
+    }
+    // A decimated overview may miss the highest post: bound it generously then.
+    dem->maxBound_ = step == 1 ? mx : mx + 1000.0;
     // Flood fill of low posts from the edge: that is the sea.
     im.sea.assign(ov.size(), 0);
     std::deque<int> q;
@@ -384,7 +417,7 @@ void Dem::fillWindow(DemWindow& w) const
     if (c0 >= c1 || r0 >= r1) return;
     for (int by = r0 / kBlockPosts; by <= (r1 - 1) / kBlockPosts; ++by)
         for (int bx = c0 / kBlockPosts; bx <= (c1 - 1) / kBlockPosts; ++bx) {
-            const Block& b = impl_->block(bx, by);
+            const DemBlockData& b = impl_->block(bx, by);
             const int ya = std::max(r0, b.y0), yb = std::min(r1, b.y0 + b.h);
             const int xa = std::max(c0, b.x0), xb = std::min(c1, b.x0 + b.w);
             for (int y = ya; y < yb; ++y) {
@@ -394,6 +427,29 @@ void Dem::fillWindow(DemWindow& w) const
                 std::copy(b.state.begin() + src, b.state.begin() + src + (xb - xa), w.state.begin() + dst);
             }
         }
+}
+
+double Dem::maxElevationAlong(double c0, double r0, double c1, double r1) const
+{
+    const Impl& im = *impl_;
+    const double cell = im.maxCellPosts;
+    const double len = std::hypot(c1 - c0, r1 - r0) / cell;
+    const int n = std::max(1, static_cast<int>(std::ceil(len * 2)));
+    double m = policy_.fallbackElevationM;
+    for (int k = 0; k <= n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        const int cx = static_cast<int>(std::floor((c0 + t * (c1 - c0)) / cell));
+        const int cy = static_cast<int>(std::floor((r0 + t * (r1 - r0)) / cell));
+        // The cell and its neighbours: bilinear reads reach a post beyond, and a line sampled at
+        // half-cell steps may cut a corner.
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = cx + dx, y = cy + dy;
+                if (x < 0 || y < 0 || x >= im.maxW || y >= im.maxH) continue;
+                m = std::max(m, static_cast<double>(im.maxGrid[static_cast<std::size_t>(y) * im.maxW + x]));
+            }
+    }
+    return m;
 }
 
 bool Dem::isSeaAtPost(double col, double row) const
@@ -465,6 +521,47 @@ DemScan scanDem(const std::string& path)
 } // namespace sarsnap::core
 
 namespace sarsnap::core {
+
+DemSampler::DemSampler(const Dem& dem) : dem_(dem) {}
+
+float DemSampler::post(int col, int row, PostState& state)
+{
+    col = std::clamp(col, 0, dem_.width() - 1);
+    row = std::clamp(row, 0, dem_.height() - 1);
+    const int bx = col / kBlockPosts, by = row / kBlockPosts;
+    const DemBlockData* b = nullptr;
+    for (const auto& [x, y, blk] : recent_)
+        if (blk && x == bx && y == by) { b = blk.get(); break; }
+    if (!b) {
+        std::shared_ptr<const DemBlockData> blk;
+        {
+            std::lock_guard lock(dem_.impl_->mutex);
+            blk = dem_.impl_->acquire(bx, by);
+        }
+        recent_[next_] = {bx, by, blk};
+        next_ = (next_ + 1) % recent_.size();
+        b = blk.get();
+    }
+    const std::size_t i = static_cast<std::size_t>(row - b->y0) * b->w + (col - b->x0);
+    state = b->state[i];
+    return b->values[i];
+}
+
+ElevationSample DemSampler::at(double col, double row)
+{
+    if (!(col >= -0.5 && row >= -0.5 && col <= dem_.width() - 0.5 && row <= dem_.height() - 0.5))
+        return {dem_.voidPolicy().fallbackElevationM, false, true};
+    const double c = std::clamp(col, 0.0, dem_.width() - 1.0), r = std::clamp(row, 0.0, dem_.height() - 1.0);
+    const int c0 = std::min(static_cast<int>(c), dem_.width() - 2), r0 = std::min(static_cast<int>(r), dem_.height() - 2);
+    const double fx = c - c0, fy = r - r0;
+    PostState s[4];
+    const double v00 = post(c0, r0, s[0]), v10 = post(c0 + 1, r0, s[1]), v01 = post(c0, r0 + 1, s[2]), v11 = post(c0 + 1, r0 + 1, s[3]);
+    const double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+    ElevationSample out{w[0] * v00 + w[1] * v10 + w[2] * v01 + w[3] * v11, true, false};
+    for (int i = 0; i < 4; ++i)
+        if (s[i] == PostState::Fallback && w[i] > 1e-12) out.fallback = true;
+    return out;
+}
 
 DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height)
 {

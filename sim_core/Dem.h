@@ -10,6 +10,7 @@
 // a patch that rests on fallback terrain.
 #include "Geo.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -44,8 +45,9 @@ struct ElevationSample {
     bool fallback = false;   ///< true when off the DEM or interpolated from a fallback (large void) post
 };
 
-class DemBlockCache;
+struct DemBlockData;
 struct DemWindow;
+class DemSampler;
 
 class Dem {
 public:
@@ -97,6 +99,12 @@ public:
     /// is no larger than the overview).
     double overviewMinM() const { return overviewMin_; }
     double overviewMaxM() const { return overviewMax_; }
+    /// An upper bound of the elevation along the segment between two post positions (a coarse
+    /// grid of per-cell maxima built at open; off the raster: the fallback elevation). Lets a
+    /// ray trace stop once nothing ahead could rise above what it has already met.
+    double maxElevationAlong(double col0, double row0, double col1, double row1) const;
+    /// No post of the DEM (after void handling) is higher than this, metres.
+    double maxElevationBoundM() const { return std::max(maxBound_, policy_.fallbackElevationM); }
     const VoidPolicy& voidPolicy() const { return policy_; }
     DemStats stats() const;
     /// Copies the void-handled posts of w's rectangle into w (one lock, block by block).
@@ -104,6 +112,7 @@ public:
     static constexpr int kSeaMaskMaxPosts = 4096;
 
 private:
+    friend class DemSampler;
     Dem() = default;
     struct Impl;
     std::unique_ptr<Impl> impl_;
@@ -113,8 +122,29 @@ private:
     std::array<double, 6> gt_{};
     std::array<double, 4> bounds_{};
     double postSpacingM_ = 0.0;
-    double overviewMin_ = 0.0, overviewMax_ = 0.0;
+    double overviewMin_ = 0.0, overviewMax_ = 0.0, maxBound_ = 0.0;
     VoidPolicy policy_;
+};
+
+/// Bilinear sampling for one thread that reads only the blocks it touches: it keeps the last few
+/// blocks it used and takes the DEM's lock only to fetch another, so long ray traces across a
+/// mosaic read exactly the blocks they cross without contending per sample. Not thread-safe:
+/// one per thread (or per ray).
+class DemSampler {
+public:
+    explicit DemSampler(const Dem& dem);
+    /// Bilinear at fractional post coordinates; off the raster: fallback, onDem false.
+    ElevationSample at(double col, double row);
+
+private:
+    float post(int col, int row, PostState& state);
+    const Dem& dem_;
+    struct Recent {
+        int bx = -1, by = -1;
+        std::shared_ptr<const DemBlockData> block;
+    };
+    std::array<Recent, 4> recent_{};
+    std::size_t next_ = 0;
 };
 
 /// Full scan of a DEM's raw values (no void handling): for `scene info`.

@@ -10,6 +10,22 @@
 
 namespace sarsnap::core {
 
+cv::Mat normalizedKernel(int rows, int cols, const std::vector<double>& k, const char* name)
+{
+    if (rows < 1 || cols < 1 || static_cast<int>(k.size()) != rows * cols)
+        throw InputError(describe("params", name, "needs rows x cols = " + std::to_string(rows * cols) + " values, got " +
+                                                      std::to_string(k.size())));
+    double sum = 0;
+    for (double v : k) {
+        if (!std::isfinite(v)) throw InputError(describe("params", name, "holds a value that is not finite"));
+        sum += v;
+    }
+    if (std::abs(sum) < 1e-12) throw InputError(describe("params", name, "sums to zero (a kernel of zeros blacks out the image)"));
+    cv::Mat m(rows, cols, CV_64F);
+    for (int i = 0; i < rows * cols; ++i) m.at<double>(i / cols, i % cols) = k[i] / sum;
+    return m;
+}
+
 BlurChoice chooseBlur(double squintDeg, const BlurParams& p)
 {
     if (squintDeg < p.narrowBelowDeg) return BlurChoice::Large;
@@ -34,17 +50,7 @@ cv::Mat applyBlur(const cv::Mat& image, BlurChoice choice, const BlurParams& p)
     const int rows = large ? p.largeRows : p.smallRows, cols = large ? p.largeCols : p.smallCols;
     const auto& k = large ? p.largeKernel : p.smallKernel;
     const char* name = large ? "blur.largeKernel" : "blur.smallKernel";
-    if (rows < 1 || cols < 1 || static_cast<int>(k.size()) != rows * cols)
-        throw InputError(describe("params", name, "needs rows x cols = " + std::to_string(rows * cols) + " values, got " +
-                                                      std::to_string(k.size())));
-    double sum = 0;
-    for (double v : k) {
-        if (!std::isfinite(v)) throw InputError(describe("params", name, "holds a value that is not finite"));
-        sum += v;
-    }
-    if (std::abs(sum) < 1e-12) throw InputError(describe("params", name, "sums to zero (a kernel of zeros blacks out the image)"));
-    cv::Mat kern(rows, cols, CV_64F);
-    for (int i = 0; i < rows * cols; ++i) kern.at<double>(i / cols, i % cols) = k[i] / sum;
+    const cv::Mat kern = normalizedKernel(rows, cols, k, name);
     cv::Mat out;
     cv::filter2D(image, out, CV_32F, kern, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
     return out;

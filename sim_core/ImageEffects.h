@@ -11,8 +11,13 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace sarsnap::core {
+
+/// A low-pass kernel (rows x cols, row-major) normalised to unit sum; throws InputError naming
+/// `name` for a wrong size, a value that is not finite, or a sum of zero.
+cv::Mat normalizedKernel(int rows, int cols, const std::vector<double>& values, const char* name);
 
 enum class BlurChoice { None, Small, Large };
 /// The kernel the squint calls for (squint folded into 0..90 degrees).

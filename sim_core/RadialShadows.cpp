@@ -109,17 +109,18 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
 
     const Dem& dem = demForPatch(scene, g);
     const double demStep = dem.postSpacingM() / std::max(0.1, p.raySamplesPerPost);
-    const double inStep = std::min(pix, dem.postSpacingM()) * 0.5;
+    // Inside the patch: half-pixel steps (or half-post, on a DEM finer than the pixels), and
+    // finer again with raySamplesPerPost > 1 (the reference).
+    const double inStep = std::min(pix, dem.postSpacingM()) * 0.5 / std::max(1.0, p.raySamplesPerPost);
     RadialShadowResult res;
     res.rays = rays;
     res.mask.create(N, N, CV_8U);
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);
 
-    const RayTerrain terrain(scene, g);
+    const RayTerrain terrain(scene, g, A, twoRe);
+    std::vector<int> skipped(rays, 0), taken(rays, 0);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
-        std::vector<LatLon> pts;
-        std::vector<ElevationSample> el;
         for (int k = range.start; k < range.end; ++k) {
             const int b = count[k], e = count[k + 1];
             if (b == e) continue;
@@ -129,21 +130,16 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             const double ux = below ? a * un : std::sin(a), uy = below ? un : std::cos(a);
             double t0 = 0, t1 = 0;
             if (!enterSquare(ox, oy, ux, uy, half, t0, t1)) { t0 = distOf[order[b]]; t1 = distOf[order[e - 1]]; }
-            // Intervening terrain: DEM samples from the radar to the patch edge, exact positions
-            // every 32 samples and linear in between.
+            // Intervening terrain: DEM samples from the radar to the patch edge.
             double tanMin = 1e300;
             const int n = static_cast<int>(std::floor(t0 / demStep));
             if (n > 0) {
-                rayPoints(g, ox, oy, ux, uy, demStep, n, pts);
-                el.resize(n);
-                terrain.sample(pts.data(), n, el.data());
-                double off = 0;
-                for (int s = 0; s < n; ++s) {
-                    tanMin = std::min(tanMin, depressionTangent(A, el[s].elevationM, (s + 1) * demStep, twoRe));
-                    if (!el[s].onDem) off += demStep;
-                }
-                offLen[k] = off;
+                const RayTerrain::Trace t = terrain.trace(ux, uy, demStep, n);
+                tanMin = t.tanMin;
+                offLen[k] = t.offDemM;
                 totLen[k] = n * demStep;
+                skipped[k] = t.skipped;
+                taken[k] = t.samples;
             }
             const double entryTan = tanMin;
             // Through the patch: half-pixel steps on the surface, answering the ray's pixels in
@@ -178,6 +174,8 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
         off += offLen[k];
         tot += totLen[k];
         res.hiddenByIntervening += hidden[k];
+        res.skippedSamples += skipped[k];
+        res.samples += taken[k];
     }
     res.offDemFraction = tot > 0 ? off / tot : 0;
     return res;

@@ -18,6 +18,8 @@ struct RadialShadowResult {
     int rays = 0;
     double offDemFraction = 0;  ///< of intervening ray length off the DEM
     int hiddenByIntervening = 0; ///< pixels already below the horizon on entering the patch
+    int samples = 0;            ///< intervening samples taken
+    int skippedSamples = 0;     ///< intervening samples not needed (rays stopped early)
 };
 
 /// `surface` is the intrapatch terrain + feature height on the patch grid (CV_32F, metres).

@@ -1,6 +1,7 @@
 #include "Shadows.h"
 
 #include "Error.h"
+#include "ImageEffects.h"
 #include "PatchSampling.h"
 #include "RadialShadows.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sarsnap::core {
 
@@ -19,22 +21,6 @@ double twoEffectiveRadius(const PatchGeometry& g, const ShadowParams& p)
     EarthModel e;
     e.kFactor = p.kFactor;
     return 2.0 * g.effectiveRadiusM(e);
-}
-
-cv::Mat kernelOf(int rows, int cols, const std::vector<double>& k, const char* name)
-{
-    if (rows < 1 || cols < 1 || static_cast<int>(k.size()) != rows * cols)
-        throw InputError(describe("params", name, "kernel needs rows x cols = " + std::to_string(rows * cols) +
-                                                      " values, got " + std::to_string(k.size())));
-    double sum = 0;
-    for (double v : k) {
-        if (!std::isfinite(v)) throw InputError(describe("params", name, "kernel holds a value that is not finite"));
-        sum += v;
-    }
-    if (std::abs(sum) < 1e-12) throw InputError(describe("params", name, "kernel sums to zero (it would black out the image)"));
-    cv::Mat m(rows, cols, CV_64F);
-    for (int i = 0; i < rows * cols; ++i) m.at<double>(i / cols, i % cols) = k[i] / sum;
-    return m;
 }
 
 /// The report's intrapatch sweep: one front-to-back pass per column, starting from the
@@ -85,53 +71,68 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
 
 } // namespace
 
-RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g) : scene_(scene)
+RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, double altM, double twoRe)
+    : scene_(scene), g_(g), altM_(altM), twoRe_(twoRe)
 {
-    if (scene.dems().size() != 1) return;
-    dem_ = scene.dems().front().get();
-    const double half = g.sideM() / 2;
-    std::vector<LatLon> hull = {g.request().ownship.position};
-    for (double x : {-half, 0.0, half})
-        for (double y : {-half, 0.0, half}) hull.push_back(g.xyToLatLon(x, y));
-    std::vector<double> col(hull.size()), row(hull.size());
-    dem_->toPostMany(hull.data(), hull.size(), col.data(), row.data());
-    double c0 = 1e300, c1 = -1e300, r0 = 1e300, r1 = -1e300;
-    for (std::size_t i = 0; i < hull.size(); ++i) {
-        if (!std::isfinite(col[i]) || !std::isfinite(row[i])) return;
-        c0 = std::min(c0, col[i]); c1 = std::max(c1, col[i]);
-        r0 = std::min(r0, row[i]); r1 = std::max(r1, row[i]);
-    }
-    // A margin for the curvature of rays in post space (a few posts over 40 nmi).
-    const double m = 8 + 0.02 * std::max(c1 - c0, r1 - r0);
-    const int x0 = static_cast<int>(std::floor(std::max(c0 - m, -1.0))), y0 = static_cast<int>(std::floor(std::max(r0 - m, -1.0)));
-    const int x1 = static_cast<int>(std::ceil(std::min(c1 + m, dem_->width() + 0.0))), y1 = static_cast<int>(std::ceil(std::min(r1 + m, dem_->height() + 0.0)));
-    if (x1 <= x0 || y1 <= y0 || static_cast<double>(x1 - x0) * (y1 - y0) > 64e6) return;
-    window_ = readDemWindow(*dem_, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-    useWindow_ = true;
+    if (scene.dems().size() == 1) dem_ = scene.dems().front().get();
+    hmax_ = -1e300;
+    for (const auto& d : scene.dems()) hmax_ = std::max(hmax_, d->maxElevationBoundM());
 }
 
-void RayTerrain::sample(const LatLon* points, std::size_t n, ElevationSample* out) const
+RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) const
 {
-    if (!useWindow_) {
-        scene_.elevations(points, n, out);
-        return;
-    }
-    std::vector<double> col(n), row(n);
-    dem_->toPostMany(points, n, col.data(), row.data());
-    for (std::size_t i = 0; i < n; ++i) {
-        const double cc = col[i], rr = row[i];
-        const bool on = std::isfinite(cc) && cc >= -0.5 && rr >= -0.5 && cc <= dem_->width() - 0.5 && rr <= dem_->height() - 0.5;
-        const bool inWindow = on && cc >= window_.col0 && rr >= window_.row0 && cc <= window_.col0 + window_.width - 1 &&
-                              rr <= window_.row0 + window_.height - 1;
-        if (!inWindow) {
-            out[i] = on ? dem_->sample(points[i]) : ElevationSample{dem_->voidPolicy().fallbackElevationM, false, true};
-            continue;
+    Trace t;
+    // Post coordinates of the ray's end, for bounding the terrain still ahead.
+    double endCol = 0, endRow = 0;
+    const bool bounded = dem_ && dem_->toPost(g_.xyToLatLon(g_.radarX() + n * step * ux, g_.radarY() + n * step * uy), endCol, endRow);
+    constexpr int kChunk = 128;
+    std::vector<LatLon> pts;
+    std::vector<ElevationSample> el(kChunk);
+    std::vector<double> col(kChunk), row(kChunk);
+    std::optional<DemSampler> sampler;
+    if (dem_) sampler.emplace(*dem_);
+    // The lowest tangent any terrain (at most hmax) could have at a distance in [d0, d1]:
+    // f(d) = (A - hmax) / d + d / 2R is convex, so its minimum is at an end or at sqrt(2R (A - hmax)).
+    auto lowestPossible = [&](double d0, double d1, double hmax) {
+        auto f = [&](double d) { return (altM_ - hmax) / d + (twoRe_ > 0 ? d / twoRe_ : 0.0); };
+        double m = std::min(f(d0), f(d1));
+        if (twoRe_ > 0 && altM_ > hmax) {
+            const double ds = std::sqrt(twoRe_ * (altM_ - hmax));
+            if (ds > d0 && ds < d1) m = std::min(m, f(ds));
         }
-        bool fb = false;
-        out[i].elevationM = window_.bilinear(std::clamp(cc, 0.0, dem_->width() - 1.0), std::clamp(rr, 0.0, dem_->height() - 1.0), fb);
-        out[i].onDem = true;
-        out[i].fallback = fb;
+        return m;
+    };
+    double lastCol = 0, lastRow = 0;
+    for (int k0 = 0; k0 < n; k0 += kChunk) {
+        if (t.tanMin < 1e299) {
+            const double hmax = bounded && k0 > 0 ? dem_->maxElevationAlong(lastCol, lastRow, endCol, endRow) : hmax_;
+            if (lowestPossible((k0 + 1) * step, n * step, hmax) >= t.tanMin) {
+                t.skipped = n - k0;
+                break;
+            }
+        }
+        const int m = std::min(kChunk, n - k0);
+        const double d0 = k0 * step;
+        rayPoints(g_, g_.radarX() + d0 * ux, g_.radarY() + d0 * uy, ux, uy, step, m, pts);
+        if (sampler) {
+            dem_->toPostMany(pts.data(), m, col.data(), row.data());
+            for (int k = 0; k < m; ++k)
+                el[k] = std::isfinite(col[k]) ? sampler->at(col[k], row[k])
+                                              : ElevationSample{dem_->voidPolicy().fallbackElevationM, false, true};
+            lastCol = col[m - 1];
+            lastRow = row[m - 1];
+        } else {
+            scene_.elevations(pts.data(), m, el.data());
+        }
+        for (int k = 0; k < m; ++k) {
+            const double d = (k0 + k + 1) * step;
+            t.tanMin = std::min(t.tanMin, depressionTangent(altM_, el[k].elevationM, d, twoRe_));
+            if (!el[k].onDem) t.offDemM += step;
+        }
+        t.samples += m;
+        t.lengthM += m * step;
     }
+    return t;
 }
 
 void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
@@ -174,30 +175,20 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
         endX[j] = p.rays <= 0 ? g.crossRangeOfColumnM(j) : -half + j * (2 * half) / (rays - 1);
     std::vector<double> offLen(rays, 0.0), totalLen(rays, 0.0);
     std::vector<int> samples(rays, 0);
-    const RayTerrain terrain(scene, g);
+    const RayTerrain terrain(scene, g, altM, twoRe);
+    std::vector<int> skipped(rays, 0);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
-        std::vector<LatLon> pts;
-        std::vector<ElevationSample> el;
-        std::vector<double> dist;
         for (int j = range.start; j < range.end; ++j) {
             const double ex = endX[j], ey = -half;
             const double L = std::hypot(ex - g.radarX(), ey - g.radarY());
             if (L <= step) continue; // the radar is at (or inside) the near edge: nothing between
             const int n = static_cast<int>(std::floor(L / step));
-            dist.resize(n);
-            for (int k = 0; k < n; ++k) dist[k] = (k + 1) * step;
-            rayPoints(g, g.radarX(), g.radarY(), (ex - g.radarX()) / L, (ey - g.radarY()) / L, step, n, pts);
-            el.resize(n);
-            terrain.sample(pts.data(), n, el.data());
-            double tmin = 1e300, off = 0;
-            for (int k = 0; k < n; ++k) {
-                tmin = std::min(tmin, depressionTangent(altM, el[k].elevationM, dist[k], twoRe));
-                if (!el[k].onDem) off += step;
-            }
-            res.rayTangents[j] = tmin;
-            offLen[j] = off;
+            const RayTerrain::Trace t = terrain.trace((ex - g.radarX()) / L, (ey - g.radarY()) / L, step, n);
+            res.rayTangents[j] = t.tanMin;
+            offLen[j] = t.offDemM;
             totalLen[j] = n * step;
-            samples[j] = n;
+            samples[j] = t.samples;
+            skipped[j] = t.skipped;
             checkCancel(progress);
         }
     });
@@ -206,6 +197,7 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
         off += offLen[j];
         tot += totalLen[j];
         res.samples += samples[j];
+        res.skipped += skipped[j];
     }
     res.offDemFraction = tot > 0 ? off / tot : 0.0;
     // Interpolate the ray tangents to the column centres (linear across the near edge).
@@ -255,6 +247,8 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
         res.intervening.offDemFraction = rad.offDemFraction;
         res.intervening.rayTangents.assign(rad.rays, 0.0); // one radial ray per pixel of arc
         res.shadowedByIntervening = rad.hiddenByIntervening;
+        res.intervening.skipped = rad.skippedSamples;
+        res.intervening.samples = rad.samples;
     } else {
         res.intervening = traceIntervening(scene, g, p, progress);
         parallelSweep(g, surface, p, res);
@@ -265,7 +259,7 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
 
     cv::Mat mf;
     res.mask.convertTo(mf, CV_32F);
-    cv::filter2D(mf, res.smoothed, CV_32F, kernelOf(p.smoothRows, p.smoothCols, p.smoothKernel, "shadow.smoothKernel"),
+    cv::filter2D(mf, res.smoothed, CV_32F, normalizedKernel(p.smoothRows, p.smoothCols, p.smoothKernel, "shadow.smoothKernel"),
                  cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
     return res;
 }

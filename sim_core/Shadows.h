@@ -20,6 +20,7 @@ struct InterveningResult {
     std::vector<double> columnTangents; ///< interpolated to the N columns
     double offDemFraction = 0.0;        ///< of ray length off the loaded DEM (fallback elevation)
     int samples = 0;                    ///< terrain samples taken along all rays
+    int skipped = 0;                    ///< samples not needed: rays stopped once they could not rise
 };
 
 struct ShadowResult {
@@ -39,19 +40,28 @@ inline double depressionTangent(double altM, double h, double d, double twoRe)
     return (altM - h + (twoRe > 0 ? d * d / twoRe : 0.0)) / d;
 }
 
-/// Terrain along intervening rays without the DEM's lock: the posts under the radar-to-patch fan
-/// copied once into a window (single-DEM scenes, windows up to 64 M posts), else the scene's own
-/// (locked, multi-DEM) sampling.
+/// Intervening terrain along rays from the radar: samples at a fixed step, bilinear on the DEM
+/// through a per-ray DemSampler (so only the blocks a ray crosses are read, with the DEM's lock
+/// taken per block, not per sample; several DEMs: the scene's own sampling). A ray stops early
+/// once no terrain further along (none is higher than the DEM's maximum) could come below the
+/// minimum tangent found so far: it can no longer cast a shadow that is not cast already.
 class RayTerrain {
 public:
-    RayTerrain(const Scene& scene, const PatchGeometry& g);
-    void sample(const LatLon* points, std::size_t n, ElevationSample* out) const;
+    RayTerrain(const Scene& scene, const PatchGeometry& g, double altM, double twoRe);
+    struct Trace {
+        double tanMin = 1e300;  ///< minimum depression tangent over the samples taken
+        double offDemM = 0;     ///< length of the ray off the DEM (fallback elevation)
+        double lengthM = 0;     ///< length traced (up to the stop)
+        int samples = 0, skipped = 0; ///< samples taken; samples not needed after the early stop
+    };
+    /// Samples at distances step, 2 step, ..., n step from the radar along (ux, uy).
+    Trace trace(double ux, double uy, double step, int n) const;
 
 private:
     const Scene& scene_;
-    const Dem* dem_ = nullptr;
-    DemWindow window_;
-    bool useWindow_ = false;
+    const PatchGeometry& g_;
+    const Dem* dem_ = nullptr; ///< the single DEM, or null for multi-DEM scenes
+    double altM_, twoRe_, hmax_;
 };
 
 /// WGS84 points at distances step, 2 step, ..., n step from (x0, y0) along the unit direction

@@ -112,7 +112,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         auto sh = std::make_shared<ShadowResult>(computeShadows(*scene_, g, *c.planView, req.params.shadow, progress));
         std::ostringstream note;
         note << sh->intervening.rayTangents.size() << " intervening rays, " << 100 * sh->intervening.offDemFraction
-             << " % of ray length off the DEM; " << sh->shadowedPixels << " shadow pixels";
+             << " % of ray length off the DEM, " << sh->intervening.skipped
+             << " samples skipped (rays stopped once they could no longer rise); " << sh->shadowedPixels << " shadow pixels";
         if (!sh->interveningOccludes) note << "; intervening terrain casts no shadow into the patch";
         if (!c.planView->any3d) note << "; no 3-D features (terrain only)";
         t.note = note.str();

@@ -30,7 +30,8 @@ struct ShadowParams {
     /// (true) or the true ground distance from the radar to each pixel (false).
     bool reportDistance = true;
     SweepKind sweep = SweepKind::Parallel;
-    /// Samples per DEM post spacing along intervening rays (1 = the report's spacing).
+    /// Samples per DEM post spacing along intervening rays (1 = the report's spacing); radial
+    /// sweeps also step this much finer than half a pixel inside the patch.
     double raySamplesPerPost = 1.0;
     /// Low-pass kernel applied to the shadow mask before merging (rows x cols, row-major).
     int smoothRows = 3, smoothCols = 3;

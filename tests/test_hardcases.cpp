@@ -9,6 +9,9 @@
 
 #include <QTest>
 
+#include <gdal_priv.h>
+#include <gdal_utils.h>
+
 #include <cmath>
 #include <limits>
 
@@ -67,6 +70,8 @@ private slots:
     void verticalCliff();
     void featureTallerThanTheRadar();
     void heavyOversamplingAndCoarseGrid();
+    void raysStopWhenTheyCanNoLongerRise();
+    void onlyBlocksUnderTheRaysAreRead();
     void degenerateParameters();
     void determinismAcrossRunsAndThreads();
 };
@@ -305,6 +310,57 @@ void TestHardCases::heavyOversamplingAndCoarseGrid()
         SnapshotPipeline pipe(scene);
         expectFinite(pipe.run(withFidelity(r, f)));
     }
+}
+
+void TestHardCases::raysStopWhenTheyCanNoLongerRise()
+{
+    // A 900 m ridge 2 km in front of a radar at 3,000 ft (914 m) over 100 m land: past it no
+    // terrain can come below its tangent, so the rays stop there and the patch is all shadow.
+    const std::string dir = tempDir("hard_earlystop");
+    const LatLon c{20, 20};
+    const double ridgeLat = c.latDeg - (10 * 1852.0 - 2000.0) / 110700.0;
+    const std::string dem = writeDemFunction(dir + "/ridge.tif", c.latDeg, c.lonDeg, 0.4, 0.001, [&](double lat, double) {
+        return std::abs(lat - ridgeLat) < 0.002 ? 900.0 : 100.0;
+    });
+    const auto scene = Scene::fromFiles(dem, {});
+    for (Fidelity f : {Fidelity::Default, Fidelity::Fast}) {
+        SnapshotPipeline pipe(scene);
+        const Snapshot s = pipe.run(withFidelity(analyticRequest(c, 10, 0, 3000, 1.3, 128), f));
+        expectFinite(s);
+        qInfo("%s: %d of %d intervening samples skipped", fidelityName(f).c_str(), s.shadows->intervening.skipped,
+              s.shadows->intervening.skipped + s.shadows->intervening.samples);
+        QVERIFY(s.shadows->intervening.skipped > 0);
+        QCOMPARE(s.shadows->shadowedPixels, 128 * 128);
+    }
+}
+
+void TestHardCases::onlyBlocksUnderTheRaysAreRead()
+{
+    // A 10 x 10-block mosaic (4 x 4 tiles); the radar 40 nmi south-west of a patch near the
+    // north-east corner: the fan of rays crosses a diagonal band of blocks, not the whole mosaic.
+    const std::string dir = tempDir("hard_blocks");
+    std::vector<std::string> tiles;
+    const double step = 1.0 / 1200;
+    for (int ty = 0; ty < 4; ++ty)
+        for (int tx = 0; tx < 4; ++tx) {
+            const double gt[6] = {tx * 0.5, step, 0, 2.0 - ty * 0.5, 0, -step};
+            std::vector<float> v(600 * 600);
+            for (int i = 0; i < 600 * 600; ++i) v[i] = static_cast<float>(100 + (i % 600) * 0.1);
+            tiles.push_back(dir + "/t" + std::to_string(ty) + std::to_string(tx) + ".tif");
+            writeRaster(tiles.back(), 600, 600, gt, 4326, v);
+        }
+    std::vector<const char*> names;
+    for (auto& t : tiles) names.push_back(t.c_str());
+    int err = 0;
+    GDALClose(GDALBuildVRT((dir + "/m.vrt").c_str(), static_cast<int>(names.size()), nullptr, names.data(), nullptr, &err));
+    const auto scene = Scene::fromFiles(dir + "/m.vrt", {});
+    const LatLon c{1.75, 1.75};
+    SnapshotPipeline pipe(scene);
+    const Snapshot s = pipe.run(analyticRequest(c, 39, 45, 20000, 2.6, 256));
+    expectFinite(s);
+    const auto read = scene->dems().front()->stats().blocksRead;
+    qInfo("blocks read for a 39 nmi diagonal trace and its patch: %lld of 100", static_cast<long long>(read));
+    QVERIFY2(read <= 30, qPrintable(QString::number(read)));
 }
 
 void TestHardCases::degenerateParameters()
