@@ -59,8 +59,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     const RadarMode& mode = modes_.mode(req.mode);
 
     // Keys: each stage's own inputs plus the key of the stage before it.
-    const std::string gKey = key(Json{{"patch", requestToJson(req)["patch"]}, {"ownship", requestToJson(req)["ownship"]},
-                                      {"maxRange", req.limits.maxRangeNmi}});
+    const Json whole = requestToJson(req);
+    const std::string gKey = key(Json{{"patch", whole["patch"]}, {"ownship", whole["ownship"]}, {"maxRange", req.limits.maxRangeNmi}});
     const std::string pKey = gKey + key(params["planView"]);
     const std::string sKey = pKey + key(params["shadow"]);
     const std::string iKey = sKey + key(params["incidence"]) + key(params["brightening"]) + key(params["farShore"]);
