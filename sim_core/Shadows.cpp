@@ -113,15 +113,38 @@ RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) co
         }
         const int m = std::min(kChunk, n - k0);
         const double d0 = k0 * step;
-        rayPoints(g_, g_.radarX() + d0 * ux, g_.radarY() + d0 * uy, ux, uy, step, m, pts);
         if (sampler) {
-            dem_->toPostMany(pts.data(), m, col.data(), row.data());
+            // Post coordinates exact every 32 samples and linear in between: the map from the
+            // patch frame to the DEM's grid is smooth, and a projected DEM then pays for its
+            // (serialised) CRS transformation once per 32 samples, not per sample.
+            constexpr int kExact = 32;
+            pts.clear();
+            std::vector<int> at;
+            for (int k = 0; k < m; k += kExact) at.push_back(k);
+            if (at.back() != m - 1) at.push_back(m - 1);
+            for (int k : at) {
+                const double d = d0 + (k + 1) * step;
+                pts.push_back(g_.xyToLatLon(g_.radarX() + d * ux, g_.radarY() + d * uy));
+            }
+            std::vector<double> ac(at.size()), ar(at.size());
+            dem_->toPostMany(pts.data(), pts.size(), ac.data(), ar.data());
+            col[0] = ac[0];
+            row[0] = ar[0];
+            for (std::size_t j = 0; j + 1 < at.size(); ++j) {
+                const int a = at[j], b = at[j + 1];
+                for (int k = a; k <= b; ++k) {
+                    const double f = static_cast<double>(k - a) / (b - a);
+                    col[k] = ac[j] + f * (ac[j + 1] - ac[j]);
+                    row[k] = ar[j] + f * (ar[j + 1] - ar[j]);
+                }
+            }
             for (int k = 0; k < m; ++k)
                 el[k] = std::isfinite(col[k]) ? sampler->at(col[k], row[k])
                                               : ElevationSample{dem_->voidPolicy().fallbackElevationM, false, true};
             lastCol = col[m - 1];
             lastRow = row[m - 1];
         } else {
+            rayPoints(g_, g_.radarX() + d0 * ux, g_.radarY() + d0 * uy, ux, uy, step, m, pts);
             scene_.elevations(pts.data(), m, el.data());
         }
         for (int k = 0; k < m; ++k) {
