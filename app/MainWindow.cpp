@@ -198,8 +198,10 @@ void MainWindow::buildUi()
     gainSlider_->setToolTip(tr("Receiver gain: the input level shown as black (the LUT's x-intercept)"));
     slopeSpin_ = spin(0.1, 16, 2, 0.1, QString(), tr("Receiver gain slope: output levels per input level"));
     slopeSpin_->setValue(1.0);
-    row1->addWidget(new QLabel(tr("Layer"), this));
+    auto* layerLabel = new QLabel(tr("Layer"), this);
+    row1->addWidget(layerLabel);
     row1->addWidget(layerCombo_);
+    traineeHidden_ << layerLabel << layerCombo_;
     row1->addWidget(new QLabel(tr("Gain"), this));
     row1->addWidget(gainSlider_, 1);
     row1->addWidget(new QLabel(tr("Slope"), this));
@@ -220,14 +222,16 @@ void MainWindow::buildUi()
     seedSpin_->setValue(1);
     seedSpin_->setToolTip(tr("Noise seed: the same seed gives the same image"));
     seedSpin_->setKeyboardTracking(false);
-    row2->addWidget(new QLabel(tr("Mode"), this));
-    row2->addWidget(modeCombo_);
-    row2->addWidget(new QLabel(tr("Noise sigma"), this));
-    row2->addWidget(sigmaSpin_);
-    row2->addWidget(new QLabel(tr("Threshold"), this));
-    row2->addWidget(thresholdSpin_);
-    row2->addWidget(new QLabel(tr("Seed"), this));
-    row2->addWidget(seedSpin_);
+    auto labelled = [&](QHBoxLayout* row, const QString& text, QWidget* w) {
+        auto* l = new QLabel(text, this);
+        row->addWidget(l);
+        row->addWidget(w);
+        traineeHidden_ << l << w;
+    };
+    labelled(row2, tr("Mode"), modeCombo_);
+    labelled(row2, tr("Noise sigma"), sigmaSpin_);
+    labelled(row2, tr("Threshold"), thresholdSpin_);
+    labelled(row2, tr("Seed"), seedSpin_);
     right->addLayout(row2);
     sarReadout_ = new QLabel(this);
     sarReadout_->setMinimumHeight(sarReadout_->fontMetrics().height() * 2);
@@ -593,9 +597,8 @@ void MainWindow::setTraineeView(bool on)
     traineeAct_->setChecked(on);
     instructor_->setVisible(!on);
     historyDock_->setVisible(!on);
-    for (QWidget* w : {static_cast<QWidget*>(modeCombo_), static_cast<QWidget*>(sigmaSpin_),
-                       static_cast<QWidget*>(thresholdSpin_), static_cast<QWidget*>(seedSpin_), static_cast<QWidget*>(layerCombo_)})
-        w->setEnabled(!on);
+    // The trainee keeps the gain, its slope and zoom; the instructor's simulation controls go.
+    for (QWidget* w : traineeHidden_) w->setVisible(!on);
     cursorLabel_->setVisible(!on);
     sarReadout_->clear();
     if (on) showFullScreen();

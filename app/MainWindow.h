@@ -8,6 +8,7 @@
 #include "SnapshotRequest.h"
 
 #include <QFutureWatcher>
+#include <QList>
 #include <QMainWindow>
 
 #include <memory>
@@ -144,6 +145,7 @@ private:
     QMenu* recentMenu_ = nullptr;
     QTimer* progressTimer_ = nullptr;
     QWidget* historyDock_ = nullptr;
+    QList<QWidget*> traineeHidden_; ///< simulation controls the trainee view hides
 };
 
 } // namespace sarsnap::app

@@ -196,6 +196,8 @@ void TestMainWindow::traineeViewHidesMapAndCoordinates()
     QVERIFY(!w->coordinatesLabel()->isVisible());
     QVERIFY(w->sarView()->isVisible());
     QVERIFY(w->gainSlider()->isVisible() && w->gainSlider()->isEnabled());
+    QVERIFY(w->slopeSpin()->isVisible());
+    QVERIFY(!w->noiseSigmaSpin()->isVisible()); // the instructor's simulation controls are gone
     w->setTraineeView(false);
     QVERIFY(w->mapView()->isVisible());
 }
