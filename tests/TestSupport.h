@@ -4,6 +4,7 @@
 #include <QString>
 #include <QTest>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ QString sharedDataDir();
 /// Writes a single-band Float32 GeoTIFF. `epsg` 4326 for lat/lon; gt is GDAL's geotransform.
 void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg,
                  const std::vector<float>& values, const double* noData = nullptr);
+
+/// A VRT mosaic of 4 x 4 geographic tiles of 600 x 600 posts at 3" (2400 x 2400 posts, 10 x 10
+/// DEM blocks) over 0..2 degrees; value(tileRow, tileCol, postRow, postCol) in metres.
+std::string writeTileMosaic(const std::string& dir, const std::function<float(int, int, int, int)>& value);
 
 /// A fresh temporary folder under the build tree for one test.
 std::string tempDir(const std::string& name);

@@ -8,7 +8,6 @@
 #include <QTest>
 
 #include <gdal_priv.h>
-#include <gdal_utils.h>
 
 #include <cmath>
 #include <filesystem>
@@ -209,24 +208,8 @@ void TestDem::corruptAndTruncatedFilesNameTheFile()
 void TestDem::mosaicTraceReadsOnlyCrossedBlocks()
 {
     // 4 x 4 tiles of 600 x 600 posts in a VRT: 2400 x 2400 posts, 10 x 10 blocks of 256.
-    const std::string dir = tempDir("dem_mosaic");
-    std::vector<std::string> tiles;
-    const double step = 1.0 / 1200;
-    for (int ty = 0; ty < 4; ++ty)
-        for (int tx = 0; tx < 4; ++tx) {
-            const double gt[6] = {tx * 0.5, step, 0, 2.0 - ty * 0.5, 0, -step};
-            std::vector<float> v(600 * 600, static_cast<float>(100 * (ty * 4 + tx)));
-            const std::string p = dir + "/tile_" + std::to_string(ty) + "_" + std::to_string(tx) + ".tif";
-            writeRaster(p, 600, 600, gt, 4326, v);
-            tiles.push_back(p);
-        }
-    std::vector<const char*> names;
-    for (auto& t : tiles) names.push_back(t.c_str());
-    int err = 0;
-    GDALDatasetH vrt = GDALBuildVRT((dir + "/mosaic.vrt").c_str(), static_cast<int>(names.size()), nullptr, names.data(), nullptr, &err);
-    QVERIFY(vrt);
-    GDALClose(vrt);
-    const auto dem = Dem::open(dir + "/mosaic.vrt");
+    const std::string vrt = writeTileMosaic(tempDir("dem_mosaic"), [](int ty, int tx, int, int) { return 100.0f * (ty * 4 + tx); });
+    const auto dem = Dem::open(vrt);
     QCOMPARE(dem->width(), 2400);
     const auto before = dem->stats().blocksRead;
     // A west-east trace along row 1000 (block row 3) sampled every post: 10 blocks, and the

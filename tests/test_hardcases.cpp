@@ -9,9 +9,6 @@
 
 #include <QTest>
 
-#include <gdal_priv.h>
-#include <gdal_utils.h>
-
 #include <cmath>
 #include <limits>
 
@@ -338,22 +335,9 @@ void TestHardCases::onlyBlocksUnderTheRaysAreRead()
 {
     // A 10 x 10-block mosaic (4 x 4 tiles); the radar 40 nmi south-west of a patch near the
     // north-east corner: the fan of rays crosses a diagonal band of blocks, not the whole mosaic.
-    const std::string dir = tempDir("hard_blocks");
-    std::vector<std::string> tiles;
-    const double step = 1.0 / 1200;
-    for (int ty = 0; ty < 4; ++ty)
-        for (int tx = 0; tx < 4; ++tx) {
-            const double gt[6] = {tx * 0.5, step, 0, 2.0 - ty * 0.5, 0, -step};
-            std::vector<float> v(600 * 600);
-            for (int i = 0; i < 600 * 600; ++i) v[i] = static_cast<float>(100 + (i % 600) * 0.1);
-            tiles.push_back(dir + "/t" + std::to_string(ty) + std::to_string(tx) + ".tif");
-            writeRaster(tiles.back(), 600, 600, gt, 4326, v);
-        }
-    std::vector<const char*> names;
-    for (auto& t : tiles) names.push_back(t.c_str());
-    int err = 0;
-    GDALClose(GDALBuildVRT((dir + "/m.vrt").c_str(), static_cast<int>(names.size()), nullptr, names.data(), nullptr, &err));
-    const auto scene = Scene::fromFiles(dir + "/m.vrt", {});
+    const std::string vrt =
+        writeTileMosaic(tempDir("hard_blocks"), [](int, int, int, int c) { return static_cast<float>(100 + c * 0.1); });
+    const auto scene = Scene::fromFiles(vrt, {});
     const LatLon c{1.75, 1.75};
     SnapshotPipeline pipe(scene);
     const Snapshot s = pipe.run(analyticRequest(c, 39, 45, 20000, 2.6, 256));
