@@ -2,6 +2,7 @@
 
 #include "Error.h"
 
+#include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
@@ -111,7 +112,22 @@ std::string gdalPathFor(const std::string& path)
 {
     if (path.rfind("/vsi", 0) == 0) return path;
     if (endsWith(path, ".gz")) return "/vsigzip/" + path;
-    if (endsWith(path, ".zip")) return "/vsizip/" + path;
+    if (endsWith(path, ".zip")) {
+        // GDAL needs the member's name: take the archive's only data file (SRTM tiles ship that
+        // way; GDAL's own .aux.xml side files do not count).
+        const std::string vsi = "/vsizip/" + path;
+        char** list = VSIReadDir(vsi.c_str());
+        std::string member;
+        int files = 0;
+        for (char** it = list; it && *it; ++it) {
+            const std::string name = *it;
+            if (endsWith(name, ".aux.xml") || endsWith(name, ".ovr")) continue;
+            member = name;
+            ++files;
+        }
+        CSLDestroy(list);
+        return files == 1 ? vsi + "/" + member : vsi;
+    }
     return path;
 }
 

@@ -29,7 +29,8 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
 /// OSM-style tag columns, "bgt" for Dutch BGT layers, "dfad" where FID/SMC fields exist.
 std::string guessMappingName(const std::string& path);
 
-/// GDAL path for a user path: adds /vsigzip/ for .gz files.
+/// GDAL path for a user path: /vsigzip/ for .gz files; /vsizip/ for .zip files, with the member
+/// named when the archive holds one file.
 std::string gdalPathFor(const std::string& path);
 
 } // namespace sarsnap::core

@@ -75,6 +75,9 @@ void TestCli::sceneInfoRealData()
         r = cli({"scene", "info", "/vsizip/" + dataDir_ + "/monaco/N43E007.hgt.zip/N43E007.hgt"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("SRTMHGT"));
+        r = cli({"scene", "info", dataDir_ + "/monaco/N43E007.hgt.zip"}); // the zip as a user names it
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("SRTMHGT"));
         r = cli({"scene", "info", dataDir_ + "/monaco/monaco.osm.gz"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("mapping 'osm'"));
