@@ -62,7 +62,7 @@ std::shared_ptr<Scene> Scene::loadManifest(const std::string& manifestPath)
     for (std::size_t i = 0; i < dems.size(); ++i) {
         const std::string p = resolve(base, dems[i]["path"].str());
         try {
-            s->dems_.push_back(Dem::open(p, s->terrain_.voids));
+            s->dems_.push_back(Dem::open(gdalPathFor(p), s->terrain_.voids));
         } catch (const InputError& e) {
             throw InputError(describe(manifestPath, dems[i]["path"].path(), e.what()));
         }
@@ -97,7 +97,7 @@ std::shared_ptr<Scene> Scene::loadManifest(const std::string& manifestPath)
             const JsonField l = lcs[i];
             try {
                 const auto mapping = LandCoverMapping::loadNamedOrFile(l["mapping"].str(), s->materials_);
-                s->landCovers_.push_back(LandCover::open(resolve(base, l["path"].str()), mapping));
+                s->landCovers_.push_back(LandCover::open(gdalPathFor(resolve(base, l["path"].str())), mapping));
             } catch (const InputError& e) {
                 throw InputError(describe(manifestPath, l.path(), e.what()));
             }
