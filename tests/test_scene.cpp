@@ -3,6 +3,7 @@
 #include "DefaultScene.h"
 #include "Error.h"
 #include "Scene.h"
+#include "Snapshot.h"
 #include "TestSupport.h"
 
 #include <QElapsedTimer>
@@ -45,6 +46,7 @@ private slots:
     void defaultSceneIsReusedFromCache();
     void manifestErrorsNameFileAndField();
     void bareDemScene();
+    void landCoverManifestDrivesMaterials();
 };
 
 void TestScene::defaultSceneIsDeterministicAndQuick()
@@ -132,6 +134,37 @@ void TestScene::bareDemScene()
     const auto& d = s->defaults();
     QVERIFY(std::abs(d.patchCenter.latDeg - 0.5) < 0.01);
     QVERIFY(d.ownship.altFt * 0.3048 > s->dems().front()->overviewMaxM());
+}
+
+void TestScene::landCoverManifestDrivesMaterials()
+{
+    SARSNAP_REQUIRE_DATA("mt_hood/lf_fbfm40_220_mt_hood_utm.tif");
+    const std::string dir = tempDir("scene_landcover");
+    std::ofstream(dir + "/hood.json") << R"({"name": "Mt Hood", "dems": [{"path": ")" << dataDir_.toStdString()
+                                      << R"(/mt_hood/lf_elev_220_mt_hood_utm.tif"}], "landCover": [{"path": ")"
+                                      << dataDir_.toStdString() << R"(/mt_hood/lf_fbfm40_220_mt_hood_utm.tif", "mapping": "landfire_fbfm40"}],
+        "terrain": {"seaRule": false},
+        "defaults": {"patch": {"lat": 45.3736, "lon": -121.6959, "scaleNmi": 2.6, "grid": 128},
+                     "ownship": {"lat": 45.45, "lon": -121.6959, "altFt": 20000, "headingDeg": 90}}})";
+    const auto s = Scene::loadManifest(dir + "/hood.json");
+    QCOMPARE(s->landCovers().size(), std::size_t(1));
+    SnapshotRequest r;
+    r.patch.center = s->defaults().patchCenter;
+    r.patch.scaleNmi = s->defaults().scaleNmi;
+    r.patch.grid = s->defaults().grid;
+    r.patch.ownship = s->defaults().ownship;
+    SnapshotPipeline pipe(s);
+    const Snapshot snap = pipe.run(r);
+    // The summit is snow, ice or barren; the flanks carry timber with a SAR height.
+    const std::string summit = s->materials().material(snap.planView->material.at<std::uint16_t>(64, 64)).name;
+    QVERIFY2(summit == "snow_ice" || summit == "barren", summit.c_str());
+    std::set<std::string> seen;
+    for (int row = 0; row < 128; row += 4)
+        for (int col = 0; col < 128; col += 4) seen.insert(s->materials().material(snap.planView->material.at<std::uint16_t>(row, col)).name);
+    QVERIFY2(seen.size() >= 3, qPrintable(QString::number(seen.size())));
+    double hmax = 0;
+    cv::minMaxLoc(snap.planView->height, nullptr, &hmax);
+    QVERIFY(hmax >= 20.0); // timber classes: 20 m canopy
 }
 
 QTEST_GUILESS_MAIN(TestScene)
