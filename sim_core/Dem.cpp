@@ -598,11 +598,4 @@ double DemWindow::bilinear(double col, double row, bool& fallback) const
     return w00 * values[i00] + w10 * values[i10] + w01 * values[i01] + w11 * values[i11];
 }
 
-float DemWindow::nearest(double col, double row) const
-{
-    const int ci = std::clamp(static_cast<int>(std::lround(col - col0)), 0, width - 1);
-    const int ri = std::clamp(static_cast<int>(std::lround(row - row0)), 0, height - 1);
-    return values[static_cast<std::size_t>(ri) * width + ci];
-}
-
 } // namespace sarsnap::core

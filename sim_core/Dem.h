@@ -169,7 +169,6 @@ struct DemWindow {
     /// Bilinear elevation at fractional post coordinates; `fallback` set when any post used is a
     /// fallback post or the point is off the raster.
     double bilinear(double col, double row, bool& fallback) const;
-    float nearest(double col, double row) const;
 };
 
 /// Reads posts [col0, col0 + width) x [row0, row0 + height) (clipped posts take the fallback).
