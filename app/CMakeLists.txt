@@ -23,8 +23,10 @@ target_sources(sarsnap_app PRIVATE
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h
   RequestModel.cpp RequestModel.h
+  SessionAutosave.cpp SessionAutosave.h
   Settings.h
   SnapshotController.cpp SnapshotController.h
+  Startup.cpp Startup.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h
@@ -34,7 +36,7 @@ target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
 qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sarsnap_de.ts
   RESOURCE_PREFIX /i18n
-  SOURCES MainWindow.cpp SnapshotController.cpp main.cpp RequestModel.cpp Labels.cpp FileDialogs.cpp
+  SOURCES MainWindow.cpp SnapshotController.cpp main.cpp SessionAutosave.cpp RequestModel.cpp Labels.cpp FileDialogs.cpp
     panels/HistoryModel.cpp panels/HistoryPanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
     ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp
     ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp

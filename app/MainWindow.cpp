@@ -14,6 +14,7 @@
 #include "SarView.h"
 #include "scene/Scene.h"
 #include "Settings.h"
+#include "SessionAutosave.h"
 #include "SnapshotController.h"
 
 #include <QAction>
@@ -127,6 +128,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     requestPanel_->basemapDimSlider()->setValue(s.value(settings::kBasemapDim, 25).toInt());
     rebuildRecentMenu();
     updateActions();
+    autosave_ = new SessionAutosave(this, SessionAutosave::defaultPath());
 }
 
 MainWindow::~MainWindow() { loader_.waitForFinished(); }
@@ -250,6 +252,7 @@ void MainWindow::onSceneLoaded()
     const LoadedScene r = loader_.result();
     if (!r.error.isEmpty()) {
         pendingSession_.reset();
+        pendingHistory_.clear();
         const QString msg = tr("Cannot open %1: %2").arg(sceneLabel(r.ref), r.error);
         emit sceneFailed(r.error);
         if (model_->hasScene()) {
@@ -281,7 +284,11 @@ void MainWindow::onSceneLoaded()
     // A new scene: what belonged to the old one goes (its image, its history).
     const QString pipelineError = controller_->setScene(r.scene);
     historyPanel_->clear();
-    sarPanel_->clear();
+    for (const auto& e : pendingHistory_) // a crashed session's history: requests, re-made on recall
+        for (const auto& v : e.variants)
+            historyPanel_->model()->addRestored(v.request, v.time, v.totalMs, v.sigma, v.centerRangeM, e.number);
+    pendingHistory_.clear();
+    sarPanel_->clear(restoredFrom_.isEmpty() ? QString() : tr("Session restored after an unexpected exit: request a snapshot (F5) or pick one from the history"));
     requestPanel_->mapView()->setScene(r.scene, r.map);
     core::SnapshotRequest req;
     if (pendingSession_) {
@@ -318,7 +325,20 @@ void MainWindow::onSceneLoaded()
     statusBar()->showMessage(tr("Scene %1: %2 features").arg(sceneName()).arg(r.scene->features().size()), 5000);
     QSettings().setValue(settings::kLastGoodScene, sceneRefToJson(r.ref));
     if (!isDefault(r.ref)) addRecent(r.ref);
+    if (!restoredFrom_.isEmpty()) {
+        statusBar()->showMessage(restoredFrom_, 15000);
+        restoredFrom_.clear();
+    }
     emit sceneLoaded();
+}
+
+void MainWindow::restoreSession(const AutosavedSession& session)
+{
+    pendingHistory_ = session.history;
+    restoredFrom_ = tr("Restored the session autosaved at %1 (the workstation did not exit cleanly)")
+                        .arg(session.written.toLocalTime().toString("yyyy-MM-dd HH:mm:ss"));
+    if (session.viewTab >= 0 && session.viewTab < views_->count()) views_->setCurrentIndex(session.viewTab);
+    openScene(session.request.scene, session.request);
 }
 
 void MainWindow::requestSnapshot()
@@ -356,14 +376,21 @@ void MainWindow::onSnapshot(std::shared_ptr<const core::Snapshot> snap)
     emit snapshotShown();
 }
 
-void MainWindow::recall(std::shared_ptr<const core::Snapshot> snap)
+void MainWindow::recall(int row, int variant)
 {
-    const HistoryModel::Place at = historyPanel_->model()->find(snap->request);
-    const QDateTime time = at.variant >= 0 ? historyPanel_->model()->variant(at.row, at.variant).time : QDateTime::currentDateTime();
-    sarPanel_->showSnapshot(snap, time, sceneName());
+    const HistoryModel::Variant& v = historyPanel_->model()->variant(row, variant);
     // The entry's request back into the panel and the map; the operator's gain stays.
-    core::SnapshotRequest r = snap->request;
+    core::SnapshotRequest r = v.request;
     r.params.gain = model_->request().params.gain;
+    if (!v.snapshot) {
+        // Let go to the memory budget (or restored after a crash): re-made, the same bytes.
+        model_->setRequest(r);
+        requestPanel_->mapView()->frameRequest();
+        statusBar()->showMessage(tr("Re-making history entry #%1…").arg(historyPanel_->model()->entry(row).number));
+        requestSnapshot();
+        return;
+    }
+    sarPanel_->showSnapshot(v.snapshot, v.time, sceneName());
     model_->setRequest(r);
     requestPanel_->mapView()->frameRequest();
     emit snapshotShown();
@@ -545,6 +572,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     s.setValue(settings::kBasemapDim, requestPanel_->basemapDimSlider()->value());
     s.setValue(settings::kLastRequest, QString::fromStdString(core::requestToJson(model_->request()).dump()));
     controller_->cancel();
+    autosave_->markClean();
     QMainWindow::closeEvent(e);
 }
 

@@ -11,6 +11,7 @@
 // The trainee view shows only what the aircraft's display would: the image, gain, zoom and a
 // range/azimuth cursor; every menu action that changes the request is disabled, and leaving it
 // asks for confirmation.
+#include "SessionAutosave.h"
 #include "sar/Snapshot.h"
 #include "sar/SnapshotRequest.h"
 
@@ -74,6 +75,10 @@ public:
     bool saveSession(const QString& path);
     bool loadSession(const QString& path);
     bool exportSnapshot(const QString& prefix);
+    /// Brings back a session a crash left (SessionAutosave::readCrashed): its scene, request,
+    /// history (as requests, re-made when recalled) and view.
+    void restoreSession(const AutosavedSession& session);
+    SessionAutosave* autosave() const { return autosave_; }
 
     /// Adds a panel as a tab beside the SAR display; returns its tab index.
     int addViewPanel(QWidget* panel, const QString& title);
@@ -111,7 +116,7 @@ private:
     void loadModes(const QString& path);
     void onSceneLoaded();
     void onSnapshot(std::shared_ptr<const core::Snapshot> snap);
-    void recall(std::shared_ptr<const core::Snapshot> snap);
+    void recall(int row, int variant);
     void setIdle();
     void addRecent(const core::SceneRef& ref);
     void rebuildRecentMenu();
@@ -129,6 +134,8 @@ private:
     QSplitter* split_ = nullptr;
     QFutureWatcher<LoadedScene> loader_;
     std::optional<core::SnapshotRequest> pendingSession_;
+    std::vector<AutosavedSession::HistoryEntry> pendingHistory_; ///< applied when the scene opens
+    QString restoredFrom_;
     QList<core::SceneRef> failedAtStart_; ///< refs tried while no scene is open
     QString startError_;                  ///< shown once the fallback scene is open
     QString modeError_;                   ///< the mode table could not be read: stands until restart
@@ -139,6 +146,7 @@ private:
     QAction *requestAct_ = nullptr, *cancelAct_ = nullptr, *traineeAct_ = nullptr, *historyAct_ = nullptr;
     QList<QAction*> instructorActions_; ///< every action the trainee view disables
     QTimer* progressTimer_ = nullptr;
+    SessionAutosave* autosave_ = nullptr;
 };
 
 } // namespace sarsnap::app

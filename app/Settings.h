@@ -16,5 +16,8 @@ inline const QString kLanguage = QStringLiteral("ui/language");          ///< ""
 /// "session", "export".
 inline const QString kDialogFolder = QStringLiteral("dialogs/folder/");
 inline constexpr int kMaxRecent = 8;
+/// Bytes of snapshot layers the history keeps (about 18 snapshots at 1024 x 1024); older
+/// variants keep their request and are re-made when recalled.
+inline constexpr double kHistoryBudgetBytes = 1024.0 * 1024.0 * 1024.0;
 
 } // namespace sarsnap::app::settings

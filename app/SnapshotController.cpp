@@ -20,9 +20,11 @@ SnapshotController::~SnapshotController()
 
 QString SnapshotController::setScene(std::shared_ptr<const core::Scene> scene)
 {
+    // Never waits for the running snapshot (that would block the GUI thread for as long as its
+    // current stage takes): it is cancelled, keeps its own reference to the old pipeline, and
+    // its result is dropped when it arrives because the scene generation has moved on.
     cancel();
-    watcher_.waitForFinished();
-    pending_.reset();
+    ++sceneGeneration_;
     pipeline_.reset();
     if (!scene) return {};
     try {
@@ -90,6 +92,7 @@ void SnapshotController::start(const core::SnapshotRequest& request)
     progress_.percent = 0;
     auto pipeline = pipeline_;
     const core::Progress* prog = &progress_;
+    runGeneration_ = sceneGeneration_;
     watcher_.setFuture(QtConcurrent::run([pipeline, request, prog] {
         Result r;
         try {
@@ -107,6 +110,16 @@ void SnapshotController::start(const core::SnapshotRequest& request)
 void SnapshotController::onDone()
 {
     const Result r = watcher_.result();
+    if (runGeneration_ != sceneGeneration_) {
+        // A run on a scene that has since been replaced: its result belongs to nothing shown.
+        emit cancelled();
+        if (pending_) {
+            const core::SnapshotRequest next = *pending_;
+            pending_.reset();
+            start(next);
+        }
+        return;
+    }
     if (pending_) {
         // A newer request superseded this one: whatever it produced is stale.
         const core::SnapshotRequest next = *pending_;

@@ -25,8 +25,10 @@ public:
     explicit SnapshotController(QObject* parent = nullptr);
     ~SnapshotController() override;
 
-    /// The scene to simulate (nullptr: none). Returns the error when no pipeline could be made
-    /// for it (the radar mode table unreadable), empty on success.
+    /// The scene to simulate (nullptr: none). Returns at once: a running snapshot of the old
+    /// scene is cancelled and its result dropped; a request made meanwhile starts when it has
+    /// stopped. Returns the error when no pipeline could be made for the scene (the radar mode
+    /// table unreadable), empty on success.
     QString setScene(std::shared_ptr<const core::Scene> scene);
     /// Starts `request` (cancelling a running one first).
     void request(const core::SnapshotRequest& request);
@@ -77,6 +79,8 @@ private:
     AtomicProgress progress_;
     std::optional<core::SnapshotRequest> pending_;
     int runs_ = 0;
+    int sceneGeneration_ = 0; ///< bumped by setScene
+    int runGeneration_ = 0;   ///< the generation the running snapshot belongs to
 };
 
 } // namespace sarsnap::app

@@ -1,37 +1,15 @@
-// sarsnap: the workstation. Opens the last scene (or the embedded default scene) unless a
-// manifest is given; --lang de|en overrides the system locale.
+// sarsnap: the workstation. What it opens at start: see Startup.h; --lang de|en overrides the
+// system locale.
 #include "MainWindow.h"
 #include "base/Memory.h"
-#include "sar/SnapshotRequest.h"
-#include "Settings.h"
+#include "panels/RequestPanel.h"
+#include "Startup.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
-#include <QSettings>
 #include <QTranslator>
-
-#include <nlohmann/json.hpp>
-
-namespace {
-
-/// The last session's scene and request from QSettings, if any and readable.
-std::optional<std::pair<sarsnap::core::SceneRef, sarsnap::core::SnapshotRequest>> lastSession()
-{
-    QSettings s;
-    const QString req = s.value(sarsnap::app::settings::kLastRequest).toString();
-    if (req.isEmpty()) return std::nullopt;
-    try {
-        const auto r = sarsnap::core::requestFromJson(nlohmann::json::parse(req.toStdString()), "settings");
-        if (r.scene.manifest.empty() && r.scene.dem.empty()) return std::nullopt;
-        return std::make_pair(r.scene, r);
-    } catch (const std::exception&) {
-        return std::nullopt; // stale settings never stop the workstation from starting
-    }
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -62,13 +40,7 @@ int main(int argc, char** argv)
 
     sarsnap::app::MainWindow w;
     w.show();
-    const QStringList pos = parser.positionalArguments();
-    if (!pos.isEmpty()) {
-        w.openScene(pos.first());
-    } else if (auto last = parser.isSet(fresh) ? std::nullopt : lastSession()) {
-        w.openScene(last->first, last->second);
-    } else {
-        w.openScene("default");
-    }
+    const QString autosaveError = sarsnap::app::startSession(w, parser.positionalArguments(), parser.isSet(fresh));
+    if (!autosaveError.isEmpty()) w.requestPanel()->showMessage(autosaveError, sarsnap::app::RequestPanel::MessageKind::Error);
     return app.exec();
 }

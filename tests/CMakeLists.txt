@@ -27,7 +27,7 @@ function(sarsnap_add_test name)
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
     TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+    ENVIRONMENT "QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 endfunction()
 
 sarsnap_add_test(test_dem SOURCES test_dem.cpp LABELS core)
@@ -63,3 +63,4 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
+sarsnap_add_test(test_session_restore SOURCES test_session_restore.cpp LIBS sarsnap_app LABELS app)

@@ -3,6 +3,8 @@
 #include "base/Units.h"
 #include "Labels.h"
 #include "RequestModel.h"
+#include "Settings.h"
+#include "SnapshotController.h"
 
 #include <QIcon>
 #include <QLocale>
@@ -13,6 +15,14 @@
 namespace sarsnap::app {
 
 namespace {
+/// Shown for a restored variant that has not been re-made yet.
+QImage placeholderThumbnail()
+{
+    QImage img(56, 56, QImage::Format_Grayscale8);
+    img.fill(96);
+    return img;
+}
+
 QImage thumbnailOf(const cv::Mat& image8)
 {
     const QImage img(image8.data, image8.cols, image8.rows, static_cast<int>(image8.step), QImage::Format_Grayscale8);
@@ -20,7 +30,7 @@ QImage thumbnailOf(const cv::Mat& image8)
 }
 } // namespace
 
-HistoryModel::HistoryModel(QObject* parent) : QAbstractListModel(parent) {}
+HistoryModel::HistoryModel(QObject* parent) : QAbstractListModel(parent), budgetBytes_(settings::kHistoryBudgetBytes) {}
 
 HistoryModel::Place HistoryModel::find(const core::SnapshotRequest& request) const
 {
@@ -38,28 +48,110 @@ HistoryModel::Place HistoryModel::add(std::shared_ptr<const core::Snapshot> snap
 {
     Place at = find(snapshot->request);
     if (at.row >= 0 && at.variant >= 0) {
+        // Identical request: nothing new, but a let-go variant gets its layers back.
+        Variant& v = entries_[static_cast<std::size_t>(at.row)].variants[static_cast<std::size_t>(at.variant)];
+        if (!v.snapshot) restoreLayers(at.row, at.variant, snapshot);
         setCurrentVariant(at.row, at.variant);
-        return at; // identical request: nothing new
+        return at;
     }
-    Variant v{snapshot, time, requestKey(snapshot->request)};
+    Variant v;
+    v.request = snapshot->request;
+    v.time = time;
+    v.key = requestKey(snapshot->request);
+    v.totalMs = snapshot->totalMs;
+    v.sigma = snapshot->sigma;
+    v.centerRangeM = snapshot->geometry->centerRangeM();
+    v.bytes = SnapshotController::estimate(snapshot->request).bytes;
+    v.thumbnail = thumbnailOf(snapshot->image);
+    v.snapshot = std::move(snapshot);
+    return insert(std::move(v), 0);
+}
+
+HistoryModel::Place HistoryModel::addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs,
+                                              double sigma, double centerRangeM, int number)
+{
+    Place at = find(request);
+    if (at.row >= 0 && at.variant >= 0) return at;
+    Variant v;
+    v.request = request;
+    v.time = time;
+    v.key = requestKey(request);
+    v.totalMs = totalMs;
+    v.sigma = sigma;
+    v.centerRangeM = centerRangeM;
+    return insert(std::move(v), number);
+}
+
+HistoryModel::Place HistoryModel::insert(Variant v, int number)
+{
+    Place at = find(v.request);
     if (at.row >= 0) {
         Entry& e = entries_[static_cast<std::size_t>(at.row)];
         e.variants.push_back(std::move(v));
         at.variant = static_cast<int>(e.variants.size()) - 1;
         at.added = true;
         setCurrentVariant(at.row, at.variant);
+        enforceBudget(at.row, at.variant);
         return at;
     }
     const int row = static_cast<int>(entries_.size());
     beginInsertRows({}, row, row);
     Entry e;
-    e.number = next_++;
-    e.geometry = geometryKey(snapshot->request);
-    e.thumbnail = thumbnailOf(snapshot->image);
+    e.number = number > 0 ? number : next_;
+    next_ = std::max(next_, e.number) + 1;
+    e.geometry = geometryKey(v.request);
+    e.thumbnail = v.thumbnail.isNull() ? placeholderThumbnail() : v.thumbnail;
     e.variants.push_back(std::move(v));
     entries_.push_back(std::move(e));
     endInsertRows();
+    touch(row, 0);
+    enforceBudget(row, 0);
     return {row, 0, true};
+}
+
+void HistoryModel::restoreLayers(int row, int v, std::shared_ptr<const core::Snapshot> snapshot)
+{
+    Variant& var = entries_.at(static_cast<std::size_t>(row)).variants.at(static_cast<std::size_t>(v));
+    var.bytes = SnapshotController::estimate(snapshot->request).bytes;
+    var.totalMs = snapshot->totalMs;
+    var.thumbnail = thumbnailOf(snapshot->image);
+    var.snapshot = std::move(snapshot);
+    setCurrentVariant(row, v);
+    enforceBudget(row, v);
+}
+
+void HistoryModel::setBudgetBytes(double bytes)
+{
+    budgetBytes_ = bytes;
+    enforceBudget(-1, -1);
+}
+
+double HistoryModel::heldBytes() const
+{
+    double sum = 0;
+    for (const Entry& e : entries_)
+        for (const Variant& v : e.variants)
+            if (v.snapshot) sum += v.bytes;
+    return sum;
+}
+
+void HistoryModel::touch(int row, int v) { entries_.at(static_cast<std::size_t>(row)).variants.at(static_cast<std::size_t>(v)).used = ++clock_; }
+
+void HistoryModel::enforceBudget(int keepRow, int keepVariant)
+{
+    // Least recently used first; the variant just added or shown always keeps its layers.
+    for (double held = heldBytes(); held > budgetBytes_;) {
+        Variant* oldest = nullptr;
+        for (std::size_t r = 0; r < entries_.size(); ++r)
+            for (std::size_t i = 0; i < entries_[r].variants.size(); ++i) {
+                Variant& v = entries_[r].variants[i];
+                if (!v.snapshot || (static_cast<int>(r) == keepRow && static_cast<int>(i) == keepVariant)) continue;
+                if (!oldest || v.used < oldest->used) oldest = &v;
+            }
+        if (!oldest) return;
+        held -= oldest->bytes;
+        oldest->snapshot.reset();
+    }
 }
 
 void HistoryModel::clear()
@@ -75,7 +167,9 @@ void HistoryModel::setCurrentVariant(int row, int v)
     Entry& e = entries_.at(static_cast<std::size_t>(row));
     if (v < 0 || v >= static_cast<int>(e.variants.size())) return;
     e.current = v;
-    e.thumbnail = thumbnailOf(e.variants[static_cast<std::size_t>(v)].snapshot->image);
+    const QImage& t = e.variants[static_cast<std::size_t>(v)].thumbnail;
+    e.thumbnail = t.isNull() ? placeholderThumbnail() : t;
+    touch(row, v);
     const QModelIndex i = index(row);
     emit dataChanged(i, i);
 }
@@ -85,9 +179,9 @@ int HistoryModel::rowCount(const QModelIndex& parent) const { return parent.isVa
 QString HistoryModel::variantLabel(int row, int v) const
 {
     const Variant& var = variant(row, v);
-    const core::SnapshotRequest& r = var.snapshot->request;
-    const QString sigma = r.params.noise.sigma < 0 ? tr("σ %1 (from mode)").arg(Labels::num(var.snapshot->sigma, 1))
-                                                   : tr("σ %1").arg(Labels::num(var.snapshot->sigma, 1));
+    const core::SnapshotRequest& r = var.request;
+    const QString sigma = r.params.noise.sigma < 0 ? tr("σ %1 (from mode)").arg(Labels::num(var.sigma, 1))
+                                                   : tr("σ %1").arg(Labels::num(var.sigma, 1));
     return tr("%1, %2, seed %3, %4")
         .arg(Labels::mode(r.mode), sigma)
         .arg(r.seed)
@@ -99,13 +193,13 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || index.row() >= static_cast<int>(entries_.size())) return {};
     const Entry& e = entries_[static_cast<std::size_t>(index.row())];
     const Variant& v = e.variants[static_cast<std::size_t>(e.current)];
-    const core::SnapshotRequest& r = v.snapshot->request;
+    const core::SnapshotRequest& r = v.request;
     switch (role) {
     case Qt::DisplayRole: {
         const QString time = e.variants.front().time.toString("HH:mm:ss");
         QString line2 = tr("%1 · %2 · %3").arg(Labels::nmi(r.patch.scaleNmi), Labels::feet(r.patch.ownship.altFt),
                                               tr("hdg %1").arg(Labels::degrees(r.patch.ownship.headingDeg, 0)));
-        QString line3 = tr("%1 at %2").arg(Labels::mode(r.mode), Labels::nmi(std::round(core::mToNmi(v.snapshot->geometry->centerRangeM()) * 10) / 10));
+        QString line3 = tr("%1 at %2").arg(Labels::mode(r.mode), Labels::nmi(std::round(core::mToNmi(v.centerRangeM) * 10) / 10));
         if (e.variants.size() > 1) line3 += tr(" · %n variants", nullptr, static_cast<int>(e.variants.size()));
         return tr("#%1 %2").arg(e.number).arg(time) + "\n" + line2 + "\n" + line3;
     }
@@ -115,7 +209,8 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const
                           .arg(Labels::num(r.patch.center.latDeg, 5), Labels::num(r.patch.center.lonDeg, 5))
                           .arg(r.patch.grid)
                           .arg(Labels::fidelity(r.fidelity))
-                          .arg(Labels::num(v.snapshot->totalMs, 0));
+                          .arg(Labels::num(v.totalMs, 0));
+        if (!v.snapshot) tip += "\n" + tr("Not held in memory: selecting it re-makes it (same image)");
         for (int i = 0; i < static_cast<int>(e.variants.size()); ++i) tip += "\n  " + variantLabel(index.row(), i);
         return tip;
     }

@@ -40,13 +40,13 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent), model_(new Histor
     connect(list_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& i) {
         if (!i.isValid()) return;
         rebuildVariants(i.row());
-        if (!selecting_) emit recallRequested(model_->variant(i.row(), model_->entry(i.row()).current).snapshot);
+        if (!selecting_) emit recallRequested(i.row(), model_->entry(i.row()).current);
     });
     connect(variants_, &QComboBox::currentIndexChanged, this, [this](int v) {
         const QModelIndex i = list_->currentIndex();
         if (selecting_ || !i.isValid() || v < 0) return;
         model_->setCurrentVariant(i.row(), v);
-        emit recallRequested(model_->variant(i.row(), v).snapshot);
+        emit recallRequested(i.row(), v);
     });
 }
 

@@ -28,7 +28,8 @@ public:
     void select(const core::SnapshotRequest& request);
 
 signals:
-    void recallRequested(std::shared_ptr<const sarsnap::core::Snapshot> snapshot);
+    /// Variant `variant` of entry `row` was selected (its snapshot may be null: see HistoryModel).
+    void recallRequested(int row, int variant);
 
 private:
     void selectRow(int row, int variant);

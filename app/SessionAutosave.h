@@ -1,0 +1,81 @@
+#pragma once
+// Crash-safe sessions: the workstation's session (scene, request, history metadata and what other
+// panels add, e.g. exercise progress) is written after every change to one JSON file, by
+// write-to-temp-and-rename (QSaveFile), so a crash or a kill at any moment leaves either the
+// previous or the new file, never half of one. A clean exit marks the file clean; at the next
+// start a file not marked clean is a crashed session, offered back by main.cpp.
+//
+// Cost: one small file (a few kB plus about 1 kB per history variant) per change, coalesced to
+// one write per event-loop turn however many changes arrive in it.
+#include "sar/SnapshotRequest.h"
+
+#include <QDateTime>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace sarsnap::app {
+
+class MainWindow;
+
+/// What a crashed session left: enough to bring the window back as it was.
+struct AutosavedSession {
+    core::SnapshotRequest request; ///< scene included
+    struct HistoryVariant {
+        core::SnapshotRequest request;
+        QDateTime time;
+        double totalMs = 0, sigma = 0, centerRangeM = 0;
+    };
+    struct HistoryEntry {
+        int number = 0;
+        std::vector<HistoryVariant> variants;
+    };
+    std::vector<HistoryEntry> history;
+    int viewTab = 0;
+    nlohmann::json extras = nlohmann::json::object(); ///< per-panel state, by panel name
+    QDateTime written;
+};
+
+class SessionAutosave : public QObject {
+    Q_OBJECT
+public:
+    /// Where the session is kept: $SARSNAP_AUTOSAVE, else <AppDataLocation>/autosave.json.
+    static QString defaultPath();
+    /// The session a crash left at `path`, if any (a clean file or none: nullopt). A file that
+    /// cannot be read is moved aside to `path`.corrupt and reported in `error`; it never stops
+    /// the workstation from starting.
+    static std::optional<AutosavedSession> readCrashed(const QString& path, QString* error = nullptr);
+
+    /// Watches `window` and writes after every change from now on.
+    SessionAutosave(MainWindow* window, const QString& path);
+
+    /// A panel's own state, kept under `key` (exercise answers in progress, say); saved with the
+    /// next write.
+    void setExtra(const std::string& key, nlohmann::json value);
+    /// Writes now with the clean-exit mark (closeEvent).
+    void markClean();
+    /// Writes now (normally coalesced by a zero timer).
+    bool writeNow(bool clean = false);
+    QString path() const { return path_; }
+    int writes() const { return writes_; }
+    QString lastError() const { return error_; }
+
+public slots:
+    void schedule();
+
+private:
+    nlohmann::json toJson(bool clean) const;
+    MainWindow* window_;
+    QString path_;
+    QTimer timer_;
+    nlohmann::json extras_ = nlohmann::json::object();
+    int writes_ = 0;
+    QString error_;
+};
+
+} // namespace sarsnap::app
