@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "BackgroundPriority.h"
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
 #include "FileDialogs.h"
@@ -131,7 +132,11 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     autosave_ = new SessionAutosave(this, SessionAutosave::defaultPath());
 }
 
-MainWindow::~MainWindow() { loader_.waitForFinished(); }
+MainWindow::~MainWindow()
+{
+    loader_.waitForFinished();
+    loaderPool_.waitForDone();
+}
 
 int MainWindow::addViewPanel(QWidget* panel, const QString& title) { return views_->addTab(panel, title); }
 
@@ -234,7 +239,8 @@ void MainWindow::openScene(const core::SceneRef& ref, std::optional<core::Snapsh
 {
     statusBar()->showMessage(tr("Loading %1…").arg(sceneLabel(ref)));
     pendingSession_ = std::move(request);
-    loader_.setFuture(QtConcurrent::run([ref] {
+    loader_.setFuture(QtConcurrent::run(&loaderPool_, [ref] {
+        lowerThisThreadPriority();
         LoadedScene r;
         r.ref = ref;
         try {

@@ -34,6 +34,7 @@ QString SessionAutosave::defaultPath()
 
 SessionAutosave::SessionAutosave(MainWindow* window, const QString& path) : QObject(window), window_(window), path_(path)
 {
+    writer_.setMaxThreadCount(1);
     timer_.setSingleShot(true);
     timer_.setInterval(0);
     connect(&timer_, &QTimer::timeout, this, [this] { writeNow(false); });
@@ -59,6 +60,7 @@ void SessionAutosave::markClean()
 {
     timer_.stop();
     writeNow(true);
+    flush();
 }
 
 nlohmann::json SessionAutosave::toJson(bool clean) const
@@ -88,24 +90,60 @@ nlohmann::json SessionAutosave::toJson(bool clean) const
     return j;
 }
 
-bool SessionAutosave::writeNow(bool clean)
+void SessionAutosave::writeNow(bool clean)
 {
     // Nothing worth keeping before a scene is open (and the crashed file must survive until the
     // restored scene has opened).
-    if (!window_->model()->hasScene()) return false;
-    const QFileInfo fi(path_);
-    QDir().mkpath(fi.absolutePath());
-    QSaveFile f(path_);
-    const std::string text = toJson(clean).dump(1);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-        !f.commit()) {
-        error_ = tr("Cannot autosave the session to %1: %2").arg(path_, f.errorString());
-        return false;
-    }
-    error_.clear();
-    ++writes_;
-    return true;
+    if (!window_->model()->hasScene()) return;
+    std::string text = toJson(clean).dump(1);
+    QMutexLocker lock(&mutex_);
+    const bool idle = !queued_;
+    queued_ = std::move(text);
+    if (idle) writer_.start([this] { writeQueued(); });
 }
+
+void SessionAutosave::writeQueued()
+{
+    for (;;) {
+        std::string text;
+        {
+            QMutexLocker lock(&mutex_);
+            if (!queued_) return;
+            text = *queued_;
+        }
+        QDir().mkpath(QFileInfo(path_).absolutePath());
+        QSaveFile f(path_);
+        const bool ok = f.open(QIODevice::WriteOnly) && f.write(text.data(), static_cast<qint64>(text.size())) == static_cast<qint64>(text.size()) &&
+                        f.commit();
+        QMutexLocker lock(&mutex_);
+        if (ok) {
+            ++writes_;
+            error_.clear();
+        } else {
+            error_ = tr("Cannot autosave the session to %1: %2").arg(path_, f.errorString());
+        }
+        if (*queued_ == text) {
+            queued_.reset(); // nothing newer arrived meanwhile
+            return;
+        }
+    }
+}
+
+void SessionAutosave::flush() { writer_.waitForDone(); }
+
+int SessionAutosave::writes() const
+{
+    QMutexLocker lock(&mutex_);
+    return writes_;
+}
+
+QString SessionAutosave::lastError() const
+{
+    QMutexLocker lock(&mutex_);
+    return error_;
+}
+
+SessionAutosave::~SessionAutosave() { writer_.waitForDone(); }
 
 std::optional<AutosavedSession> SessionAutosave::readCrashed(const QString& path, QString* error)
 {

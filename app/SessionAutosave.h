@@ -6,12 +6,19 @@
 // start a file not marked clean is a crashed session, offered back by main.cpp.
 //
 // Cost: one small file (a few kB plus about 1 kB per history variant) per change, coalesced to
-// one write per event-loop turn however many changes arrive in it.
+// one write per event-loop turn however many changes arrive in it. The JSON is made on the GUI
+// thread (well under a millisecond) and written on a thread of its own: QSaveFile's commit
+// syncs the file to disk, which on a busy disk takes tens of milliseconds (seen in
+// tests/test_soak_gui). While one write is under way the newest text waits; older ones are
+// dropped, so the file always ends at the latest state.
 #include "sar/SnapshotRequest.h"
 
 #include <QDateTime>
+#include <QFuture>
+#include <QMutex>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <QTimer>
 
 #include <nlohmann/json.hpp>
@@ -57,23 +64,32 @@ public:
     /// A panel's own state, kept under `key` (exercise answers in progress, say); saved with the
     /// next write.
     void setExtra(const std::string& key, nlohmann::json value);
-    /// Writes now with the clean-exit mark (closeEvent).
+    /// Writes now with the clean-exit mark and waits for it (closeEvent).
     void markClean();
-    /// Writes now (normally coalesced by a zero timer).
-    bool writeNow(bool clean = false);
+    /// Queues a write of the current state now (normally coalesced by a zero timer).
+    void writeNow(bool clean = false);
+    /// Waits until every queued write is on disk.
+    void flush();
     QString path() const { return path_; }
-    int writes() const { return writes_; }
-    QString lastError() const { return error_; }
+    /// Writes completed (for tests).
+    int writes() const;
+    QString lastError() const;
+
+    ~SessionAutosave() override;
 
 public slots:
     void schedule();
 
 private:
     nlohmann::json toJson(bool clean) const;
+    void writeQueued(); ///< on the writer thread
     MainWindow* window_;
     QString path_;
     QTimer timer_;
     nlohmann::json extras_ = nlohmann::json::object();
+    QThreadPool writer_; ///< one thread
+    mutable QMutex mutex_; ///< guards the three below
+    std::optional<std::string> queued_;
     int writes_ = 0;
     QString error_;
 };

@@ -1,5 +1,7 @@
 #include "SnapshotController.h"
 
+#include "BackgroundPriority.h"
+
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
@@ -9,6 +11,8 @@ namespace sarsnap::app {
 
 SnapshotController::SnapshotController(QObject* parent) : QObject(parent)
 {
+    // One run at a time, plus a cancelled one finishing on a scene that has gone.
+    pool_.setMaxThreadCount(2);
     connect(&watcher_, &QFutureWatcher<Result>::finished, this, &SnapshotController::onDone);
 }
 
@@ -16,6 +20,7 @@ SnapshotController::~SnapshotController()
 {
     progress_.cancel = true;
     watcher_.waitForFinished();
+    pool_.waitForDone();
 }
 
 QString SnapshotController::setScene(std::shared_ptr<const core::Scene> scene)
@@ -93,7 +98,9 @@ void SnapshotController::start(const core::SnapshotRequest& request)
     auto pipeline = pipeline_;
     const core::Progress* prog = &progress_;
     runGeneration_ = sceneGeneration_;
-    watcher_.setFuture(QtConcurrent::run([pipeline, request, prog] {
+    watcher_.setFuture(QtConcurrent::run(&pool_, [pipeline, request, prog] {
+        lowerThisThreadPriority();
+        lowerOpenCvWorkerPriority();
         Result r;
         try {
             r.snapshot = std::make_shared<const core::Snapshot>(pipeline->run(request, prog));

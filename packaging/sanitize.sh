@@ -32,9 +32,11 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # The random-request soak: 2,000 a scene under ASan (10,000 in all take longer than Qt Test's
   # five minutes a test function at the sanitizers' speed).
   export SARSNAP_SOAK_REQUESTS=2000
+  # The GUI soak: 200 cycles (1,000 at ASan's speed exceed CTest's ten minutes a test).
+  export SARSNAP_SOAK_CYCLES=200
   run_suite "$top/build-asan"
   echo "sanitize: ASan+UBSan suite clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
-  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS
+  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS SARSNAP_SOAK_CYCLES
 fi
 
 if [ "$what" = tsan ] || [ "$what" = all ]; then
@@ -42,14 +44,17 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
   cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-  cmake --build "$top/build-tsan" -j"$jobs" --target test_pipeline test_cancellation test_requestmodel test_mainwindow sarsnap-cli >/dev/null
+  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore sarsnap-cli >/dev/null
   built=$(date +%s)
   # OpenCV's parallel_for_ runs on TBB, which is not instrumented: TSan cannot see its
   # happens-before edges and reports every loop body. Under TSan the loops run on the calling
   # thread (OPENCV_FOR_THREADS_NUM=1); our own threads (the snapshot worker against the GUI
   # thread, cancellation and progress atomics, the scene loader) are what this run checks.
-  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10
+  # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
+  # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
+  # under TSan, so they are left to the ASan run.
+  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$sup/tsan.supp"
-  run_suite "$top/build-tsan" -R '^(test_pipeline|test_cancellation|test_requestmodel|test_mainwindow)$'
+  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi

@@ -64,3 +64,4 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
 sarsnap_add_test(test_session_restore SOURCES test_session_restore.cpp LIBS sarsnap_app LABELS app)
+sarsnap_add_test(test_soak_gui SOURCES test_soak_gui.cpp LIBS sarsnap_app LABELS app)

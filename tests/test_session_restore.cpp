@@ -69,6 +69,7 @@ int runWork()
     if (!snapshot(w)) return 3;
     hashes.push_back(imageHash(*w.currentSnapshot()).toStdString());
     QTest::qWait(50); // the coalesced write
+    w.autosave()->flush();
     const nlohmann::json ready{{"request", core::requestToJson(m->request())}, {"hashes", hashes}, {"writes", w.autosave()->writes()}};
     std::cout << "READY " << ready.dump() << std::endl;
     for (int i = 0;; ++i) {
