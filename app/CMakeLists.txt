@@ -19,7 +19,7 @@ target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJE
 # translation is compiled into it (qrc :/i18n/sarsnap_de.qm).
 add_library(sarsnap_app STATIC)
 target_sources(sarsnap_app PRIVATE
-  BackgroundPriority.cpp BackgroundPriority.h
+  BackgroundJobs.cpp BackgroundJobs.h
   FileDialogs.cpp FileDialogs.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h

@@ -1,6 +1,6 @@
 #include "MainWindow.h"
 
-#include "BackgroundPriority.h"
+#include "BackgroundJobs.h"
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
 #include "FileDialogs.h"
@@ -132,11 +132,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     autosave_ = new SessionAutosave(this, SessionAutosave::defaultPath());
 }
 
-MainWindow::~MainWindow()
-{
-    loader_.waitForFinished();
-    loaderPool_.waitForDone();
-}
+MainWindow::~MainWindow() { loader_.waitForFinished(); }
 
 int MainWindow::addViewPanel(QWidget* panel, const QString& title) { return views_->addTab(panel, title); }
 
@@ -239,8 +235,7 @@ void MainWindow::openScene(const core::SceneRef& ref, std::optional<core::Snapsh
 {
     statusBar()->showMessage(tr("Loading %1…").arg(sceneLabel(ref)));
     pendingSession_ = std::move(request);
-    loader_.setFuture(QtConcurrent::run(&loaderPool_, [ref] {
-        lowerThisThreadPriority();
+    loader_.setFuture(runInBackground([ref] {
         LoadedScene r;
         r.ref = ref;
         try {

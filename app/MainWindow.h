@@ -18,7 +18,6 @@
 #include <QFutureWatcher>
 #include <QList>
 #include <QMainWindow>
-#include <QThreadPool>
 
 #include <memory>
 #include <optional>
@@ -133,7 +132,6 @@ private:
     QDockWidget* historyDock_ = nullptr;
     QTabWidget* views_ = nullptr;
     QSplitter* split_ = nullptr;
-    QThreadPool loaderPool_; ///< not Qt's global pool (see SnapshotController::pool_)
     QFutureWatcher<LoadedScene> loader_;
     std::optional<core::SnapshotRequest> pendingSession_;
     std::vector<AutosavedSession::HistoryEntry> pendingHistory_; ///< applied when the scene opens

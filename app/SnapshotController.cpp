@@ -1,8 +1,7 @@
 #include "SnapshotController.h"
 
-#include "BackgroundPriority.h"
+#include "BackgroundJobs.h"
 
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +10,6 @@ namespace sarsnap::app {
 
 SnapshotController::SnapshotController(QObject* parent) : QObject(parent)
 {
-    // One run at a time, plus a cancelled one finishing on a scene that has gone.
-    pool_.setMaxThreadCount(2);
     connect(&watcher_, &QFutureWatcher<Result>::finished, this, &SnapshotController::onDone);
 }
 
@@ -20,7 +17,6 @@ SnapshotController::~SnapshotController()
 {
     progress_.cancel = true;
     watcher_.waitForFinished();
-    pool_.waitForDone();
 }
 
 QString SnapshotController::setScene(std::shared_ptr<const core::Scene> scene)
@@ -98,9 +94,7 @@ void SnapshotController::start(const core::SnapshotRequest& request)
     auto pipeline = pipeline_;
     const core::Progress* prog = &progress_;
     runGeneration_ = sceneGeneration_;
-    watcher_.setFuture(QtConcurrent::run(&pool_, [pipeline, request, prog] {
-        lowerThisThreadPriority();
-        lowerOpenCvWorkerPriority();
+    watcher_.setFuture(runInBackground([pipeline, request, prog] {
         Result r;
         try {
             r.snapshot = std::make_shared<const core::Snapshot>(pipeline->run(request, prog));

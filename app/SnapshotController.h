@@ -12,7 +12,6 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
 
 #include <atomic>
 #include <memory>
@@ -76,11 +75,6 @@ private:
     void onDone();
 
     std::shared_ptr<core::SnapshotPipeline> pipeline_;
-    /// Our own threads, never Qt's global pool: Qt 6.4 scales and converts large images (the
-    /// SAR display, the map) on the global pool from the GUI thread and waits for it, so a
-    /// snapshot running there held the GUI thread up to its end (measured: stalls of 0.4 to
-    /// 1.4 s in tests/test_soak_gui).
-    QThreadPool pool_;
     QFutureWatcher<Result> watcher_;
     AtomicProgress progress_;
     std::optional<core::SnapshotRequest> pending_;

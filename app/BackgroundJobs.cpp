@@ -1,4 +1,6 @@
-#include "BackgroundPriority.h"
+#include "BackgroundJobs.h"
+
+#include <QThread>
 
 #include <opencv2/core/utility.hpp>
 
@@ -14,6 +16,16 @@ namespace sarsnap::app {
 
 namespace {
 constexpr int kNice = 10;
+}
+
+QThreadPool* backgroundPool()
+{
+    static QThreadPool* pool = [] {
+        auto* p = new QThreadPool; // lives as long as the process, like Qt's global pool
+        p->setMaxThreadCount(QThread::idealThreadCount() + 2);
+        return p;
+    }();
+    return pool;
 }
 
 void lowerThisThreadPriority()

@@ -1,0 +1,39 @@
+#pragma once
+// Every background job of the workstation (snapshots, scene loads, coverage, sensor views, the
+// perspective mesh) goes through runInBackground(), for two reasons measured by
+// tests/test_soak_gui:
+// - Its own thread pool, never Qt's global one: Qt 6.4 scales and converts large images (the SAR
+//   display, the map) on the global pool from the GUI thread and waits for it, so a snapshot
+//   running there held the GUI thread up to its end (stalls of 0.4 to 1.4 s).
+// - Lower priority: the job threads and OpenCV's workers (TBB's on Debian) would otherwise
+//   compete with the GUI thread on equal terms for the two cores. They run at Linux per-thread
+//   nice 10, so the GUI thread's scheduler weight is about nine times theirs: the window answers
+//   at once and the simulation takes what is left, which is nearly everything.
+#include <QThreadPool>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <utility>
+
+namespace sarsnap::app {
+
+/// The pool the workstation's background jobs share (threads: the core count plus two, so a
+/// cancelled run finishing does not hold up the next).
+QThreadPool* backgroundPool();
+
+/// Lowers the calling thread's priority (once per thread).
+void lowerThisThreadPriority();
+
+/// Lowers OpenCV's worker threads (once per process).
+void lowerOpenCvWorkerPriority();
+
+/// QtConcurrent::run on backgroundPool() at the lower priority; returns its QFuture.
+template <class F> auto runInBackground(F&& f)
+{
+    return QtConcurrent::run(backgroundPool(), [f = std::forward<F>(f)]() mutable {
+        lowerThisThreadPriority();
+        lowerOpenCvWorkerPriority();
+        return f();
+    });
+}
+
+} // namespace sarsnap::app
