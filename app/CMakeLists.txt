@@ -1,6 +1,7 @@
 # sarsnap-cli: command line tool on sarsnap_core only (no Qt), for batch runs and benchmarks.
 add_executable(sarsnap-cli)
 target_sources(sarsnap-cli PRIVATE
+  cli/BatchCommand.cpp
   cli/BenchCommand.cpp
   cli/CliArgs.cpp
   cli/CliMain.cpp

@@ -20,6 +20,8 @@ packages=(
   clang libclang-rt-14-dev
   # benchmarks: Google Benchmark micro-benchmarks (tests/microbench.cpp)
   libbenchmark-dev
+  # batch runs: a real single-node Slurm job array in tests/slurm/slurm_array.sh
+  slurm-wlm munge
 )
 
 missing=()

@@ -1,6 +1,6 @@
 # sarsnap_core: the simulation library. No Qt, no VTK (README "Architecture"). One target, in
 # folders by layer; a folder includes only itself and the folders below it
-# (base < scene < patch < sar < output), checked by tests/layering/check_layering.sh.
+# (base < scene < patch < sar < output < batch), checked by tests/layering/check_layering.sh.
 # Includes name the folder: #include "scene/Dem.h".
 add_library(sarsnap_core STATIC)
 add_subdirectory(base)
@@ -8,6 +8,7 @@ add_subdirectory(scene)
 add_subdirectory(patch)
 add_subdirectory(sar)
 add_subdirectory(output)
+add_subdirectory(batch)
 target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sarsnap_core PRIVATE
   SARSNAP_SOURCE_RESOURCES="${SARSNAP_SOURCE_RESOURCES}"

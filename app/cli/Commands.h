@@ -11,5 +11,7 @@ int patchCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
+int batchCommand(const std::vector<std::string>& args);
+int batchReportCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli
