@@ -63,3 +63,5 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
+sarsnap_add_test(test_batch SOURCES test_batch.cpp LABELS cli)
+target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
