@@ -65,3 +65,9 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 add_subdirectory(fuzz)
 sarsnap_add_test(test_batch SOURCES test_batch.cpp LABELS cli)
 target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A real single-node Slurm (slurm-wlm + munge, started by the script on localhost): a job array
+# over a 200-job file, byte-identical to one process, and a killed task resumed. Skips (77) where
+# Slurm cannot start.
+add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:sarsnap-cli>)
+set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77
+  ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
