@@ -10,6 +10,8 @@
 set -uo pipefail
 cli=$(realpath "${1:?usage: slurm_array.sh SARSNAP_CLI}")
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+t0=$SECONDS
+log() { echo "[$((SECONDS - t0)) s] $*"; }
 skip() { echo "SKIP: $*"; exit 77; }
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -34,7 +36,7 @@ cleanup() {
   if [ $rc -ne 0 ] && [ $rc -ne 77 ]; then
     for f in slurmctld.log slurmd.log munged.log; do [ -f "$T/$f" ] && { echo "--- $f (tail)"; tail -n 15 "$T/$f"; }; done
   fi
-  rm -rf "$T"
+  [ -n "${KEEP_SLURM_TMP:-}" ] && echo "kept $T" || rm -rf "$T"
   exit $rc
 }
 trap cleanup EXIT
@@ -87,13 +89,16 @@ SchedulerType=sched/builtin
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
+# Four CPUs declared on any machine, so the 4 tasks run at once (config_overrides: trust this
+# file, not the hardware); sarsnap runs them with one thread each.
+SlurmdParameters=config_overrides
 ReturnToService=2
 SlurmctldTimeout=30
 SlurmdTimeout=30
 InactiveLimit=0
 KillWait=2
 MinJobAge=300
-NodeName=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=1 State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=4 RealMemory=1 State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$T/slurm.conf"
@@ -109,7 +114,7 @@ for _ in $(seq 150); do
   sleep 0.2
 done
 [ $up -eq 1 ] || skip "Slurm did not come up on localhost: $(tail -n 3 "$T/slurmctld.out" "$T/slurmd.out" "$T/slurmctld.log" "$T/slurmd.log" 2>/dev/null | tr '\n' ' ')"
-echo "slurm: slurmctld :$ctl_port, slurmd :$d_port, node $host up"
+log "slurm: slurmctld :$ctl_port, slurmd :$d_port, node $host up"
 
 # 200 jobs on the default scene at grid 128, each different (centre, scale, seed).
 python3 - "$T/jobs.jsonl" <<'EOF'
@@ -122,6 +127,7 @@ EOF
 
 # The reference: the same file in one process, no Slurm.
 "$cli" batch "$T/jobs.jsonl" --out "$T/single" --quiet >"$T/single.log" 2>&1 || fail "single-process run: $(cat "$T/single.log")"
+log "single process: $(tail -n 1 "$T/single.log")"
 
 # Compares a batch folder with the single-process one: PNG and GeoTIFF bytes, and the JSON
 # summaries without their timings (milliseconds differ run to run).
@@ -182,30 +188,45 @@ wait_idle() { # JOBID: until no task of it is pending or running
 mkdir -p "$T/logs1"
 job=$(submit "$T/array" "$T/logs1") || fail "sbatch refused the array"
 wait_idle "$job"
+log "array finished"
 check_array "$T/array" "$T/logs1" || fail "array run: $(tail -n 5 "$T"/logs1/*.log)"
 same_as_single "$T/array" || fail "array outputs"
-echo "array of 4 tasks: 200 jobs done once each, outputs identical to the single-process run"
+log "array of 4 tasks: 200 jobs done once each, outputs identical to the single-process run"
 
-# 2. Kill task 1 (shard 1/4) with SIGKILL after it finished a few jobs, then resubmit.
-mkdir -p "$T/logs2" "$T/logs3"
-job=$(submit "$T/resume" "$T/logs2") || fail "sbatch refused the array"
-shard1() { n=0; for i in $(seq 1 4 199); do [ -f "$T/resume/j$(printf %03d "$i")/done.json" ] && n=$((n + 1)); done; echo $n; }
+# 2. Kill task 1 (shard 1/4) with SIGKILL after it finished a few jobs, then resubmit. Polled
+# without forking (a fork costs milliseconds in a sandbox); tried again in a fresh folder if the
+# task was too quick to catch.
+mkdir -p "$T/logs3"
+shard1_files=()
+for i in $(seq 1 4 199); do shard1_files+=("j$(printf %03d "$i")/done.json"); done
+shard1() { n=0; for f in "${shard1_files[@]}"; do [ -f "$T/resume/$f" ] && n=$((n + 1)); done; }
 killed=0
-for _ in $(seq 2400); do
-  n=$(shard1)
-  if [ "$n" -ge 2 ]; then
-    if [ "$n" -lt 50 ]; then scancel --signal=KILL --full "${job}_1" && killed=$n; fi
-    break
-  fi
-  sleep 0.05
+for attempt in 1 2 3; do
+  rm -rf "$T/resume" "$T/logs2"; mkdir -p "$T/logs2"
+  job=$(submit "$T/resume" "$T/logs2") || fail "sbatch refused the array"
+  for _ in $(seq 6000); do
+    shard1
+    if [ "$n" -ge 2 ]; then
+      # SIGKILL the task's sarsnap-cli by the pid its done-records name (at once, as preemption
+      # or a node loss would), then let Slurm finish the task off.
+      pid=$(sed -n 's/^ *"pid": *\([0-9]*\).*/\1/p' "$T/resume/j001/done.json")
+      if [ "$n" -lt 50 ] && kill -9 "$pid" 2>/dev/null; then killed=$n; fi
+      scancel --full "${job}_1" 2>/dev/null
+      break
+    fi
+    sleep 0.02
+  done
+  wait_idle "$job"
+  shard1
+  [ "$killed" -gt 0 ] && [ "$n" -lt 50 ] && break
+  log "attempt $attempt: task 1 finished its 50 jobs before the kill; again"
+  killed=0
 done
-wait_idle "$job"
-[ "$killed" -gt 0 ] || fail "task 1 finished all its 50 jobs before it could be killed (or none in 120 s)"
+[ "$killed" -gt 0 ] || fail "task 1 could not be killed mid-run in 3 attempts"
 before=$(cd "$T/resume" && for f in */done.json; do echo "$f $(md5sum <"$f")"; done)
 nbefore=$(echo "$before" | grep -c done.json)
-s1=$(shard1)
-[ "$s1" -lt 50 ] || fail "task 1 was not stopped mid-run ($s1 of 50 jobs done)"
-echo "task 1 killed after $killed of its 50 jobs ($s1 recorded); $nbefore of 200 done before resubmitting"
+s1=$n
+log "task 1 killed after $killed of its 50 jobs ($s1 recorded); $nbefore of 200 done before resubmitting"
 job=$(submit "$T/resume" "$T/logs3") || fail "sbatch refused the resubmission"
 wait_idle "$job"
 after=$(cd "$T/resume" && for f in */done.json; do echo "$f $(md5sum <"$f")"; done)
@@ -221,5 +242,5 @@ assert len(recs) == 200 and all(r["ok"] for r in recs), "%d records" % len(recs)
 EOF
 same_as_single "$T/resume" || fail "resumed outputs"
 "$cli" batch-report "$T/resume" --csv "$T/report.csv" || fail "batch-report"
-echo "resubmitted: $ran jobs run, $skipped finished ones skipped, none redone; outputs identical"
+log "resubmitted: $ran jobs run, $skipped finished ones skipped, none redone; outputs identical"
 echo "PASS"
