@@ -106,6 +106,7 @@ private slots:
     void generatorOrderIsTheDocumentedProduct();
     void generatorRefusesBadSpecs();
     void localityOrderKeepsShards();
+    void runsInTerrainOrderWithinItsShard();
     void batchMatchesSeparateSnapshots();
     void rerunSkipsDoneAndRedoesHalfWritten();
     void killedRunResumes();
@@ -312,6 +313,38 @@ void TestBatch::localityOrderKeepsShards()
         }
         if (p > 0 && keys[order[p - 1]].scene.empty()) QVERIFY(k.scene.empty()); // unresolved ones last
     }
+}
+
+void TestBatch::runsInTerrainOrderWithinItsShard()
+{
+    // Lines alternate between two patches 60 km apart; shard 1/2 runs only its own (odd) lines,
+    // all of the southern patch's before the northern one's (the done-records' start times).
+    const QString dir = QString::fromStdString(tempDir("batch_locality"));
+    const QString jobs = dir + "/jobs.jsonl", out = dir + "/out";
+    QByteArray t;
+    for (int i = 0; i < 12; ++i) {
+        const double lat = (i % 2 == (i / 2) % 2) ? 47.05 : 47.55, lon = -40.0 + 0.01 * (i % 3);
+        t += QString(R"({"id": "p%1", "scene": "default", "patch": {"lat": %2, "lon": %3, "grid": 128, "scaleNmi": 1.3},)"
+                     R"( "ownship": {"lat": %4, "lon": %3, "altFt": 9000, "headingDeg": 90}})")
+                 .arg(i, 2, 10, QChar('0')).arg(lat, 0, 'f', 3).arg(lon, 0, 'f', 3).arg(lat - 0.2, 0, 'f', 3).toUtf8() + "\n";
+    }
+    writeText(jobs, t);
+    const Run r = cli({"batch", jobs, "--out", out, "--shard", "1/2"});
+    QCOMPARE(r.code, 0);
+    std::vector<std::pair<double, DoneRecord>> started;
+    for (const auto& [id, bytes] : records(out)) {
+        const auto rec = readDoneRecord((out + "/" + id + "/done.json").toStdString());
+        QVERIFY(rec && rec->ok);
+        QCOMPARE(rec->index % 2, std::size_t(1));
+        QCOMPARE(QString::fromStdString(rec->shard), QString("1/2"));
+        started.emplace_back(rec->startedUnix, *rec);
+    }
+    QCOMPARE(int(started.size()), 6);
+    std::sort(started.begin(), started.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    QStringList order;
+    for (const auto& [when, rec] : started) order << QString::fromStdString(rec.id);
+    // Odd lines: p01 (47.55), p03 (47.05), p05 (47.55), p07 (47.05), p09 (47.55), p11 (47.05).
+    QCOMPARE(order, QStringList({"p03", "p07", "p11", "p01", "p05", "p09"}));
 }
 
 void TestBatch::batchMatchesSeparateSnapshots()
