@@ -107,6 +107,7 @@ private slots:
     void generatorRefusesBadSpecs();
     void localityOrderKeepsShards();
     void runsInTerrainOrderWithinItsShard();
+    void vrtMosaicScene();
     void batchMatchesSeparateSnapshots();
     void rerunSkipsDoneAndRedoesHalfWritten();
     void killedRunResumes();
@@ -345,6 +346,35 @@ void TestBatch::runsInTerrainOrderWithinItsShard()
     for (const auto& [when, rec] : started) order << QString::fromStdString(rec.id);
     // Odd lines: p01 (47.55), p03 (47.05), p05 (47.55), p07 (47.05), p09 (47.55), p11 (47.05).
     QCOMPARE(order, QStringList({"p03", "p07", "p11", "p01", "p05", "p09"}));
+}
+
+void TestBatch::vrtMosaicScene()
+{
+    // The terrain as a GDAL VRT of 16 GeoTIFF tiles, named relative to the job file: one scene
+    // load for jobs in four tiles, no fallback elevation, and the run in terrain order.
+    const QString dir = QString::fromStdString(tempDir("batch_vrt"));
+    writeTileMosaic(dir.toStdString(), [](int ty, int tx, int r, int c) { return float(40 + 7 * (ty * 4 + tx) + 0.05 * (r + c)); });
+    QByteArray t;
+    const double centres[4][2] = {{1.5, 1.5}, {0.5, 0.5}, {1.5, 0.5}, {0.5, 1.5}};
+    for (int i = 0; i < 4; ++i)
+        t += QString(R"({"id": "v%1", "scene": {"dem": "mosaic.vrt"}, "patch": {"lat": %2, "lon": %3, "grid": 128, "scaleNmi": 1.3},)"
+                     R"( "ownship": {"lat": %4, "lon": %3, "altFt": 9000, "headingDeg": 90}})")
+                 .arg(i).arg(centres[i][0]).arg(centres[i][1]).arg(centres[i][0] - 0.15).toUtf8() + "\n";
+    writeText(dir + "/jobs.jsonl", t);
+    const Run r = cli({"batch", dir + "/jobs.jsonl", "--out", dir + "/out"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("4 done") && r.out.contains("1 scene load;"), qPrintable(r.out + r.err));
+    std::vector<std::pair<double, QString>> started;
+    for (int i = 0; i < 4; ++i) {
+        const auto rec = readDoneRecord((dir + QString("/out/v%1/done.json").arg(i)).toStdString());
+        QVERIFY(rec && rec->ok);
+        QCOMPARE(rec->fallbackFraction, 0.0);
+        started.emplace_back(rec->startedUnix, QString::fromStdString(rec->id));
+    }
+    std::sort(started.begin(), started.end());
+    QStringList order;
+    for (const auto& [when, id] : started) order << id;
+    QCOMPARE(order, QStringList({"v1", "v3", "v2", "v0"})); // south row west to east, then the north row
 }
 
 void TestBatch::batchMatchesSeparateSnapshots()
