@@ -5,6 +5,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliArgs.cpp
   cli/CliMain.cpp
   cli/CliRequest.cpp
+  cli/CoverageCommand.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SnapshotCommand.cpp

@@ -60,6 +60,7 @@ sarsnap_add_test(test_request_validation SOURCES test_request_validation.cpp LAB
 sarsnap_add_test(test_cancellation SOURCES test_cancellation.cpp LABELS core)
 sarsnap_add_test(test_support SOURCES test_support.cpp LABELS core)
 sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS core)
+sarsnap_add_test(test_coverage SOURCES test_coverage.cpp LABELS core)
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)

@@ -1,5 +1,7 @@
 # patch/: what every sensor shares: patch geometry, sampling, the plan view, the visibility engine (shadows).
 target_sources(sarsnap_core PRIVATE
+  Coverage.cpp
+  Coverage.h
   PatchGeometry.cpp
   PatchGeometry.h
   PatchParams.h

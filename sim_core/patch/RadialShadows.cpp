@@ -46,8 +46,9 @@ bool enterSquare(double ox, double oy, double ux, double uy, double h, double& t
 } // namespace
 
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
-                                 const Progress* progress, double fromPercent, double toPercent)
+                                 const Progress* progress, double fromPercent, double toPercent, const RadialOptions& options)
 {
+    const double maxDistanceM = options.maxDistanceM;
     const int N = g.grid();
     const double pix = g.pixelSizeM(), half = g.sideM() / 2;
     const double ox = g.radarX(), oy = g.radarY(), A = g.radarAltM();
@@ -70,6 +71,7 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             amax = std::max(amax, a);
         }
     if (inside) { amin = -kPi; amax = kPi; }
+    if (maxDistanceM > 0) dmax = std::min(dmax, maxDistanceM);
     const double spacing = below ? pix / (half - oy) : pix / dmax; // one pixel at the far edge or corner
     const int rays = std::max(2, static_cast<int>(std::ceil((amax - amin) / spacing)) + 1);
     const double step = (amax - amin) / (rays - 1);
@@ -107,10 +109,12 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
     const double demStep = dem.postSpacingM() / p.raySamplesPerPost; // 0.1..8, checked by validateRequest
     // Inside the patch: half-pixel steps (or half-post, on a DEM finer than the pixels), and
     // finer again with raySamplesPerPost > 1 (the reference).
-    const double inStep = std::min(pix, dem.postSpacingM()) * 0.5 / std::max(1.0, p.raySamplesPerPost);
+    const double inStep = options.surfaceStepM > 0 ? options.surfaceStepM
+                                                   : std::min(pix, dem.postSpacingM()) * 0.5 / std::max(1.0, p.raySamplesPerPost);
     RadialShadowResult res;
     res.rays = rays;
     res.mask.create(N, N, CV_8U);
+    if (maxDistanceM > 0) res.mask.setTo(0);
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);
 
@@ -146,6 +150,7 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             for (int q = b; q < e; ++q) {
                 const int i = order[q];
                 const double dp = distOf[i];
+                if (maxDistanceM > 0 && dp > maxDistanceM) break; // the bin is sorted by distance
                 // Advance the horizon up to (not including) the pixel's own neighbourhood.
                 for (; d < dp - 0.5 * inStep; d += inStep) {
                     double rr = 0, cc = 0;

@@ -26,7 +26,16 @@ struct RadialShadowResult {
 /// `surface` is the intrapatch terrain + feature height on the patch grid (CV_32F, metres).
 /// Cancellable per ray: with `progress`, rays report fromPercent..toPercent and the sweep throws
 /// Cancelled soon after a stop is asked for.
+struct RadialOptions {
+    /// > 0 (coverage maps): pixels farther than this from the radar are not judged (they stay 0),
+    /// rays stop there and are spaced one pixel apart at this distance.
+    double maxDistanceM = 0;
+    /// > 0: step along the rays inside the patch (default: half a pixel or half a post, whichever
+    /// is finer); a coverage grid coarser than the DEM steps at half a cell.
+    double surfaceStepM = 0;
+};
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
-                                 const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100);
+                                 const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100,
+                                 const RadialOptions& options = {});
 
 } // namespace sarsnap::core
