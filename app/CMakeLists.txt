@@ -6,6 +6,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliMain.cpp
   cli/CliRequest.cpp
   cli/CoverageCommand.cpp
+  cli/ExerciseCommand.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SnapshotCommand.cpp
@@ -20,6 +21,7 @@ target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJE
 # translation is compiled into it (qrc :/i18n/sarsnap_de.qm).
 add_library(sarsnap_app STATIC)
 target_sources(sarsnap_app PRIVATE
+  CoverageController.cpp CoverageController.h
   FileDialogs.cpp FileDialogs.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h

@@ -2,6 +2,7 @@
 
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
+#include "CoverageController.h"
 #include "FileDialogs.h"
 #include "Labels.h"
 #include "MapView.h"
@@ -60,6 +61,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     controller_ = new SnapshotController(this);
 
     requestPanel_ = new RequestPanel(model_, this);
+    new CoverageController(model_, requestPanel_, this); // coverage overlay and shadow prediction (issue 15)
     sarPanel_ = new SarPanel(model_, this);
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);

@@ -8,6 +8,7 @@ add_subdirectory(scene)
 add_subdirectory(patch)
 add_subdirectory(sar)
 add_subdirectory(output)
+add_subdirectory(exercise)
 target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sarsnap_core PRIVATE
   SARSNAP_SOURCE_RESOURCES="${SARSNAP_SOURCE_RESOURCES}"

@@ -1,6 +1,7 @@
 # sarsnap_widgets: reusable Qt widgets on top of sarsnap_core.
 add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
+  CoverageOverlay.cpp CoverageOverlay.h MapLayer.h
   GainHistogram.cpp GainHistogram.h
   MapPainter.cpp MapPainter.h
   MapView.cpp MapView.h

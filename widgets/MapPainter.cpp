@@ -1,5 +1,7 @@
 #include "MapPainter.h"
 
+#include "MapLayer.h"
+
 #include "base/Units.h"
 
 #include <QCoreApplication>
@@ -161,6 +163,12 @@ QRectF MapPainter::ringLabelRect(const MapViewport& v, double nmi, const QFont& 
     return clearOffScreen ? *clearOffScreen : *first;
 }
 
+void MapPainter::setLayer(int slot, std::shared_ptr<const MapLayer> layer)
+{
+    if (layer) layers_[slot] = std::move(layer);
+    else layers_.erase(slot);
+}
+
 void MapPainter::paint(QPainter& p, const MapViewport& v) const
 {
     const QRectF all(QPointF(0, 0), QSizeF(v.size));
@@ -174,6 +182,7 @@ void MapPainter::paint(QPainter& p, const MapViewport& v) const
         p.drawImage(QRectF(tl, br), basemap_);
         if (dim_ > 0) p.fillRect(QRectF(tl, br).intersected(all), QColor(0, 0, 0, static_cast<int>(255 * dim_)));
     }
+    for (const auto& [slot, layer] : layers_) layer->paint(p, v);
     QFont f = p.font();
     f.setBold(true);
     p.setFont(f);

@@ -16,11 +16,17 @@
 #include <QSize>
 
 #include <array>
+#include <map>
+#include <memory>
 
 class QFont;
 class QPainter;
 
 namespace sarsnap::ui {
+
+class MapLayer;
+/// Map layer slots (MapPainter::setLayer), drawn in this order.
+inline constexpr int kCoverageLayer = 10, kExerciseLayer = 20;
 
 struct MapViewport {
     double lat0 = 0, lon0 = 0; ///< projection origin, degrees
@@ -48,6 +54,9 @@ public:
     void setRequest(const core::PatchRequest& request, double maxRangeNmi);
     const core::PatchRequest& request() const { return request_; }
     void setShowRequest(bool on) { showRequest_ = on; }
+    /// Layers drawn over the (dimmed) basemap and under the symbols, by slot in increasing order
+    /// (kCoverageLayer, kExerciseLayer); nullptr removes the slot's layer.
+    void setLayer(int slot, std::shared_ptr<const MapLayer> layer);
 
     void paint(QPainter& p, const MapViewport& v) const;
 
@@ -70,6 +79,7 @@ private:
     core::PatchRequest request_;
     double maxRangeNmi_ = 40;
     bool showRequest_ = false;
+    std::map<int, std::shared_ptr<const MapLayer>> layers_;
 };
 
 } // namespace sarsnap::ui

@@ -102,6 +102,12 @@ void MapView::setRequest(const core::PatchRequest& request, double maxRangeNmi)
     update();
 }
 
+void MapView::setLayer(int slot, std::shared_ptr<const MapLayer> layer)
+{
+    painter_.setLayer(slot, std::move(layer));
+    update();
+}
+
 void MapView::setBasemapDim(double dim)
 {
     painter_.setBasemapDim(dim);

@@ -38,6 +38,8 @@ public:
     /// Basemap dimming under the symbols, 0..0.9.
     void setBasemapDim(double dim);
     double basemapDim() const { return painter_.basemapDim(); }
+    /// A layer over the basemap, under the symbols (MapPainter::setLayer); repaints.
+    void setLayer(int slot, std::shared_ptr<const MapLayer> layer);
     /// The current view as a value (what MapPainter paints) and the painter itself.
     MapViewport viewport() const;
     const MapPainter& painter() const { return painter_; }

@@ -23,7 +23,8 @@ const char* kUsage =
     "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
     "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
     "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
-    "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n";
+    "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
+    "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n";
 
 } // namespace
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv)
         if (cmd == "validate") return sarsnap::cli::validateCommand(args);
         if (cmd == "bench") return sarsnap::cli::benchCommand(args);
         if (cmd == "coverage") return sarsnap::cli::coverageCommand(args);
+        if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

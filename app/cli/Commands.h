@@ -12,5 +12,6 @@ int snapshotCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
 int coverageCommand(const std::vector<std::string>& args);
+int exerciseCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli

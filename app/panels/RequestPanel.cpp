@@ -155,6 +155,8 @@ RequestPanel::RequestPanel(RequestModel* model, QWidget* parent) : QWidget(paren
     buttons->addWidget(cancelButton_);
     buttons->addWidget(progress_, 1);
     col->addLayout(buttons);
+    beside_ = new QHBoxLayout;
+    col->addLayout(beside_);
 
     connect(requestButton_, &QPushButton::clicked, this, &RequestPanel::requestClicked);
     connect(cancelButton_, &QPushButton::clicked, this, &RequestPanel::cancelClicked);
@@ -295,6 +297,11 @@ void RequestPanel::sync()
     estimate_->setText(tr("Estimate on this workstation: about %1, %2 of layers").arg(time, mem));
     estimate_->setStyleSheet(e.ms > 3000 ? "color: #b06000; font-weight: bold;" : "");
     estimate_->setToolTip(tr("From the README's bench (default scene, 20 nmi, two cores); a heavy request can be cancelled (Esc)"));
+}
+
+void RequestPanel::addBesideRequest(QWidget* w)
+{
+    beside_->addWidget(w, beside_->count() == 0 ? 0 : 1);
 }
 
 } // namespace sarsnap::app

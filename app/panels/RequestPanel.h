@@ -10,6 +10,7 @@
 #include <QWidget>
 
 class QComboBox;
+class QHBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
@@ -60,6 +61,8 @@ public:
     QPushButton* requestButton() const { return requestButton_; }
     QPushButton* cancelButton() const { return cancelButton_; }
     QProgressBar* progressBar() const { return progress_; }
+    /// Adds a widget after the Request/Cancel buttons' row, under it (the coverage prediction).
+    void addBesideRequest(QWidget* w);
 
 signals:
     void requestClicked();
@@ -76,6 +79,7 @@ private:
     QLabel *message_ = nullptr, *coords_ = nullptr, *estimate_ = nullptr, *cursor_ = nullptr;
     QPushButton *requestButton_ = nullptr, *cancelButton_ = nullptr;
     QProgressBar* progress_ = nullptr;
+    QHBoxLayout* beside_ = nullptr;
     bool framed_ = false;
     MessageKind kind_ = MessageKind::Info;
     QString standing_;
