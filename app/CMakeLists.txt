@@ -22,12 +22,14 @@ target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJE
 add_library(sarsnap_app STATIC)
 target_sources(sarsnap_app PRIVATE
   CoverageController.cpp CoverageController.h
+  ExerciseController.cpp ExerciseController.h
   FileDialogs.cpp FileDialogs.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h
   RequestModel.cpp RequestModel.h
   Settings.h
   SnapshotController.cpp SnapshotController.h
+  panels/ExercisePanel.cpp panels/ExercisePanel.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h

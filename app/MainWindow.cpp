@@ -4,6 +4,7 @@
 #include "base/Error.h"
 #include "CoverageController.h"
 #include "FileDialogs.h"
+#include "panels/ExercisePanel.h"
 #include "Labels.h"
 #include "MapView.h"
 #include "output/SnapshotWriter.h"
@@ -66,6 +67,10 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
+    auto* exercise = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
+    addViewPanel(exercise, tr("Exercise"));
+    connect(exercise, &ExercisePanel::traineeViewWanted, this, [this, exercise] { setTraineeView(true); views_->setCurrentWidget(exercise); });
+    connect(this, &MainWindow::traineeViewChanged, exercise, &ExercisePanel::setTrainee);
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);
@@ -388,6 +393,7 @@ void MainWindow::setTraineeView(bool on)
     views_->tabBar()->setVisible(!on);
     if (on) views_->setCurrentWidget(sarPanel_);
     sarPanel_->setTrainee(on);
+    emit traineeViewChanged(on);
     updateActions();
     setWindowTitle(on ? tr("sarsnap — trainee display") : tr("sarsnap — %1").arg(sceneName()));
     if (on) {

@@ -102,6 +102,7 @@ signals:
     void sceneFailed(const QString& message);
     void snapshotShown();
     void snapshotFailed(const QString& message);
+    void traineeViewChanged(bool on);
 
 protected:
     void closeEvent(QCloseEvent*) override;

@@ -62,6 +62,7 @@ sarsnap_add_test(test_support SOURCES test_support.cpp LABELS core)
 sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS core)
 sarsnap_add_test(test_coverage SOURCES test_coverage.cpp LABELS core)
 sarsnap_add_test(test_exercise SOURCES test_exercise.cpp LABELS core)
+sarsnap_add_test(test_exercise_gui SOURCES test_exercise_gui.cpp LIBS sarsnap_app ${GeographicLib_LIBRARIES} LABELS gui)
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)

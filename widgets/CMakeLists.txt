@@ -6,6 +6,7 @@ target_sources(sarsnap_widgets PRIVATE
   MapPainter.cpp MapPainter.h
   MapView.cpp MapView.h
   SarView.cpp SarView.h
+  TargetImageView.cpp TargetImageView.h
   TerrainOverview.cpp TerrainOverview.h
 )
 target_include_directories(sarsnap_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
