@@ -55,7 +55,7 @@ std::unique_ptr<app::MainWindow> windowWithDefaultScene()
 
 QString screenshotDir()
 {
-    static const QString dir = QString::fromStdString(sarsnap::test::tempDir("screenshots"));
+    static const QString dir = QString::fromStdString(sarsnap::test::tempDir("screenshots_exercise"));
     return dir;
 }
 
@@ -103,9 +103,14 @@ void TestExerciseGui::coverageFollowsTheOwnship()
                                  cov->last().coverage->request.altFt == 3000, kLoadMs);
     // Lower means less seen (same ground, same radius).
     QVERIFY(cov->last().coverage->seenFraction > 0);
-    w->requestPanel()->altitudeSpin()->setValue(15000);
-    QTRY_VERIFY_WITH_TIMEOUT(!cov->busy() && cov->last().coverage && cov->last().coverage->request.altFt == 15000, kLoadMs);
-    w->requestPanel()->mapView()->frameRequest();
+    // The README's picture: low over the sea, where the ridges hide whole valleys; the map zoomed
+    // out to the 40-nmi ring.
+    auto* map = w->requestPanel()->mapView();
+    map->frameRequest();
+    map->zoomBy(0.45, QPointF(map->width() / 2.0, map->height() / 2.0));
+    w->requestPanel()->altitudeSpin()->setValue(2500);
+    QTRY_VERIFY_WITH_TIMEOUT(!cov->busy() && cov->last().coverage && cov->last().coverage->request.altFt == 2500, kLoadMs);
+    QVERIFY(cov->last().coverage->seenFraction < 1.0);
     QApplication::sendPostedEvents();
     QVERIFY(w->grab().toImage().save(screenshotDir() + "/coverage.png"));
 }

@@ -74,7 +74,7 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
 {
     auto* row = new QHBoxLayout(this);
     instructor_ = new QWidget(this);
-    instructor_->setMaximumWidth(420);
+    instructor_->setMaximumWidth(470);
     auto* col = new QVBoxLayout(instructor_);
     col->setContentsMargins(0, 0, 0, 0);
 
