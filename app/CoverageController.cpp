@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QtConcurrent>
+#include <QElapsedTimer>
 
 #include <chrono>
 #include <cmath>
@@ -66,6 +67,7 @@ CoveragePrediction predictPatch(const Scene& scene, const SnapshotRequest& reque
 CoverageController::CoverageController(RequestModel* model, RequestPanel* panel, QObject* parent)
     : QObject(parent), model_(model), panel_(panel)
 {
+    pool_.setMaxThreadCount(1);
     check_ = new QCheckBox(tr("Coverage"), panel);
     check_->setChecked(true);
     check_->setToolTip(tr("Shade the ground the radar cannot see from the ownship at its altitude (out to the range limit)"));
@@ -118,7 +120,7 @@ void CoverageController::start()
     cancel_ = std::make_shared<Cancel>();
     auto cancel = cancel_;
     label_->setText(tr("Predicting..."));
-    watcher_.setFuture(QtConcurrent::run([scene, req, reuse, cells, radiusNmi, cancel]() -> CoveragePrediction {
+    watcher_.setFuture(QtConcurrent::run(&pool_, [scene, req, reuse, cells, radiusNmi, cancel]() -> CoveragePrediction {
         const auto t0 = std::chrono::steady_clock::now();
         CoveragePrediction out;
         try {
@@ -148,6 +150,7 @@ void CoverageController::start()
 
 void CoverageController::finished()
 {
+    QElapsedTimer tt; tt.start();
     const CoveragePrediction r = watcher_.result();
     ++finishedJobs_;
     if (pending_) { // superseded: run the newest request
@@ -165,6 +168,7 @@ void CoverageController::finished()
     last_ = r;
     if (r.coverage) lastCoverageKey_ = runningCoverageKey_;
     showOverlay();
+    if (qEnvironmentVariableIsSet("SARSNAP_DEBUG_COVERAGE")) qInfo("coverage finished slot %lld ms (job %.0f ms)", tt.elapsed(), r.ms);
     emit updated();
 }
 

@@ -13,6 +13,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 
 #include <atomic>
 #include <memory>
@@ -70,6 +71,7 @@ private:
     RequestPanel* panel_;
     QLabel* label_ = nullptr;
     QCheckBox* check_ = nullptr;
+    QThreadPool pool_; ///< its own thread: never queued behind, or ahead of, the snapshot's jobs
     QFutureWatcher<CoveragePrediction> watcher_;
     struct Cancel;
     std::shared_ptr<Cancel> cancel_;

@@ -1,5 +1,6 @@
 #include "CoverageOverlay.h"
 
+#include <QElapsedTimer>
 #include <QPainter>
 #include <QTransform>
 
@@ -22,12 +23,25 @@ CoverageOverlay::CoverageOverlay(std::shared_ptr<const core::Coverage> coverage,
 void CoverageOverlay::paint(QPainter& p, const MapViewport& v) const
 {
     if (!coverage_ || !coverage_->geometry || image_.isNull()) return;
+    const bool same = !cache_.isNull() && cachedFor_.size == v.size && cachedFor_.zoom == v.zoom && cachedFor_.centre == v.centre &&
+                      cachedFor_.lat0 == v.lat0 && cachedFor_.lon0 == v.lon0;
+    QElapsedTimer t;
+    t.start();
+    if (!same) render(v);
+    if (!same && qEnvironmentVariableIsSet("SARSNAP_DEBUG_COVERAGE")) qInfo("overlay render %lld ms", t.elapsed());
+    p.drawImage(QPointF(0, 0), cache_);
+}
+
+void CoverageOverlay::render(const MapViewport& v) const
+{
+    cache_ = QImage(v.size, QImage::Format_ARGB32_Premultiplied);
+    cache_.fill(Qt::transparent);
+    cachedFor_ = v;
     const core::PatchGeometry& g = *coverage_->geometry;
     const int n = image_.width();
     constexpr int kTile = 32;
     const QRectF screen(QPointF(0, 0), QSizeF(v.size));
-    p.save();
-    p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    QPainter p(&cache_);
     for (int r0 = 0; r0 < n; r0 += kTile)
         for (int c0 = 0; c0 < n; c0 += kTile) {
             const int r1 = std::min(n, r0 + kTile), c1 = std::min(n, c0 + kTile);
@@ -40,7 +54,6 @@ void CoverageOverlay::paint(QPainter& p, const MapViewport& v) const
             p.setTransform(t);
             p.drawImage(QRectF(c0, r0, c1 - c0, r1 - r0), image_, QRectF(c0, r0, c1 - c0, r1 - r0));
         }
-    p.restore();
 }
 
 } // namespace sarsnap::ui

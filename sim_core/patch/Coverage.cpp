@@ -102,34 +102,21 @@ Coverage computeCoverage(const Scene& scene, const CoverageRequest& request, con
             }
         }
     });
-    double cmin = 1e300, cmax = -1e300, rmin = 1e300, rmax = -1e300;
-    for (std::size_t i = 0; i < nodeCol.size(); ++i) {
-        if (!std::isfinite(nodeCol[i]) || !std::isfinite(nodeRow[i])) continue;
-        cmin = std::min(cmin, nodeCol[i]); cmax = std::max(cmax, nodeCol[i]);
-        rmin = std::min(rmin, nodeRow[i]); rmax = std::max(rmax, nodeRow[i]);
-    }
-    const double fallbackM = dem.voidPolicy().fallbackElevationM;
+    // Bilinear through a DemSampler per band of rows: it reads only the blocks it touches and
+    // takes the DEM's lock per block, not for one window of the whole disc (which would hold
+    // the lock for as long as the DEM takes to decode, stalling the GUI's own DEM queries).
     out.elevation.create(N, N, CV_32F);
-    if (cmin > cmax || cmax < -1 || rmax < -1 || cmin > dem.width() || rmin > dem.height()) {
-        out.elevation.setTo(fallbackM); // the whole disc is off the DEM
-    } else {
-        const int c0 = static_cast<int>(std::floor(std::max(cmin, -2.0))) - 1, r0 = static_cast<int>(std::floor(std::max(rmin, -2.0))) - 1;
-        const int c1 = static_cast<int>(std::ceil(std::min(cmax, dem.width() + 1.0))) + 2;
-        const int r1 = static_cast<int>(std::ceil(std::min(rmax, dem.height() + 1.0))) + 2;
-        const DemWindow win = readDemWindow(dem, c0, r0, std::max(1, c1 - c0), std::max(1, r1 - r0));
-        cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
-            for (int r = rows.start; r < rows.end; ++r) {
-                float* e = out.elevation.ptr<float>(r);
-                for (int c = 0; c < N; ++c) {
-                    const std::size_t i = static_cast<std::size_t>(r) * N + c;
-                    const double col = pcCol[i], row = pcRow[i];
-                    const bool off = !(col >= -0.5 && row >= -0.5 && col <= dem.width() - 0.5 && row <= dem.height() - 0.5);
-                    bool fb = false;
-                    e[c] = static_cast<float>(off ? fallbackM : win.bilinear(col, row, fb));
-                }
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+        DemSampler sampler(dem);
+        for (int r = rows.start; r < rows.end; ++r) {
+            float* e = out.elevation.ptr<float>(r);
+            for (int c = 0; c < N; ++c) {
+                const std::size_t i = static_cast<std::size_t>(r) * N + c;
+                e[c] = static_cast<float>(sampler.at(pcCol[i], pcRow[i]).elevationM);
             }
-        });
-    }
+        }
+    });
+    checkCancel(progress);
     out.groundUnderOwnshipM = scene.elevation(request.ownship).elevationM;
     const double altM = ftToM(request.altFt);
     if (altM <= out.groundUnderOwnshipM)
