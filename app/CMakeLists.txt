@@ -6,6 +6,8 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliArgs.cpp
   cli/CliMain.cpp
   cli/CliRequest.cpp
+  cli/CoverageCommand.cpp
+  cli/ExerciseCommand.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SnapshotCommand.cpp
@@ -21,6 +23,8 @@ target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJE
 add_library(sarsnap_app STATIC)
 target_sources(sarsnap_app PRIVATE
   BackgroundJobs.cpp BackgroundJobs.h
+  CoverageController.cpp CoverageController.h
+  ExerciseController.cpp ExerciseController.h
   FileDialogs.cpp FileDialogs.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h
@@ -29,6 +33,7 @@ target_sources(sarsnap_app PRIVATE
   Settings.h
   SnapshotController.cpp SnapshotController.h
   Startup.cpp Startup.h
+  panels/ExercisePanel.cpp panels/ExercisePanel.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h

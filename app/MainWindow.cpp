@@ -3,7 +3,9 @@
 #include "BackgroundJobs.h"
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
+#include "CoverageController.h"
 #include "FileDialogs.h"
+#include "panels/ExercisePanel.h"
 #include "Labels.h"
 #include "MapView.h"
 #include "output/SnapshotWriter.h"
@@ -62,10 +64,15 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     controller_ = new SnapshotController(this);
 
     requestPanel_ = new RequestPanel(model_, this);
+    new CoverageController(model_, requestPanel_, this); // coverage overlay and shadow prediction (issue 15)
     sarPanel_ = new SarPanel(model_, this);
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
+    auto* exercise = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
+    addViewPanel(exercise, tr("Exercise"));
+    connect(exercise, &ExercisePanel::traineeViewWanted, this, [this, exercise] { setTraineeView(true); views_->setCurrentWidget(exercise); });
+    connect(this, &MainWindow::traineeViewChanged, exercise, &ExercisePanel::setTrainee);
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);
@@ -414,6 +421,7 @@ void MainWindow::setTraineeView(bool on)
     views_->tabBar()->setVisible(!on);
     if (on) views_->setCurrentWidget(sarPanel_);
     sarPanel_->setTrainee(on);
+    emit traineeViewChanged(on);
     updateActions();
     setWindowTitle(on ? tr("sarsnap — trainee display") : tr("sarsnap — %1").arg(sceneName()));
     if (on) {

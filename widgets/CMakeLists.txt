@@ -1,10 +1,12 @@
 # sarsnap_widgets: reusable Qt widgets on top of sarsnap_core.
 add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
+  CoverageOverlay.cpp CoverageOverlay.h MapLayer.h
   GainHistogram.cpp GainHistogram.h
   MapPainter.cpp MapPainter.h
   MapView.cpp MapView.h
   SarView.cpp SarView.h
+  TargetImageView.cpp TargetImageView.h
   TerrainOverview.cpp TerrainOverview.h
 )
 target_include_directories(sarsnap_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

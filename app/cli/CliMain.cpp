@@ -24,7 +24,9 @@ const char* kUsage =
     "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
     "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
     "  batch JOBS ...      one shard of a job list (Slurm / Kubernetes arrays), resumable\n"
-    "  batch-report DIR    a batch's done-records as CSV and a summary\n";
+    "  batch-report DIR    a batch's done-records as CSV and a summary\n"
+    "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
+    "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n";
 
 } // namespace
 
@@ -51,6 +53,8 @@ int main(int argc, char** argv)
         if (cmd == "bench") return sarsnap::cli::benchCommand(args);
         if (cmd == "batch") return sarsnap::cli::batchCommand(args);
         if (cmd == "batch-report") return sarsnap::cli::batchReportCommand(args);
+        if (cmd == "coverage") return sarsnap::cli::coverageCommand(args);
+        if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

@@ -13,5 +13,7 @@ int validateCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
 int batchCommand(const std::vector<std::string>& args);
 int batchReportCommand(const std::vector<std::string>& args);
+int coverageCommand(const std::vector<std::string>& args);
+int exerciseCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli
