@@ -25,6 +25,7 @@ target_sources(sarsnap_app PRIVATE
   RequestModel.cpp RequestModel.h
   Settings.h
   SnapshotController.cpp SnapshotController.h
+  panels/CorrelationPanel.cpp panels/CorrelationPanel.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h

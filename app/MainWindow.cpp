@@ -6,6 +6,7 @@
 #include "Labels.h"
 #include "MapView.h"
 #include "output/SnapshotWriter.h"
+#include "panels/CorrelationPanel.h"
 #include "panels/HistoryPanel.h"
 #include "panels/RequestPanel.h"
 #include "panels/SarPanel.h"
@@ -64,6 +65,9 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
+    auto* correlation = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
+    addViewPanel(correlation, tr("SAR / visual / IR"));
+    connect(this, &MainWindow::snapshotShown, correlation, [this, correlation] { correlation->showSnapshot(currentSnapshot()); });
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

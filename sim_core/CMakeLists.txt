@@ -1,11 +1,12 @@
 # sarsnap_core: the simulation library. No Qt, no VTK (README "Architecture"). One target, in
 # folders by layer; a folder includes only itself and the folders below it
-# (base < scene < patch < sar < output), checked by tests/layering/check_layering.sh.
+# (base < scene < patch < sensors < sar < output), checked by tests/layering/check_layering.sh.
 # Includes name the folder: #include "scene/Dem.h".
 add_library(sarsnap_core STATIC)
 add_subdirectory(base)
 add_subdirectory(scene)
 add_subdirectory(patch)
+add_subdirectory(sensors)
 add_subdirectory(sar)
 add_subdirectory(output)
 target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

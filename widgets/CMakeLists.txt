@@ -2,6 +2,7 @@
 add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
   GainHistogram.cpp GainHistogram.h
+  LinkedViews.cpp LinkedViews.h
   MapPainter.cpp MapPainter.h
   MapView.cpp MapView.h
   SarView.cpp SarView.h

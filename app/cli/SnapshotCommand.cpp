@@ -7,7 +7,9 @@
 #include "CliArgs.h"
 #include "CliRequest.h"
 #include "base/AtomicFiles.h"
+#include "output/SensorWriter.h"
 #include "output/SnapshotWriter.h"
+#include "sensors/SensorPipeline.h"
 #include "sar/SnapshotPipeline.h"
 #include "sar/SnapshotRequest.h"
 
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace sarsnap::cli {
 
@@ -29,9 +32,16 @@ const char* kHelp =
     "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
     "    [--mode NAME] [--seed N] [--fidelity report1989|fast|default|reference]\n"
     "    [--flat-earth] [--params FILE.json] [--gain SLOPE,INTERCEPT] --out PREFIX [--layers] [--threads N]\n"
+    "    [--sensors sar,visual,ir] [--time ISO8601] [--env-preset day|night] [--air-temp C] [--air-swing K]\n"
+    "    [--humidity PCT] [--wind MS] [--cloud 0..1] [--band lwir|mwir]\n"
     "Writes PREFIX.png (8-bit, gain applied), PREFIX.tif (GeoTIFF, local azimuthal equidistant CRS),\n"
     "PREFIX.json (request, geometry, timings); with --layers also PREFIX_elevation/height/reflectivity/\n"
-    "shadow/incidence/prenoise.tif (float32). --params reads a request JSON (the GUI's session file);\n"
+    "shadow/incidence/prenoise.tif (float32). --sensors visual adds PREFIX_visual.png/.tif (RGB, the SAR's\n"
+    "georeference), ir adds PREFIX_ir.tif (float32 surface temperature K, band radiance W/(m2 sr)) and\n"
+    "PREFIX_ir.png (white-hot, automatic gain), both PREFIX_sensors.json (sun, timings); sar is the default.\n"
+    "--time 2026-06-21T14:00Z (UTC), +HH:MM (offset) or no zone (the patch's local mean solar time);\n"
+    "--env-preset day|night sets 14:00 or 02:00 local, clear sky; --air-temp is the daily mean.\n"
+    "--params reads a request JSON (the GUI's session file);\n"
     "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
 
 } // namespace
@@ -41,6 +51,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     auto opts = sceneOptions();
     for (const auto& o : requestOptions()) opts.push_back(o);
     for (const char* o : {"mode", "seed", "fidelity", "params", "gain", "out", "threads", "save-request"}) opts.push_back(o);
+    for (const char* o : {"sensors", "time", "env-preset", "air-temp", "air-swing", "humidity", "wind", "cloud", "band"}) opts.push_back(o);
     const CliArgs args(argv, opts, {"help", "flat-earth", "layers"});
     if (args.flag("help")) {
         std::cout << kHelp << kSceneHelp << kRequestHelp;
@@ -75,7 +86,10 @@ int snapshotCommand(const std::vector<std::string>& argv)
         throw InputError("no scene: give --scene MANIFEST|default, --dem RASTER, or a --params file naming one");
     // Outputs never overwrite inputs: checked before any work, and again once the scene named
     // its own files.
-    std::vector<std::string> outputs = snapshotOutputPaths(*out, args.flag("layers"));
+    SensorSet sensors = fromFile.sensors;
+    if (auto v = args.value("sensors")) sensors = parseSensors(*v, "--sensors");
+    std::vector<std::string> outputs = sensors.sar ? snapshotOutputPaths(*out, args.flag("layers")) : std::vector<std::string>{};
+    for (const auto& p : sensorOutputPaths(*out, sensors)) outputs.push_back(p);
     if (auto sr = args.value("save-request")) outputs.push_back(*sr);
     std::vector<std::string> inputs = {fileName, ref.manifest, ref.dem};
     inputs.insert(inputs.end(), ref.features.begin(), ref.features.end());
@@ -109,11 +123,30 @@ int snapshotCommand(const std::vector<std::string>& argv)
         req.params.gain = {v[0], v[1]};
     }
 
+    req.sensors = sensors;
+    if (auto p = args.value("env-preset")) req.environment = environmentPreset(*p, req.environment, "--env-preset");
+    if (auto t = args.value("time")) req.environment.time = *t;
+    if (auto v = args.value("air-temp")) req.environment.airTempC = CliArgs::number("air-temp", *v);
+    if (auto v = args.value("air-swing")) req.environment.airSwingK = CliArgs::number("air-swing", *v);
+    if (auto v = args.value("humidity")) req.environment.humidityPct = CliArgs::number("humidity", *v);
+    if (auto v = args.value("wind")) req.environment.windMs = CliArgs::number("wind", *v);
+    if (auto v = args.value("cloud")) req.environment.cloud = CliArgs::number("cloud", *v);
+    if (auto v = args.value("band")) req.environment.band = parseBand(*v, "--band");
+
     SnapshotPipeline pipeline(scene);
     const Snapshot snap = pipeline.run(req);
     const auto dir = std::filesystem::path(*out).parent_path();
     if (!dir.empty() && !std::filesystem::exists(dir)) throw InputError("--out " + *out + ": folder " + dir.string() + " does not exist");
-    const auto files = writeSnapshot(snap, *out, args.flag("layers"));
+    // Visual and IR on the snapshot's own geometry and plan view; every file in one set.
+    std::optional<SensorViews> views;
+    if (sensors.visual || sensors.ir) {
+        SensorPipeline sp(scene);
+        views = sp.run(snap.geometry, snap.planView, req.environment, sensors, req.params.shadow);
+    }
+    AtomicFiles set;
+    if (sensors.sar) addSnapshotFiles(snap, *out, args.flag("layers"), set);
+    if (views) addSensorFiles(*views, *out, set);
+    const auto files = set.commit();
     if (auto sr = args.value("save-request")) writeRequestFile(req, *sr);
 
     std::printf("snapshot %dx%d of %s in %.1f ms (squint %.1f deg, blur %s, %.2f %% on fallback elevation)\n",
@@ -122,6 +155,12 @@ int snapshotCommand(const std::vector<std::string>& argv)
     for (const auto& t : snap.timings)
         std::printf("  %-12s %8.2f ms%s%s%s\n", t.stage.c_str(), t.ms, t.skipped ? "  [skipped]" : "",
                     t.note.empty() ? "" : "  ", t.note.c_str());
+    if (views) {
+        std::printf("sensors %s at %s: sun azimuth %.2f, elevation %.2f deg; %.1f ms\n", sensorsText(sensors).c_str(),
+                    formatIsoUtc(views->sun.time).c_str(), views->sun.position.azimuthDeg, views->sun.position.elevationDeg, views->totalMs);
+        for (const auto& t : views->timings)
+            std::printf("  %-13s %8.2f ms%s%s\n", t.stage.c_str(), t.ms, t.note.empty() ? "" : "  ", t.note.c_str());
+    }
     for (const auto& f : files) std::printf("wrote %s\n", f.c_str());
     return 0;
 }

@@ -102,6 +102,12 @@ std::vector<std::string> writeSnapshot(const Snapshot& s, const std::string& pre
 {
     // All or nothing (base/AtomicFiles.h): temporaries first, renamed once every file is whole.
     AtomicFiles files;
+    addSnapshotFiles(s, prefix, layers, files);
+    return files.commit();
+}
+
+void addSnapshotFiles(const Snapshot& s, const std::string& prefix, bool layers, AtomicFiles& files)
+{
     const PatchGeometry& g = *s.geometry;
     const cv::Mat shown = s.displayed();
     const std::string png = prefix + ".png";
@@ -131,7 +137,6 @@ std::vector<std::string> writeSnapshot(const Snapshot& s, const std::string& pre
             writeLayerTiff(g, f, files.add(path), path);
         }
     }
-    return files.commit();
 }
 
 } // namespace sarsnap::core

@@ -3,6 +3,7 @@
 // local azimuthal equidistant CRS centred on the patch with a rotated geotransform, so every
 // pixel lands where it is on the ground), PREFIX.json (request, geometry, timings) and, with
 // layers, float32 GeoTIFFs of every intermediate layer on the same grid.
+#include "base/AtomicFiles.h"
 #include "sar/Snapshot.h"
 
 #include <array>
@@ -25,6 +26,9 @@ std::vector<std::string> snapshotOutputPaths(const std::string& prefix, bool lay
 /// Writes the files all or nothing and returns their paths. Throws InputError naming a file it
 /// cannot write; then no file of the set is left, and files of an earlier export stay as they were.
 std::vector<std::string> writeSnapshot(const Snapshot& s, const std::string& prefix, bool layers);
+/// The same files added to a set the caller commits (so other sensors' files join the same
+/// all-or-nothing set).
+void addSnapshotFiles(const Snapshot& s, const std::string& prefix, bool layers, AtomicFiles& files);
 
 /// The JSON summary written to PREFIX.json.
 nlohmann::json snapshotSummary(const Snapshot& s);

@@ -48,29 +48,42 @@ bool enterSquare(double ox, double oy, double ux, double uy, double h, double& t
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
                                  const Progress* progress, double fromPercent, double toPercent)
 {
+    return visibilityMask(scene, g, surface, VisibilitySource::radarOf(g), p, progress, fromPercent, toPercent);
+}
+
+RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const VisibilitySource& src,
+                                  const ShadowParams& p, const Progress* progress, double fromPercent, double toPercent)
+{
     const int N = g.grid();
     const double pix = g.pixelSizeM(), half = g.sideM() / 2;
-    const double ox = g.radarX(), oy = g.radarY(), A = g.radarAltM();
+    const double ox = src.x, oy = src.y, A = src.altM;
     const double twoRe = g.twoEffectiveRadiusM(earthModelOf(p));
+    // A source at infinity: rays across the light (coordinate w along n = (-uy, ux)) one pixel
+    // apart, pixels ordered along it by the light coordinate s measured from s0, a line just
+    // before the patch (so every distance is positive).
+    const bool inf = src.atInfinity;
+    const double lx = src.ux, ly = src.uy, nx = -src.uy, ny = src.ux;
+    const double s0 = -half * (std::abs(lx) + std::abs(ly)) - pix;
     // Angular range of the patch seen from the radar (angles clockwise from +y, the line of
     // sight), the whole circle when the radar is over the patch.
-    const bool inside = std::abs(ox) <= half + pix && std::abs(oy) <= half + pix;
+    const bool inside = !inf && std::abs(ox) <= half + pix && std::abs(oy) <= half + pix;
     // The usual case, the radar beyond the near edge: rays are spaced evenly in their slope
     // s = dx / dy (one pixel apart at the far edge), and visiting pixels from the near row to
     // the far row fills every ray's bin already sorted by distance. Otherwise (the radar over
     // the patch or beside it) rays are spaced evenly in angle over whatever arc the patch covers
     // and each bin is sorted.
-    const bool below = oy < -half - pix;
+    const bool below = !inf && oy < -half - pix;
     double dmax = 0, amin = 1e9, amax = -1e9;
     for (double cx : {-half, half})
         for (double cy : {-half, half}) {
             dmax = std::max(dmax, std::hypot(cx - ox, cy - oy));
-            const double a = below ? (cx - ox) / (cy - oy) : std::atan2(cx - ox, cy - oy);
+            const double a = inf ? cx * nx + cy * ny : below ? (cx - ox) / (cy - oy) : std::atan2(cx - ox, cy - oy);
             amin = std::min(amin, a);
             amax = std::max(amax, a);
         }
     if (inside) { amin = -kPi; amax = kPi; }
-    const double spacing = below ? pix / (half - oy) : pix / dmax; // one pixel at the far edge or corner
+    // One pixel at the far edge or corner (at infinity: one pixel across the light).
+    const double spacing = inf ? pix : below ? pix / (half - oy) : pix / dmax;
     const int rays = std::max(2, static_cast<int>(std::ceil((amax - amin) / spacing)) + 1);
     const double step = (amax - amin) / (rays - 1);
 
@@ -84,8 +97,14 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             const double dy = y - oy;
             for (int c = 0; c < N; ++c) {
                 const double dx = x + c * pix - ox;
-                const double a = below ? dx / dy : std::atan2(dx, dy);
                 const std::size_t i = static_cast<std::size_t>(r) * N + c;
+                if (inf) {
+                    const double px = x + c * pix;
+                    rayOf[i] = std::clamp(static_cast<int>(std::lround((px * nx + y * ny - amin) / step)), 0, rays - 1);
+                    distOf[i] = static_cast<float>(px * lx + y * ly - s0);
+                    continue;
+                }
+                const double a = below ? dx / dy : std::atan2(dx, dy);
                 rayOf[i] = std::clamp(static_cast<int>(std::lround((a - amin) / step)), 0, rays - 1);
                 distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
             }
@@ -114,7 +133,17 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);
 
-    const RayTerrain terrain(scene, g, A, twoRe);
+    const RayTerrain terrain(scene, g, src, twoRe);
+    // At infinity a ray is traced back towards the source until no terrain could rise above it
+    // (the early stop), and at most this far: the highest terrain seen from the lowest surface
+    // point of the patch at the source's elevation, and never beyond 200 km.
+    double maxBackM = 0;
+    if (inf) {
+        double hmin = 0, hmaxPatch = 0, hmaxScene = -1e300;
+        cv::minMaxLoc(surface, &hmin, &hmaxPatch);
+        for (const auto& d : scene.dems()) hmaxScene = std::max(hmaxScene, d->maxElevationBoundM());
+        maxBackM = std::min(2e5, std::max(0.0, std::max(hmaxScene, hmaxPatch) - hmin) / std::max(src.tanElevation, 1e-4));
+    }
     std::vector<int> skipped(rays, 0), taken(rays, 0);
     ProgressBand band(progress, fromPercent, toPercent, rays);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
@@ -125,14 +154,18 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
             if (!below) std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
             const double a = amin + k * step;
             const double un = below ? 1.0 / std::sqrt(1 + a * a) : 0.0;
-            const double ux = below ? a * un : std::sin(a), uy = below ? un : std::cos(a);
+            const double ux = inf ? lx : below ? a * un : std::sin(a), uy = inf ? ly : below ? un : std::cos(a);
+            // The ray's origin: the radar, or at infinity the point of the ray at s = 0.
+            const double rox = inf ? a * nx + s0 * lx : ox, roy = inf ? a * ny + s0 * ly : oy;
             double t0 = 0, t1 = 0;
-            if (!enterSquare(ox, oy, ux, uy, half, t0, t1)) { t0 = distOf[order[b]]; t1 = distOf[order[e - 1]]; }
-            // Intervening terrain: DEM samples from the radar to the patch edge.
+            if (!enterSquare(rox, roy, ux, uy, half, t0, t1)) { t0 = distOf[order[b]]; t1 = distOf[order[e - 1]]; }
+            // Intervening terrain: DEM samples from the radar to the patch edge (at infinity:
+            // from the patch edge back towards the source).
             double tanMin = 1e300;
-            const int n = static_cast<int>(std::floor(t0 / demStep));
+            const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
             if (n > 0) {
-                const RayTerrain::Trace t = terrain.trace(ux, uy, demStep, n);
+                const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
+                                                : terrain.trace(ux, uy, demStep, n);
                 tanMin = t.tanMin;
                 offLen[k] = t.offDemM;
                 totLen[k] = n * demStep;
@@ -149,18 +182,22 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
                 // Advance the horizon up to (not including) the pixel's own neighbourhood.
                 for (; d < dp - 0.5 * inStep; d += inStep) {
                     double rr = 0, cc = 0;
-                    g.xyToPixel(ox + d * ux, oy + d * uy, rr, cc);
-                    tanMin = std::min(tanMin, depressionTangent(A, bilinear(surface, rr, cc), d, twoRe));
+                    const double px = rox + d * ux, py = roy + d * uy;
+                    g.xyToPixel(px, py, rr, cc);
+                    const double h = bilinear(surface, rr, cc);
+                    tanMin = std::min(tanMin, inf ? sunTangent(h, px, py, d, src.tanElevation, twoRe) : depressionTangent(A, h, d, twoRe));
                 }
                 const int r = i / N, c = i % N;
-                if (dp < 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; }
+                if (dp < 1e-6 && !inf) { res.mask.at<std::uint8_t>(r, c) = 1; continue; }
                 // The pixel is judged at the ray's own point at its distance (within half a pixel
                 // of its centre), so horizon and target come from one profile: judging the centre
                 // against a laterally offset profile would shadow pixels on side slopes by
                 // themselves.
                 double rr = 0, cc = 0;
-                g.xyToPixel(ox + dp * ux, oy + dp * uy, rr, cc);
-                const double t = depressionTangent(A, bilinear(surface, rr, cc), dp, twoRe);
+                const double px = rox + dp * ux, py = roy + dp * uy;
+                g.xyToPixel(px, py, rr, cc);
+                const double h = bilinear(surface, rr, cc);
+                const double t = inf ? sunTangent(h, px, py, dp, src.tanElevation, twoRe) : depressionTangent(A, h, dp, twoRe);
                 const bool lit = t <= tanMin + 1e-12;
                 res.mask.at<std::uint8_t>(r, c) = lit ? 1 : 0;
                 if (!lit && t > entryTan) ++hidden[k];

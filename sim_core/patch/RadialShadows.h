@@ -8,6 +8,7 @@
 #include "base/Progress.h"
 #include "patch/PatchGeometry.h"
 #include "patch/PatchParams.h"
+#include "patch/Shadows.h"
 #include "scene/Scene.h"
 
 #include <opencv2/core.hpp>
@@ -28,5 +29,13 @@ struct RadialShadowResult {
 /// Cancelled soon after a stop is asked for.
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
                                  const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100);
+
+/// The same engine for any source (Shadows.h's VisibilitySource): radialShadows is it with the
+/// radar. For a source at infinity (the sun) the rays are parallel, one pixel apart across the
+/// light, each traced back from the patch edge towards the source over the DEM (until no terrain
+/// could rise above it) and on through the patch's surface; the earth model of `p` applies.
+RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const VisibilitySource& source,
+                                  const ShadowParams& p, const Progress* progress = nullptr, double fromPercent = 0,
+                                  double toPercent = 100);
 
 } // namespace sarsnap::core

@@ -77,12 +77,19 @@ RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, double altM, 
     for (const auto& d : scene.dems()) hmax_ = std::max(hmax_, d->maxElevationBoundM());
 }
 
-RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) const
+RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, const VisibilitySource& source, double twoRe)
+    : RayTerrain(scene, g, source.altM, twoRe)
+{
+    infinite_ = source.atInfinity;
+    tanElev_ = source.tanElevation;
+}
+
+RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double uy, double step, int n, double sAtOrigin) const
 {
     Trace t;
     // Post coordinates of the ray's end, for bounding the terrain still ahead.
     double endCol = 0, endRow = 0;
-    const bool bounded = dem_ && dem_->toPost(g_.xyToLatLon(g_.radarX() + n * step * ux, g_.radarY() + n * step * uy), endCol, endRow);
+    const bool bounded = dem_ && dem_->toPost(g_.xyToLatLon(ox + n * step * ux, oy + n * step * uy), endCol, endRow);
     constexpr int kChunk = 128;
     std::vector<LatLon> pts;
     std::vector<ElevationSample> el(kChunk);
@@ -92,6 +99,9 @@ RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) co
     // The lowest tangent any terrain (at most hmax) could have at a distance in [d0, d1]:
     // f(d) = (A - hmax) / d + d / 2R is convex, so its minimum is at an end or at sqrt(2R (A - hmax)).
     auto lowestPossible = [&](double d0, double d1, double hmax) {
+        // At infinity the surface can stand at most hmax above the sun-ray family at the nearest
+        // remaining sample, whose light coordinate is the largest left (curvature only lowers it).
+        if (infinite_) return -(hmax + (sAtOrigin - d0) * tanElev_);
         auto f = [&](double d) { return (altM_ - hmax) / d + (twoRe_ > 0 ? d / twoRe_ : 0.0); };
         double m = std::min(f(d0), f(d1));
         if (twoRe_ > 0 && altM_ > hmax) {
@@ -117,7 +127,7 @@ RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) co
             const std::vector<int> at = knotIndices(m, kExactEvery);
             for (int k : at) {
                 const double d = d0 + (k + 1) * step;
-                pts.push_back(g_.xyToLatLon(g_.radarX() + d * ux, g_.radarY() + d * uy));
+                pts.push_back(g_.xyToLatLon(ox + d * ux, oy + d * uy));
             }
             std::vector<double> ac(at.size()), ar(at.size());
             dem_->toPostMany(pts.data(), pts.size(), ac.data(), ar.data());
@@ -130,12 +140,17 @@ RayTerrain::Trace RayTerrain::trace(double ux, double uy, double step, int n) co
             lastCol = col[m - 1];
             lastRow = row[m - 1];
         } else {
-            rayPoints(g_, g_.radarX() + d0 * ux, g_.radarY() + d0 * uy, ux, uy, step, m, pts);
+            rayPoints(g_, ox + d0 * ux, oy + d0 * uy, ux, uy, step, m, pts);
             scene_.elevations(pts.data(), m, el.data());
         }
         for (int k = 0; k < m; ++k) {
             const double d = (k0 + k + 1) * step;
-            t.tanMin = std::min(t.tanMin, depressionTangent(altM_, el[k].elevationM, d, twoRe_));
+            if (infinite_) {
+                const double px = ox + d * ux, py = oy + d * uy;
+                t.tanMin = std::min(t.tanMin, sunTangent(el[k].elevationM, px, py, sAtOrigin - d, tanElev_, twoRe_));
+            } else {
+                t.tanMin = std::min(t.tanMin, depressionTangent(altM_, el[k].elevationM, d, twoRe_));
+            }
             if (!el[k].onDem) t.offDemM += step;
         }
         t.samples += m;

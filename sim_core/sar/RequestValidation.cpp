@@ -5,6 +5,7 @@
 #include "base/Units.h"
 #include "sar/RadarModes.h"
 #include "scene/Scene.h"
+#include "sensors/SolarPosition.h"
 
 #include <cmath>
 #include <sstream>
@@ -62,6 +63,12 @@ const std::vector<FieldRange> kRanges = {
     range("params.noise.threshold", 0, 255, "grey levels", false, -1.0, "the radar mode's value"),
     range("params.gain.slope", 0.01, 64, ""),
     range("params.gain.intercept", -255, 255, "grey levels"),
+    // The environment of the visual and IR sensors: the ranges of weather a training scene has.
+    range("environment.airTempC", -60, 60, "degC"),
+    range("environment.airSwingK", 0, 30, "K"),
+    range("environment.humidityPct", 0, 100, "%"),
+    range("environment.windMs", 0, 40, "m/s"),
+    range("environment.cloud", 0, 1, ""),
 };
 
 /// The bounds of a TLU entry and of a kernel weight (not fields of their own in the table).
@@ -238,6 +245,18 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     c.value("params.noise.threshold", q.noise.threshold);
     c.value("params.gain.slope", q.gain.slope);
     c.value("params.gain.intercept", q.gain.intercept);
+    const Environment& e = r.environment;
+    c.value("environment.airTempC", e.airTempC);
+    c.value("environment.airSwingK", e.airSwingK);
+    c.value("environment.humidityPct", e.humidityPct);
+    c.value("environment.windMs", e.windMs);
+    c.value("environment.cloud", e.cloud);
+    try {
+        parseIsoTime(e.time, std::isfinite(p.center.lonDeg) ? p.center.lonDeg : 0.0, "environment.time");
+    } catch (const InputError& err) {
+        c.problems.push_back(err.what());
+    }
+    if (!r.sensors.sar && !r.sensors.visual && !r.sensors.ir) c.fail("sensors", "is empty: give at least one of sar, visual, ir");
     return c.problems;
 }
 

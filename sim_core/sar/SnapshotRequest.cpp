@@ -127,6 +127,10 @@ Json requestToJson(const SnapshotRequest& r)
         {"fidelity", fidelityName(r.fidelity)},
         {"maxRangeNmi", r.limits.maxRangeNmi},
         {"params", paramsToJson(r.params)},
+        {"sensors", sensorsText(r.sensors)},
+        {"environment", {{"time", r.environment.time}, {"airTempC", r.environment.airTempC}, {"airSwingK", r.environment.airSwingK},
+                         {"humidityPct", r.environment.humidityPct}, {"windMs", r.environment.windMs}, {"cloud", r.environment.cloud},
+                         {"band", bandName(r.environment.band)}}},
     };
 }
 
@@ -231,6 +235,29 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
         applyFidelity(r.fidelity, r.params);
     }
     r.limits.maxRangeNmi = root.numOr("maxRangeNmi", r.limits.maxRangeNmi);
+    if (root.has("sensors")) {
+        const std::string list = root["sensors"].str();
+        try {
+            r.sensors = parseSensors(list, "sensors");
+        } catch (const InputError&) {
+            root["sensors"].fail("'" + list + "' must be a comma-separated list of sar, visual, ir (at least one)");
+        }
+    }
+    if (root.has("environment")) {
+        const JsonField e = root["environment"];
+        Environment& env = r.environment;
+        env.time = e.strOr("time", env.time);
+        env.airTempC = e.numOr("airTempC", env.airTempC);
+        env.airSwingK = e.numOr("airSwingK", env.airSwingK);
+        env.humidityPct = e.numOr("humidityPct", env.humidityPct);
+        env.windMs = e.numOr("windMs", env.windMs);
+        env.cloud = e.numOr("cloud", env.cloud);
+        if (e.has("band")) {
+            const std::string b = e["band"].str();
+            if (b != "lwir" && b != "mwir") e["band"].fail("'" + b + "' must be 'lwir' (8-12 um) or 'mwir' (3-5 um)");
+            env.band = parseBand(b, "environment.band");
+        }
+    }
     if (root.has("params")) {
         const JsonField params = root["params"];
         Reader rd{params, ""};

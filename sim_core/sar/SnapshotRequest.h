@@ -4,6 +4,7 @@
 #include "patch/PatchGeometry.h"
 #include "sar/SnapshotParams.h"
 #include "scene/SceneRef.h"
+#include "sensors/Environment.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,8 @@ struct SnapshotRequest {
     Fidelity fidelity = Fidelity::Default;
     SnapshotParams params = paramsFor(Fidelity::Default);
     GeometryLimits limits;
+    SensorSet sensors;        ///< "sensors": which plan views to make ("sar,visual,ir")
+    Environment environment;  ///< "environment": time, air, humidity, wind, cloud, IR band
 };
 
 /// The request as JSON (every parameter written out, so a saved session is complete).

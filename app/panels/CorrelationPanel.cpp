@@ -1,0 +1,285 @@
+#include "panels/CorrelationPanel.h"
+
+#include "Labels.h"
+#include "LinkedViews.h"
+#include "RequestModel.h"
+#include "sensors/IrView.h"
+#include "sensors/SensorPipeline.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include <cmath>
+
+namespace sarsnap::app {
+
+namespace {
+
+QImage greyImage(const cv::Mat& m)
+{
+    QImage im(m.data, m.cols, m.rows, static_cast<int>(m.step), QImage::Format_Grayscale8);
+    return im.copy();
+}
+
+QImage bgrImage(const cv::Mat& m)
+{
+    QImage im(m.data, m.cols, m.rows, static_cast<int>(m.step), QImage::Format_BGR888);
+    return im.copy();
+}
+
+} // namespace
+
+CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidget(parent), model_(model)
+{
+    setObjectName("correlationPanel");
+    views_ = new ui::LinkedViews(this);
+    views_->setObjectName("linkedViews");
+    views_->setImages({QImage(), QImage(), QImage()}, {tr("SAR"), tr("Visual"), tr("IR")});
+
+    time_ = new QSlider(Qt::Horizontal, this);
+    time_->setObjectName("timeOfDay");
+    time_->setRange(0, 24 * 6 - 1); // ten-minute steps
+    time_->setValue(14 * 6);
+    time_->setToolTip(tr("Local mean solar time of the patch; visual and IR follow, the radar does not change"));
+    timeLabel_ = new QLabel(this);
+    timeLabel_->setMinimumWidth(110);
+    band_ = new QComboBox(this);
+    band_->setObjectName("band");
+    band_->addItem(tr("LWIR 8-12 um"), "lwir");
+    band_->addItem(tr("MWIR 3-5 um"), "mwir");
+    palette_ = new QComboBox(this);
+    palette_->setObjectName("palette");
+    palette_->addItem(tr("White hot"));
+    palette_->addItem(tr("Black hot"));
+    level_ = new QDoubleSpinBox(this);
+    level_->setObjectName("irLevel");
+    level_->setRange(0, 200);
+    level_->setDecimals(2);
+    level_->setSingleStep(0.5);
+    level_->setToolTip(tr("Band radiance shown mid-grey, W/(m2 sr)"));
+    gain_ = new QDoubleSpinBox(this);
+    gain_->setObjectName("irGain");
+    gain_->setRange(0.1, 10000);
+    gain_->setDecimals(1);
+    gain_->setToolTip(tr("Grey levels per W/(m2 sr)"));
+    autoGain_ = new QCheckBox(tr("Auto gain"), this);
+    autoGain_->setObjectName("autoGain");
+    autoGain_->setChecked(true);
+    mode_ = new QComboBox(this);
+    mode_->setObjectName("viewMode");
+    mode_->addItems({tr("Side by side"), tr("Single: SAR"), tr("Single: visual"), tr("Single: IR"), tr("Swipe visual | IR"),
+                     tr("Swipe SAR | visual"), tr("Blend visual over IR"), tr("Blend SAR over visual")});
+    mix_ = new QSlider(Qt::Horizontal, this);
+    mix_->setObjectName("mix");
+    mix_->setRange(0, 100);
+    mix_->setValue(50);
+    mix_->setToolTip(tr("Swipe position or blend weight"));
+    readout_ = new QLabel(this);
+    readout_->setObjectName("correlationReadout");
+    readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    readout_->setMinimumHeight(2 * fontMetrics().height() + 6);
+    readout_->setWordWrap(true);
+    status_ = new QLabel(this);
+    status_->setObjectName("correlationStatus");
+
+    auto* controls = new QGridLayout;
+    controls->addWidget(new QLabel(tr("Time of day"), this), 0, 0);
+    controls->addWidget(time_, 0, 1, 1, 3);
+    controls->addWidget(timeLabel_, 0, 4);
+    controls->addWidget(new QLabel(tr("View"), this), 0, 5);
+    controls->addWidget(mode_, 0, 6);
+    controls->addWidget(mix_, 0, 7);
+    controls->addWidget(new QLabel(tr("Band"), this), 1, 0);
+    controls->addWidget(band_, 1, 1);
+    controls->addWidget(palette_, 1, 2);
+    controls->addWidget(autoGain_, 1, 3);
+    controls->addWidget(new QLabel(tr("Level"), this), 1, 4);
+    controls->addWidget(level_, 1, 5);
+    controls->addWidget(new QLabel(tr("Gain"), this), 1, 6);
+    controls->addWidget(gain_, 1, 7);
+    controls->setColumnStretch(1, 2);
+    auto* lay = new QVBoxLayout(this);
+    lay->addWidget(views_, 1);
+    lay->addLayout(controls);
+    lay->addWidget(readout_);
+    lay->addWidget(status_);
+
+    watcher_ = new QFutureWatcher<std::shared_ptr<const core::SensorViews>>(this);
+    connect(watcher_, &QFutureWatcherBase::finished, this, &CorrelationPanel::onComputed);
+    connect(time_, &QSlider::valueChanged, this, [this] {
+        timeLabel_->setText(tr("%1 local").arg(QString("%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0'))));
+        compute();
+    });
+    timeLabel_->setText(tr("%1 local").arg("14:00"));
+    connect(band_, &QComboBox::currentIndexChanged, this, &CorrelationPanel::compute);
+    connect(palette_, &QComboBox::currentIndexChanged, this, &CorrelationPanel::refreshIr);
+    connect(autoGain_, &QCheckBox::toggled, this, [this](bool on) {
+        level_->setEnabled(!on);
+        gain_->setEnabled(!on);
+        refreshIr();
+    });
+    level_->setEnabled(false);
+    gain_->setEnabled(false);
+    connect(level_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
+    connect(gain_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        using M = ui::LinkedViews::Mode;
+        switch (i) {
+        case 0: views_->setMode(M::SideBySide); break;
+        case 1: case 2: case 3: views_->setSingle(i - 1); views_->setMode(M::Single); break;
+        case 4: views_->setPair(1, 2); views_->setMode(M::Swipe); break;
+        case 5: views_->setPair(0, 1); views_->setMode(M::Swipe); break;
+        case 6: views_->setPair(1, 2); views_->setMode(M::Blend); break;
+        default: views_->setPair(0, 1); views_->setMode(M::Blend); break;
+        }
+        mix_->setEnabled(i >= 4);
+    });
+    mix_->setEnabled(false);
+    connect(mix_, &QSlider::valueChanged, this, [this](int v) { views_->setMix(v / 100.0); });
+    connect(views_, &ui::LinkedViews::cursorMoved, this, &CorrelationPanel::updateReadout);
+}
+
+CorrelationPanel::~CorrelationPanel()
+{
+    watcher_->waitForFinished();
+}
+
+int CorrelationPanel::minutesOfDay() const { return time_->value() * 10; }
+
+void CorrelationPanel::setMinutesOfDay(int minutes) { time_->setValue(std::clamp(minutes / 10, 0, time_->maximum())); }
+
+core::Environment CorrelationPanel::environment() const
+{
+    core::Environment env = model_->request().environment;
+    const std::string date = env.time.size() >= 10 ? env.time.substr(0, 10) : "2026-06-21";
+    env.time = date + QString("T%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0')).toStdString();
+    env.band = band_->currentData().toString() == "mwir" ? core::IrBand::Mwir : core::IrBand::Lwir;
+    return env;
+}
+
+void CorrelationPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snap)
+{
+    snap_ = std::move(snap);
+    if (!snap_) return;
+    const QImage sar = greyImage(snap_->displayed());
+    if (current_ && current_->planView == snap_->planView) views_->setImage(0, sar); // same ground: visual and IR stay
+    else views_->setImages({sar, QImage(), QImage()}, {tr("SAR"), tr("Visual"), tr("IR")});
+    if (isVisible()) compute();
+}
+
+void CorrelationPanel::showEvent(QShowEvent* e)
+{
+    QWidget::showEvent(e);
+    if (snap_ && (!current_ || current_->planView != snap_->planView)) compute();
+}
+
+void CorrelationPanel::compute()
+{
+    if (!snap_ || !model_->scene()) return;
+    if (watcher_->isRunning()) {
+        again_ = true;
+        return;
+    }
+    again_ = false;
+    if (pipelineScene_ != model_->scene()) {
+        try {
+            pipeline_ = std::make_shared<core::SensorPipeline>(model_->scene());
+            pipelineScene_ = model_->scene();
+        } catch (const std::exception& e) {
+            status_->setText(tr("Visual and IR unavailable: %1").arg(QString::fromStdString(e.what())));
+            return;
+        }
+    }
+    // Immutable inputs by value; the pipeline is used by one job at a time.
+    auto pipe = pipeline_;
+    auto snap = snap_;
+    const core::Environment env = environment();
+    status_->setText(tr("Computing visual and IR for %1 ...").arg(QString::fromStdString(env.time)));
+    watcher_->setFuture(QtConcurrent::run([pipe, snap, env]() -> std::shared_ptr<const core::SensorViews> {
+        try {
+            return std::make_shared<core::SensorViews>(
+                pipe->run(snap->geometry, snap->planView, env, core::SensorSet{true, true, true}, snap->request.params.shadow));
+        } catch (const std::exception& e) {
+            auto v = std::make_shared<core::SensorViews>();
+            v->environment = env;
+            v->timings.push_back({"error", 0, false, e.what()});
+            return v;
+        }
+    }));
+}
+
+void CorrelationPanel::onComputed()
+{
+    auto v = watcher_->result();
+    if (again_) { compute(); }
+    if (!v || v->visual.empty()) {
+        status_->setText(tr("Visual and IR failed: %1").arg(v && !v->timings.empty() ? QString::fromStdString(v->timings.back().note) : QString()));
+        return;
+    }
+    if (!snap_ || v->planView != snap_->planView) return; // made for an earlier snapshot
+    current_ = v;
+    const QImage visual = bgrImage(v->visual);
+    views_->setImage(1, visual);
+    refreshIr();
+    double tables = 0;
+    for (const auto& t : v->timings)
+        if (t.stage == "thermalTables" && !t.cached) tables = t.ms;
+    status_->setText(tr("Sun azimuth %1, elevation %2 deg; visual + IR in %3 ms%4")
+                         .arg(Labels::num(v->sun.position.azimuthDeg, 1), Labels::num(v->sun.position.elevationDeg, 1),
+                              Labels::num(v->totalMs, 0),
+                              tables > 0 ? tr(" (thermal tables built in %1 ms)").arg(Labels::num(tables, 0)) : tr(" (thermal tables reused)")));
+    if (views_->hasCursor()) updateReadout(views_->cursorPoint());
+    emit viewsUpdated();
+}
+
+void CorrelationPanel::refreshIr()
+{
+    if (!current_ || current_->radiance.empty()) return;
+    double level = level_->value(), gain = gain_->value();
+    if (autoGain_->isChecked()) {
+        core::autoLevelGain(current_->radiance, level, gain);
+        const QSignalBlocker b1(level_), b2(gain_);
+        level_->setValue(level);
+        gain_->setValue(gain);
+    }
+    const auto pal = palette_->currentIndex() == 1 ? core::IrPalette::BlackHot : core::IrPalette::WhiteHot;
+    views_->setImage(2, greyImage(core::irDisplay(current_->radiance, pal, level, gain)));
+}
+
+void CorrelationPanel::updateReadout(QPointF p)
+{
+    if (!snap_) return;
+    const int N = snap_->geometry->grid();
+    const int c = static_cast<int>(std::floor(p.x())), r = static_cast<int>(std::floor(p.y()));
+    if (r < 0 || c < 0 || r >= N || c >= N) return;
+    const core::LatLon ll = snap_->geometry->pixelToLatLon(p.y(), p.x());
+    const core::PlanView& pv = *snap_->planView;
+    QString text = tr("row %1 col %2  lat %3 lon %4  elevation %5 m  height %6 m  material %7  SAR %8")
+                       .arg(r)
+                       .arg(c)
+                       .arg(Labels::num(ll.latDeg, 6), Labels::num(ll.lonDeg, 6), Labels::num(pv.elevation.at<float>(r, c), 1),
+                            Labels::num(pv.height.at<float>(r, c), 1))
+                       .arg(model_->scene() ? QString::fromStdString(model_->scene()->materials().material(pv.material.at<std::uint16_t>(r, c)).name)
+                                            : QString())
+                       .arg(snap_->displayed().at<std::uint8_t>(r, c));
+    if (current_ && current_->planView == snap_->planView && !current_->visual.empty()) {
+        const cv::Vec3b bgr = current_->visual.at<cv::Vec3b>(r, c);
+        text += tr("\nvisual RGB %1,%2,%3  %4  IR %5 K (%6 C)  radiance %7 W/(m2 sr)")
+                    .arg(bgr[2])
+                    .arg(bgr[1])
+                    .arg(bgr[0])
+                    .arg(current_->sunLit.at<std::uint8_t>(r, c) ? tr("sunlit") : tr("sun shadow"))
+                    .arg(Labels::num(current_->surfaceK.at<float>(r, c), 2), Labels::num(current_->surfaceK.at<float>(r, c) - 273.15, 1),
+                         Labels::num(current_->radiance.at<float>(r, c), 3));
+    }
+    readout_->setText(text);
+}
+
+} // namespace sarsnap::app
