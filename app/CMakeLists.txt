@@ -7,6 +7,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliRequest.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
+  cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
   cli/ValidateCommand.cpp
 )

@@ -16,4 +16,12 @@ for shot in mainwindow trainee; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
+f="$top/build/tests/tmp/screenshots_correlation/correlation.png" # written by test_correlation
+if [ -f "$f" ]; then cp "$f" "$out/correlation.png"; else echo "no GUI screenshot correlation.png: run packaging/test.sh first" >&2; fi
+# The visual and IR plan views of the default snapshot (sensors of issue 11).
+"$top/build/app/sarsnap-cli" snapshot --scene default --out "$tmp/s" --sensors visual,ir --time 2026-06-21T10:00 >/dev/null
+cp "$tmp/s_visual.png" "$out/snapshot_default_visual.png"
+cp "$tmp/s_ir.png" "$out/snapshot_default_ir.png"
+"$top/build/app/sarsnap-cli" snapshot --scene default --out "$tmp/n" --sensors ir --env-preset night >/dev/null
+cp "$tmp/n_ir.png" "$out/snapshot_default_ir_night.png"
 echo "README images updated in $out"

@@ -64,3 +64,4 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
 sarsnap_add_test(test_sensors SOURCES test_sensors.cpp LABELS core)
+sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app LABELS gui)

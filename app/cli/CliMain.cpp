@@ -22,7 +22,8 @@ const char* kUsage =
     "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
     "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
     "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
-    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n";
+    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
+    "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n";
 
 } // namespace
 
@@ -47,6 +48,7 @@ int main(int argc, char** argv)
         if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);
         if (cmd == "validate") return sarsnap::cli::validateCommand(args);
         if (cmd == "bench") return sarsnap::cli::benchCommand(args);
+        if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

@@ -11,5 +11,6 @@ int patchCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
+int sensorBenchCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli

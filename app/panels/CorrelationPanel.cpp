@@ -9,7 +9,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
@@ -89,22 +88,28 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     status_ = new QLabel(this);
     status_->setObjectName("correlationStatus");
 
-    auto* controls = new QGridLayout;
-    controls->addWidget(new QLabel(tr("Time of day"), this), 0, 0);
-    controls->addWidget(time_, 0, 1, 1, 3);
-    controls->addWidget(timeLabel_, 0, 4);
-    controls->addWidget(new QLabel(tr("View"), this), 0, 5);
-    controls->addWidget(mode_, 0, 6);
-    controls->addWidget(mix_, 0, 7);
-    controls->addWidget(new QLabel(tr("Band"), this), 1, 0);
-    controls->addWidget(band_, 1, 1);
-    controls->addWidget(palette_, 1, 2);
-    controls->addWidget(autoGain_, 1, 3);
-    controls->addWidget(new QLabel(tr("Level"), this), 1, 4);
-    controls->addWidget(level_, 1, 5);
-    controls->addWidget(new QLabel(tr("Gain"), this), 1, 6);
-    controls->addWidget(gain_, 1, 7);
-    controls->setColumnStretch(1, 2);
+    auto* row1 = new QHBoxLayout;
+    row1->addWidget(new QLabel(tr("Time of day"), this));
+    row1->addWidget(time_, 1);
+    row1->addWidget(timeLabel_);
+    row1->addSpacing(12);
+    row1->addWidget(new QLabel(tr("View"), this));
+    row1->addWidget(mode_);
+    row1->addWidget(mix_);
+    auto* row2 = new QHBoxLayout;
+    row2->addWidget(new QLabel(tr("Band"), this));
+    row2->addWidget(band_);
+    row2->addWidget(palette_);
+    row2->addSpacing(12);
+    row2->addWidget(autoGain_);
+    row2->addWidget(new QLabel(tr("Level"), this));
+    row2->addWidget(level_);
+    row2->addWidget(new QLabel(tr("Gain"), this));
+    row2->addWidget(gain_);
+    row2->addStretch(1);
+    auto* controls = new QVBoxLayout;
+    controls->addLayout(row1);
+    controls->addLayout(row2);
     auto* lay = new QVBoxLayout(this);
     lay->addWidget(views_, 1);
     lay->addLayout(controls);
