@@ -113,7 +113,22 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     for (int k : rayOf) ++count[k + 1];
     std::partial_sum(count.begin(), count.end(), count.begin());
     std::vector<int> order(rayOf.size());
-    {
+    if (inf) {
+        // Rows and columns visited in the light's direction fill each ray's bin nearly sorted by
+        // the light coordinate (out of order only between neighbours of one row or column), so
+        // an insertion sort per bin below costs about one pass.
+        std::vector<int> fill(count.begin(), count.end() - 1);
+        const bool rowsUp = ly > 0; // light towards far range: from the last row to the first
+        const bool colsRight = lx > 0;
+        for (int k = 0; k < N; ++k) {
+            const int r = rowsUp ? N - 1 - k : k;
+            for (int j = 0; j < N; ++j) {
+                const int c = colsRight ? j : N - 1 - j;
+                const int i = r * N + c;
+                order[fill[rayOf[i]]++] = i;
+            }
+        }
+    } else {
         std::vector<int> fill(count.begin(), count.end() - 1);
         for (int r = N - 1; r >= 0; --r) // near to far
             for (int c = 0; c < N; ++c) {
@@ -151,7 +166,16 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
             if (!band.advance()) return; // cancelled: the stage throws below, on its own thread
             const int b = count[k], e = count[k + 1];
             if (b == e) continue;
-            if (!below) std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
+            if (inf) {
+                for (int q = b + 1; q < e; ++q) { // insertion sort of a nearly sorted bin
+                    const int v = order[q];
+                    int w = q - 1;
+                    for (; w >= b && distOf[order[w]] > distOf[v]; --w) order[w + 1] = order[w];
+                    order[w + 1] = v;
+                }
+            } else if (!below) {
+                std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
+            }
             const double a = amin + k * step;
             const double un = below ? 1.0 / std::sqrt(1 + a * a) : 0.0;
             const double ux = inf ? lx : below ? a * un : std::sin(a), uy = inf ? ly : below ? un : std::cos(a);

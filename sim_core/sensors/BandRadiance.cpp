@@ -7,7 +7,6 @@ namespace sarsnap::core {
 
 namespace {
 constexpr double kH = 6.62607015e-34, kC = 299792458.0, kK = 1.380649e-23;
-constexpr double kTmin = 150, kTmax = 450, kTstep = 0.05;
 
 /// Radiance from wavenumber sigma (1/m) to infinity, W/(m^2 sr).
 double fromWavenumber(double sigmaPerM, double tempK)
@@ -40,17 +39,9 @@ BandRadianceTable::BandRadianceTable(IrBand band) : band_(band)
 {
     double a = 0, b = 0;
     bandLimitsUm(band, a, b);
-    const int n = static_cast<int>(std::lround((kTmax - kTmin) / kTstep)) + 1;
+    const int n = static_cast<int>(std::lround((kTmaxK - kTminK) / kStepK)) + 1;
     table_.resize(n);
-    for (int i = 0; i < n; ++i) table_[i] = planckBandRadiance(kTmin + i * kTstep, a, b);
-}
-
-double BandRadianceTable::operator()(double tempK) const
-{
-    const double x = std::clamp((tempK - kTmin) / kTstep, 0.0, static_cast<double>(table_.size() - 1));
-    const std::size_t i = std::min(static_cast<std::size_t>(x), table_.size() - 2);
-    const double f = x - i;
-    return table_[i] + f * (table_[i + 1] - table_[i]);
+    for (int i = 0; i < n; ++i) table_[i] = planckBandRadiance(kTminK + i * kStepK, a, b);
 }
 
 } // namespace sarsnap::core

@@ -18,7 +18,15 @@ double planckBandRadiance(double tempK, double fromUm, double toUm);
 class BandRadianceTable {
 public:
     explicit BandRadianceTable(IrBand band);
-    double operator()(double tempK) const;
+    double operator()(double tempK) const
+    {
+        double x = (tempK - kTminK) / kStepK;
+        x = x < 0 ? 0 : (x > table_.size() - 1.0 ? table_.size() - 1.0 : x);
+        std::size_t i = static_cast<std::size_t>(x);
+        if (i > table_.size() - 2) i = table_.size() - 2;
+        return table_[i] + (x - i) * (table_[i + 1] - table_[i]);
+    }
+    static constexpr double kTminK = 150, kTmaxK = 450, kStepK = 0.05;
     IrBand band() const { return band_; }
 
 private:

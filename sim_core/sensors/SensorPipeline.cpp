@@ -9,6 +9,7 @@
 #include "sensors/ThermalTables.h"
 #include "sensors/VisualView.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -43,6 +44,9 @@ cv::Mat sunShadowMask(const Scene& scene, const PatchGeometry& g, const PlanView
     if (sun.elevationDeg <= 0) return cv::Mat::zeros(N, N, CV_8U);
     ShadowParams p = radarShadow;
     p.kFactor = 1.0; // light travels straight (the radar's 4/3 is radio refraction)
+    // Half-pixel steps through the patch (the reference's finer steps buy the radar's referee
+    // agreement; a sun shadow's edge is smoothed by the sun's half-degree disc anyway).
+    p.raySamplesPerPost = std::min(p.raySamplesPerPost, 1.0);
     const cv::Mat surface = pv.elevation + pv.height;
     return visibilityMask(scene, g, surface, VisibilitySource::sunAt(g, sun.azimuthDeg, sun.elevationDeg), p, progress).mask;
 }
