@@ -13,6 +13,7 @@
 #include "sar/SnapshotPipeline.h"
 #include "sensors/Atmosphere.h"
 #include "sensors/BandRadiance.h"
+#include "sensors/MaterialColours.h"
 #include "sensors/SensorPipeline.h"
 #include "sensors/SolarPosition.h"
 #include "sensors/ThermalModel.h"
@@ -88,6 +89,7 @@ private slots:
     void sunShadowOfAWall();
     void buildingCornerOnTheSamePixelInAllThree();
     void timeOfDayRerunsOnlyTheViews();
+    void visualLambertOnATiltedPlane();
     void environmentValidated();
 };
 
@@ -399,6 +401,43 @@ void TestSensors::timeOfDayRerunsOnlyTheViews()
     // A change of weather rebuilds the tables.
     env.windMs = 8;
     QVERIFY(!cached(sp.run(s.geometry, s.planView, env, all, req.params.shadow), "thermalTables"));
+}
+
+void TestSensors::visualLambertOnATiltedPlane()
+{
+    // A plane rising southwards at 30 % (facing north, away from the noon sun at 35 N): a pixel's
+    // grey is the table colour times E / 1000 W/m^2 + the night floor, E = Ib N.S + Id Vs +
+    // 0.2 G (1 - Vs), with N, S and Vs computed here from the plane itself.
+    const std::string dir = tempDir("sensors_lambert");
+    const double slope = -0.3; // rise per metre northwards
+    const std::string dem = writeDemFunction(dir + "/plane.tif", kCentre.latDeg, kCentre.lonDeg, 0.3, 0.001,
+                                             [&](double lat, double) { return 500 + slope * (lat - kCentre.latDeg) * kMPerDegLat; });
+    const auto scene = Scene::fromFiles(dem, {});
+    SnapshotRequest req = analyticRequest(kCentre, 15, 0, 30000, 1.3, 256);
+    SnapshotPipeline pipe(scene);
+    const Snapshot s = pipe.run(req);
+    SensorPipeline sp(scene);
+    Environment env;
+    env.time = "2026-06-21T12:00";
+    const SensorViews v = sp.run(s.geometry, s.planView, env, {false, true, false}, req.params.shadow);
+    const SunState& sun = v.sun;
+    const double el = sun.position.elevationDeg * kDegToRad, az = sun.position.azimuthDeg * kDegToRad;
+    const double sE = std::cos(el) * std::sin(az), sN = std::cos(el) * std::cos(az), sU = std::sin(el);
+    const double len = std::sqrt(1 + slope * slope);
+    const double cosI = (-slope * sN + sU) / len, sky = 0.5 * (1 + 1 / len);
+    (void)sE;
+    const double e = (sun.irradiance.directNormalWm2 * cosI + sun.irradiance.diffuseHorizontalWm2 * sky +
+                      0.2 * sun.irradiance.globalHorizontalWm2 * (1 - sky)) / 1000.0 + 0.01;
+    const auto colour = ColourTable::loadDefault().forMaterial(scene->materials().material(s.planView->material.at<std::uint16_t>(128, 128)).name);
+    auto lin = [](double c) { c /= 255; return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+    auto enc = [](double l) { l = std::min(1.0, l); return 255 * (l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055); };
+    const cv::Vec3b px = v.visual.at<cv::Vec3b>(128, 128);
+    for (int k = 0; k < 3; ++k) {
+        const double expect = enc(lin(colour[k]) * e);
+        qInfo("channel %d: %d, expected %.2f (cos i %.4f, sun elevation %.2f)", k, px[2 - k], expect, cosI, sun.position.elevationDeg);
+        QVERIFY(std::abs(px[2 - k] - expect) <= 1.0);
+    }
+    QCOMPARE(static_cast<int>(v.sunLit.at<std::uint8_t>(128, 128)), 1);
 }
 
 void TestSensors::environmentValidated()
