@@ -10,6 +10,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/ExerciseCommand.cpp
   cli/PatchCommand.cpp
   cli/SceneInfoCommand.cpp
+  cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
   cli/ValidateCommand.cpp
 )
@@ -34,6 +35,7 @@ target_sources(sarsnap_app PRIVATE
   SnapshotController.cpp SnapshotController.h
   Startup.cpp Startup.h
   panels/ExercisePanel.cpp panels/ExercisePanel.h
+  panels/CorrelationPanel.cpp panels/CorrelationPanel.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h

@@ -9,6 +9,7 @@
 #include "Labels.h"
 #include "MapView.h"
 #include "output/SnapshotWriter.h"
+#include "panels/CorrelationPanel.h"
 #include "panels/HistoryPanel.h"
 #include "panels/RequestPanel.h"
 #include "panels/SarPanel.h"
@@ -73,6 +74,9 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(exercise, tr("Exercise"));
     connect(exercise, &ExercisePanel::traineeViewWanted, this, [this, exercise] { setTraineeView(true); views_->setCurrentWidget(exercise); });
     connect(this, &MainWindow::traineeViewChanged, exercise, &ExercisePanel::setTrainee);
+    auto* correlation = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
+    addViewPanel(correlation, tr("SAR / visual / IR"));
+    connect(this, &MainWindow::snapshotShown, correlation, [this, correlation] { correlation->showSnapshot(currentSnapshot()); });
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

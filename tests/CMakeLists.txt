@@ -76,3 +76,5 @@ target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOUR
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:sarsnap-cli>)
 set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+sarsnap_add_test(test_sensors SOURCES test_sensors.cpp LABELS core)
+sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app LABELS gui)

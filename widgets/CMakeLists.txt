@@ -3,6 +3,7 @@ add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
   CoverageOverlay.cpp CoverageOverlay.h MapLayer.h
   GainHistogram.cpp GainHistogram.h
+  LinkedViews.cpp LinkedViews.h
   MapPainter.cpp MapPainter.h
   MapView.cpp MapView.h
   SarView.cpp SarView.h

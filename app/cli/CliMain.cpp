@@ -26,7 +26,8 @@ const char* kUsage =
     "  batch JOBS ...      one shard of a job list (Slurm / Kubernetes arrays), resumable\n"
     "  batch-report DIR    a batch's done-records as CSV and a summary\n"
     "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
-    "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n";
+    "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
+    "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n";
 
 } // namespace
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv)
         if (cmd == "batch-report") return sarsnap::cli::batchReportCommand(args);
         if (cmd == "coverage") return sarsnap::cli::coverageCommand(args);
         if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
+        if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

@@ -15,5 +15,6 @@ int batchCommand(const std::vector<std::string>& args);
 int batchReportCommand(const std::vector<std::string>& args);
 int coverageCommand(const std::vector<std::string>& args);
 int exerciseCommand(const std::vector<std::string>& args);
+int sensorBenchCommand(const std::vector<std::string>& args);
 
 } // namespace sarsnap::cli
