@@ -41,6 +41,7 @@ qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sars
   RESOURCE_PREFIX /i18n
   SOURCES MainWindow.cpp SnapshotController.cpp main.cpp RequestModel.cpp Labels.cpp FileDialogs.cpp
     panels/HistoryModel.cpp panels/HistoryPanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
+    CoverageController.cpp ExerciseController.cpp panels/ExercisePanel.cpp
     ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp
     ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp
     ${PROJECT_SOURCE_DIR}/widgets/TerrainOverview.cpp

@@ -119,7 +119,9 @@ void CoverageController::start()
     runningCoverageKey_ = key;
     cancel_ = std::make_shared<Cancel>();
     auto cancel = cancel_;
-    label_->setText(tr("Predicting..."));
+    // The previous prediction stays, greyed, until the new one is in (no flicker while dragging).
+    if (label_->text().isEmpty()) label_->setText(tr("Predicting..."));
+    label_->setEnabled(false);
     watcher_.setFuture(QtConcurrent::run(&pool_, [scene, req, reuse, cells, radiusNmi, cancel]() -> CoveragePrediction {
         const auto t0 = std::chrono::steady_clock::now();
         CoveragePrediction out;
@@ -165,6 +167,7 @@ void CoverageController::finished()
                             .arg(loc.toString(100 * r.patchShadowFraction, 'f', 0), loc.toString(r.depressionNearDeg, 'f', 2),
                                  loc.toString(r.depressionCentreDeg, 'f', 2), loc.toString(r.depressionFarDeg, 'f', 2)));
     }
+    label_->setEnabled(true);
     last_ = r;
     if (r.coverage) lastCoverageKey_ = runningCoverageKey_;
     showOverlay();

@@ -31,6 +31,8 @@ public:
     const core::Exercise& exercise() const { return exercise_; }
     QString file() const { return file_; }
     void newExercise(const QString& name);
+    /// Renames the exercise (results name it).
+    void setName(const QString& name) { exercise_.name = name.toStdString(); }
     /// Reads an exercise file; returns the refusal (naming the field) or empty.
     QString open(const QString& path);
     /// Writes the exercise (all or nothing); refuses one with a trial without targets.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in README.md from the current build: a default-scene snapshot with
-# its reflectivity and shadow layers, and the instructor and trainee screenshots the GUI test writes.
+# its reflectivity and shadow layers, and the instructor, trainee, coverage and exercise screenshots
+# the GUI tests write.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,6 +15,10 @@ GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 255 0 255 "$tmp/
 GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 1 0 255 "$tmp/d_shadow.tif" "$out/snapshot_default_shadow.png"
 for shot in mainwindow trainee; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
+  if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
+done
+for shot in coverage exercise_trainee exercise_score; do
+  f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
 echo "README images updated in $out"

@@ -193,7 +193,7 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     });
     connect(name_, &QLineEdit::editingFinished, this, [this] {
         // The name is part of the exercise (results name it).
-        if (!name_->text().trimmed().isEmpty()) const_cast<Exercise&>(controller_->exercise()).name = name_->text().trimmed().toStdString();
+        if (!name_->text().trimmed().isEmpty()) controller_->setName(name_->text().trimmed());
     });
     connect(record_, &QPushButton::clicked, this, [this] {
         QString err;
