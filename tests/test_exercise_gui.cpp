@@ -18,6 +18,8 @@
 #include "panels/RequestPanel.h"
 #include "patch/PatchGeometry.h"
 #include "RequestModel.h"
+#include "exercise/Exercise.h"
+#include "scene/Scene.h"
 
 #include <GeographicLib/Geodesic.hpp>
 #include <QApplication>
@@ -25,6 +27,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QLineF>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QProcess>
@@ -80,6 +83,7 @@ class TestExerciseGui : public QObject {
 private slots:
     void coverageFollowsTheOwnship();
     void scriptedTrainee();
+    void marksSnapToFeatures();
 };
 
 void TestExerciseGui::coverageFollowsTheOwnship()
@@ -219,6 +223,46 @@ void TestExerciseGui::scriptedTrainee()
     const QByteArray rendered = fileBytes(dir + "/render/01_town.png");
     QVERIFY(!rendered.isEmpty());
     QCOMPARE(rendered, fileBytes(dir + "/seen.png"));
+}
+
+void TestExerciseGui::marksSnapToFeatures()
+{
+    auto w = windowWithDefaultScene();
+    QVERIFY(w);
+    auto* panel = exercisePanel(*w);
+    showTab(*w, panel);
+    auto* ctl = panel->controller();
+    QTest::mouseClick(panel->recordButton(), Qt::LeftButton);
+    QCOMPARE(ctl->exercise().trials.size(), std::size_t(1));
+    const core::SnapshotRequest req = w->currentRequest();
+    // A building corner inside the patch, from the scene's own features.
+    const auto scene = w->findChild<app::RequestModel*>()->scene();
+    std::optional<core::LatLon> corner;
+    for (const auto& f : scene->features())
+        if (f.code == "building" && !f.rings.empty() && core::targetInPatch(req, f.rings[0][0])) { corner = f.rings[0][0]; break; }
+    QVERIFY2(corner, "the default patch holds buildings");
+    auto* map = w->requestPanel()->mapView();
+    map->frameRequest();
+    map->zoomBy(8, map->toScreen(*corner)); // buildings several pixels wide
+    QApplication::sendPostedEvents();
+    const QPoint near = (map->toScreen(*corner) + QPointF(3, 2)).toPoint();
+    const auto expect = panel->nearestFeatureVertex(QPointF(near));
+    QVERIFY(expect);
+    QTest::mouseClick(map, Qt::LeftButton, Qt::NoModifier, near);
+    QCOMPARE(ctl->exercise().trials[0].targets.size(), std::size_t(1));
+    const auto& t = ctl->exercise().trials[0].targets[0];
+    // Snapped exactly onto a vertex of a building, within the 10-pixel reach of the click.
+    QCOMPARE(t.position.latDeg, expect->first.latDeg);
+    QCOMPARE(t.position.lonDeg, expect->first.lonDeg);
+    QVERIFY(QLineF(map->toScreen(t.position), QPointF(near)).length() <= 10.0);
+    QCOMPARE(QString::fromStdString(t.name), QString("building corner"));
+    // Without snapping the clicked point itself is taken.
+    panel->snapCheck()->setChecked(false);
+    panel->targetNameEdit()->setText("free point");
+    QTest::mouseClick(map, Qt::LeftButton, Qt::NoModifier, near);
+    QCOMPARE(ctl->exercise().trials[0].targets.size(), std::size_t(2));
+    const core::LatLon clicked = map->toLatLon(QPointF(near));
+    QCOMPARE(ctl->exercise().trials[0].targets[1].position.latDeg, clicked.latDeg);
 }
 
 QTEST_MAIN(TestExerciseGui)

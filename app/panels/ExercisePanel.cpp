@@ -5,6 +5,7 @@
 #include "MapView.h"
 #include "RequestModel.h"
 #include "TargetImageView.h"
+#include "scene/Scene.h"
 
 #include <QCheckBox>
 #include <QFileDialog>
@@ -13,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineF>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMouseEvent>
@@ -112,8 +114,12 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     targetName_->setPlaceholderText(tr("target name (the trainee's prompt)"));
     markOnMap_ = new QCheckBox(tr("Mark on map"), trialBox);
     markOnMap_->setToolTip(tr("While ticked, a left click on the map adds a target there to the selected trial"));
+    snap_ = new QCheckBox(tr("Snap to features"), trialBox);
+    snap_->setChecked(true);
+    snap_->setToolTip(tr("A click within 10 pixels of a feature's vertex (a building corner, a road's junction or bend) takes that vertex"));
     mark->addWidget(targetName_, 1);
     mark->addWidget(markOnMap_);
+    mark->addWidget(snap_);
     targets_ = new QListWidget(trialBox);
     targets_->setMaximumHeight(90);
     tl->addWidget(trials_);
@@ -308,14 +314,45 @@ bool ExercisePanel::eventFilter(QObject* watched, QEvent* event)
         auto* e = static_cast<QMouseEvent*>(event);
         if (e->button() != Qt::LeftButton) return false;
         if (event->type() == QEvent::MouseButtonPress) {
-            const LatLon p = map_->toLatLon(e->position());
-            const QString err = controller_->addTarget(trials_->currentRow(), targetName_->text(), p);
+            LatLon p = map_->toLatLon(e->position());
+            QString name = targetName_->text();
+            if (snap_->isChecked())
+                if (const auto hit = nearestFeatureVertex(e->position())) {
+                    p = hit->first;
+                    if (name.trimmed().isEmpty()) name = hit->second;
+                }
+            const QString err = controller_->addTarget(trials_->currentRow(), name, p);
             message_->setText(err);
             if (err.isEmpty()) targetName_->clear();
         }
         return true;
     }
     return QWidget::eventFilter(watched, event);
+}
+
+std::optional<std::pair<LatLon, QString>> ExercisePanel::nearestFeatureVertex(QPointF screen, double maxPx) const
+{
+    const auto scene = model_->scene();
+    if (!scene) return std::nullopt;
+    const LatLon a = map_->toLatLon(screen - QPointF(maxPx, -maxPx)), b = map_->toLatLon(screen + QPointF(maxPx, -maxPx));
+    const double west = std::min(a.lonDeg, b.lonDeg), east = std::max(a.lonDeg, b.lonDeg);
+    const double south = std::min(a.latDeg, b.latDeg), north = std::max(a.latDeg, b.latDeg);
+    double best = maxPx;
+    std::optional<std::pair<LatLon, QString>> hit;
+    for (const auto& f : scene->features()) {
+        if (f.bbox[0] > east || f.bbox[2] < west || f.bbox[1] > north || f.bbox[3] < south) continue;
+        for (const auto& ring : f.rings)
+            for (const LatLon& v : ring) {
+                const double d = QLineF(map_->toScreen(v), screen).length();
+                if (d > best) continue;
+                best = d;
+                const QString code = QString::fromStdString(f.code);
+                hit = std::pair{v, f.kind == GeometryKind::Polygon ? tr("%1 corner").arg(code)
+                                   : f.kind == GeometryKind::Line  ? tr("%1 junction or bend").arg(code)
+                                                                   : code};
+            }
+    }
+    return hit;
 }
 
 void ExercisePanel::refreshLists()

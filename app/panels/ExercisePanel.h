@@ -5,9 +5,15 @@
 // gain and zoom, a click to answer and Confirm). In the trainee view only the trainee's side is
 // shown and no target position, truth or score; once the instructor is back, the truth and every
 // answer are drawn on the image and on the map.
+#include "base/Geo.h"
+
+#include <QPointF>
+#include <QString>
 #include <QWidget>
 
 #include <memory>
+#include <optional>
+#include <utility>
 
 class QCheckBox;
 class QLabel;
@@ -37,6 +43,7 @@ public:
     QLineEdit* targetNameEdit() const { return targetName_; }
     QLineEdit* traineeEdit() const { return traineeId_; }
     QCheckBox* markOnMapCheck() const { return markOnMap_; }
+    QCheckBox* snapCheck() const { return snap_; }
     QPushButton* recordButton() const { return record_; }
     QPushButton* startButton() const { return start_; }
     QPushButton* confirmButton() const { return confirm_; }
@@ -49,6 +56,9 @@ public:
     /// The instructor's File actions without their dialogs (tests, scripts).
     QString openFile(const QString& path);
     QString saveFile(const QString& path);
+    /// The scene feature vertex nearest to a map point within `maxPx` screen pixels, with a
+    /// default target name ("building corner"), if any.
+    std::optional<std::pair<core::LatLon, QString>> nearestFeatureVertex(QPointF screen, double maxPx = 10) const;
 
 public slots:
     /// The window entered or left the trainee view.
@@ -76,6 +86,7 @@ private:
     QLabel *file_ = nullptr, *message_ = nullptr, *prompt_ = nullptr, *summary_ = nullptr;
     QListWidget *trials_ = nullptr, *targets_ = nullptr;
     QCheckBox* markOnMap_ = nullptr;
+    QCheckBox* snap_ = nullptr;
     QPushButton *record_ = nullptr, *start_ = nullptr, *confirm_ = nullptr;
     QSlider* gain_ = nullptr;
     QTableWidget* results_ = nullptr;
