@@ -78,7 +78,6 @@ private:
     bool pending_ = false;
     CoveragePrediction last_;
     std::string lastCoverageKey_, runningCoverageKey_;
-    const core::Scene* lastScene_ = nullptr;
     int finishedJobs_ = 0;
 };
 

@@ -33,6 +33,8 @@ ExerciseController::ExerciseController(RequestModel* model, QObject* parent) : Q
     });
 }
 
+ExerciseController::~ExerciseController() { watcher_.waitForFinished(); }
+
 void ExerciseController::newExercise(const QString& name)
 {
     exercise_ = {};

@@ -27,6 +27,8 @@ class ExerciseController : public QObject {
     Q_OBJECT
 public:
     explicit ExerciseController(RequestModel* model, QObject* parent = nullptr);
+    /// Waits for a trial still rendering (its job writes into this object).
+    ~ExerciseController() override;
 
     const core::Exercise& exercise() const { return exercise_; }
     QString file() const { return file_; }
