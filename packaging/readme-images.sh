@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in README.md from the current build: a default-scene snapshot with
-# its reflectivity and shadow layers, and the instructor and trainee screenshots the GUI test writes.
+# its reflectivity and shadow layers, and the instructor, trainee, coverage and exercise screenshots
+# the GUI tests write.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -24,4 +25,8 @@ cp "$tmp/s_visual.png" "$out/snapshot_default_visual.png"
 cp "$tmp/s_ir.png" "$out/snapshot_default_ir.png"
 "$top/build/app/sarsnap-cli" snapshot --scene default --out "$tmp/n" --sensors ir --env-preset night >/dev/null
 cp "$tmp/n_ir.png" "$out/snapshot_default_ir_night.png"
+for shot in coverage exercise_trainee exercise_score; do
+  f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
+  if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
+done
 echo "README images updated in $out"
