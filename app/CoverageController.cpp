@@ -1,4 +1,5 @@
 #include "CoverageController.h"
+#include "BackgroundJobs.h"
 
 #include "RequestModel.h"
 #include "base/Units.h"
@@ -123,6 +124,8 @@ void CoverageController::start()
     if (label_->text().isEmpty()) label_->setText(tr("Predicting..."));
     label_->setEnabled(false);
     watcher_.setFuture(QtConcurrent::run(&pool_, [scene, req, reuse, cells, radiusNmi, cancel]() -> CoveragePrediction {
+        lowerThisThreadPriority(); // the GUI thread first (BackgroundJobs.h)
+        lowerOpenCvWorkerPriority();
         const auto t0 = std::chrono::steady_clock::now();
         CoveragePrediction out;
         try {

@@ -1,4 +1,5 @@
 #include "ExerciseController.h"
+#include "BackgroundJobs.h"
 
 #include "RequestModel.h"
 #include "base/Error.h"
@@ -124,7 +125,7 @@ void ExerciseController::startTrial(int trial, const QString& trainee)
     const SnapshotRequest req = exercise_.trials[trial].request;
     // The scene already open when the trial is on it, else the trial's own (loaded off the GUI thread).
     std::shared_ptr<const Scene> scene = model_->hasScene() && model_->sceneRef() == req.scene ? model_->scene() : nullptr;
-    watcher_.setFuture(QtConcurrent::run([this, scene, req]() -> std::shared_ptr<const Snapshot> {
+    watcher_.setFuture(runInBackground([this, scene, req]() -> std::shared_ptr<const Snapshot> {
         try {
             std::shared_ptr<const Scene> s = scene ? scene : Scene::load(req.scene);
             SnapshotPipeline pipeline(s);

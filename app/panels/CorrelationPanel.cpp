@@ -1,4 +1,5 @@
 #include "panels/CorrelationPanel.h"
+#include "BackgroundJobs.h"
 
 #include "Labels.h"
 #include "LinkedViews.h"
@@ -207,7 +208,7 @@ void CorrelationPanel::compute()
     auto snap = snap_;
     const core::Environment env = environment();
     status_->setText(tr("Computing visual and IR for %1 ...").arg(QString::fromStdString(env.time)));
-    watcher_->setFuture(QtConcurrent::run([pipe, snap, env]() -> std::shared_ptr<const core::SensorViews> {
+    watcher_->setFuture(runInBackground([pipe, snap, env]() -> std::shared_ptr<const core::SensorViews> {
         try {
             return std::make_shared<core::SensorViews>(
                 pipe->run(snap->geometry, snap->planView, env, core::SensorSet{true, true, true}, snap->request.params.shadow));
