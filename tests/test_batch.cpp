@@ -36,10 +36,12 @@ struct Run {
     QString out, err;
 };
 
-Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
+Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(),
+        const QString& workingDir = {})
 {
     QProcess p;
     p.setProcessEnvironment(env);
+    if (!workingDir.isEmpty()) p.setWorkingDirectory(workingDir);
     p.start(qEnvironmentVariable("SARSNAP_CLI"), args);
     Run r;
     if (!p.waitForFinished(300000)) {
@@ -375,6 +377,10 @@ void TestBatch::vrtMosaicScene()
     QStringList order;
     for (const auto& [when, id] : started) order << id;
     QCOMPARE(order, QStringList({"v1", "v3", "v2", "v0"})); // south row west to east, then the north row
+    // The same file named another way (relative, from its folder): the same jobs, all skipped.
+    const Run again = cli({"batch", "jobs.jsonl", "--out", "out"}, QProcessEnvironment::systemEnvironment(), dir);
+    QCOMPARE(again.code, 0);
+    QVERIFY2(again.out.contains("0 done, 4 skipped"), qPrintable(again.out + again.err));
 }
 
 void TestBatch::batchMatchesSeparateSnapshots()

@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "batch/JobGenerator.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

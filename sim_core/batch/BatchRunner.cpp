@@ -71,9 +71,11 @@ std::string jobOutputPrefix(const std::string& outDir, const std::string& id)
     return (fs::path(outDir) / id / "snapshot").string();
 }
 
-std::string jobHash(const SnapshotRequest& request, bool layers)
+std::string jobHash(const BatchJob& job, const SnapshotRequest& request, bool layers)
 {
-    return requestHash({{"request", requestToJson(request)}, {"layers", layers}});
+    Json r = requestToJson(request);
+    if (job.request.is_object() && job.request.contains("scene")) r["scene"] = job.request["scene"];
+    return requestHash({{"request", r}, {"layers", layers}});
 }
 
 SnapshotRequest resolveJob(const BatchJob& job, SceneCache& scenes)
@@ -125,7 +127,7 @@ BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         k.index = job.index;
         try {
             r.request = resolveJob(job, scenes);
-            r.hash = jobHash(*r.request, options.layers);
+            r.hash = jobHash(job, *r.request, options.layers);
             k.scene = sceneKey(r.request->scene);
             k.latDeg = r.request->patch.center.latDeg;
             k.lonDeg = r.request->patch.center.lonDeg;

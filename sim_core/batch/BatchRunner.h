@@ -46,8 +46,10 @@ std::string jobOutputPrefix(const std::string& outDir, const std::string& id);
 /// InputError naming the job's origin and field.
 SnapshotRequest resolveJob(const BatchJob& job, SceneCache& scenes);
 
-/// What the done-record's hash covers: the resolved request and which outputs were asked for.
-std::string jobHash(const SnapshotRequest& request, bool layers);
+/// What the done-record's hash covers: the resolved request (with the scene as the job names
+/// it, so the hash does not depend on where the job file is or how it was named on the command
+/// line) and which outputs were asked for.
+std::string jobHash(const BatchJob& job, const SnapshotRequest& request, bool layers);
 
 /// Runs the shard's jobs; `onJob` hears about each as it finishes (for progress lines).
 BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& options,
