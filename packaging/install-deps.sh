@@ -21,7 +21,7 @@ packages=(
   # benchmarks: Google Benchmark micro-benchmarks (tests/microbench.cpp)
   libbenchmark-dev
   # batch runs: a real single-node Slurm job array in tests/slurm/slurm_array.sh
-  slurm-wlm munge
+  slurm-wlm munge python3
 )
 
 missing=()

@@ -13,7 +13,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <optional>
 
 namespace sarsnap::core {
 
@@ -57,9 +56,12 @@ void clearJobFolder(const fs::path& dir)
     fs::remove(dir / kDoneRecordName, ec);
 }
 
+/// What the first pass keeps of a job: its hash and whether it resolved, not the request itself
+/// (a shard of 100,000 requests with their kernels and tables would take gigabytes); the request
+/// is resolved again, deterministically, when the job runs.
 struct Resolved {
     const BatchJob* job;
-    std::optional<SnapshotRequest> request;
+    bool resolved = false;
     std::string error;
     std::string hash;
 };
@@ -122,15 +124,16 @@ BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     std::vector<LocalityKey> keys;
     for (const BatchJob& job : jobs) {
         if (!options.shard.contains(job.index)) continue;
-        Resolved r{&job, std::nullopt, {}, {}};
+        Resolved r{&job, false, {}, {}};
         LocalityKey k;
         k.index = job.index;
         try {
-            r.request = resolveJob(job, scenes);
-            r.hash = jobHash(job, *r.request, options.layers);
-            k.scene = sceneKey(r.request->scene);
-            k.latDeg = r.request->patch.center.latDeg;
-            k.lonDeg = r.request->patch.center.lonDeg;
+            const SnapshotRequest req = resolveJob(job, scenes);
+            r.hash = jobHash(job, req, options.layers);
+            r.resolved = true;
+            k.scene = sceneKey(req.scene);
+            k.latDeg = req.patch.center.latDeg;
+            k.lonDeg = req.patch.center.lonDeg;
         } catch (const std::exception& e) {
             r.error = e.what();
         }
@@ -160,7 +163,7 @@ BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
             std::error_code ec;
             fs::create_directories(dir, ec);
             if (ec) throw InputError(describe(dir.string(), "", "cannot create the job's folder: " + ec.message()));
-            if (r.request) {
+            if (r.resolved) {
                 if (const auto old = readDoneRecord(recordPath.string()); old && old->ok && old->requestHash == r.hash) {
                     bool complete = true;
                     for (const auto& f : old->files) complete = complete && fs::exists(dir / f);
@@ -173,20 +176,21 @@ BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
                 }
             }
             clearJobFolder(dir);
-            if (!r.request) throw InputError(r.error);
+            if (!r.resolved) throw InputError(r.error);
 
-            SnapshotPipeline& pipeline = scenes.pipeline(r.request->scene);
+            const SnapshotRequest request = resolveJob(job, scenes);
+            SnapshotPipeline& pipeline = scenes.pipeline(request.scene);
             const std::string prefix = jobOutputPrefix(options.outDir, job.id);
             const auto outputs = snapshotOutputPaths(prefix, options.layers);
             std::vector<std::string> inputs = options.inputs;
-            inputs.push_back(r.request->scene.manifest);
-            inputs.push_back(r.request->scene.dem);
-            for (const auto& f : r.request->scene.features) inputs.push_back(f);
+            inputs.push_back(request.scene.manifest);
+            inputs.push_back(request.scene.dem);
+            for (const auto& f : request.scene.features) inputs.push_back(f);
             for (const auto& dem : pipeline.scene().dems()) inputs.push_back(dem->path());
             for (const auto& fr : pipeline.scene().featureReports()) inputs.push_back(fr.path);
             refuseOutputsThatAreInputs(outputs, inputs);
 
-            const Snapshot snap = pipeline.run(*r.request);
+            const Snapshot snap = pipeline.run(request);
             const auto writeStart = std::chrono::steady_clock::now();
             const auto files = writeSnapshot(snap, prefix, options.layers);
             rec.writeMs = msSince(writeStart);
