@@ -67,7 +67,8 @@ sarsnap_add_test(test_batch SOURCES test_batch.cpp LABELS cli)
 target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A real single-node Slurm (slurm-wlm + munge, started by the script on localhost): a job array
 # over a 200-job file, byte-identical to one process, and a killed task resumed. Skips (77) where
-# Slurm cannot start.
+# Slurm cannot start. Run alone: its four tasks on two cores would otherwise slow the timed
+# bounds of a test running beside it (test_cancellation's 100 ms stop).
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:sarsnap-cli>)
-set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77
+set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
