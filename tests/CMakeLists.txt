@@ -79,3 +79,7 @@ set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 sarsnap_add_test(test_sensors SOURCES test_sensors.cpp LABELS core)
 sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app LABELS gui)
+# Tests that bound a latency (cancellation within 100 ms, the GUI thread free while a snapshot
+# runs) run alone: beside another test's worker threads on this 2-core machine they measure the
+# neighbour, not the code (test_cancellation took 122 to 292 ms at a load of 7 to 11).
+set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRUE)
