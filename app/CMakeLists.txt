@@ -6,12 +6,13 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliMain.cpp
   cli/CliRequest.cpp
   cli/PatchCommand.cpp
+  cli/RenderCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SnapshotCommand.cpp
   cli/ValidateCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
-target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_core GDAL::GDAL)
+target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_otw sarsnap_core GDAL::GDAL)
 target_compile_options(sarsnap-cli PRIVATE -Wall -Wextra)
 target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 

@@ -9,3 +9,13 @@ target_sources(sarsnap_widgets PRIVATE
 )
 target_include_directories(sarsnap_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_widgets PUBLIC sarsnap_core Qt6::Widgets)
+
+# sarsnap_otw: the out-the-window scene in VTK without Qt, so sarsnap-cli renders it offscreen
+# and the PerspectiveView widget shows it; links sim_core (sim_core never links VTK).
+add_library(sarsnap_otw STATIC OtwScene.cpp OtwScene.h)
+target_include_directories(sarsnap_otw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sarsnap_otw PUBLIC sarsnap_core
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+          VTK::RenderingCore VTK::RenderingOpenGL2)
+target_compile_options(sarsnap_otw PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS sarsnap_otw MODULES VTK::RenderingOpenGL2)

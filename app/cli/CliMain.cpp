@@ -1,4 +1,5 @@
-// sarsnap-cli: the command line tool. Uses sim_core only, so batch runs need no display.
+// sarsnap-cli: the command line tool. Uses sim_core (and, for `render` only, the VTK scene), no Qt;
+// batch runs need no display, `render` an X display (xvfb-run).
 #include "Commands.h"
 
 #include "base/Error.h"
@@ -22,7 +23,8 @@ const char* kUsage =
     "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
     "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
     "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
-    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n";
+    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
+    "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n";
 
 } // namespace
 
@@ -47,6 +49,7 @@ int main(int argc, char** argv)
         if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);
         if (cmd == "validate") return sarsnap::cli::validateCommand(args);
         if (cmd == "bench") return sarsnap::cli::benchCommand(args);
+        if (cmd == "render") return sarsnap::cli::renderCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

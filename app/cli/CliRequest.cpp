@@ -91,4 +91,22 @@ void applyRequestOptions(const CliArgs& args, PatchRequest& r, bool complete)
     }
 }
 
+std::vector<std::string> correlationOptions() { return {"correlation", "polygons"}; }
+
+void applyCorrelationOptions(const CliArgs& args, SnapshotRequest& r)
+{
+    if (auto c = args.value("correlation")) {
+        try {
+            r.correlation = parseCorrelation(*c);
+        } catch (const InputError& e) {
+            throw InputError(std::string("option --correlation: ") + e.what());
+        }
+    }
+    if (auto p = args.value("polygons")) {
+        const double v = CliArgs::number("polygons", *p);
+        if (v != std::floor(v)) throw InputError("option --polygons: '" + *p + "' is not an integer");
+        r.polygons = static_cast<int>(std::clamp(v, -1e9, 1e9)); // the range is validateRequest's
+    }
+}
+
 } // namespace sarsnap::cli

@@ -2,6 +2,7 @@
 // The options every request-taking command shares: which scene, which patch, which ownship.
 #include "CliArgs.h"
 #include "patch/PatchGeometry.h"
+#include "sar/SnapshotRequest.h"
 #include "scene/Scene.h"
 
 #include <memory>
@@ -26,5 +27,9 @@ core::PatchRequest sceneDefaults(const core::Scene* scene);
 /// Applies the patch and ownship options over `r`. `complete` says whether r already holds a
 /// usable patch and ownship (from a scene or a request file); if not, the options must give them.
 void applyRequestOptions(const CliArgs& args, core::PatchRequest& r, bool complete);
+
+/// --correlation high-density|correlated and --polygons N (snapshot and render).
+std::vector<std::string> correlationOptions();
+void applyCorrelationOptions(const CliArgs& args, core::SnapshotRequest& r);
 
 } // namespace sarsnap::cli

@@ -11,5 +11,6 @@ int patchCommand(const std::vector<std::string>& args);
 int snapshotCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
+int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
 
 } // namespace sarsnap::cli

@@ -29,10 +29,14 @@ const char* kHelp =
     "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
     "    [--mode NAME] [--seed N] [--fidelity report1989|fast|default|reference]\n"
     "    [--flat-earth] [--params FILE.json] [--gain SLOPE,INTERCEPT] --out PREFIX [--layers] [--threads N]\n"
+    "    [--correlation high-density|correlated] [--polygons N]\n"
     "Writes PREFIX.png (8-bit, gain applied), PREFIX.tif (GeoTIFF, local azimuthal equidistant CRS),\n"
     "PREFIX.json (request, geometry, timings); with --layers also PREFIX_elevation/height/reflectivity/\n"
     "shadow/incidence/prenoise.tif (float32). --params reads a request JSON (the GUI's session file);\n"
-    "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
+    "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n"
+    "--correlation correlated samples the terrain from the visual database's mesh of at most --polygons\n"
+    "triangles (default 4000, up to 1000000) and leaves out SAR-only features; high-density (the default)\n"
+    "uses the full DEM and every feature.\n";
 
 } // namespace
 
@@ -41,6 +45,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     auto opts = sceneOptions();
     for (const auto& o : requestOptions()) opts.push_back(o);
     for (const char* o : {"mode", "seed", "fidelity", "params", "gain", "out", "threads", "save-request"}) opts.push_back(o);
+    for (const auto& o : correlationOptions()) opts.push_back(o);
     const CliArgs args(argv, opts, {"help", "flat-earth", "layers"});
     if (args.flag("help")) {
         std::cout << kHelp << kSceneHelp << kRequestHelp;
@@ -104,6 +109,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
         applyFidelity(req.fidelity, req.params);
     }
     if (args.flag("flat-earth")) req.params.shadow.curvature = false;
+    applyCorrelationOptions(args, req);
     if (auto g = args.value("gain")) {
         const auto v = CliArgs::numbers("gain", *g, 2);
         req.params.gain = {v[0], v[1]};

@@ -68,7 +68,7 @@ Json snapshotSummary(const Snapshot& s)
         timings.push_back({{"stage", t.stage}, {"ms", t.ms}, {"skipped", t.skipped}, {"cached", t.cached}, {"note", t.note}});
         if (t.skipped) skipped.push_back({{"stage", t.stage}, {"why", t.note}});
     }
-    return {
+    Json summary = {
         {"request", requestToJson(s.request)},
         {"radar", {{"lat", g.request().ownship.position.latDeg}, {"lon", g.request().ownship.position.lonDeg},
                    {"altM", g.radarAltM()}, {"patchX_m", g.radarX()}, {"patchY_m", g.radarY()}}},
@@ -88,6 +88,15 @@ Json snapshotSummary(const Snapshot& s)
         {"skippedStages", skipped},
         {"totalMs", s.totalMs},
     };
+    // The mode and the polygon budget are in the request; the mesh the radar saw, with its error.
+    summary["correlation"] = {{"mode", correlationName(s.request.correlation)}, {"polygons", s.request.polygons}};
+    if (s.mesh)
+        summary["correlation"]["mesh"] = {{"triangles", s.mesh->triangles.size()}, {"vertices", s.mesh->vertices.size()},
+                                          {"gridPosts", s.mesh->gridSize}, {"postSpacingM", s.mesh->postSpacingM},
+                                          {"maxErrorM", s.mesh->maxErrorM}, {"rmsErrorM", s.mesh->rmsErrorM},
+                                          {"patchMaxErrorM", s.mesh->patchMaxErrorM}, {"patchRmsErrorM", s.mesh->patchRmsErrorM},
+                                          {"buildMs", s.mesh->buildMs}};
+    return summary;
 }
 
 std::vector<std::string> snapshotOutputPaths(const std::string& prefix, bool layers)

@@ -11,4 +11,6 @@ target_sources(sarsnap_core PRIVATE
   RadialShadows.h
   Shadows.cpp
   Shadows.h
+  TerrainMesh.cpp
+  TerrainMesh.h
 )

@@ -56,8 +56,9 @@ std::array<double, 3> ecefOf(LatLon p)
     return e;
 }
 
-PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n, ProgressBand* band)
+PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n, ProgressBand* band, double toleranceScale)
 {
+    const double tolPosts = kTolerancePosts * toleranceScale, tolEcefM = kToleranceEcefM * toleranceScale;
     PixelCoordinates pc;
     pc.n = n;
     const std::size_t total = static_cast<std::size_t>(n) * n;
@@ -104,9 +105,9 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
                 const double rm = (r0 + r1) / 2, cm = (c0 + c1) / 2;
                 const Node& e = centres[static_cast<std::size_t>(a) * cells + b];
                 const Node i = interp(rm, cm);
-                const bool ok = std::abs(e.col - i.col) < kTolerancePosts && std::abs(e.row - i.row) < kTolerancePosts &&
+                const bool ok = std::abs(e.col - i.col) < tolPosts && std::abs(e.row - i.row) < tolPosts &&
                                 std::abs(e.ecef[0] - i.ecef[0]) + std::abs(e.ecef[1] - i.ecef[1]) +
-                                        std::abs(e.ecef[2] - i.ecef[2]) < kToleranceEcefM;
+                                        std::abs(e.ecef[2] - i.ecef[2]) < tolEcefM;
                 if (!ok) ++localExact;
                 const int ra = a * kLatticeStep, rb = std::min(n, ra + kLatticeStep);
                 const int ca = b * kLatticeStep, cb = std::min(n, ca + kLatticeStep);

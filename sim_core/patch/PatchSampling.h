@@ -22,7 +22,11 @@ struct PixelCoordinates {
 };
 
 /// With `band`: stops per row of lattice cells once a stop is asked for (throws Cancelled).
-PixelCoordinates pixelCoordinates(const PatchGeometry& geometry, const Dem& dem, int n, ProgressBand* band = nullptr);
+/// `toleranceScale` multiplies the interpolation tolerances (0.001 post, 1 cm): a picture of tens
+/// of kilometres, such as the out-the-window ground texture, needs no centimetres, and at 1 it would
+/// compute almost every pixel exactly (the earth's curvature bends a kilometre cell by a centimetre).
+PixelCoordinates pixelCoordinates(const PatchGeometry& geometry, const Dem& dem, int n, ProgressBand* band = nullptr,
+                                  double toleranceScale = 1.0);
 
 /// ECEF (metres) of a WGS84 point at height 0.
 std::array<double, 3> ecefOf(LatLon p);

@@ -70,14 +70,15 @@ const Dem& demForPatch(const Scene& scene, const PatchGeometry& g)
 namespace {
 
 /// The plan view sampled at the centres of an n x n grid over the patch.
-PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, int n, ProgressBand& band)
+PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, int n, ProgressBand& band,
+                 const PlanViewSource& source)
 {
     // A cancelled band stops the row loops early; the throw happens here, outside parallel_for_.
     auto stopIfCancelled = [&] { if (band.stopped()) throw Cancelled(); };
     const double scale = static_cast<double>(g.grid()) / n;
     const Dem& dem = demForPatch(scene, g);
     const MaterialTable& mats = scene.materials();
-    const PixelCoordinates pc = pixelCoordinates(g, dem, n, &band);
+    const PixelCoordinates pc = pixelCoordinates(g, dem, n, &band, source.latticeToleranceScale);
 
     PlanView pv;
     pv.exactLatticeCells = pc.exactCells;
@@ -105,6 +106,12 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
                 const bool off = !(col >= -0.5 && row >= -0.5 && col <= dem.width() - 0.5 && row <= dem.height() - 0.5);
                 double h = off ? dem.voidPolicy().fallbackElevationM : win.bilinear(col, row, fb);
                 if (off) fb = true;
+                if (source.mesh) {
+                    // Correlated mode: the visual database's polygonal surface at the pixel centre.
+                    double x = 0, y = 0;
+                    g.pixelToXY((r + 0.5) * scale, (c + 0.5) * scale, x, y);
+                    h = source.mesh->elevationAt(x, y);
+                }
                 elev.at<float>(r, c) = static_cast<float>(h);
                 fallback.at<std::uint8_t>(r, c) = fb ? 1 : 0;
                 // The sea rule: a pixel is sea where one of its four posts is sea and the bilinear
@@ -134,6 +141,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const bool polar = std::abs(g.request().center.latDeg) > 88.0;
     std::vector<int> order;
     for (std::size_t i = 0; i < scene.features().size(); ++i) {
+        if (source.visualFeaturesOnly && scene.features()[i].sarOnly) continue; // not in the visual database
         if (mayIntersect(scene.features()[i], box, lonC, polar)) order.push_back(static_cast<int>(i));
         else ++pv.featuresCulled;
     }
@@ -240,15 +248,21 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
 PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, const Progress* progress,
                        double fromPercent, double toPercent)
 {
+    return buildPlanView(scene, g, params, PlanViewSource{}, progress, fromPercent, toPercent);
+}
+
+PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, const PlanViewSource& source,
+                       const Progress* progress, double fromPercent, double toPercent)
+{
     const int ss = params.supersample; // 1..4, checked by validateRequest
     const long n = g.grid();
     ProgressBand band(progress, fromPercent, toPercent, 2 * n * (ss > 1 ? 1 + ss : 1)); // two row passes per grid
-    PlanView pv = buildAt(scene, g, params, g.grid(), band);
+    PlanView pv = buildAt(scene, g, params, g.grid(), band, source);
     if (ss > 1) {
         // Supersampling anti-aliases the reflectivity only: elevation, heights, materials and
         // the water flag stay point samples at the pixel centres, which is what the shadow sweep
         // and the normals must see (an averaged building edge is half a wall, not a better one).
-        const PlanView fine = buildAt(scene, g, params, g.grid() * ss, band);
+        const PlanView fine = buildAt(scene, g, params, g.grid() * ss, band, source);
         cv::resize(fine.reflectivity, pv.reflectivity, pv.reflectivity.size(), 0, 0, cv::INTER_AREA);
     }
     return pv;

@@ -6,6 +6,7 @@
 #include "base/Progress.h"
 #include "patch/PatchGeometry.h"
 #include "patch/PatchParams.h"
+#include "patch/TerrainMesh.h"
 #include "scene/Scene.h"
 
 #include <opencv2/core.hpp>
@@ -34,6 +35,20 @@ const Dem& demForPatch(const Scene& scene, const PatchGeometry& g);
 /// Builds the plan view at the geometry's grid (computed at grid x supersample, area-averaged).
 /// With `progress`: cancellable per row (throws Cancelled), reporting fromPercent..toPercent.
 PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params,
+                       const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100);
+
+/// Where the plan view's terrain and features come from. The default is the report's
+/// "high-density" mode: the full DEM and every feature, SAR-only ones included. The "correlated"
+/// mode samples the elevation from the visual database's mesh surface at the pixel centres and
+/// draws only the features the visual database holds (not the SAR-only ones).
+struct PlanViewSource {
+    const TerrainMesh* mesh = nullptr; ///< elevation from this surface instead of the DEM
+    bool visualFeaturesOnly = false;   ///< leave out SAR-only features
+    double latticeToleranceScale = 1;  ///< pixelCoordinates' toleranceScale (1 for every sensor image)
+};
+
+/// As buildPlanView above, from `source`'s terrain and features.
+PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, const PlanViewSource& source,
                        const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100);
 
 /// World-anchored texture value in [-1, 1] at an ECEF position (metres) for a wavelength.

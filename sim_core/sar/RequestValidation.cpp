@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "base/Geo.h"
 #include "base/Units.h"
+#include "patch/TerrainMesh.h"
 #include "sar/RadarModes.h"
 #include "scene/Scene.h"
 
@@ -62,6 +63,10 @@ const std::vector<FieldRange> kRanges = {
     range("params.noise.threshold", 0, 255, "grey levels", false, -1.0, "the radar mode's value"),
     range("params.gain.slope", 0.01, 64, ""),
     range("params.gain.intercept", -255, 255, "grey levels"),
+    // The visual database's terrain mesh: at least the two triangles of the square, at most the
+    // million the experimenter may ask for (beyond it the mesh build and the frame rate, not the
+    // picture, change; the AVTS had 4,000).
+    range("polygons", 2, kMaxPolygonBudget, "triangles", true),
 };
 
 /// The bounds of a TLU entry and of a kernel weight (not fields of their own in the table).
@@ -238,6 +243,9 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     c.value("params.noise.threshold", q.noise.threshold);
     c.value("params.gain.slope", q.gain.slope);
     c.value("params.gain.intercept", q.gain.intercept);
+    c.value("polygons", r.polygons);
+    if (r.correlation != Correlation::HighDensity && r.correlation != Correlation::Correlated)
+        c.fail("correlation", std::to_string(static_cast<int>(r.correlation)) + " is not allowed: must be 'high-density' or 'correlated'");
     return c.problems;
 }
 

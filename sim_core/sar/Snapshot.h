@@ -4,6 +4,7 @@
 #include "patch/PatchGeometry.h"
 #include "patch/PlanView.h"
 #include "patch/Shadows.h"
+#include "patch/TerrainMesh.h"
 #include "sar/Blur.h"
 #include "sar/Incidence.h"
 #include "sar/RadarModes.h"
@@ -28,6 +29,7 @@ struct Snapshot {
     SnapshotRequest request;
     std::shared_ptr<const PatchGeometry> geometry;
     std::shared_ptr<const PlanView> planView;
+    std::shared_ptr<const TerrainMesh> mesh; ///< the terrain the plan view sampled, in correlated mode only
     std::shared_ptr<const ShadowResult> shadows;
     std::shared_ptr<const IncidenceResult> incidence;
     BlurChoice blur = BlurChoice::None;

@@ -21,6 +21,8 @@ std::string key(const Json& j) { return j.dump(); }
 } // namespace
 
 struct SnapshotPipeline::Cache {
+    std::string meshKey;
+    std::shared_ptr<const TerrainMesh> mesh; ///< correlated mode's terrain (visual database)
     std::string geometryKey, planKey, shadowKey, dotKey, incidenceKey, blurKey, noiseKey;
     cv::Mat iDotN; ///< I.N: depends on the surface and the earth model only
     std::shared_ptr<const PatchGeometry> geometry;
@@ -52,7 +54,10 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     // Keys: each stage's own inputs plus the key of the stage before it.
     const Json whole = requestToJson(req);
     const std::string gKey = key(Json{{"patch", whole["patch"]}, {"ownship", whole["ownship"]}, {"maxRange", req.limits.maxRangeNmi}});
-    const std::string pKey = gKey + key(params["planView"]);
+    const bool correlated = req.correlation == Correlation::Correlated;
+    const std::string mKey = gKey + "polygons" + std::to_string(req.polygons);
+    // High density keeps the key it always had; correlated adds the mesh it samples.
+    const std::string pKey = gKey + key(params["planView"]) + (correlated ? "correlated" + mKey : std::string());
     const std::string sKey = pKey + key(params["shadow"]);
     const std::string iKey = sKey + key(params["incidence"]) + key(params["brightening"]) + key(params["farShore"]);
     const std::string bKey = iKey + key(params["blur"]);
@@ -80,8 +85,23 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     const PatchGeometry& g = *c.geometry;
     if (progress) progress->update(5);
 
+    if (correlated) {
+        stage("terrainMesh", mKey == c.meshKey, [&](StageTiming& t) {
+            c.mesh = std::make_shared<TerrainMesh>(buildTerrainMesh(*scene_, g, req.polygons, progress));
+            c.meshKey = mKey;
+            std::ostringstream note;
+            note << c.mesh->triangles.size() << " triangles (budget " << req.polygons << "), error against the DEM: max "
+                 << c.mesh->maxErrorM << " m, RMS " << c.mesh->rmsErrorM << " m; inside the patch max " << c.mesh->patchMaxErrorM
+                 << " m, RMS " << c.mesh->patchRmsErrorM << " m";
+            t.note = note.str();
+        });
+        s.mesh = c.mesh;
+    }
+
     stage("planView", pKey == c.planKey, [&](StageTiming& t) {
-        auto pv = std::make_shared<PlanView>(buildPlanView(*scene_, g, req.params.planView, progress, 5, 30));
+        PlanViewSource source;
+        if (correlated) source = {c.mesh.get(), true};
+        auto pv = std::make_shared<PlanView>(buildPlanView(*scene_, g, req.params.planView, source, progress, 5, 30));
         if (pv->fallbackFraction > 0.999) {
             std::ostringstream m;
             m << "the patch at " << req.patch.center.latDeg << ", " << req.patch.center.lonDeg

@@ -1,6 +1,7 @@
 #include "sar/SnapshotRequest.h"
 
 #include "base/AtomicFiles.h"
+#include "base/Error.h"
 #include "base/JsonUtil.h"
 
 #include <algorithm>
@@ -127,7 +128,18 @@ Json requestToJson(const SnapshotRequest& r)
         {"fidelity", fidelityName(r.fidelity)},
         {"maxRangeNmi", r.limits.maxRangeNmi},
         {"params", paramsToJson(r.params)},
+        {"correlation", correlationName(r.correlation)},
+        {"polygons", r.polygons},
     };
+}
+
+const char* correlationName(Correlation c) { return c == Correlation::Correlated ? "correlated" : "high-density"; }
+
+Correlation parseCorrelation(const std::string& name)
+{
+    if (name == "high-density") return Correlation::HighDensity;
+    if (name == "correlated") return Correlation::Correlated;
+    throw InputError("correlation must be 'high-density' or 'correlated', got '" + name + "'");
 }
 
 namespace {
@@ -231,6 +243,13 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
         applyFidelity(r.fidelity, r.params);
     }
     r.limits.maxRangeNmi = root.numOr("maxRangeNmi", r.limits.maxRangeNmi);
+    if (root.has("correlation")) {
+        const std::string c = root["correlation"].str();
+        if (c == "high-density") r.correlation = Correlation::HighDensity;
+        else if (c == "correlated") r.correlation = Correlation::Correlated;
+        else root["correlation"].fail("must be 'high-density' or 'correlated', got '" + c + "'");
+    }
+    r.polygons = root.intOr("polygons", r.polygons); // its range is checked by validateRequest
     if (root.has("params")) {
         const JsonField params = root["params"];
         Reader rd{params, ""};

@@ -13,6 +13,15 @@
 
 namespace sarsnap::core {
 
+/// The report's two ways to build the radar's plan view: "high-density" (the full DEM and every
+/// feature, SAR-only ones included; the default, and what every earlier snapshot was) or
+/// "correlated" (the elevation sampled from the visual database's decimated terrain mesh, and only
+/// the features the visual database holds), so that SAR and out-the-window views agree exactly.
+enum class Correlation { HighDensity, Correlated };
+const char* correlationName(Correlation c);
+/// "high-density" or "correlated"; throws InputError naming the allowed values otherwise.
+Correlation parseCorrelation(const std::string& name);
+
 struct SnapshotRequest {
     SceneRef scene;
     PatchRequest patch;
@@ -21,6 +30,10 @@ struct SnapshotRequest {
     Fidelity fidelity = Fidelity::Default;
     SnapshotParams params = paramsFor(Fidelity::Default);
     GeometryLimits limits;
+    Correlation correlation = Correlation::HighDensity;
+    /// Triangle budget of the visual database's terrain mesh (out-the-window view; correlated
+    /// mode's plan view). The AVTS image generator's 4,000 by default.
+    int polygons = 4000;
 };
 
 /// The request as JSON (every parameter written out, so a saved session is complete).
