@@ -8,6 +8,7 @@
 #include "output/SnapshotWriter.h"
 #include "panels/HistoryPanel.h"
 #include "panels/RequestPanel.h"
+#include "panels/PerspectivePanel.h"
 #include "panels/SarPanel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
@@ -64,6 +65,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
+    addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

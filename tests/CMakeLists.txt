@@ -63,3 +63,8 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
+
+# The visual database's terrain mesh and the correlated vs high-density modes (no VTK), and the
+# out-the-window view in VTK (real window under Xvfb with Mesa).
+sarsnap_add_test(test_terrain_mesh SOURCES test_terrain_mesh.cpp LABELS core)
+sarsnap_add_test(test_perspective SOURCES test_perspective.cpp LIBS sarsnap_app VTK::RenderingCore VTK::CommonCore LABELS gui)

@@ -520,7 +520,6 @@ void OtwScene::setContentVisible(bool visible)
     if (visible) updateMarker();
 }
 
-namespace {
 void requireDisplay()
 {
     const char* display = std::getenv("DISPLAY");
@@ -528,7 +527,6 @@ void requireDisplay()
         throw InputError("the out-the-window view renders with OpenGL on an X display (Mesa), and DISPLAY is not set: "
                          "run under xvfb-run -a -s \"-screen 0 1920x1080x24\"");
 }
-} // namespace
 
 OffscreenWindow::OffscreenWindow(OtwScene& scene, int width, int height) : scene_(scene)
 {

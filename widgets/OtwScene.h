@@ -116,6 +116,9 @@ private:
     std::unique_ptr<Impl> d_;
 };
 
+/// Throws core::InputError saying how to run when there is no X display to render with.
+void requireDisplay();
+
 /// Renders the scene offscreen (VTK with Mesa; needs an X display, e.g. xvfb-run) to an RGB image
 /// (CV_8UC3, R, G, B, row 0 at the top). Throws core::InputError when there is no display.
 cv::Mat renderOffscreen(OtwScene& scene, int width, int height);

@@ -213,6 +213,7 @@ int renderCommand(const std::vector<std::string>& argv)
         for (const auto& f : args.values("features")) inputs.push_back(f);
         refuseOutputsThatAreInputs({*out}, inputs);
     }
+    ui::requireDisplay(); // before any work
     const Inputs in = readInputs(args);
     if (args.flag("bench")) {
         int frames = 60;
