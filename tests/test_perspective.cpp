@@ -1,4 +1,4 @@
-// The out-the-window view (widgets/PerspectiveView: VTK 9.1 in a Qt 6 QOpenGLWidget), in a real
+// The out-the-window view (widgets/PerspectiveView: VTK 9.1 shown in a Qt 6 widget), in a real
 // window under Xvfb with Mesa: the grabbed image differs from the bare sky where the terrain is;
 // the patch centre and corners project through VTK's camera to where our own camera model puts
 // them (within 2 px), also after an orbit, and the patch's near edge is drawn there; the polygon
@@ -103,19 +103,19 @@ void TestPerspective::rendersTerrainAndProjects()
     QVERIFY(view.otwScene().terrainTriangles() <= kAvtsPolygonBudget);
     QVERIFY(view.otwScene().buildings() > 500); // the default town
 
-    const QImage shot = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const QImage shot = view.grabView().convertToFormat(QImage::Format_RGB32);
     view.otwScene().setContentVisible(false);
-    const QImage sky = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const QImage sky = view.grabView().convertToFormat(QImage::Format_RGB32);
     view.otwScene().setContentVisible(true);
     QCOMPARE(shot.size(), sky.size());
     const int w = shot.width(), h = shot.height();
     const double differ = static_cast<double>(differingPixels(shot, sky)) / (w * h);
     qInfo("view %dx%d: %.1f %% of the pixels differ from the bare sky", w, h, 100 * differ);
     // From 15,000 ft looking down at the patch most of the view is ground (and sea).
-    QVERIFY(differ > 0.5);
     const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots";
     QDir().mkpath(shots);
     QVERIFY(shot.save(shots + "/perspective.png"));
+    QVERIFY(differ > 0.5);
 
     // Projection: VTK's camera against our own model, centre and corners, within 2 px.
     vtkRenderer* ren = view.otwScene().renderer();
@@ -174,7 +174,7 @@ void TestPerspective::rendersTerrainAndProjects()
                      t[1] + v[1] * std::cos(a) + cy * std::sin(a) + k[1] * kv * (1 - std::cos(a)),
                      t[2] + v[2] * std::cos(a) + cz * std::sin(a) + k[2] * kv * (1 - std::cos(a))};
         model.up = {up[0], up[1], up[2]};
-        const QImage orbited = view.grabFramebuffer();
+        const QImage orbited = view.grabView();
         QVERIFY(!orbited.isNull());
         check("orbited 30 deg");
         view.returnToOwnship();

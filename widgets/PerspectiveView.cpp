@@ -1,109 +1,61 @@
 #include "PerspectiveView.h"
 
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QSurfaceFormat>
-#include <QWheelEvent>
+#include "base/Error.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
 
 #include <cmath>
 
 namespace sarsnap::ui {
 
-namespace {
-
-/// VTK asks "make current" and "is current" of a window whose context it does not own; Qt's
-/// context is the answer (VTK may release textures and buffers outside paintGL, e.g. when the
-/// scene is rebuilt).
-void makeCurrent(vtkObject*, unsigned long, void* clientData, void*)
+PerspectiveView::PerspectiveView(QWidget* parent) : QWidget(parent)
 {
-    static_cast<PerspectiveView*>(clientData)->makeCurrent();
-}
-
-void isCurrent(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-    auto* view = static_cast<PerspectiveView*>(clientData);
-    *static_cast<bool*>(callData) = view->context() && QOpenGLContext::currentContext() == view->context();
-}
-
-} // namespace
-
-PerspectiveView::PerspectiveView(QWidget* parent) : QOpenGLWidget(parent)
-{
-    // VTK 9.1's OpenGL2 backend needs a 3.2 core profile with a depth buffer.
-    QSurfaceFormat f;
-    f.setRenderableType(QSurfaceFormat::OpenGL);
-    f.setVersion(3, 2);
-    f.setProfile(QSurfaceFormat::CoreProfile);
-    f.setDepthBufferSize(24);
-    f.setStencilBufferSize(8);
-    f.setSamples(4);
-    setFormat(f);
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
     setToolTip(tr("Left drag: orbit about the patch; wheel: closer or farther"));
-
-    window_ = vtkGenericOpenGLRenderWindow::New();
-    window_->SetOwnContext(false);
-    window_->SetReadyForRendering(false);
-    window_->SetFrameBlitModeToBlitToCurrent();
-    window_->SetMultiSamples(0); // Qt's framebuffer carries the samples
-    window_->AddRenderer(scene_.renderer());
-    vtkNew<vtkCallbackCommand> mc;
-    mc->SetCallback(makeCurrent);
-    mc->SetClientData(this);
-    window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, mc);
-    vtkNew<vtkCallbackCommand> ic;
-    ic->SetCallback(isCurrent);
-    ic->SetClientData(this);
-    window_->AddObserver(vtkCommand::WindowIsCurrentEvent, ic);
 }
 
-PerspectiveView::~PerspectiveView()
-{
-    // GPU resources go with Qt's context, which must be current while VTK lets them go.
-    makeCurrent();
-    window_->RemoveRenderer(scene_.renderer());
-    window_->Finalize();
-    window_->RemoveAllObservers();
-    window_->Delete();
-    doneCurrent();
-}
+PerspectiveView::~PerspectiveView() = default;
 
-void PerspectiveView::initializeGL()
+QImage PerspectiveView::grabView()
 {
-    window_->SetIsCurrent(true);
-    window_->OpenGLInitContext();
-    initialised_ = true;
-}
-
-void PerspectiveView::resizeGL(int w, int h)
-{
+    if (!scene_.built()) return {};
     const double dpr = devicePixelRatioF();
-    window_->SetSize(static_cast<int>(std::lround(w * dpr)), static_cast<int>(std::lround(h * dpr)));
+    const QSize size(std::max(64, static_cast<int>(std::lround(width() * dpr))), std::max(64, static_cast<int>(std::lround(height() * dpr))));
+    try {
+        if (!window_ || size != windowSize_) {
+            window_.reset();
+            window_ = std::make_unique<OffscreenWindow>(scene_, size.width(), size.height());
+            windowSize_ = size;
+        }
+        const cv::Mat rgb = window_->grab();
+        QImage img(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step), QImage::Format_RGB888);
+        QImage out = img.copy();
+        out.setDevicePixelRatio(dpr);
+        return out;
+    } catch (const core::InputError&) {
+        return {}; // no display: paintEvent says so
+    }
 }
 
-void PerspectiveView::paintGL()
+void PerspectiveView::paintEvent(QPaintEvent*)
 {
-    if (!initialised_) return;
-    const double dpr = devicePixelRatioF();
-    window_->SetSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr)));
-    window_->SetIsCurrent(true);
-    scene_.updateMarker();
-    window_->SetReadyForRendering(true);
-    window_->Render();
-    window_->SetReadyForRendering(false);
+    QPainter p(this);
+    const QImage frame = grabView();
+    if (frame.isNull()) {
+        p.fillRect(rect(), palette().window());
+        p.drawText(rect(), Qt::AlignCenter, scene_.built() ? tr("No OpenGL display for the view") : tr("No scene yet"));
+        return;
+    }
+    p.drawImage(QPointF(0, 0), frame);
 }
 
 void PerspectiveView::setScene(const OtwInputs& inputs, const DrapeImage* drape)
 {
-    makeCurrent();
     scene_.build(inputs, drape);
-    doneCurrent();
     update();
     emit cameraMoved();
 }

@@ -1,21 +1,27 @@
 #pragma once
-// The out-the-window perspective view: a QOpenGLWidget hosting VTK 9.1's
-// vtkGenericOpenGLRenderWindow (ARCHITECTURE.md's recipe; Debian's VTK Qt module is Qt 5, so it is
-// not used): VTK renders into Qt's context and framebuffer inside paintGL. Shows an OtwScene
-// (terrain mesh, buildings, patch outline, line of sight). The camera starts at the ownship looking
-// at the patch; left drag orbits about the patch centre, the wheel dollies, returnToOwnship() (a
-// button of the panel) puts it back.
+// The out-the-window perspective view: shows an OtwScene (terrain mesh, buildings, patch outline,
+// line of sight) rendered by VTK 9.1. The camera starts at the ownship looking at the patch; left
+// drag orbits about the patch centre, the wheel dollies, returnToOwnship() (a button of the panel)
+// puts it back.
+//
+// How VTK gets into Qt: ARCHITECTURE.md's recipe (a QOpenGLWidget hosting
+// vtkGenericOpenGLRenderWindow) was built and tried first; under Xvfb with Mesa here its frames
+// came out wrong for this scene (black with a multisampled Qt framebuffer; without, surfaces drawn
+// without a working depth test and with the ground colours garbled), while VTK's own offscreen
+// render window gives the right picture (the one sarsnap-cli render writes). So the widget renders
+// through that window (OffscreenWindow) and paints the frame: one read-back per frame, the same
+// pixels as the command line. See README "Out-the-window view" for the figures.
 #include "OtwScene.h"
 
 #include <QImage>
-#include <QOpenGLWidget>
 #include <QPoint>
+#include <QWidget>
 
-class vtkGenericOpenGLRenderWindow;
+#include <memory>
 
 namespace sarsnap::ui {
 
-class PerspectiveView : public QOpenGLWidget {
+class PerspectiveView : public QWidget {
     Q_OBJECT
 public:
     explicit PerspectiveView(QWidget* parent = nullptr);
@@ -31,22 +37,22 @@ public:
     void returnToOwnship();
     /// Orbit (degrees) as a left drag does; for keyboard use and tests.
     void orbit(double azimuthDeg, double elevationDeg);
+    /// Renders the current view at the widget's size (device pixels) and returns it.
+    QImage grabView();
 
 signals:
     void cameraMoved();
 
 protected:
-    void initializeGL() override;
-    void paintGL() override;
-    void resizeGL(int w, int h) override;
+    void paintEvent(QPaintEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
 
 private:
     OtwScene scene_;
-    vtkGenericOpenGLRenderWindow* window_ = nullptr;
-    bool initialised_ = false;
+    std::unique_ptr<OffscreenWindow> window_;
+    QSize windowSize_;
     QPoint last_;
 };
 
