@@ -12,7 +12,10 @@ mkdir -p "$out"
 cp "$tmp/d.png" "$out/snapshot_default.png"
 GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 255 0 255 "$tmp/d_reflectivity.tif" "$out/snapshot_default_reflectivity.png"
 GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 1 0 255 "$tmp/d_shadow.tif" "$out/snapshot_default_shadow.png"
-for shot in mainwindow trainee; do
+# The out-the-window view from the command line (VTK offscreen: needs an X display, so Xvfb).
+xvfb-run -a -s "-screen 0 1920x1080x24" "$top/build/app/sarsnap-cli" render --scene default --size 1280x800 \
+    --out "$out/otw_default.png" >/dev/null
+for shot in mainwindow trainee perspective_panel; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done

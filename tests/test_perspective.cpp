@@ -197,6 +197,10 @@ void TestPerspective::panelBudgetAndOwnship()
     QTRY_VERIFY_WITH_TIMEOUT(panel.view()->hasScene() && !panel.busy(), 120000);
     QCOMPARE(panel.polygonsBox()->value(), kAvtsPolygonBudget);
     QVERIFY(panel.view()->otwScene().terrainTriangles() <= kAvtsPolygonBudget);
+    // The README's picture of the tab (the patch draped with its plan-view materials).
+    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots";
+    QDir().mkpath(shots);
+    QVERIFY(panel.grab().save(shots + "/perspective_panel.png"));
 
     // A new budget from the panel goes into the request and the view is rebuilt under it.
     panel.polygonsBox()->setValue(500);

@@ -528,12 +528,12 @@ void requireDisplay()
                          "run under xvfb-run -a -s \"-screen 0 1920x1080x24\"");
 }
 
-OffscreenWindow::OffscreenWindow(OtwScene& scene, int width, int height) : scene_(scene)
+OffscreenWindow::OffscreenWindow(OtwScene& scene, int width, int height, int multiSamples) : scene_(scene)
 {
     requireDisplay();
     window_ = vtkRenderWindow::New();
     window_->SetOffScreenRendering(1);
-    window_->SetMultiSamples(4);
+    window_->SetMultiSamples(multiSamples);
     window_->AddRenderer(scene.renderer());
     window_->SetSize(width, height);
 }

@@ -126,7 +126,8 @@ cv::Mat renderOffscreen(OtwScene& scene, int width, int height);
 /// A reusable offscreen window (for the frame-rate benchmark).
 class OffscreenWindow {
 public:
-    OffscreenWindow(OtwScene& scene, int width, int height);
+    /// `multiSamples`: 0 for none, 4 for smooth edges (what the PNGs use).
+    OffscreenWindow(OtwScene& scene, int width, int height, int multiSamples = 4);
     ~OffscreenWindow();
     /// Renders one frame and waits for it to finish.
     void renderFrame();

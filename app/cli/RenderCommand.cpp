@@ -119,8 +119,8 @@ void buildScene(ui::OtwScene& otw, const Scene& scene, const SnapshotRequest& re
 int bench(const Inputs& in, int width, int height, int frames)
 {
     std::printf("out-the-window view, %dx%d, %d frames a budget, scene %s\n", width, height, frames, in.scene->name().c_str());
-    std::printf("| polygons (budget) | terrain triangles | building triangles | mesh build ms | prepare ms | VTK build ms | fps | mesh max err m | RMS m | in patch max m | RMS m |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| polygons (budget) | terrain triangles | building triangles | mesh build ms | prepare ms | VTK build ms | fps (no MSAA) | fps (4x MSAA) | mesh max err m | RMS m | in patch max m | RMS m |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int budget : {kAvtsPolygonBudget, kMaxPolygonBudget}) {
         SnapshotRequest req = in.request;
         req.polygons = budget;
@@ -137,17 +137,22 @@ int bench(const Inputs& in, int width, int height, int frames)
         const ui::OtwInputs oi = ui::prepareOtw(*in.scene, g, mesh);
         ui::OtwScene otw;
         otw.build(oi);
-        ui::OffscreenWindow win(otw, width, height);
-        win.renderFrame(); // first frame uploads the buffers and textures
-        const auto t0 = Clock::now();
-        for (int f = 0; f < frames; ++f) {
-            otw.orbit(0.25, 0); // a new view each frame, as a pilot's head or the mouse would
-            win.renderFrame();
+        double fps[2] = {0, 0};
+        for (int k = 0; k < 2; ++k) {
+            ui::OffscreenWindow win(otw, width, height, k == 0 ? 0 : 4);
+            win.renderFrame(); // the first frame uploads the buffers and textures
+            const auto t0 = Clock::now();
+            for (int f = 0; f < frames; ++f) {
+                otw.orbit(0.25, 0); // a new view each frame, as a pilot's head or the mouse would
+                win.renderFrame();
+            }
+            fps[k] = frames / (msSince(t0) / 1000.0);
+            otw.resetToOwnship();
         }
-        const double fps = frames / (msSince(t0) / 1000.0);
-        std::printf("| %d | %ld | %ld | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f | %.2f |\n", budget, otw.terrainTriangles(),
-                    otw.buildingTriangles(), ms[1], oi.prepareMs, otw.buildMs(), fps, mesh->maxErrorM, mesh->rmsErrorM,
+        std::printf("| %d | %ld | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f | %.2f |\n", budget, otw.terrainTriangles(),
+                    otw.buildingTriangles(), ms[1], oi.prepareMs, otw.buildMs(), fps[0], fps[1], mesh->maxErrorM, mesh->rmsErrorM,
                     mesh->patchMaxErrorM, mesh->patchRmsErrorM);
+        std::fflush(stdout);
     }
 
     // The radar image in the two modes.
