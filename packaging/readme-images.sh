@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in README.md from the current build: a default-scene snapshot with
-# its reflectivity and shadow layers, and the instructor and trainee screenshots the GUI test writes.
+# its reflectivity and shadow layers, the instructor and trainee screenshots the GUI test writes,
+# the out-the-window view from sarsnap-cli render and the out-the-window tab test_perspective writes.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +16,9 @@ GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 1 0 255 "$tmp/d_
 # The out-the-window view from the command line (VTK offscreen: needs an X display, so Xvfb).
 xvfb-run -a -s "-screen 0 1920x1080x24" "$top/build/app/sarsnap-cli" render --scene default --size 1280x800 \
     --out "$out/otw_default.png" >/dev/null
-for shot in mainwindow trainee perspective_panel; do
+f="$top/build/tests/tmp/screenshots_otw/perspective_panel.png" # written by test_perspective
+if [ -f "$f" ]; then cp "$f" "$out/perspective_panel.png"; else echo "no perspective_panel.png: run packaging/test.sh first" >&2; fi
+for shot in mainwindow trainee; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done

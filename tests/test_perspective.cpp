@@ -112,7 +112,8 @@ void TestPerspective::rendersTerrainAndProjects()
     const double differ = static_cast<double>(differingPixels(shot, sky)) / (w * h);
     qInfo("view %dx%d: %.1f %% of the pixels differ from the bare sky", w, h, 100 * differ);
     // From 15,000 ft looking down at the patch most of the view is ground (and sea).
-    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots";
+    // Our own folder: test_mainwindow empties tmp/screenshots when it starts (CTest runs us in parallel).
+    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
     QDir().mkpath(shots);
     QVERIFY(shot.save(shots + "/perspective.png"));
     QVERIFY(differ > 0.5);
@@ -198,7 +199,7 @@ void TestPerspective::panelBudgetAndOwnship()
     QCOMPARE(panel.polygonsBox()->value(), kAvtsPolygonBudget);
     QVERIFY(panel.view()->otwScene().terrainTriangles() <= kAvtsPolygonBudget);
     // The README's picture of the tab (the patch draped with its plan-view materials).
-    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots";
+    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
     QDir().mkpath(shots);
     QVERIFY(panel.grab().save(shots + "/perspective_panel.png"));
 
