@@ -20,13 +20,12 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
 qt_standard_project_setup()
-# VTK for the out-the-window view (widgets/OtwScene, PerspectiveView; sarsnap-cli render), never
-# for sim_core. Debian's VTK 9.1 config needs MPI::MPI_C first; its Qt module is Qt 5, so only the
-# rendering modules are used (ARCHITECTURE.md: QOpenGLWidget hosting vtkGenericOpenGLRenderWindow).
+# VTK for the out-the-window view (widgets/OtwScene, shown by PerspectiveView; sarsnap-cli render),
+# never for sim_core. Debian's VTK 9.1 config needs MPI::MPI_C first; its Qt module is Qt 5, so
+# only the rendering modules are used (see widgets/PerspectiveView.h for how VTK gets into Qt).
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources
              RenderingCore RenderingOpenGL2)
-find_package(Qt6 6.4 REQUIRED COMPONENTS OpenGLWidgets)
 
 # Default tables (materials, reflectivity, mappings) live in resources/ and are looked up at
 # run time: first $SARSNAP_RESOURCES, then the install location, then this source tree.

@@ -16,6 +16,7 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QProcess>
@@ -245,6 +246,24 @@ void TestPerspective::cliRender()
     // Ground below the horizon, sky above: the bottom row is not the sky's colour of the top row.
     const QColor top = img.pixelColor(320, 2), bottom = img.pixelColor(320, 397);
     QVERIFY(std::abs(top.blue() - bottom.blue()) + std::abs(top.red() - bottom.red()) > 40);
+
+    // snapshot takes the two request fields too, and its JSON records them and the mesh.
+    QProcess sn;
+    sn.start(cli, {"snapshot", "--scene", "default", "--grid", "128", "--correlation", "correlated", "--polygons", "800", "--out",
+                   dir + "/corr"});
+    QVERIFY(sn.waitForFinished(300000));
+    QVERIFY2(sn.exitCode() == 0, sn.readAllStandardError().constData());
+    QFile js(dir + "/corr.json");
+    QVERIFY(js.open(QIODevice::ReadOnly));
+    const QByteArray json = js.readAll();
+    QVERIFY(json.contains("\"correlation\": \"correlated\"") || json.contains("\"correlation\":\"correlated\""));
+    QVERIFY(json.contains("\"polygons\": 800") || json.contains("\"polygons\":800"));
+    QVERIFY(json.contains("\"mesh\""));
+    QProcess bad;
+    bad.start(cli, {"snapshot", "--scene", "default", "--correlation", "visual", "--out", dir + "/bad"});
+    QVERIFY(bad.waitForFinished(300000));
+    QCOMPARE(bad.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(bad.readAllStandardError()).contains("--correlation"));
 
     // Without a display: a clear error, a non-zero exit, no file.
     QProcess q;

@@ -9,8 +9,7 @@ target_sources(sarsnap_widgets PRIVATE
   PerspectiveView.cpp PerspectiveView.h
 )
 target_include_directories(sarsnap_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sarsnap_widgets PUBLIC sarsnap_core sarsnap_otw Qt6::Widgets Qt6::OpenGLWidgets
-  PRIVATE VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
+target_link_libraries(sarsnap_widgets PUBLIC sarsnap_core sarsnap_otw Qt6::Widgets)
 
 # sarsnap_otw: the out-the-window scene in VTK without Qt, so sarsnap-cli renders it offscreen
 # and the PerspectiveView widget shows it; links sim_core (sim_core never links VTK).
@@ -21,4 +20,3 @@ target_link_libraries(sarsnap_otw PUBLIC sarsnap_core
           VTK::RenderingCore VTK::RenderingOpenGL2)
 target_compile_options(sarsnap_otw PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS sarsnap_otw MODULES VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS sarsnap_widgets MODULES VTK::RenderingOpenGL2)
