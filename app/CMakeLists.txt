@@ -9,13 +9,14 @@ target_sources(sarsnap-cli PRIVATE
   cli/CoverageCommand.cpp
   cli/ExerciseCommand.cpp
   cli/PatchCommand.cpp
+  cli/RenderCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
   cli/ValidateCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
-target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_core GDAL::GDAL)
+target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_otw sarsnap_core GDAL::GDAL)
 target_compile_options(sarsnap-cli PRIVATE -Wall -Wextra)
 target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
@@ -40,6 +41,7 @@ target_sources(sarsnap_app PRIVATE
   panels/HistoryPanel.cpp panels/HistoryPanel.h
   panels/RequestPanel.cpp panels/RequestPanel.h
   panels/SarPanel.cpp panels/SarPanel.h
+  panels/PerspectivePanel.cpp panels/PerspectivePanel.h
 )
 target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
@@ -47,10 +49,10 @@ qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sars
   RESOURCE_PREFIX /i18n
   SOURCES MainWindow.cpp SnapshotController.cpp main.cpp SessionAutosave.cpp RequestModel.cpp Labels.cpp FileDialogs.cpp
     panels/HistoryModel.cpp panels/HistoryPanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
-    CoverageController.cpp ExerciseController.cpp panels/ExercisePanel.cpp
+    CoverageController.cpp ExerciseController.cpp panels/ExercisePanel.cpp panels/PerspectivePanel.cpp
     ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp
     ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp
-    ${PROJECT_SOURCE_DIR}/widgets/TerrainOverview.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/TerrainOverview.cpp ${PROJECT_SOURCE_DIR}/widgets/PerspectiveView.cpp
   LUPDATE_OPTIONS -no-obsolete)
 
 qt_add_executable(sarsnap)

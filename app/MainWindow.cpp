@@ -12,6 +12,7 @@
 #include "panels/CorrelationPanel.h"
 #include "panels/HistoryPanel.h"
 #include "panels/RequestPanel.h"
+#include "panels/PerspectivePanel.h"
 #include "panels/SarPanel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
@@ -77,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     auto* correlation = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
     addViewPanel(correlation, tr("SAR / visual / IR"));
     connect(this, &MainWindow::snapshotShown, correlation, [this, correlation] { correlation->showSnapshot(currentSnapshot()); });
+    addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

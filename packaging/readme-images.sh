@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in README.md from the current build: a default-scene snapshot with
-# its reflectivity and shadow layers, and the instructor, trainee, coverage and exercise screenshots
-# the GUI tests write.
+# its reflectivity and shadow layers, the instructor, trainee, coverage and exercise screenshots
+# the GUI tests write, the out-the-window view from sarsnap-cli render and the out-the-window tab
+# test_perspective writes.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,6 +14,11 @@ mkdir -p "$out"
 cp "$tmp/d.png" "$out/snapshot_default.png"
 GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 255 0 255 "$tmp/d_reflectivity.tif" "$out/snapshot_default_reflectivity.png"
 GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale 0 1 0 255 "$tmp/d_shadow.tif" "$out/snapshot_default_shadow.png"
+# The out-the-window view from the command line (VTK offscreen: needs an X display, so Xvfb).
+xvfb-run -a -s "-screen 0 1920x1080x24" "$top/build/app/sarsnap-cli" render --scene default --size 1280x800 \
+    --out "$out/otw_default.png" >/dev/null
+f="$top/build/tests/tmp/screenshots_otw/perspective_panel.png" # written by test_perspective
+if [ -f "$f" ]; then cp "$f" "$out/perspective_panel.png"; else echo "no perspective_panel.png: run packaging/test.sh first" >&2; fi
 for shot in mainwindow trainee; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi

@@ -83,3 +83,8 @@ sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app 
 # runs) run alone: beside another test's worker threads on this 2-core machine they measure the
 # neighbour, not the code (test_cancellation took 122 to 292 ms at a load of 7 to 11).
 set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRUE)
+
+# The visual database's terrain mesh and the correlated vs high-density modes (no VTK), and the
+# out-the-window view in VTK (real window under Xvfb with Mesa).
+sarsnap_add_test(test_terrain_mesh SOURCES test_terrain_mesh.cpp LABELS core)
+sarsnap_add_test(test_perspective SOURCES test_perspective.cpp LIBS sarsnap_app VTK::RenderingCore VTK::CommonCore LABELS gui)

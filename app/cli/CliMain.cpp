@@ -1,4 +1,5 @@
-// sarsnap-cli: the command line tool. Uses sim_core only, so batch runs need no display.
+// sarsnap-cli: the command line tool. Uses sim_core (and, for `render` only, the VTK scene), no Qt;
+// batch runs need no display, `render` an X display (xvfb-run).
 #include "Commands.h"
 
 #include "base/Error.h"
@@ -27,7 +28,8 @@ const char* kUsage =
     "  batch-report DIR    a batch's done-records as CSV and a summary\n"
     "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
     "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
-    "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n";
+    "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
+    "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n";
 
 } // namespace
 
@@ -57,6 +59,7 @@ int main(int argc, char** argv)
         if (cmd == "coverage") return sarsnap::cli::coverageCommand(args);
         if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
         if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
+        if (cmd == "render") return sarsnap::cli::renderCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

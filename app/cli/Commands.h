@@ -16,5 +16,6 @@ int batchReportCommand(const std::vector<std::string>& args);
 int coverageCommand(const std::vector<std::string>& args);
 int exerciseCommand(const std::vector<std::string>& args);
 int sensorBenchCommand(const std::vector<std::string>& args);
+int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
 
 } // namespace sarsnap::cli

@@ -34,6 +34,7 @@ const char* kHelp =
     "    [--flat-earth] [--params FILE.json] [--gain SLOPE,INTERCEPT] --out PREFIX [--layers] [--threads N]\n"
     "    [--sensors sar,visual,ir] [--time ISO8601] [--env-preset day|night] [--air-temp C] [--air-swing K]\n"
     "    [--humidity PCT] [--wind MS] [--cloud 0..1] [--band lwir|mwir]\n"
+    "    [--correlation high-density|correlated] [--polygons N]\n"
     "Writes PREFIX.png (8-bit, gain applied), PREFIX.tif (GeoTIFF, local azimuthal equidistant CRS),\n"
     "PREFIX.json (request, geometry, timings); with --layers also PREFIX_elevation/height/reflectivity/\n"
     "shadow/incidence/prenoise.tif (float32). --sensors visual adds PREFIX_visual.png/.tif (RGB, the SAR's\n"
@@ -41,6 +42,9 @@ const char* kHelp =
     "PREFIX_ir.png (white-hot, automatic gain), both PREFIX_sensors.json (sun, timings); sar is the default.\n"
     "--time 2026-06-21T14:00Z (UTC), +HH:MM (offset) or no zone (the patch's local mean solar time);\n"
     "--env-preset day|night sets 14:00 or 02:00 local, clear sky; --air-temp is the daily mean.\n"
+    "--correlation correlated samples the terrain from the visual database's mesh of at most --polygons\n"
+    "triangles (default 4000, up to 1000000) and leaves out SAR-only features; high-density (the default)\n"
+    "uses the full DEM and every feature.\n"
     "--params reads a request JSON (the GUI's session file);\n"
     "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
 
@@ -52,6 +56,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     for (const auto& o : requestOptions()) opts.push_back(o);
     for (const char* o : {"mode", "seed", "fidelity", "params", "gain", "out", "threads", "save-request"}) opts.push_back(o);
     for (const char* o : {"sensors", "time", "env-preset", "air-temp", "air-swing", "humidity", "wind", "cloud", "band"}) opts.push_back(o);
+    for (const auto& o : correlationOptions()) opts.push_back(o);
     const CliArgs args(argv, opts, {"help", "flat-earth", "layers"});
     if (args.flag("help")) {
         std::cout << kHelp << kSceneHelp << kRequestHelp;
@@ -118,6 +123,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
         applyFidelity(req.fidelity, req.params);
     }
     if (args.flag("flat-earth")) req.params.shadow.curvature = false;
+    applyCorrelationOptions(args, req);
     if (auto g = args.value("gain")) {
         const auto v = CliArgs::numbers("gain", *g, 2);
         req.params.gain = {v[0], v[1]};

@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "base/Geo.h"
 #include "base/Units.h"
+#include "patch/TerrainMesh.h"
 #include "sar/RadarModes.h"
 #include "scene/Scene.h"
 #include "sensors/SolarPosition.h"
@@ -69,6 +70,10 @@ const std::vector<FieldRange> kRanges = {
     range("environment.humidityPct", 0, 100, "%"),
     range("environment.windMs", 0, 40, "m/s"),
     range("environment.cloud", 0, 1, ""),
+    // The visual database's terrain mesh: at least the two triangles of the square, at most the
+    // million the experimenter may ask for (beyond it the mesh build and the frame rate, not the
+    // picture, change; the AVTS had 4,000).
+    range("polygons", 2, kMaxPolygonBudget, "triangles", true),
 };
 
 /// The bounds of a TLU entry and of a kernel weight (not fields of their own in the table).
@@ -257,6 +262,9 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
         c.problems.push_back(err.what());
     }
     if (!r.sensors.sar && !r.sensors.visual && !r.sensors.ir) c.fail("sensors", "is empty: give at least one of sar, visual, ir");
+    c.value("polygons", r.polygons);
+    if (r.correlation != Correlation::HighDensity && r.correlation != Correlation::Correlated)
+        c.fail("correlation", std::to_string(static_cast<int>(r.correlation)) + " is not allowed: must be 'high-density' or 'correlated'");
     return c.problems;
 }
 
