@@ -1,4 +1,5 @@
 #include "panels/PerspectivePanel.h"
+#include "BackgroundJobs.h"
 
 #include "RequestModel.h"
 #include "OtwScene.h"
@@ -124,7 +125,7 @@ void PerspectivePanel::rebuildIfNeeded()
     runningKey_ = key;
     status_->setText(tr("Building the visual database's terrain (%1 polygons)...").arg(req.polygons));
     const auto scene = model_->scene();
-    watcher_.setFuture(QtConcurrent::run([scene, req, key]() {
+    watcher_.setFuture(runInBackground([scene, req, key]() {
         auto p = std::make_shared<Prepared>();
         p->key = key;
         const auto t0 = std::chrono::steady_clock::now();
