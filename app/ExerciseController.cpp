@@ -7,7 +7,10 @@
 #include "sar/SnapshotPipeline.h"
 #include "scene/Scene.h"
 
+#include <QDateTime>
 #include <QDir>
+#include <QFile>
+#include <QStandardPaths>
 #include <QFileInfo>
 #include <QtConcurrent>
 
@@ -18,7 +21,7 @@ using namespace core;
 ExerciseController::ExerciseController(RequestModel* model, QObject* parent) : QObject(parent), model_(model)
 {
     exercise_.name = tr("New exercise").toStdString();
-    resultsBase_ = QDir::temp().filePath("sarsnap-exercise.results");
+    resultsBase_ = unsavedResultsBase();
     connect(&watcher_, &QFutureWatcher<std::shared_ptr<const Snapshot>>::finished, this, [this] {
         snapshot_ = watcher_.result();
         if (!snapshot_) {
@@ -36,11 +39,22 @@ ExerciseController::ExerciseController(RequestModel* model, QObject* parent) : Q
 
 ExerciseController::~ExerciseController() { watcher_.waitForFinished(); }
 
+QString ExerciseController::unsavedResultsBase()
+{
+    // An exercise not saved yet keeps its answers in the workstation's data folder, one pair of
+    // files per exercise (never a shared /tmp file another exercise appends to, nor one a reboot
+    // wipes); saving the exercise moves them beside its file.
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/exercises";
+    QDir().mkpath(dir);
+    return dir + "/unsaved-" + QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss-zzz") + ".results";
+}
+
 void ExerciseController::newExercise(const QString& name)
 {
     exercise_ = {};
     exercise_.name = name.toStdString();
     file_.clear();
+    resultsBase_ = unsavedResultsBase();
     emit exerciseChanged();
 }
 
@@ -66,7 +80,14 @@ QString ExerciseController::save(const QString& path)
     } catch (const InputError& e) {
         return QString::fromStdString(e.what());
     }
+    const QString oldCsv = resultsCsvPath(), oldJsonl = resultsJsonlPath();
     file_ = path;
+    // Answers given before the first save follow the exercise (a rename: all or nothing); an
+    // existing results file beside it is never overwritten.
+    if (oldCsv != resultsCsvPath()) {
+        if (QFile::exists(oldCsv) && !QFile::exists(resultsCsvPath())) QFile::rename(oldCsv, resultsCsvPath());
+        if (QFile::exists(oldJsonl) && !QFile::exists(resultsJsonlPath())) QFile::rename(oldJsonl, resultsJsonlPath());
+    }
     emit exerciseChanged();
     return {};
 }

@@ -50,6 +50,8 @@ public:
     QString resultsCsvPath() const;
     QString resultsJsonlPath() const;
     void setResultsBase(const QString& base) { resultsBase_ = base; }
+    /// Where an exercise not saved yet keeps its results (<AppDataLocation>/exercises/unsaved-<time>).
+    static QString unsavedResultsBase();
 
     /// Starts trial `trial` for `trainee`: renders it off the GUI thread, then trialReady().
     void startTrial(int trial, const QString& trainee);

@@ -1,5 +1,7 @@
 #include "TestSupport.h"
 
+#include <QProcess>
+
 #include <QDir>
 #include <QFileInfo>
 
@@ -18,6 +20,18 @@
 #include <thread>
 
 namespace sarsnap::test {
+
+int runProcess(const QString& program, const QStringList& args, QString* log)
+{
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(program, args);
+    if (!p.waitForStarted(30000)) return -1;
+    p.waitForFinished(600000);
+    if (log) *log = QString::fromLocal8Bit(p.readAll());
+    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+}
+
 
 QString sharedDataDir()
 {

@@ -28,6 +28,10 @@ void writeRaster(const std::string& path, int width, int height, const double gt
 /// DEM blocks) over 0..2 degrees; value(tileRow, tileCol, postRow, postCol) in metres.
 std::string writeTileMosaic(const std::string& dir, const std::function<float(int, int, int, int)>& value);
 
+/// Runs `program` with `args` to its end (at most ten minutes), its output and errors merged
+/// into `log`; returns its exit code, -1 when it does not start, -2 when it crashes.
+int runProcess(const QString& program, const QStringList& args, QString* log = nullptr);
+
 /// A fresh temporary folder under the build tree for one test.
 std::string tempDir(const std::string& name);
 

@@ -56,17 +56,6 @@ Raster readRaster(const std::string& path)
 }
 
 /// Runs a program; returns its exit code (stdout+stderr into `log`).
-int run(const QString& program, const QStringList& args, QString* log = nullptr)
-{
-    QProcess p;
-    p.setProcessChannelMode(QProcess::MergedChannels);
-    p.start(program, args);
-    if (!p.waitForStarted(30000)) return -1;
-    p.waitForFinished(600000);
-    if (log) *log = QString::fromLocal8Bit(p.readAll());
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-}
-
 /// Gaussian radius sqrt(M N) of WGS84 at latitude lat (degrees), metres.
 double wgs84GaussianRadiusM(double latDeg)
 {
@@ -227,7 +216,7 @@ void TestCoverage::againstGdalViewshed()
     const QString cov = dir + "/cov.tif";
     QString log;
     const QString own = QString("%1,%2,%3").arg(lat, 0, 'f', 6).arg(lon, 0, 'f', 6).arg(altFt);
-    QCOMPARE(run(cli, {"coverage", "--dem", demPath, "--ownship", own, "--radius", QString::number(radiusNmi), "--cells",
+    QCOMPARE(runProcess(cli, {"coverage", "--dem", demPath, "--ownship", own, "--radius", QString::number(radiusNmi), "--cells",
                        QString::number(cells), "--out", cov}, &log), 0);
     const QString seenLine = log.section("seen", 1, 1).section("\n", 0, 0).trimmed();
     const Raster ours = readRaster(cov.toStdString());
@@ -240,7 +229,7 @@ void TestCoverage::againstGdalViewshed()
     std::ofstream(wkt.toStdString()) << ours.wkt;
     const double x0 = ours.gt[0], y1 = ours.gt[3], x1 = x0 + cells * ours.gt[1], y0 = y1 + cells * ours.gt[5];
     const QString warped = dir + "/ground.tif", vis = dir + "/vis.tif";
-    QCOMPARE(run("gdalwarp", {"-q", "-overwrite", "-t_srs", wkt, "-te", QString::number(x0, 'f', 6), QString::number(y0, 'f', 6),
+    QCOMPARE(runProcess("gdalwarp", {"-q", "-overwrite", "-t_srs", wkt, "-te", QString::number(x0, 'f', 6), QString::number(y0, 'f', 6),
                               QString::number(x1, 'f', 6), QString::number(y1, 'f', 6), "-ts", QString::number(cells),
                               QString::number(cells), "-r", "bilinear", "-ot", "Float32", "-dstnodata", "None", demPath, warped},
                  &log), 0);
@@ -250,7 +239,7 @@ void TestCoverage::againstGdalViewshed()
     const int oc = static_cast<int>(std::floor((0 - x0) / ours.gt[1])), orow = static_cast<int>(std::floor((0 - y1) / ours.gt[5]));
     const double zObs = ground.v[static_cast<std::size_t>(orow) * cells + oc];
     const double oz = altFt * 0.3048 - zObs;
-    QCOMPARE(run("gdal_viewshed", {"-q", "-ox", "0", "-oy", "0", "-oz", QString::number(oz, 'f', 3), "-tz", "0", "-cc", "0.75",
+    QCOMPARE(runProcess("gdal_viewshed", {"-q", "-ox", "0", "-oy", "0", "-oz", QString::number(oz, 'f', 3), "-tz", "0", "-cc", "0.75",
                                    "-md", QString::number(radiusNmi * 1852.0, 'f', 1), warped, vis}, &log), 0);
     const Raster ref = readRaster(vis.toStdString());
     QCOMPARE(ref.w, cells);
@@ -293,17 +282,17 @@ void TestCoverage::cliWritesAtomicallyAndRefusesInputs()
     QString log;
     // The DEM itself as the output: refused, the DEM untouched.
     const QByteArray before = [&] { QFile f(dem); f.open(QIODevice::ReadOnly); return f.readAll(); }();
-    QVERIFY(run(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--out", dem}, &log) != 0);
+    QVERIFY(runProcess(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--out", dem}, &log) != 0);
     QVERIFY2(log.contains("sea.tif"), qPrintable(log));
     QFile f(dem);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), before);
     // A bad field is named.
-    QVERIFY(run(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--radius", "50", "--out", dir + "/c.tif"}, &log) != 0);
+    QVERIFY(runProcess(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--radius", "50", "--out", dir + "/c.tif"}, &log) != 0);
     QVERIFY2(log.contains("radiusNmi") && log.contains("50"), qPrintable(log));
     QVERIFY(!QFileInfo::exists(dir + "/c.tif"));
     // A good run leaves exactly the file, no temporaries, and it reads back.
-    QCOMPARE(run(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--cells", "128", "--out", dir + "/c.tif"}, &log), 0);
+    QCOMPARE(runProcess(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--cells", "128", "--out", dir + "/c.tif"}, &log), 0);
     QVERIFY(QFileInfo::exists(dir + "/c.tif"));
     QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Hidden).size(), 2); // sea.tif and c.tif
     const Raster r = readRaster((dir + "/c.tif").toStdString());

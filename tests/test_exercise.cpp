@@ -63,17 +63,6 @@ QByteArray fileBytes(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-int run(const QString& program, const QStringList& args, QString* log = nullptr)
-{
-    QProcess p;
-    p.setProcessChannelMode(QProcess::MergedChannels);
-    p.start(program, args);
-    if (!p.waitForStarted(30000)) return -1;
-    p.waitForFinished(600000);
-    if (log) *log = QString::fromLocal8Bit(p.readAll());
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-}
-
 TrialResult result(int i)
 {
     TrialResult r;
@@ -244,10 +233,10 @@ void TestExercise::renderGivesTheSnapshotsBytes()
     { std::ofstream(dir + "/req.json") << ex["trials"][0]["request"].dump(2); }
     const QString d = QString::fromStdString(dir);
     QString log;
-    QCOMPARE(run(cli, {"exercise", "check", d + "/ex.json"}, &log), 0);
+    QCOMPARE(runProcess(cli, {"exercise", "check", d + "/ex.json"}, &log), 0);
     QVERIFY2(log.contains("1 trials"), qPrintable(log));
-    QCOMPARE(run(cli, {"exercise", "render", d + "/ex.json", "--out", d + "/out"}, &log), 0);
-    QCOMPARE(run(cli, {"snapshot", "--params", d + "/req.json", "--out", d + "/snap"}, &log), 0);
+    QCOMPARE(runProcess(cli, {"exercise", "render", d + "/ex.json", "--out", d + "/out"}, &log), 0);
+    QCOMPARE(runProcess(cli, {"snapshot", "--params", d + "/req.json", "--out", d + "/snap"}, &log), 0);
     const QByteArray rendered = fileBytes(d + "/out/01_town.png"), direct = fileBytes(d + "/snap.png");
     QVERIFY(!rendered.isEmpty());
     QCOMPARE(QCryptographicHash::hash(rendered, QCryptographicHash::Sha256), QCryptographicHash::hash(direct, QCryptographicHash::Sha256));
@@ -257,12 +246,12 @@ void TestExercise::renderGivesTheSnapshotsBytes()
     Json bad = ex;
     bad["trials"][0].erase("targets");
     { std::ofstream(dir + "/bad.json") << bad.dump(2); }
-    QVERIFY(run(cli, {"exercise", "render", d + "/bad.json", "--out", d + "/out2"}, &log) != 0);
+    QVERIFY(runProcess(cli, {"exercise", "render", d + "/bad.json", "--out", d + "/out2"}, &log) != 0);
     QVERIFY2(log.contains("targets") && log.contains("missing target"), qPrintable(log));
     QVERIFY(!QFileInfo::exists(d + "/out2/01_town.png"));
     // Scores of a results file.
     for (int i = 1; i <= 4; ++i) appendResult(result(i), "", dir + "/r.jsonl");
-    QCOMPARE(run(cli, {"exercise", "score", d + "/r.jsonl"}, &log), 0);
+    QCOMPARE(runProcess(cli, {"exercise", "score", d + "/r.jsonl"}, &log), 0);
     QVERIFY2(log.contains("alice") && log.contains("test exercise / town") && log.contains("4 answers"), qPrintable(log));
 }
 

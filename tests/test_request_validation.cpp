@@ -295,6 +295,8 @@ void TestRequestValidation::misspeltFieldsAreRefused()
     const Case cases[] = {
         {R"({"params":{"nosie":{"sigma":3}}})", "q.json: params.nosie: unknown field (did you mean 'noise'?)"},
         {R"({"patch":{"grdi":256}})", "q.json: patch.grdi: unknown field (did you mean 'grid'?)"},
+        // Two swapped letters are one edit: "seed", not "mode" (found by a new user).
+        {R"({"sede":3})", "q.json: sede: unknown field (did you mean 'seed'?)"},
         {R"({"params":{"blur":{"largeKernal":[1]}}})", "params.blur.largeKernal: unknown field (did you mean 'largeKernel'?)"},
         {R"({"ownship":{"altitude":5000}})", "ownship.altitude: unknown field; known here: altFt, headingDeg, lat, lon"},
         {R"({"scene":{"dem":"a.tif","feature":["b.osm"]}})", "scene.feature: unknown field (did you mean 'features'?)"},

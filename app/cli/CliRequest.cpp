@@ -25,7 +25,7 @@ const char* const kSceneHelp =
 const char* const kRequestHelp =
     "  --center LAT,LON           patch centre, degrees (default: the scene's default patch)\n"
     "  --scale NMI                patch side: 0.65, 1.3 or 2.6 nmi (others accepted)\n"
-    "  --grid N                   pixels per side, 64..4096 (default 256)\n"
+    "  --grid N                   pixels per side, 64..4096 (default: the scene's default patch; 512 for default)\n"
     "  --ownship LAT,LON,ALT_FT   ownship position and altitude in feet MSL, with --heading\n"
     "  --range NMI --bearing DEG --alt FT\n"
     "                             ownship placed by ground range and true bearing from the ownship to the centre\n"

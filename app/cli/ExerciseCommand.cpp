@@ -102,7 +102,7 @@ void printTable(const char* title, const std::vector<ResultSummary>& rows)
 int score(const std::string& file)
 {
     const auto results = readResults(file);
-    std::printf("%zu answers in %s\n", results.size(), file.c_str());
+    std::printf("%zu %s in %s\n", results.size(), results.size() == 1 ? "answer" : "answers", file.c_str());
     printTable("per trainee", summarizeByTrainee(results));
     printTable("per trial", summarizeByTrial(results));
     return 0;
@@ -119,6 +119,8 @@ int exerciseCommand(const std::vector<std::string>& argv)
         return args.flag("help") ? 0 : 2;
     }
     const std::string& sub = pos[0];
+    if (sub != "check" && sub != "render" && sub != "score")
+        throw InputError("exercise: unknown sub-command '" + sub + "' (check, render, score)");
     if (pos.size() != 2) throw InputError("exercise " + sub + ": give exactly one file (see --help)");
     if (sub == "check") return check(pos[1]);
     if (sub == "render") {
