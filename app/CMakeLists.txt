@@ -47,12 +47,14 @@ target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
 qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sarsnap_de.ts
   RESOURCE_PREFIX /i18n
-  SOURCES MainWindow.cpp SnapshotController.cpp main.cpp SessionAutosave.cpp RequestModel.cpp Labels.cpp FileDialogs.cpp
-    panels/HistoryModel.cpp panels/HistoryPanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
-    CoverageController.cpp ExerciseController.cpp panels/ExercisePanel.cpp panels/PerspectivePanel.cpp
-    ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp
-    ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp
-    ${PROJECT_SOURCE_DIR}/widgets/TerrainOverview.cpp ${PROJECT_SOURCE_DIR}/widgets/PerspectiveView.cpp
+  SOURCES
+    main.cpp CoverageController.cpp ExerciseController.cpp FileDialogs.cpp Labels.cpp MainWindow.cpp
+    RequestModel.cpp SessionAutosave.cpp SnapshotController.cpp
+    panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
+    panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/LinkedViews.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/PerspectiveView.cpp ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp
   LUPDATE_OPTIONS -no-obsolete)
 
 qt_add_executable(sarsnap)

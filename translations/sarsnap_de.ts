@@ -100,26 +100,559 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/SessionAutosave.cpp" line="156"/>
+        <source>The autosaved session %1 could not be read (%2); it was moved to %1.corrupt</source>
+        <translation>Die automatisch gespeicherte Sitzung %1 konnte nicht gelesen werden (%2); sie wurde nach %1.corrupt verschoben</translation>
+    </message>
+    <message>
+        <location filename="../app/SessionAutosave.cpp" line="162"/>
+        <source>not a sarsnap autosave</source>
+        <translation>keine automatische Sicherung von sarsnap</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
-        <location filename="../app/main.cpp" line="44"/>
+        <location filename="../app/main.cpp" line="22"/>
         <source>SAR snapshot simulation workstation</source>
         <translation>Arbeitsplatz zur Simulation von SAR-Aufnahmen</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="47"/>
+        <location filename="../app/main.cpp" line="25"/>
         <source>User interface language (de, en).</source>
         <translation>Sprache der Bedienoberfläche (de, en).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="48"/>
+        <location filename="../app/main.cpp" line="26"/>
         <source>Open the embedded default scene, not the last session.</source>
         <translation>Die eingebaute Standardszene öffnen, nicht die letzte Sitzung.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="51"/>
+        <location filename="../app/main.cpp" line="29"/>
         <source>Scene manifest to open</source>
         <translation>Zu öffnendes Szenenmanifest</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::CorrelationPanel</name>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <source>SAR</source>
+        <translation>SAR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <source>Visual</source>
+        <translation>Sicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <source>IR</source>
+        <translation>IR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="50"/>
+        <source>Local mean solar time of the patch; visual and IR follow, the radar does not change</source>
+        <translation>Mittlere Ortszeit des Patches; Sicht und IR folgen ihr, das Radar bleibt unverändert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="55"/>
+        <source>LWIR 8-12 um</source>
+        <translation>LWIR 8-12 um</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="56"/>
+        <source>MWIR 3-5 um</source>
+        <translation>MWIR 3-5 um</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="59"/>
+        <source>White hot</source>
+        <translation>Weiß heiß</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="60"/>
+        <source>Black hot</source>
+        <translation>Schwarz heiß</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="66"/>
+        <source>Band radiance shown mid-grey, W/(m2 sr)</source>
+        <translation>Strahldichte im Band, die als Mittelgrau erscheint, W/(m2 sr)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="71"/>
+        <source>Grey levels per W/(m2 sr)</source>
+        <translation>Graustufen je W/(m2 sr)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="72"/>
+        <source>Auto gain</source>
+        <translation>Auto-Verstärkung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <source>Side by side</source>
+        <translation>Nebeneinander</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <source>Single: SAR</source>
+        <translation>Einzeln: SAR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <source>Single: visual</source>
+        <translation>Einzeln: Sicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <source>Single: IR</source>
+        <translation>Einzeln: IR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <source>Swipe visual | IR</source>
+        <translation>Wischen Sicht | IR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <source>Swipe SAR | visual</source>
+        <translation>Wischen SAR | Sicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <source>Blend visual over IR</source>
+        <translation>Sicht über IR blenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <source>Blend SAR over visual</source>
+        <translation>SAR über Sicht blenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="83"/>
+        <source>Swipe position or blend weight</source>
+        <translation>Wischposition oder Überblendanteil</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="93"/>
+        <source>Time of day</source>
+        <translation>Tageszeit</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="97"/>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="101"/>
+        <source>Band</source>
+        <translation>Band</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="106"/>
+        <source>Level</source>
+        <translation>Pegel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="108"/>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="123"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="126"/>
+        <source>%1 local</source>
+        <translation>%1 Ortszeit</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="202"/>
+        <source>Visual and IR unavailable: %1</source>
+        <translation>Sicht und IR nicht verfügbar: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="210"/>
+        <source>Computing visual and IR for %1 ...</source>
+        <translation>Berechne Sicht und IR für %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="229"/>
+        <source>Visual and IR failed: %1</source>
+        <translation>Sicht und IR fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="240"/>
+        <source>Sun azimuth %1, elevation %2 deg; visual + IR in %3 ms%4</source>
+        <translation>Sonnenazimut %1, Sonnenhöhe %2 Grad; Sicht + IR in %3 ms%4</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="243"/>
+        <source> (thermal tables built in %1 ms)</source>
+        <translation> (Wärmetabellen in %1 ms erstellt)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="243"/>
+        <source> (thermal tables reused)</source>
+        <translation> (Wärmetabellen wiederverwendet)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="270"/>
+        <source>row %1 col %2  lat %3 lon %4  elevation %5 m  height %6 m  material %7  SAR %8</source>
+        <translation>Zeile %1 Spalte %2  Breite %3 Länge %4  Gelände %5 m  Objekthöhe %6 m  Material %7  SAR %8</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="280"/>
+        <source>
+visual RGB %1,%2,%3  %4  IR %5 K (%6 C)  radiance %7 W/(m2 sr)</source>
+        <translation>
+Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="284"/>
+        <source>sunlit</source>
+        <translation>sonnenbeschienen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="284"/>
+        <source>sun shadow</source>
+        <translation>Sonnenschatten</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::CoverageController</name>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="72"/>
+        <source>Coverage</source>
+        <translation>Abdeckung</translation>
+    </message>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="74"/>
+        <source>Shade the ground the radar cannot see from the ownship at its altitude (out to the range limit)</source>
+        <translation>Gelände schattieren, das das Radar vom eigenen Flugzeug in dessen Flughöhe nicht sieht (bis zur Entfernungsgrenze)</translation>
+    </message>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="77"/>
+        <source>Predicted before the snapshot, by the snapshot&apos;s own shadow stage on a 128 x 128 grid</source>
+        <translation>Vor der Aufnahme vorhergesagt, mit der Schattenstufe der Aufnahme selbst auf einem 128 × 128-Raster</translation>
+    </message>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="124"/>
+        <source>Predicting...</source>
+        <translation>Vorhersage läuft...</translation>
+    </message>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="166"/>
+        <source>No prediction: %1</source>
+        <translation>Keine Vorhersage: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/CoverageController.cpp" line="169"/>
+        <source>Predicted shadow %1 % of the patch; depression %2 / %3 / %4 deg (near / centre / far)</source>
+        <translation>Vorhergesagter Schatten %1 % des Patches; Depressionswinkel %2 / %3 / %4 Grad (nah / Mitte / fern)</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::ExerciseController</name>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="20"/>
+        <source>New exercise</source>
+        <translation>Neue Übung</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="27"/>
+        <source>Trial %1 could not be rendered: %2</source>
+        <translation>Durchgang %1 konnte nicht berechnet werden: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="62"/>
+        <source>Trial &apos;%1&apos; has no target yet: mark one on the map first.</source>
+        <translation>Durchgang „%1“ hat noch kein Ziel: zuerst eines auf der Karte markieren.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="63"/>
+        <source>The exercise has no trial yet: record the current request first.</source>
+        <translation>Die Übung hat noch keinen Durchgang: zuerst die aktuelle Anforderung aufzeichnen.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="76"/>
+        <source>trial %1</source>
+        <translation>Durchgang %1</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="79"/>
+        <source>A trial named &apos;%1&apos; exists already.</source>
+        <translation>Ein Durchgang „%1“ existiert bereits.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="83"/>
+        <source>No scene is loaded.</source>
+        <translation>Keine Szene geladen.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="96"/>
+        <source>Select a trial first.</source>
+        <translation>Zuerst einen Durchgang auswählen.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="99"/>
+        <source>%1, %2 is outside the patch of trial &apos;%3&apos;.</source>
+        <translation>%1, %2 liegt außerhalb des Patches von Durchgang „%3“.</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="100"/>
+        <source>target %1</source>
+        <translation>Ziel %1</translation>
+    </message>
+    <message>
+        <location filename="../app/ExerciseController.cpp" line="152"/>
+        <source>No trial is running.</source>
+        <translation>Kein Durchgang läuft.</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::ExercisePanel</name>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="83"/>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="86"/>
+        <source>exercise name</source>
+        <translation>Name der Übung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="88"/>
+        <source>New</source>
+        <translation>Neu</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="89"/>
+        <source>Open...</source>
+        <translation>Öffnen...</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="90"/>
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="94"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="228"/>
+        <source>not saved</source>
+        <translation>nicht gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="101"/>
+        <source>Trials and targets</source>
+        <translation>Durchgänge und Ziele</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="107"/>
+        <source>trial name</source>
+        <translation>Name des Durchgangs</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="108"/>
+        <source>Record current request</source>
+        <translation>Aktuelle Anforderung aufzeichnen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="109"/>
+        <source>Add the request as it is now (scene, patch, ownship, mode, preset, seed) as a trial</source>
+        <translation>Die Anforderung im jetzigen Stand (Szene, Patch, eigenes Flugzeug, Modus, Stufe, Startwert) als Durchgang hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="114"/>
+        <source>target name (the trainee&apos;s prompt)</source>
+        <translation>Zielname (die Aufgabe für den Schüler)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="115"/>
+        <source>Mark on map</source>
+        <translation>Auf Karte markieren</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="116"/>
+        <source>While ticked, a left click on the map adds a target there to the selected trial</source>
+        <translation>Solange angehakt, fügt ein Linksklick auf die Karte dort ein Ziel zum gewählten Durchgang hinzu</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="117"/>
+        <source>Snap to features</source>
+        <translation>An Objekten einrasten</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="119"/>
+        <source>A click within 10 pixels of a feature&apos;s vertex (a building corner, a road&apos;s junction or bend) takes that vertex</source>
+        <translation>Ein Klick bis 10 Pixel neben einem Objektpunkt (Gebäudeecke, Straßenkreuzung oder -knick) übernimmt diesen Punkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="131"/>
+        <source>Run and score</source>
+        <translation>Durchführen und bewerten</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="135"/>
+        <source>trainee id</source>
+        <translation>Schüler-ID</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="136"/>
+        <source>Start trial (trainee view)</source>
+        <translation>Durchgang starten (Schüleransicht)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>trainee</source>
+        <translation>Schüler</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>trial</source>
+        <translation>Durchgang</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>error m</source>
+        <translation>Fehler m</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>error px</source>
+        <translation>Fehler px</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>time s</source>
+        <translation>Zeit s</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <source>zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="161"/>
+        <source>No trial running.</source>
+        <translation>Kein Durchgang läuft.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="172"/>
+        <source>Receiver gain (right = brighter)</source>
+        <translation>Empfängerverstärkung (rechts = heller)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="173"/>
+        <source>Zoom -</source>
+        <translation>Zoom -</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="174"/>
+        <source>Zoom +</source>
+        <translation>Zoom +</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="175"/>
+        <source>Confirm answer</source>
+        <translation>Antwort bestätigen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="177"/>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="188"/>
+        <source>New exercise</source>
+        <translation>Neue Übung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="191"/>
+        <source>Open exercise</source>
+        <translation>Übung öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="191"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="195"/>
+        <source>Exercise (*.json)</source>
+        <translation>Übung (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="195"/>
+        <source>Save exercise</source>
+        <translation>Übung speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="217"/>
+        <source>Select a trial first.</source>
+        <translation>Zuerst einen Durchgang auswählen.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="218"/>
+        <source>The trial has no target yet.</source>
+        <translation>Der Durchgang hat noch kein Ziel.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="222"/>
+        <source>Preparing the image...</source>
+        <translation>Bild wird vorbereitet...</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="244"/>
+        <source>Trial complete. Thank you: hand back to the instructor.</source>
+        <translation>Durchgang beendet. Danke: bitte an den Ausbilder zurückgeben.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="244"/>
+        <source>Trial complete.</source>
+        <translation>Durchgang beendet.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="301"/>
+        <source>Trial &apos;%1&apos;: truth (green) and answer (cyan); error %2 m, %3 px</source>
+        <translation>Durchgang „%1“: Sollposition (grün) und Antwort (cyan); Fehler %2 m, %3 px</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="350"/>
+        <source>%1 corner</source>
+        <translation>Ecke (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="351"/>
+        <source>%1 junction or bend</source>
+        <translation>Kreuzung oder Knick (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="391"/>
+        <source>Find %1 (target %2 of %3): click it, zoom or adjust the gain if needed, then Confirm.</source>
+        <translation>%1 finden (Ziel %2 von %3): anklicken, bei Bedarf zoomen oder Verstärkung anpassen, dann „Antwort bestätigen“ drücken.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="411"/>
+        <source>%1: %2 answers, error median %3 m, p90 %4 m; time median %5 s</source>
+        <translation>%1: %2 Antworten, Fehler Median %3 m, P90 %4 m; Zeit Median %5 s</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="415"/>
+        <source>%1: %2 answers, error median %3 m, p90 %4 m</source>
+        <translation>%1: %2 Antworten, Fehler Median %3 m, P90 %4 m</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="417"/>
+        <source>results: %1</source>
+        <translation>Ergebnisse: %1</translation>
     </message>
 </context>
 <context>
@@ -148,37 +681,37 @@
 <context>
     <name>sarsnap::app::HistoryModel</name>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="89"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="183"/>
         <source>σ %1 (from mode)</source>
         <translation>σ %1 (vom Modus)</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="90"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="184"/>
         <source>σ %1</source>
         <translation>σ %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="91"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="185"/>
         <source>%1, %2, seed %3, %4</source>
         <translation>%1, %2, Startwert %3, %4</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="106"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="200"/>
         <source>%1 · %2 · %3</source>
         <translation>%1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="107"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="201"/>
         <source>hdg %1</source>
         <translation>Kurs %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="108"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="202"/>
         <source>%1 at %2</source>
         <translation>%1 in %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/panels/HistoryModel.cpp" line="109"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="203"/>
         <source> · %n variants</source>
         <translation>
             <numerusform> · %n Variante</numerusform>
@@ -186,14 +719,19 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="110"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="204"/>
         <source>#%1 %2</source>
         <translation>#%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="114"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="208"/>
         <source>Patch %1, %2; grid %3; %4 preset; %5 ms</source>
         <translation>Patch %1, %2; Raster %3; Stufe %4; %5 ms</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/HistoryModel.cpp" line="213"/>
+        <source>Not held in memory: selecting it re-makes it (same image)</source>
+        <translation>Nicht im Speicher: beim Auswählen wird sie neu erzeugt (dasselbe Bild)</translation>
     </message>
 </context>
 <context>
@@ -217,218 +755,248 @@
 <context>
     <name>sarsnap::app::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="58"/>
+        <location filename="../app/MainWindow.cpp" line="64"/>
         <source>sarsnap</source>
         <translation>sarsnap</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="113"/>
+        <location filename="../app/MainWindow.cpp" line="128"/>
         <source>Snapshot cancelled; the previous one stays on screen</source>
         <translation>Aufnahme abgebrochen; die vorige bleibt angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="117"/>
+        <location filename="../app/MainWindow.cpp" line="132"/>
         <source>Snapshot refused</source>
         <translation>Aufnahme abgelehnt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="66"/>
+        <location filename="../app/MainWindow.cpp" line="73"/>
         <source>SAR</source>
         <translation>SAR</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="77"/>
+        <location filename="../app/MainWindow.cpp" line="75"/>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="79"/>
+        <source>SAR / visual / IR</source>
+        <translation>SAR / Sicht / IR</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="81"/>
+        <source>Out the window</source>
+        <translation>Außensicht</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="92"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="165"/>
+        <location filename="../app/MainWindow.cpp" line="181"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="166"/>
+        <location filename="../app/MainWindow.cpp" line="182"/>
         <source>&amp;Open scene…</source>
         <translation>Szene ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="168"/>
+        <location filename="../app/MainWindow.cpp" line="184"/>
         <source>Open a scene manifest (JSON)</source>
         <translation>Ein Szenenmanifest (JSON) öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="169"/>
+        <location filename="../app/MainWindow.cpp" line="185"/>
         <source>Open &amp;DEM…</source>
         <translation>&amp;DGM öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="169"/>
+        <location filename="../app/MainWindow.cpp" line="185"/>
         <source>Open a bare DEM, with optional feature files</source>
         <translation>Ein reines DGM öffnen, wahlweise mit Objektdateien</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="170"/>
+        <location filename="../app/MainWindow.cpp" line="186"/>
         <source>Open &amp;default scene</source>
         <translation>&amp;Standardszene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="171"/>
+        <location filename="../app/MainWindow.cpp" line="187"/>
         <source>The embedded default scene generated by sarsnap</source>
         <translation>Die von sarsnap erzeugte eingebaute Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="172"/>
+        <location filename="../app/MainWindow.cpp" line="188"/>
         <source>&amp;Recent scenes</source>
         <translation>&amp;Zuletzt geöffnete Szenen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="174"/>
+        <location filename="../app/MainWindow.cpp" line="190"/>
         <source>&amp;Save session…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="175"/>
+        <location filename="../app/MainWindow.cpp" line="191"/>
         <source>Save session</source>
         <translation>Sitzung speichern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="175"/>
-        <location filename="../app/MainWindow.cpp" line="180"/>
+        <location filename="../app/MainWindow.cpp" line="191"/>
+        <location filename="../app/MainWindow.cpp" line="196"/>
         <source>Request JSON (*.json)</source>
         <translation>Anforderungs-JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="179"/>
+        <location filename="../app/MainWindow.cpp" line="195"/>
         <source>&amp;Load session…</source>
         <translation>Sitzung &amp;laden…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="180"/>
+        <location filename="../app/MainWindow.cpp" line="196"/>
         <source>Load session</source>
         <translation>Sitzung laden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="183"/>
+        <location filename="../app/MainWindow.cpp" line="199"/>
         <source>&amp;Export snapshot…</source>
         <translation>Aufnahme &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="184"/>
+        <location filename="../app/MainWindow.cpp" line="200"/>
         <source>Export snapshot</source>
         <translation>Aufnahme exportieren</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="184"/>
+        <location filename="../app/MainWindow.cpp" line="200"/>
         <source>PNG image (*.png);;GeoTIFF (*.tif)</source>
         <translation>PNG-Bild (*.png);;GeoTIFF (*.tif)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="189"/>
+        <location filename="../app/MainWindow.cpp" line="205"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="192"/>
+        <location filename="../app/MainWindow.cpp" line="208"/>
         <source>&amp;Snapshot</source>
         <translation>&amp;Aufnahme</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="193"/>
+        <location filename="../app/MainWindow.cpp" line="209"/>
         <source>&amp;Request snapshot</source>
         <translation>Aufnahme &amp;anfordern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="195"/>
+        <location filename="../app/MainWindow.cpp" line="211"/>
         <source>&amp;Cancel snapshot</source>
         <translation>Aufnahme a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="199"/>
+        <location filename="../app/MainWindow.cpp" line="215"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="200"/>
+        <location filename="../app/MainWindow.cpp" line="216"/>
         <source>&amp;Trainee view</source>
         <translation>&amp;Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="208"/>
+        <location filename="../app/MainWindow.cpp" line="224"/>
         <source>&amp;Fit snapshot</source>
         <translation>Aufnahme &amp;einpassen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="233"/>
+        <location filename="../app/MainWindow.cpp" line="249"/>
         <source>Loading %1…</source>
         <translation>Lade %1…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="256"/>
+        <location filename="../app/MainWindow.cpp" line="273"/>
         <source>%1 not opened; %2 stays loaded</source>
         <translation>%1 nicht geöffnet; %2 bleibt geladen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="354"/>
+        <location filename="../app/MainWindow.cpp" line="305"/>
+        <source>Session restored after an unexpected exit: request a snapshot (F5) or pick one from the history</source>
+        <translation>Sitzung nach unerwartetem Beenden wiederhergestellt: Aufnahme anfordern (F5) oder eine aus dem Verlauf wählen</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="352"/>
+        <source>Restored the session autosaved at %1 (the workstation did not exit cleanly)</source>
+        <translation>Automatisch gespeicherte Sitzung von %1 wiederhergestellt (der Arbeitsplatz wurde nicht ordnungsgemäß beendet)</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="388"/>
         <source>The same request as history entry #%1: shown again, not added</source>
         <translation>Dieselbe Anforderung wie Verlaufseintrag #%1: erneut gezeigt, nicht hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="390"/>
+        <location filename="../app/MainWindow.cpp" line="403"/>
+        <source>Re-making history entry #%1…</source>
+        <translation>Verlaufseintrag #%1 wird neu erzeugt…</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="432"/>
         <source>sarsnap — trainee display</source>
         <translation>sarsnap — Schüleranzeige</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="405"/>
+        <location filename="../app/MainWindow.cpp" line="447"/>
         <source>Leave the trainee view?</source>
         <translation>Schüleransicht verlassen?</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="405"/>
+        <location filename="../app/MainWindow.cpp" line="447"/>
         <source>Trainee view</source>
         <translation>Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="406"/>
+        <location filename="../app/MainWindow.cpp" line="448"/>
         <source>The instructor&apos;s map, request and layer values will be shown on this screen.</source>
         <translation>Karte, Anforderung und Ebenenwerte des Ausbilders werden auf diesem Bildschirm gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="492"/>
+        <location filename="../app/MainWindow.cpp" line="534"/>
         <source>Open DEM</source>
         <translation>DGM öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="493"/>
+        <location filename="../app/MainWindow.cpp" line="535"/>
         <source>DEMs (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;All files (*)</source>
         <translation>DGM (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="497"/>
+        <location filename="../app/MainWindow.cpp" line="539"/>
         <source>DEM not opened</source>
         <translation>DGM nicht geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="499"/>
+        <location filename="../app/MainWindow.cpp" line="541"/>
         <source>Cannot open DEM</source>
         <translation>DGM kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="502"/>
+        <location filename="../app/MainWindow.cpp" line="544"/>
         <source>Feature files (optional)</source>
         <translation>Objektdateien (optional)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="503"/>
+        <location filename="../app/MainWindow.cpp" line="545"/>
         <source>Features (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;All files (*)</source>
         <translation>Objekte (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="262"/>
+        <location filename="../app/MainWindow.cpp" line="279"/>
         <source>Scene not loaded</source>
         <translation>Szene nicht geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/MainWindow.cpp" line="47"/>
+        <location filename="../app/MainWindow.cpp" line="53"/>
         <source>%1 + %n feature file(s)</source>
         <translation>
             <numerusform>%1 + %n Objektdatei</numerusform>
@@ -436,121 +1004,169 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="49"/>
-        <location filename="../app/MainWindow.cpp" line="160"/>
+        <location filename="../app/MainWindow.cpp" line="55"/>
+        <location filename="../app/MainWindow.cpp" line="176"/>
         <source>default scene</source>
         <translation>Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="108"/>
+        <location filename="../app/MainWindow.cpp" line="123"/>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="148"/>
+        <location filename="../app/MainWindow.cpp" line="164"/>
         <source>The radar mode table could not be read: %1</source>
         <translation>Die Radarmodustabelle konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="203"/>
+        <location filename="../app/MainWindow.cpp" line="219"/>
         <source>Full-screen SAR display with only gain and zoom; leaving it asks for confirmation</source>
         <translation>SAR-Anzeige im Vollbild nur mit Verstärkung und Zoom; Verlassen erfordert eine Bestätigung</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="210"/>
+        <location filename="../app/MainWindow.cpp" line="226"/>
         <source>&amp;History strip</source>
         <translation>&amp;Verlaufsleiste</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="253"/>
+        <location filename="../app/MainWindow.cpp" line="270"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="259"/>
+        <location filename="../app/MainWindow.cpp" line="276"/>
         <source>Cannot open scene</source>
         <translation>Szene kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="273"/>
+        <location filename="../app/MainWindow.cpp" line="290"/>
         <source>Opening %1 instead.</source>
         <translation>Stattdessen wird %1 geöffnet.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="277"/>
+        <location filename="../app/MainWindow.cpp" line="294"/>
         <source>No scene could be opened</source>
         <translation>Keine Szene konnte geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="309"/>
+        <location filename="../app/MainWindow.cpp" line="330"/>
         <source>Showing %1 instead.</source>
         <translation>Stattdessen wird %1 gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="306"/>
+        <location filename="../app/MainWindow.cpp" line="327"/>
         <source>Snapshots cannot run: %1</source>
         <translation>Aufnahmen können nicht laufen: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="317"/>
-        <location filename="../app/MainWindow.cpp" line="390"/>
+        <location filename="../app/MainWindow.cpp" line="338"/>
+        <location filename="../app/MainWindow.cpp" line="432"/>
         <source>sarsnap — %1</source>
         <translation>sarsnap — %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="318"/>
+        <location filename="../app/MainWindow.cpp" line="339"/>
         <source>Scene %1: %2 features</source>
         <translation>Szene %1: %2 Objekte</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="328"/>
+        <location filename="../app/MainWindow.cpp" line="362"/>
         <source>No scene is loaded yet.</source>
         <translation>Noch ist keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="353"/>
+        <location filename="../app/MainWindow.cpp" line="387"/>
         <source>Snapshot in %1 ms (%2 stages reused)</source>
         <translation>Aufnahme in %1 ms (%2 Stufen wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="420"/>
+        <location filename="../app/MainWindow.cpp" line="462"/>
         <source>Session saved to %1</source>
         <translation>Sitzung gespeichert in %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="424"/>
+        <location filename="../app/MainWindow.cpp" line="466"/>
         <source>Cannot save session</source>
         <translation>Sitzung kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="447"/>
+        <location filename="../app/MainWindow.cpp" line="489"/>
         <source>Cannot load session</source>
         <translation>Sitzung kann nicht geladen werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="456"/>
+        <location filename="../app/MainWindow.cpp" line="498"/>
         <source>There is no snapshot to export yet.</source>
         <translation>Es gibt noch keine Aufnahme zum Exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="475"/>
+        <location filename="../app/MainWindow.cpp" line="517"/>
         <source>Exported %1.png, .tif and .json</source>
         <translation>%1.png, .tif und .json exportiert</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="479"/>
+        <location filename="../app/MainWindow.cpp" line="521"/>
         <source>Cannot export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="486"/>
+        <location filename="../app/MainWindow.cpp" line="528"/>
         <source>Open scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="486"/>
+        <location filename="../app/MainWindow.cpp" line="528"/>
         <source>Scene manifests (*.json)</source>
         <translation>Szenenmanifeste (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::PerspectivePanel</name>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="36"/>
+        <source>Polygons:</source>
+        <translation>Polygone:</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="44"/>
+        <source>Triangle budget of the visual database&apos;s terrain (AVTS: 4,000)</source>
+        <translation>Dreiecksbudget des Geländes der Sichtdatenbank (AVTS: 4.000)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="46"/>
+        <source>Radar terrain:</source>
+        <translation>Radargelände:</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="49"/>
+        <source>High density (full DEM, SAR-only features)</source>
+        <translation>Hohe Dichte (volles DGM, Objekte nur für SAR)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="50"/>
+        <source>Correlated (this mesh, visual features)</source>
+        <translation>Korreliert (dieses Netz, Sichtobjekte)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="52"/>
+        <source>Return to ownship</source>
+        <translation>Zurück zum eigenen Flugzeug</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="126"/>
+        <source>Building the visual database&apos;s terrain (%1 polygons)...</source>
+        <translation>Gelände der Sichtdatenbank wird erstellt (%1 Polygone)...</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="155"/>
+        <source>No out-the-window view: %1</source>
+        <translation>Keine Außensicht: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="160"/>
+        <source>%1 terrain triangles (budget %2), %3 buildings; terrain error against the DEM: max %4 m, RMS %5 m (in the patch %6 / %7 m); prepared in %8 ms</source>
+        <translation>%1 Geländedreiecke (Budget %2), %3 Gebäude; Geländefehler gegenüber dem DGM: max. %4 m, RMS %5 m (im Patch %6 / %7 m); vorbereitet in %8 ms</translation>
     </message>
 </context>
 <context>
@@ -635,7 +1251,7 @@
     </message>
     <message>
         <location filename="../app/panels/RequestPanel.cpp" line="104"/>
-        <location filename="../app/panels/RequestPanel.cpp" line="270"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="272"/>
         <source>%1 x %1</source>
         <translation>%1 × %1</translation>
     </message>
@@ -706,7 +1322,7 @@
     </message>
     <message>
         <location filename="../app/panels/RequestPanel.cpp" line="146"/>
-        <location filename="../app/panels/RequestPanel.cpp" line="229"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="231"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -717,63 +1333,63 @@
     </message>
     <message>
         <location filename="../app/panels/RequestPanel.cpp" line="152"/>
-        <location filename="../app/panels/RequestPanel.cpp" line="232"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="234"/>
         <source>idle</source>
         <translation>bereit</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="181"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="183"/>
         <source>%1, %2</source>
         <translation>%1, %2</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="182"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="184"/>
         <source>%1  elevation %2 m</source>
         <translation>%1  Geländehöhe %2 m</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="182"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="184"/>
         <source>%1  (off the DEM)</source>
         <translation>%1  (außerhalb des DGM)</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="239"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="241"/>
         <source>%1… %p %</source>
         <translation>%1… %p %</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="244"/>
         <location filename="../app/panels/RequestPanel.cpp" line="246"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="248"/>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="289"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="291"/>
         <source>Ownship %1, %2 · %3 · heading %4</source>
         <translation>Eigenes Flugzeug %1, %2 · %3 · Kurs %4</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="293"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="295"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="293"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="295"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="294"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="296"/>
         <source>%1 MB</source>
         <translation>%1 MB</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="295"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="297"/>
         <source>Estimate on this workstation: about %1, %2 of layers</source>
         <translation>Schätzung auf diesem Arbeitsplatz: etwa %1, %2 an Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="297"/>
+        <location filename="../app/panels/RequestPanel.cpp" line="299"/>
         <source>From the README&apos;s bench (default scene, 20 nmi, two cores); a heavy request can be cancelled (Esc)</source>
         <translation>Aus den Messungen im README (Standardszene, 20 NM, zwei Kerne); eine schwere Anforderung lässt sich abbrechen (Esc)</translation>
     </message>
@@ -940,39 +1556,47 @@
     </message>
 </context>
 <context>
+    <name>sarsnap::app::SessionAutosave</name>
+    <message>
+        <location filename="../app/SessionAutosave.cpp" line="123"/>
+        <source>Cannot autosave the session to %1: %2</source>
+        <translation>Sitzung kann nicht automatisch in %1 gespeichert werden: %2</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::app::SnapshotController</name>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="39"/>
+        <location filename="../app/SnapshotController.cpp" line="42"/>
         <source>No scene is loaded.</source>
         <translation>Keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="61"/>
+        <location filename="../app/SnapshotController.cpp" line="64"/>
         <source>geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="62"/>
+        <location filename="../app/SnapshotController.cpp" line="65"/>
         <source>plan view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="63"/>
+        <location filename="../app/SnapshotController.cpp" line="66"/>
         <source>shadows</source>
         <translation>Schatten</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="64"/>
+        <location filename="../app/SnapshotController.cpp" line="67"/>
         <source>incidence</source>
         <translation>Einfall</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="65"/>
+        <location filename="../app/SnapshotController.cpp" line="68"/>
         <source>blur and noise</source>
         <translation>Unschärfe und Rauschen</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="66"/>
+        <location filename="../app/SnapshotController.cpp" line="69"/>
         <source>done</source>
         <translation>fertig</translation>
     </message>
@@ -986,6 +1610,24 @@
     </message>
 </context>
 <context>
+    <name>sarsnap::ui::LinkedViews</name>
+    <message>
+        <location filename="../widgets/LinkedViews.cpp" line="176"/>
+        <source>%1: not computed yet</source>
+        <translation>%1: noch nicht berechnet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/LinkedViews.cpp" line="196"/>
+        <source>%1 over %2 (%3 %)</source>
+        <translation>%1 über %2 (%3 %)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/LinkedViews.cpp" line="209"/>
+        <source>%1 | %2</source>
+        <translation>%1 | %2</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::ui::MapView</name>
     <message>
         <location filename="../widgets/MapView.cpp" line="40"/>
@@ -993,20 +1635,38 @@
         <translation>Linksklick: Patch setzen. Flugzeug ziehen: eigenes Flugzeug verschieben. Mausrad oder +/-: Zoom. Rechts ziehen oder Pfeiltasten: verschieben.</translation>
     </message>
     <message>
-        <location filename="../widgets/MapPainter.cpp" line="97"/>
+        <location filename="../widgets/MapPainter.cpp" line="99"/>
         <source>%1 nmi</source>
         <translation>%1 NM</translation>
     </message>
     <message>
-        <location filename="../widgets/MapPainter.cpp" line="144"/>
-        <location filename="../widgets/MapPainter.cpp" line="192"/>
+        <location filename="../widgets/MapPainter.cpp" line="146"/>
+        <location filename="../widgets/MapPainter.cpp" line="201"/>
         <source>limit %1</source>
         <translation>Grenze %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MapPainter.cpp" line="231"/>
+        <location filename="../widgets/MapPainter.cpp" line="240"/>
         <source>N</source>
         <translation>N</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::ui::PerspectiveView</name>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="18"/>
+        <source>Left drag: orbit about the patch; wheel: closer or farther</source>
+        <translation>Links ziehen: um den Patch kreisen; Mausrad: näher oder weiter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="50"/>
+        <source>No OpenGL display for the view</source>
+        <translation>Keine OpenGL-Anzeige für die Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="50"/>
+        <source>No scene yet</source>
+        <translation>Noch keine Szene</translation>
     </message>
 </context>
 <context>
