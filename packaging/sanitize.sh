@@ -54,7 +54,10 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
   # under TSan, so they are left to the ASan run.
   export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$sup/tsan.supp"
+  # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
+  # multi-threaded parent, then execs at once), which TSan refuses by default though the child
+  # runs no code of ours before exec.
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:suppressions=$sup/tsan.supp"
   run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi
