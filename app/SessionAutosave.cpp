@@ -50,12 +50,6 @@ SessionAutosave::SessionAutosave(MainWindow* window, const QString& path) : QObj
 
 void SessionAutosave::schedule() { timer_.start(); }
 
-void SessionAutosave::setExtra(const std::string& key, nlohmann::json value)
-{
-    extras_[key] = std::move(value);
-    schedule();
-}
-
 void SessionAutosave::markClean()
 {
     timer_.stop();
@@ -86,7 +80,6 @@ nlohmann::json SessionAutosave::toJson(bool clean) const
         hist.push_back({{"number", e.number}, {"variants", variants}});
     }
     j["history"] = hist;
-    j["extras"] = extras_;
     return j;
 }
 
@@ -166,7 +159,6 @@ std::optional<AutosavedSession> SessionAutosave::readCrashed(const QString& path
         s.request = core::requestFromJson(j.at("request"), file);
         s.viewTab = j.value("viewTab", 0);
         s.written = fromIso(j.value("written", nlohmann::json()));
-        if (j.contains("extras") && j["extras"].is_object()) s.extras = j["extras"];
         for (const auto& e : j.value("history", nlohmann::json::array())) {
             AutosavedSession::HistoryEntry he;
             he.number = e.value("number", 0);

@@ -1,9 +1,10 @@
 #pragma once
-// Crash-safe sessions: the workstation's session (scene, request, history metadata and what other
-// panels add, e.g. exercise progress) is written after every change to one JSON file, by
+// Crash-safe sessions: the workstation's session (scene, request, history metadata, the current
+// view) is written after every change to one JSON file, by
 // write-to-temp-and-rename (QSaveFile), so a crash or a kill at any moment leaves either the
 // previous or the new file, never half of one. A clean exit marks the file clean; at the next
-// start a file not marked clean is a crashed session, offered back by main.cpp.
+// start a file not marked clean is a crashed session, restored by app/Startup. Exercise answers
+// are not in it: each is appended atomically to the exercise's results files when confirmed.
 //
 // Cost: one small file (a few kB plus about 1 kB per history variant) per change, coalesced to
 // one write per event-loop turn however many changes arrive in it. The JSON is made on the GUI
@@ -44,7 +45,6 @@ struct AutosavedSession {
     };
     std::vector<HistoryEntry> history;
     int viewTab = 0;
-    nlohmann::json extras = nlohmann::json::object(); ///< per-panel state, by panel name
     QDateTime written;
 };
 
@@ -61,9 +61,6 @@ public:
     /// Watches `window` and writes after every change from now on.
     SessionAutosave(MainWindow* window, const QString& path);
 
-    /// A panel's own state, kept under `key` (exercise answers in progress, say); saved with the
-    /// next write.
-    void setExtra(const std::string& key, nlohmann::json value);
     /// Writes now with the clean-exit mark and waits for it (closeEvent).
     void markClean();
     /// Queues a write of the current state now (normally coalesced by a zero timer).
@@ -86,7 +83,6 @@ private:
     MainWindow* window_;
     QString path_;
     QTimer timer_;
-    nlohmann::json extras_ = nlohmann::json::object();
     QThreadPool writer_; ///< one thread
     mutable QMutex mutex_; ///< guards the three below
     std::optional<std::string> queued_;

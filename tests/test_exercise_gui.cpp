@@ -12,6 +12,7 @@
 #include "MapView.h"
 #include "TargetImageView.h"
 #include "TestSupport.h"
+#include "WindowFixture.h"
 #include "exercise/ExerciseResults.h"
 #include "output/SnapshotWriter.h"
 #include "panels/ExercisePanel.h"
@@ -38,23 +39,10 @@
 #include <QTest>
 
 using namespace sarsnap;
+using test::kLoadMs;
+using test::windowWithDefaultScene;
 
 namespace {
-
-constexpr int kLoadMs = 120000;
-
-std::unique_ptr<app::MainWindow> windowWithDefaultScene()
-{
-    auto w = std::make_unique<app::MainWindow>();
-    w->resize(1600, 1000);
-    w->show();
-    w->activateWindow();
-    if (!QTest::qWaitForWindowActive(w.get())) return nullptr;
-    QSignalSpy loaded(w.get(), &app::MainWindow::sceneLoaded);
-    w->openScene("default");
-    if (!loaded.wait(kLoadMs)) return nullptr;
-    return w;
-}
 
 QString screenshotDir()
 {

@@ -23,6 +23,7 @@
 #include "Settings.h"
 #include "SnapshotController.h"
 #include "TestSupport.h"
+#include "WindowFixture.h"
 
 #include <GeographicLib/Geodesic.hpp>
 
@@ -54,24 +55,10 @@
 #include <nlohmann/json.hpp>
 
 using namespace sarsnap;
+using test::kLoadMs;
+using test::windowWithDefaultScene;
 
 namespace {
-
-constexpr int kLoadMs = 120000;
-
-/// A window with the default scene loaded and shown.
-std::unique_ptr<app::MainWindow> windowWithDefaultScene()
-{
-    auto w = std::make_unique<app::MainWindow>();
-    w->resize(1600, 1000);
-    w->show();
-    w->activateWindow();
-    if (!QTest::qWaitForWindowActive(w.get())) return nullptr; // shortcuts (F5, F11) need it
-    QSignalSpy loaded(w.get(), &app::MainWindow::sceneLoaded);
-    w->openScene("default");
-    if (!loaded.wait(kLoadMs)) return nullptr;
-    return w;
-}
 
 bool snapshot(app::MainWindow& w)
 {

@@ -64,7 +64,7 @@ HistoryModel::Place HistoryModel::add(std::shared_ptr<const core::Snapshot> snap
     v.bytes = SnapshotController::estimate(snapshot->request).bytes;
     v.thumbnail = thumbnailOf(snapshot->image);
     v.snapshot = std::move(snapshot);
-    return insert(std::move(v), 0);
+    return insert(std::move(v), 0, at);
 }
 
 HistoryModel::Place HistoryModel::addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs,
@@ -79,12 +79,11 @@ HistoryModel::Place HistoryModel::addRestored(const core::SnapshotRequest& reque
     v.totalMs = totalMs;
     v.sigma = sigma;
     v.centerRangeM = centerRangeM;
-    return insert(std::move(v), number);
+    return insert(std::move(v), number, at);
 }
 
-HistoryModel::Place HistoryModel::insert(Variant v, int number)
+HistoryModel::Place HistoryModel::insert(Variant v, int number, Place at)
 {
-    Place at = find(v.request);
     if (at.row >= 0) {
         Entry& e = entries_[static_cast<std::size_t>(at.row)];
         e.variants.push_back(std::move(v));

@@ -77,7 +77,8 @@ public:
     QString variantLabel(int row, int v) const;
 
 private:
-    Place insert(Variant v, int number);
+    /// Adds `v` where find() placed it (`at`: its geometry's row, or none).
+    Place insert(Variant v, int number, Place at);
     void enforceBudget(int keepRow, int keepVariant);
     void touch(int row, int v);
     std::vector<Entry> entries_;
