@@ -75,9 +75,9 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(exercise, tr("Exercise"));
     connect(exercise, &ExercisePanel::traineeViewWanted, this, [this, exercise] { setTraineeView(true); views_->setCurrentWidget(exercise); });
     connect(this, &MainWindow::traineeViewChanged, exercise, &ExercisePanel::setTrainee);
-    auto* correlation = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
-    addViewPanel(correlation, tr("SAR / visual / IR"));
-    connect(this, &MainWindow::snapshotShown, correlation, [this, correlation] { correlation->showSnapshot(currentSnapshot()); });
+    correlation_ = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
+    addViewPanel(correlation_, tr("SAR / visual / IR"));
+    connect(this, &MainWindow::snapshotShown, correlation_, [this] { correlation_->showSnapshot(currentSnapshot()); });
     addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
@@ -216,11 +216,29 @@ void MainWindow::buildMenus()
     traineeAct_ = view->addAction(tr("&Trainee view"));
     traineeAct_->setCheckable(true);
     traineeAct_->setShortcut(QKeySequence(Qt::Key_F11));
-    traineeAct_->setToolTip(tr("Full-screen SAR display with only gain and zoom; leaving it asks for confirmation"));
+    traineeAct_->setToolTip(tr("Full-screen display of the sensors the trainee may see (View > Trainee sees) with only their display controls; leaving it asks for confirmation"));
     connect(traineeAct_, &QAction::triggered, this, [this](bool on) {
         if (on) setTraineeView(true);
         else if (!leaveTraineeViewAsking()) traineeAct_->setChecked(true);
     });
+    // What the trainee view may show: the instructor's choice, remembered across sessions.
+    QMenu* sees = view->addMenu(tr("Trainee &sees"));
+    for (const QString& name : {tr("SAR"), tr("Visual"), tr("Infrared")}) {
+        QAction* a = sees->addAction(name);
+        a->setCheckable(true);
+        traineeSensorActs_ << a;
+        connect(a, &QAction::triggered, this, [this] { setTraineeSensors(traineeSensors()); });
+    }
+    {
+        const QStringList saved = QSettings().value(settings::kTraineeSensors, QStringList{"sar"}).toStringList();
+        const char* keys[] = {"sar", "visual", "ir"};
+        for (int i = 0; i < 3; ++i) {
+            const QSignalBlocker b(traineeSensorActs_[i]);
+            traineeSensorActs_[i]->setChecked(saved.contains(keys[i]));
+        }
+        if (traineeSensors().empty()) traineeSensorActs_[0]->setChecked(true);
+    }
+    instructorActions_ << sees->menuAction();
     view->addAction(tr("&Fit snapshot"), sarPanel_->sarView(), &ui::SarView::resetView)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     historyAct_ = historyDock_->toggleViewAction();
     historyAct_->setText(tr("&History strip"));
@@ -228,7 +246,7 @@ void MainWindow::buildMenus()
     view->addAction(historyAct_);
 
     // The trainee view disables everything that changes the request or the scene.
-    instructorActions_ = fileMenu_->actions();
+    instructorActions_ << fileMenu_->actions();
     instructorActions_ << requestAct_ << historyAct_;
 }
 
@@ -425,8 +443,11 @@ void MainWindow::setTraineeView(bool on)
     requestPanel_->setVisible(!on);
     historyDock_->setVisible(!on && historyWasVisible_);
     views_->tabBar()->setVisible(!on);
-    if (on) views_->setCurrentWidget(sarPanel_);
+    const std::vector<int> sensors = traineeSensors();
+    const bool sarOnly = sensors == std::vector<int>{0};
+    if (on) views_->setCurrentWidget(sarOnly ? static_cast<QWidget*>(sarPanel_) : correlation_);
     sarPanel_->setTrainee(on);
+    correlation_->setTrainee(on && !sarOnly, sensors);
     emit traineeViewChanged(on);
     updateActions();
     setWindowTitle(on ? tr("sarsnap — trainee display") : tr("sarsnap — %1").arg(sceneName()));
@@ -438,6 +459,25 @@ void MainWindow::setTraineeView(bool on)
     } else {
         showNormal();
     }
+}
+
+std::vector<int> MainWindow::traineeSensors() const
+{
+    std::vector<int> s;
+    for (int i = 0; i < traineeSensorActs_.size(); ++i)
+        if (traineeSensorActs_[i]->isChecked()) s.push_back(i);
+    return s;
+}
+
+void MainWindow::setTraineeSensors(const std::vector<int>& sensors)
+{
+    for (int i = 0; i < traineeSensorActs_.size(); ++i)
+        traineeSensorActs_[i]->setChecked(std::find(sensors.begin(), sensors.end(), i) != sensors.end());
+    if (traineeSensors().empty()) traineeSensorActs_[0]->setChecked(true); // at least one: the SAR stays
+    QStringList names;
+    const char* keys[] = {"sar", "visual", "ir"};
+    for (int i : traineeSensors()) names << keys[i];
+    QSettings().setValue(settings::kTraineeSensors, names);
 }
 
 bool MainWindow::leaveTraineeViewAsking()

@@ -31,6 +31,7 @@ class QTimer;
 
 namespace sarsnap::app {
 
+class CorrelationPanel;
 class HistoryPanel;
 class RequestModel;
 class RequestPanel;
@@ -98,6 +99,11 @@ public:
     QAction* requestAction() const { return requestAct_; }
     QAction* cancelAction() const { return cancelAct_; }
     QAction* traineeAction() const { return traineeAct_; }
+    /// The sensors the trainee view shows (0 SAR, 1 visual, 2 IR), the instructor's choice in
+    /// View > Trainee sees; with more than the SAR the trainee view shows the correlation panel.
+    std::vector<int> traineeSensors() const;
+    void setTraineeSensors(const std::vector<int>& sensors);
+    CorrelationPanel* correlationPanel() const { return correlation_; }
     QMenu* fileMenu() const { return fileMenu_; }
     QMenu* snapshotMenu() const { return snapshotMenu_; }
     QMenu* recentMenu() const { return recentMenu_; }
@@ -129,6 +135,8 @@ private:
     SnapshotController* controller_ = nullptr;
     RequestPanel* requestPanel_ = nullptr;
     SarPanel* sarPanel_ = nullptr;
+    CorrelationPanel* correlation_ = nullptr;
+    QList<QAction*> traineeSensorActs_; ///< SAR, visual, IR
     HistoryPanel* historyPanel_ = nullptr;
     QDockWidget* historyDock_ = nullptr;
     QTabWidget* views_ = nullptr;

@@ -11,6 +11,8 @@ inline const QString kBasemapDim = QStringLiteral("map/basemapDim");    ///< 0..
 inline const QString kRecentScenes = QStringLiteral("scene/recentRefs"); ///< list of SceneRef JSON
 inline const QString kLastGoodScene = QStringLiteral("scene/lastGood"); ///< SceneRef JSON of the last scene that opened
 inline const QString kLastRequest = QStringLiteral("request/last");      ///< the whole request JSON, scene included
+/// The sensors the trainee view shows: a list of "sar", "visual", "ir" (default: SAR only).
+inline const QString kTraineeSensors = QStringLiteral("trainee/sensors");
 inline const QString kLanguage = QStringLiteral("ui/language");          ///< "" (system) or "de", "en"
 /// The last folder of each kind of file dialog: kDialogFolder + "scene", "dem", "features",
 /// "session", "export".

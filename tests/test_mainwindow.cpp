@@ -12,6 +12,8 @@
 #include "FileDialogs.h"
 #include "MainWindow.h"
 #include "MapView.h"
+#include "LinkedViews.h"
+#include "panels/CorrelationPanel.h"
 #include "panels/HistoryPanel.h"
 #include "panels/RequestPanel.h"
 #include "panels/SarPanel.h"
@@ -140,6 +142,7 @@ private slots:
     void gainRightIsBrighterAndNeverResimulates();
     void noiseShowsValueInUseAndRerunsOnlyNoise();
     void traineeViewShowsNoAnswersAndChangesNothing();
+    void traineeViewShowsOnlyTheAllowedSensors();
     void captionStaleAndRecallRestoreTheRequest();
     void historyLabelsDifferAndDuplicatesAreNotAdded();
     void sceneChangeClearsTheOldImage();
@@ -378,6 +381,7 @@ void TestMainWindow::traineeViewShowsNoAnswersAndChangesNothing()
 {
     auto w = windowWithDefaultScene();
     QVERIFY(w);
+    w->setTraineeSensors({0}); // the SAR alone (the default)
     QVERIFY(snapshot(*w));
     const std::string before = core::requestToJson(w->currentRequest()).dump();
     const int runs = w->controller()->runsCompleted();
@@ -428,6 +432,54 @@ void TestMainWindow::traineeViewShowsNoAnswersAndChangesNothing()
     QVERIFY(w->requestPanel()->mapView()->isVisible());
     QVERIFY(w->requestAction()->isEnabled());
     QVERIFY2(sar->sarView()->lookLabel().endsWith("° true"), qPrintable(sar->sarView()->lookLabel())); // the instructor's
+}
+
+void TestMainWindow::traineeViewShowsOnlyTheAllowedSensors()
+{
+    auto w = windowWithDefaultScene();
+    QVERIFY(w);
+    QVERIFY(snapshot(*w));
+    // The instructor allows SAR and infrared, not the visual view.
+    w->setTraineeSensors({0, 2});
+    QCOMPARE(w->traineeSensors(), (std::vector<int>{0, 2}));
+    QCOMPARE(QSettings().value(app::settings::kTraineeSensors).toStringList(), (QStringList{"sar", "ir"}));
+    app::CorrelationPanel* corr = w->correlationPanel();
+    QSignalSpy updated(corr, &app::CorrelationPanel::viewsUpdated);
+    QTest::keyClick(w.get(), Qt::Key_F11);
+    QVERIFY(w->traineeView());
+    QCOMPARE(w->views()->currentWidget(), static_cast<QWidget*>(corr));
+    QVERIFY(corr->trainee());
+    QCOMPARE(corr->views()->shown(), (std::vector<int>{0, 2}));
+    QCOMPARE(corr->views()->viewRects().size(), std::size_t(2));
+    QVERIFY(updated.wait(60000));
+    // Only display controls: no time of day, band or layer readout (material names are answers).
+    QVERIFY(!corr->timeSlider()->isVisible());
+    QVERIFY(!corr->bandBox()->isVisible());
+    QVERIFY(!corr->readout()->isVisible());
+    QVERIFY(corr->paletteBox()->isVisible());
+    for (int i = 0; i < corr->modeBox()->count(); ++i)
+        QVERIFY2(!corr->modeBox()->itemText(i).contains("visual"), qPrintable(corr->modeBox()->itemText(i)));
+    QVERIFY(corr->modeBox()->findText("Swipe SAR | IR") >= 0);
+    // Both shown views hold their images: the SAR and the IR differ from the empty background.
+    QTRY_VERIFY(w->isFullScreen());
+    const QImage shot = corr->views()->grab().toImage();
+    QVERIFY(shot.save(screenshotDir() + "/trainee_sar_ir.png"));
+    for (const QRectF& r : corr->views()->viewRects()) {
+        const QImage part = shot.copy(r.toRect());
+        QVERIFY2(meanGrey(part) > 5.0, "a shown view is empty");
+    }
+    // The menus still offer nothing but leaving and fitting.
+    const QStringList usable = usableMenuActions(*w);
+    for (const QString& a : usable) QVERIFY2(a.contains("Trainee view") || a.contains("Fit snapshot"), qPrintable(usable.join(", ")));
+    answerNextMessageBox(QMessageBox::Yes);
+    w->traineeAction()->trigger();
+    QVERIFY(!w->traineeView());
+    QVERIFY(!corr->trainee());
+    QCOMPARE(corr->views()->shown(), (std::vector<int>{0, 1, 2}));
+    QVERIFY(corr->timeSlider()->isVisible());
+    // Nothing allowed is refused: the SAR stays.
+    w->setTraineeSensors({});
+    QCOMPARE(w->traineeSensors(), std::vector<int>{0});
 }
 
 void TestMainWindow::captionStaleAndRecallRestoreTheRequest()

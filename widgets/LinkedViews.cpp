@@ -32,6 +32,24 @@ void LinkedViews::setImage(int index, const QImage& image)
     update();
 }
 
+void LinkedViews::setShown(const std::vector<int>& indices)
+{
+    shown_.clear();
+    for (int i : indices)
+        if (i >= 0 && i < count()) shown_.push_back(i);
+    if (!shown_.empty() && std::find(shown_.begin(), shown_.end(), single_) == shown_.end()) single_ = shown_.front();
+    update();
+    emit viewChanged();
+}
+
+std::vector<int> LinkedViews::shown() const
+{
+    if (!shown_.empty()) return shown_;
+    std::vector<int> all(static_cast<std::size_t>(count()));
+    for (int i = 0; i < count(); ++i) all[static_cast<std::size_t>(i)] = i;
+    return all;
+}
+
 void LinkedViews::setMode(Mode m)
 {
     mode_ = m;
@@ -101,7 +119,7 @@ std::vector<QRectF> LinkedViews::viewRects() const
     const QRectF all = QRectF(rect()).adjusted(2, 2, -2, -2);
     if (mode_ != Mode::SideBySide) return {all};
     std::vector<QRectF> r;
-    const int n = std::max(1, count());
+    const int n = std::max(1, static_cast<int>(shown().size()));
     const double gap = 6, w = (all.width() - gap * (n - 1)) / n;
     for (int i = 0; i < n; ++i) r.emplace_back(all.left() + i * (w + gap), all.top(), w, all.height());
     return r;
@@ -110,7 +128,10 @@ std::vector<QRectF> LinkedViews::viewRects() const
 int LinkedViews::viewIndexOfRect(int rect) const
 {
     switch (mode_) {
-    case Mode::SideBySide: return rect;
+    case Mode::SideBySide: {
+        const auto s = shown();
+        return rect >= 0 && rect < static_cast<int>(s.size()) ? s[static_cast<std::size_t>(rect)] : rect;
+    }
     case Mode::Single: return single_;
     default: return pairA_;
     }

@@ -23,6 +23,10 @@ public:
     void setImages(const std::vector<QImage>& images, const QStringList& titles);
     void setImage(int index, const QImage& image);
     int count() const { return static_cast<int>(images_.size()); }
+    /// Which views may show (indices into the images, in display order); empty = all. The
+    /// trainee view shows only the sensors the instructor allows.
+    void setShown(const std::vector<int>& indices);
+    std::vector<int> shown() const;
     void setMode(Mode m);
     Mode mode() const { return mode_; }
     /// The view shown in Single mode; the two overlaid in Swipe and Blend (a over b).
@@ -71,6 +75,7 @@ private:
     double scaleFor(const QRectF& r) const;
     QRectF imageRectIn(const QRectF& r) const;
     std::vector<QImage> images_;
+    std::vector<int> shown_; ///< empty = all
     QStringList titles_;
     Mode mode_ = Mode::SideBySide;
     int single_ = 0, pairA_ = 0, pairB_ = 1;

@@ -16,7 +16,9 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace sarsnap::app {
 
@@ -74,13 +76,12 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     autoGain_->setChecked(true);
     mode_ = new QComboBox(this);
     mode_->setObjectName("viewMode");
-    mode_->addItems({tr("Side by side"), tr("Single: SAR"), tr("Single: visual"), tr("Single: IR"), tr("Swipe visual | IR"),
-                     tr("Swipe SAR | visual"), tr("Blend visual over IR"), tr("Blend SAR over visual")});
     mix_ = new QSlider(Qt::Horizontal, this);
     mix_->setObjectName("mix");
     mix_->setRange(0, 100);
     mix_->setValue(50);
     mix_->setToolTip(tr("Swipe position or blend weight"));
+    fillModes({0, 1, 2});
     readout_ = new QLabel(this);
     readout_->setObjectName("correlationReadout");
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -90,7 +91,10 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     status_->setObjectName("correlationStatus");
 
     auto* row1 = new QHBoxLayout;
-    row1->addWidget(new QLabel(tr("Time of day"), this));
+    auto* timeTitle = new QLabel(tr("Time of day"), this);
+    auto* bandTitle = new QLabel(tr("Band"), this);
+    instructorOnly_ = {timeTitle, time_, timeLabel_, bandTitle, band_};
+    row1->addWidget(timeTitle);
     row1->addWidget(time_, 1);
     row1->addWidget(timeLabel_);
     row1->addSpacing(12);
@@ -98,7 +102,7 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     row1->addWidget(mode_);
     row1->addWidget(mix_);
     auto* row2 = new QHBoxLayout;
-    row2->addWidget(new QLabel(tr("Band"), this));
+    row2->addWidget(bandTitle);
     row2->addWidget(band_);
     row2->addWidget(palette_);
     row2->addSpacing(12);
@@ -135,21 +139,71 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     gain_->setEnabled(false);
     connect(level_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
     connect(gain_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
-    connect(mode_, &QComboBox::currentIndexChanged, this, [this](int i) {
-        using M = ui::LinkedViews::Mode;
-        switch (i) {
-        case 0: views_->setMode(M::SideBySide); break;
-        case 1: case 2: case 3: views_->setSingle(i - 1); views_->setMode(M::Single); break;
-        case 4: views_->setPair(1, 2); views_->setMode(M::Swipe); break;
-        case 5: views_->setPair(0, 1); views_->setMode(M::Swipe); break;
-        case 6: views_->setPair(1, 2); views_->setMode(M::Blend); break;
-        default: views_->setPair(0, 1); views_->setMode(M::Blend); break;
-        }
-        mix_->setEnabled(i >= 4);
-    });
-    mix_->setEnabled(false);
+    connect(mode_, &QComboBox::currentIndexChanged, this, &CorrelationPanel::applyMode);
     connect(mix_, &QSlider::valueChanged, this, [this](int v) { views_->setMix(v / 100.0); });
     connect(views_, &ui::LinkedViews::cursorMoved, this, &CorrelationPanel::updateReadout);
+}
+
+namespace {
+
+// One entry of the view-mode box: a mode and the views it shows (a = single view or top of a pair).
+struct ViewModeEntry {
+    const char* label;
+    ui::LinkedViews::Mode mode;
+    int a, b;
+};
+
+const ViewModeEntry kViewModes[] = {
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Side by side"), ui::LinkedViews::Mode::SideBySide, -1, -1},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Single: SAR"), ui::LinkedViews::Mode::Single, 0, -1},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Single: visual"), ui::LinkedViews::Mode::Single, 1, -1},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Single: IR"), ui::LinkedViews::Mode::Single, 2, -1},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Swipe visual | IR"), ui::LinkedViews::Mode::Swipe, 1, 2},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Swipe SAR | visual"), ui::LinkedViews::Mode::Swipe, 0, 1},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Swipe SAR | IR"), ui::LinkedViews::Mode::Swipe, 0, 2},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Blend visual over IR"), ui::LinkedViews::Mode::Blend, 1, 2},
+    {QT_TRANSLATE_NOOP("sarsnap::app::CorrelationPanel", "Blend SAR over visual"), ui::LinkedViews::Mode::Blend, 0, 1},
+};
+
+} // namespace
+
+void CorrelationPanel::fillModes(const std::vector<int>& allowed)
+{
+    auto has = [&](int i) { return i < 0 || std::find(allowed.begin(), allowed.end(), i) != allowed.end(); };
+    const QSignalBlocker block(mode_);
+    mode_->clear();
+    for (int i = 0; i < static_cast<int>(std::size(kViewModes)); ++i) {
+        const ViewModeEntry& e = kViewModes[i];
+        if (e.mode == ui::LinkedViews::Mode::SideBySide && allowed.size() < 2) continue;
+        if (has(e.a) && has(e.b)) mode_->addItem(tr(e.label), i);
+    }
+    mode_->setCurrentIndex(0);
+    applyMode();
+}
+
+void CorrelationPanel::applyMode()
+{
+    const int i = mode_->currentData().toInt();
+    if (i < 0 || i >= static_cast<int>(std::size(kViewModes))) return;
+    const ViewModeEntry& e = kViewModes[i];
+    if (e.mode == ui::LinkedViews::Mode::Single) views_->setSingle(e.a);
+    else if (e.mode != ui::LinkedViews::Mode::SideBySide) views_->setPair(e.a, e.b);
+    views_->setMode(e.mode);
+    mix_->setEnabled(e.b >= 0);
+}
+
+void CorrelationPanel::setTrainee(bool on, const std::vector<int>& allowed)
+{
+    trainee_ = on;
+    const std::vector<int> shown = on ? allowed : std::vector<int>{0, 1, 2};
+    views_->setShown(shown);
+    fillModes(shown);
+    // The scenario's time and band are the instructor's; the readout names materials and heights
+    // (the answers), so the trainee sees only the images and their display controls.
+    for (QWidget* w : instructorOnly_) w->setVisible(!on);
+    readout_->setVisible(!on);
+    status_->setVisible(!on);
+    if (on) views_->clearCursor();
 }
 
 CorrelationPanel::~CorrelationPanel()

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -51,6 +52,10 @@ public:
     /// Local mean solar time of the slider, minutes after midnight.
     int minutesOfDay() const;
     void setMinutesOfDay(int minutes);
+    /// The trainee view: only the allowed views (0 SAR, 1 visual, 2 IR) and their display
+    /// controls (view mode, palette, level and gain); no time, band or layer readout.
+    void setTrainee(bool on, const std::vector<int>& allowed);
+    bool trainee() const { return trainee_; }
 
 signals:
     /// A new pair of visual and IR views is on screen.
@@ -64,6 +69,8 @@ private:
     void onComputed();
     void refreshIr();
     void updateReadout(QPointF imagePoint);
+    void fillModes(const std::vector<int>& allowed);
+    void applyMode();
     core::Environment environment() const;
 
     RequestModel* model_;
@@ -83,6 +90,8 @@ private:
     QFutureWatcher<std::shared_ptr<const core::SensorViews>>* watcher_ = nullptr;
     bool again_ = false; ///< inputs changed while a job ran: run once more when it ends
     QString error_;
+    bool trainee_ = false;
+    QList<QWidget*> instructorOnly_;
 };
 
 } // namespace sarsnap::app
