@@ -58,6 +58,14 @@ void ExerciseController::newExercise(const QString& name)
     emit exerciseChanged();
 }
 
+void ExerciseController::restore(const core::Exercise& exercise, const QString& file, const QString& resultsBase)
+{
+    exercise_ = exercise;
+    file_ = file;
+    if (!resultsBase.isEmpty()) resultsBase_ = resultsBase;
+    emit exerciseChanged();
+}
+
 QString ExerciseController::open(const QString& path)
 {
     try {

@@ -50,6 +50,9 @@ public:
     QString resultsCsvPath() const;
     QString resultsJsonlPath() const;
     void setResultsBase(const QString& base) { resultsBase_ = base; }
+    QString resultsBase() const { return resultsBase_; }
+    /// Brings back an exercise a crash interrupted (app/SessionAutosave), saved or not.
+    void restore(const core::Exercise& exercise, const QString& file, const QString& resultsBase);
     /// Where an exercise not saved yet keeps its results (<AppDataLocation>/exercises/unsaved-<time>).
     static QString unsavedResultsBase();
 

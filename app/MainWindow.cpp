@@ -4,6 +4,7 @@
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
 #include "CoverageController.h"
+#include "ExerciseController.h"
 #include "FileDialogs.h"
 #include "panels/ExercisePanel.h"
 #include "Labels.h"
@@ -71,10 +72,10 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
-    auto* exercise = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
-    addViewPanel(exercise, tr("Exercise"));
-    connect(exercise, &ExercisePanel::traineeViewWanted, this, [this, exercise] { setTraineeView(true); views_->setCurrentWidget(exercise); });
-    connect(this, &MainWindow::traineeViewChanged, exercise, &ExercisePanel::setTrainee);
+    exercise_ = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
+    addViewPanel(exercise_, tr("Exercise"));
+    connect(exercise_, &ExercisePanel::traineeViewWanted, this, [this] { setTraineeView(true); views_->setCurrentWidget(exercise_); });
+    connect(this, &MainWindow::traineeViewChanged, exercise_, &ExercisePanel::setTrainee);
     correlation_ = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
     addViewPanel(correlation_, tr("SAR / visual / IR"));
     connect(this, &MainWindow::snapshotShown, correlation_, [this] { correlation_->showSnapshot(currentSnapshot()); });
@@ -370,6 +371,12 @@ void MainWindow::restoreSession(const AutosavedSession& session)
     restoredFrom_ = tr("Restored the session autosaved at %1 (the workstation did not exit cleanly)")
                         .arg(session.written.toLocalTime().toString("yyyy-MM-dd HH:mm:ss"));
     if (session.viewTab >= 0 && session.viewTab < views_->count()) views_->setCurrentIndex(session.viewTab);
+    if (session.exercise) {
+        exercise_->controller()->restore(session.exercise->exercise, session.exercise->file, session.exercise->resultsBase);
+        restoredFrom_ += tr("; exercise '%1' with %n trial(s)%2", nullptr, static_cast<int>(session.exercise->exercise.trials.size()))
+                             .arg(QString::fromStdString(session.exercise->exercise.name),
+                                  session.exercise->file.isEmpty() ? tr(", not saved yet") : QString());
+    }
     openScene(session.request.scene, session.request);
 }
 

@@ -32,6 +32,7 @@ class QTimer;
 namespace sarsnap::app {
 
 class CorrelationPanel;
+class ExercisePanel;
 class HistoryPanel;
 class RequestModel;
 class RequestPanel;
@@ -104,6 +105,7 @@ public:
     std::vector<int> traineeSensors() const;
     void setTraineeSensors(const std::vector<int>& sensors);
     CorrelationPanel* correlationPanel() const { return correlation_; }
+    ExercisePanel* exercisePanel() const { return exercise_; }
     QMenu* fileMenu() const { return fileMenu_; }
     QMenu* snapshotMenu() const { return snapshotMenu_; }
     QMenu* recentMenu() const { return recentMenu_; }
@@ -136,6 +138,7 @@ private:
     RequestPanel* requestPanel_ = nullptr;
     SarPanel* sarPanel_ = nullptr;
     CorrelationPanel* correlation_ = nullptr;
+    ExercisePanel* exercise_ = nullptr;
     QList<QAction*> traineeSensorActs_; ///< SAR, visual, IR
     HistoryPanel* historyPanel_ = nullptr;
     QDockWidget* historyDock_ = nullptr;

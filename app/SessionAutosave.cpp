@@ -1,5 +1,8 @@
 #include "SessionAutosave.h"
 
+#include "ExerciseController.h"
+#include "panels/ExercisePanel.h"
+
 #include "MainWindow.h"
 #include "panels/HistoryModel.h"
 #include "panels/HistoryPanel.h"
@@ -46,6 +49,7 @@ SessionAutosave::SessionAutosave(MainWindow* window, const QString& path) : QObj
     connect(h, &QAbstractItemModel::dataChanged, this, &SessionAutosave::schedule);
     connect(h, &QAbstractItemModel::modelReset, this, &SessionAutosave::schedule);
     connect(window->views(), &QTabWidget::currentChanged, this, &SessionAutosave::schedule);
+    connect(window->exercisePanel()->controller(), &ExerciseController::exerciseChanged, this, &SessionAutosave::schedule);
 }
 
 void SessionAutosave::schedule() { timer_.start(); }
@@ -80,6 +84,21 @@ nlohmann::json SessionAutosave::toJson(bool clean) const
         hist.push_back({{"number", e.number}, {"variants", variants}});
     }
     j["history"] = hist;
+    // The exercise in its editing state: a trial without a target yet is kept too (the exercise
+    // file format refuses one, so trials are written here one by one).
+    const ExerciseController* ex = window_->exercisePanel()->controller();
+    if (!ex->exercise().trials.empty() || !ex->file().isEmpty()) {
+        nlohmann::json trials = nlohmann::json::array();
+        for (const core::ExerciseTrial& t : ex->exercise().trials) {
+            nlohmann::json targets = nlohmann::json::array();
+            for (const core::ExerciseTarget& g : t.targets) targets.push_back({{"name", g.name}, {"lat", g.position.latDeg}, {"lon", g.position.lonDeg}});
+            trials.push_back({{"name", t.name}, {"request", core::requestToJson(t.request)}, {"targets", targets}, {"correlation", t.correlation}});
+        }
+        j["exercise"] = {{"name", ex->exercise().name},
+                         {"file", ex->file().toStdString()},
+                         {"resultsBase", ex->resultsBase().toStdString()},
+                         {"trials", trials}};
+    }
     return j;
 }
 
@@ -172,6 +191,23 @@ std::optional<AutosavedSession> SessionAutosave::readCrashed(const QString& path
                 he.variants.push_back(std::move(hv));
             }
             s.history.push_back(std::move(he));
+        }
+        if (j.contains("exercise")) {
+            const nlohmann::json& e = j.at("exercise");
+            AutosavedSession::ExerciseState es;
+            es.exercise.name = e.value("name", std::string());
+            es.file = QString::fromStdString(e.value("file", std::string()));
+            es.resultsBase = QString::fromStdString(e.value("resultsBase", std::string()));
+            for (const auto& t : e.value("trials", nlohmann::json::array())) {
+                core::ExerciseTrial trial;
+                trial.name = t.at("name").get<std::string>();
+                trial.request = core::requestFromJson(t.at("request"), file);
+                trial.correlation = t.value("correlation", std::string());
+                for (const auto& g : t.value("targets", nlohmann::json::array()))
+                    trial.targets.push_back({g.at("name").get<std::string>(), {g.at("lat").get<double>(), g.at("lon").get<double>()}});
+                es.exercise.trials.push_back(std::move(trial));
+            }
+            s.exercise = std::move(es);
         }
         return s;
     } catch (const std::exception& e) {

@@ -3,8 +3,9 @@
 // view) is written after every change to one JSON file, by
 // write-to-temp-and-rename (QSaveFile), so a crash or a kill at any moment leaves either the
 // previous or the new file, never half of one. A clean exit marks the file clean; at the next
-// start a file not marked clean is a crashed session, restored by app/Startup. Exercise answers
-// are not in it: each is appended atomically to the exercise's results files when confirmed.
+// start a file not marked clean is a crashed session, restored by app/Startup. The exercise being
+// edited (trials and targets, saved or not, its file and where its results go) is in it; its
+// answers are not: each is appended atomically to the exercise's results files when confirmed.
 //
 // Cost: one small file (a few kB plus about 1 kB per history variant) per change, coalesced to
 // one write per event-loop turn however many changes arrive in it. The JSON is made on the GUI
@@ -12,6 +13,7 @@
 // syncs the file to disk, which on a busy disk takes tens of milliseconds (seen in
 // tests/test_soak_gui). While one write is under way the newest text waits; older ones are
 // dropped, so the file always ends at the latest state.
+#include "exercise/Exercise.h"
 #include "sar/SnapshotRequest.h"
 
 #include <QDateTime>
@@ -44,6 +46,13 @@ struct AutosavedSession {
         std::vector<HistoryVariant> variants;
     };
     std::vector<HistoryEntry> history;
+    /// The exercise being edited (a trial may have no target yet), when it had trials or a file.
+    struct ExerciseState {
+        core::Exercise exercise;
+        QString file;        ///< empty: never saved
+        QString resultsBase; ///< where an unsaved exercise's answers went
+    };
+    std::optional<ExerciseState> exercise;
     int viewTab = 0;
     QDateTime written;
 };

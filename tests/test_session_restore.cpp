@@ -6,7 +6,9 @@
 // (re-made on recall with the same image bytes) and a clean mark once it exits normally. Also:
 // a corrupt autosave never stops the start, and the history's memory budget lets old layers go
 // and re-makes them byte for byte.
+#include "ExerciseController.h"
 #include "MainWindow.h"
+#include "panels/ExercisePanel.h"
 #include "panels/HistoryModel.h"
 #include "panels/HistoryPanel.h"
 #include "RequestModel.h"
@@ -68,9 +70,21 @@ int runWork()
     m->setRangeBearing(18, 40); // a second geometry
     if (!snapshot(w)) return 3;
     hashes.push_back(imageHash(*w.currentSnapshot()).toStdString());
+    // An exercise being written, never saved: one trial with its target, one without yet.
+    app::ExerciseController* ex = w.exercisePanel()->controller();
+    ex->setName("Harbour approach");
+    const int t0 = ex->recordTrial("town from the south-west");
+    if (t0 < 0) return 4;
+    const core::LatLon centre = m->request().patch.center;
+    if (!ex->addTarget(t0, "town centre", centre).isEmpty()) return 4;
+    if (ex->recordTrial("second pass") < 0) return 4;
     QTest::qWait(50); // the coalesced write
     w.autosave()->flush();
-    const nlohmann::json ready{{"request", core::requestToJson(m->request())}, {"hashes", hashes}, {"writes", w.autosave()->writes()}};
+    const nlohmann::json ready{{"request", core::requestToJson(m->request())},
+                               {"hashes", hashes},
+                               {"writes", w.autosave()->writes()},
+                               {"target", {centre.latDeg, centre.lonDeg}},
+                               {"resultsBase", ex->resultsBase().toStdString()}};
     std::cout << "READY " << ready.dump() << std::endl;
     for (int i = 0;; ++i) {
         m->setHeading(i % 2 ? 10.0 : 20.0);
@@ -95,7 +109,17 @@ int runRestore()
         for (const auto& v : h->entry(r).variants) vs.push_back({{"held", v.snapshot != nullptr}, {"seed", v.request.seed}});
         entries.push_back({{"number", h->entry(r).number}, {"variants", vs}});
     }
-    nlohmann::json out{{"request", core::requestToJson(w.model()->request())}, {"history", entries}, {"error", err.toStdString()}};
+    const app::ExerciseController* ex = w.exercisePanel()->controller();
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& t : ex->exercise().trials) {
+        nlohmann::json targets = nlohmann::json::array();
+        for (const auto& g : t.targets) targets.push_back({g.name, g.position.latDeg, g.position.lonDeg});
+        trials.push_back({{"name", t.name}, {"targets", targets}, {"request", core::requestToJson(t.request)}});
+    }
+    nlohmann::json out{{"request", core::requestToJson(w.model()->request())},
+                       {"history", entries},
+                       {"error", err.toStdString()},
+                       {"exercise", {{"name", ex->exercise().name}, {"file", ex->file().toStdString()}, {"resultsBase", ex->resultsBase().toStdString()}, {"trials", trials}}}};
     // Recall the first entry's first variant: not held, so it is re-made.
     QSignalSpy shown(&w, &app::MainWindow::snapshotShown);
     emit w.historyPanel()->recallRequested(0, 0);
@@ -188,6 +212,20 @@ private slots:
         // Re-made on recall: the same bytes as before the crash, and held again.
         QCOMPARE(QString::fromStdString(back["remade"].get<std::string>()), QString::fromStdString(ready["hashes"][0].get<std::string>()));
         QVERIFY(back["heldAfter"].get<bool>());
+        // The unsaved exercise is back as it was being written: both trials (the second still
+        // without a target), the target's position, and the same results files for its answers.
+        const auto& ex = back["exercise"];
+        QCOMPARE(QString::fromStdString(ex["name"].get<std::string>()), QString("Harbour approach"));
+        QCOMPARE(QString::fromStdString(ex["file"].get<std::string>()), QString());
+        QCOMPARE(ex["resultsBase"].dump(), ready["resultsBase"].dump());
+        QCOMPARE(static_cast<int>(ex["trials"].size()), 2);
+        QCOMPARE(QString::fromStdString(ex["trials"][0]["name"].get<std::string>()), QString("town from the south-west"));
+        QCOMPARE(static_cast<int>(ex["trials"][0]["targets"].size()), 1);
+        QCOMPARE(ex["trials"][0]["targets"][0][1].get<double>(), ready["target"][0].get<double>());
+        QCOMPARE(ex["trials"][0]["targets"][0][2].get<double>(), ready["target"][1].get<double>());
+        QCOMPARE(static_cast<int>(ex["trials"][1]["targets"].size()), 0);
+        // The trial's request is the one recorded (before the heading changes that followed).
+        QCOMPARE(ex["trials"][0]["request"]["patch"].dump(), ready["request"]["patch"].dump());
         // A normal exit marks the file clean: the next start restores nothing.
         QVERIFY(QFile::exists(autosave));
         QVERIFY(!app::SessionAutosave::readCrashed(autosave, &err));
