@@ -183,6 +183,13 @@ void TestCli::snapshotParamsRoundTrip()
     QFile a(out + "/a.tif"), b(out + "/b.tif");
     QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
     QVERIFY2(a.readAll() == b.readAll(), "the saved request reproduces the snapshot byte for byte");
+    // So does the snapshot's own summary JSON (its request is nested under "request").
+    r = cli({"snapshot", "--params", out + "/a.json", "--out", out + "/d"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QFile d(out + "/d.tif");
+    QVERIFY(d.open(QIODevice::ReadOnly));
+    a.seek(0);
+    QVERIFY2(a.readAll() == d.readAll(), "the summary JSON reproduces the snapshot byte for byte");
     // Options override the file.
     r = cli({"snapshot", "--params", out + "/request.json", "--seed", "10", "--out", out + "/c"});
     QVERIFY2(r.code == 0, qPrintable(r.err));

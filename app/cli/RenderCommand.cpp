@@ -60,7 +60,7 @@ Inputs readInputs(const CliArgs& args)
     SnapshotRequest fromFile;
     if (auto p = args.value("params")) {
         in.paramsFile = *p;
-        file = readJsonFile(*p);
+        file = requestJsonOf(readJsonFile(*p));
         fromFile = requestFromJson(file, *p);
         const auto& m = fromFile.scene.manifest;
         if (!m.empty() && m != "default" && std::filesystem::path(m).is_relative())

@@ -77,7 +77,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     SnapshotRequest fromFile;
     if (auto p = args.value("params")) {
         fileName = *p;
-        file = readJsonFile(fileName);
+        file = requestJsonOf(readJsonFile(fileName));
         fromFile = requestFromJson(file, fileName);
         // A manifest named relative to the request file.
         const auto& m = fromFile.scene.manifest;

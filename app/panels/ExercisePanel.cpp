@@ -408,11 +408,11 @@ void ExercisePanel::showResults()
         const auto all = readResults(controller_->resultsJsonlPath().toStdString());
         QStringList lines;
         for (const auto& s : summarizeByTrainee(all))
-            lines << tr("%1: %2 answers, error median %3 m, p90 %4 m; time median %5 s")
-                         .arg(QString::fromStdString(s.key)).arg(s.answers).arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1)
+            lines << tr("%1: %n answer(s), error median %2 m, p90 %3 m; time median %4 s", nullptr, s.answers)
+                         .arg(QString::fromStdString(s.key)).arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1)
                          .arg(s.medianTimeS, 0, 'f', 1);
         for (const auto& s : summarizeByTrial(all))
-            lines << tr("%1: %2 answers, error median %3 m, p90 %4 m").arg(QString::fromStdString(s.key)).arg(s.answers)
+            lines << tr("%1: %n answer(s), error median %2 m, p90 %3 m", nullptr, s.answers).arg(QString::fromStdString(s.key))
                          .arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1);
         summary_->setText(lines.join('\n') + "\n" + tr("results: %1").arg(controller_->resultsCsvPath()));
     } catch (const std::exception& e) {

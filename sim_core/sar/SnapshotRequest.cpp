@@ -289,7 +289,15 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
 
 SnapshotRequest readRequestFile(const std::string& path, SnapshotRequest base)
 {
-    return requestFromJson(readJsonFile(path), path, std::move(base));
+    return requestFromJson(requestJsonOf(readJsonFile(path)), path, std::move(base));
+}
+
+Json requestJsonOf(Json j)
+{
+    // A summary holds the request under "request" beside the geometry ("radar"); a request has
+    // neither key.
+    if (j.is_object() && j.contains("request") && j.contains("radar") && j["request"].is_object()) return j["request"];
+    return j;
 }
 
 void writeRequestFile(const SnapshotRequest& r, const std::string& path)

@@ -46,7 +46,12 @@ nlohmann::json requestToJson(const SnapshotRequest& r);
 /// file over scene defaults and options over the file). The fidelity preset is applied first,
 /// then explicit "params" fields override its knobs. Errors name `file` and the field.
 SnapshotRequest requestFromJson(const nlohmann::json& j, const std::string& file, SnapshotRequest base = {});
+/// Reads a request file (see requestJsonOf: a snapshot's summary JSON does too).
 SnapshotRequest readRequestFile(const std::string& path, SnapshotRequest base = {});
+/// The request in a request file's JSON: the JSON itself, or the "request" of a snapshot's
+/// summary JSON (PREFIX.json written beside its image), so a snapshot can be made again from
+/// its own JSON.
+nlohmann::json requestJsonOf(nlohmann::json j);
 void writeRequestFile(const SnapshotRequest& r, const std::string& path);
 
 /// JSON of the parameter groups only (the pipeline's cache keys are built from these).
