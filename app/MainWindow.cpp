@@ -9,6 +9,7 @@
 #include "panels/ExercisePanel.h"
 #include "Labels.h"
 #include "MapView.h"
+#include "output/SensorWriter.h"
 #include "output/SnapshotWriter.h"
 #include "panels/CorrelationPanel.h"
 #include "panels/HistoryPanel.h"
@@ -558,10 +559,22 @@ bool MainWindow::exportSnapshot(const QString& prefixOrFile)
             for (const auto& d : scene->dems()) inputs.push_back(d->path());
             for (const auto& r : scene->featureReports()) inputs.push_back(r.path);
         }
-        core::refuseOutputsThatAreInputs(core::snapshotOutputPaths(prefix.toStdString(), false), inputs);
-        core::writeSnapshot(s, prefix.toStdString(), false);
+        // The visual and IR views made on this snapshot's plan view join the same all-or-nothing
+        // set, as `sarsnap-cli snapshot --sensors sar,visual,ir` writes them.
+        const auto views = correlation_->sensorViews();
+        const bool withSensors = views && views->planView == shown->planView && !views->visual.empty();
+        std::vector<std::string> outputs = core::snapshotOutputPaths(prefix.toStdString(), false);
+        if (withSensors)
+            for (const auto& p : core::sensorOutputPaths(prefix.toStdString(), core::SensorSet{false, true, true})) outputs.push_back(p);
+        core::refuseOutputsThatAreInputs(outputs, inputs);
+        core::AtomicFiles set;
+        core::addSnapshotFiles(s, prefix.toStdString(), false, set);
+        if (withSensors) core::addSensorFiles(*views, prefix.toStdString(), set);
+        set.commit();
         rememberFolder(FileKind::Export, prefix);
-        statusBar()->showMessage(tr("Exported %1.png, .tif and .json").arg(prefix), 5000);
+        statusBar()->showMessage(withSensors ? tr("Exported %1.png, .tif and .json with the visual and IR views (_visual, _ir)").arg(prefix)
+                                             : tr("Exported %1.png, .tif and .json").arg(prefix),
+                                 5000);
         requestPanel_->clearMessage();
         return true;
     } catch (const std::exception& e) {

@@ -28,6 +28,9 @@
 #include "WindowFixture.h"
 
 #include <GeographicLib/Geodesic.hpp>
+#include <gdal_priv.h>
+
+#include <array>
 
 #include <QAction>
 #include <QApplication>
@@ -143,6 +146,7 @@ private slots:
     void noiseShowsValueInUseAndRerunsOnlyNoise();
     void traineeViewShowsNoAnswersAndChangesNothing();
     void traineeViewShowsOnlyTheAllowedSensors();
+    void exportWritesTheSensorViewsOnTheSarGrid();
     void captionStaleAndRecallRestoreTheRequest();
     void historyLabelsDifferAndDuplicatesAreNotAdded();
     void sceneChangeClearsTheOldImage();
@@ -480,6 +484,42 @@ void TestMainWindow::traineeViewShowsOnlyTheAllowedSensors()
     // Nothing allowed is refused: the SAR stays.
     w->setTraineeSensors({});
     QCOMPARE(w->traineeSensors(), std::vector<int>{0});
+}
+
+void TestMainWindow::exportWritesTheSensorViewsOnTheSarGrid()
+{
+    auto w = windowWithDefaultScene();
+    QVERIFY(w);
+    QVERIFY(snapshot(*w));
+    const QString dir = QString::fromStdString(test::tempDir("mainwindow_export_sensors"));
+    // Before the visual and IR views exist, the export is the SAR's files alone.
+    QVERIFY(w->exportSnapshot(dir + "/sar_only"));
+    QVERIFY(QFile::exists(dir + "/sar_only.tif"));
+    QVERIFY(!QFile::exists(dir + "/sar_only_visual.tif"));
+    // With them on screen, they join the same set, on the SAR's georeference.
+    QSignalSpy updated(w->correlationPanel(), &app::CorrelationPanel::viewsUpdated);
+    w->views()->setCurrentWidget(w->correlationPanel());
+    QVERIFY(updated.wait(60000));
+    QVERIFY(w->exportSnapshot(dir + "/all.png"));
+    for (const char* f : {"all.png", "all.tif", "all.json", "all_visual.png", "all_visual.tif", "all_ir.tif", "all_ir.png"})
+        QVERIFY2(QFile::exists(dir + "/" + f), f);
+    auto geo = [](const QString& path, int& bands) {
+        GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+        std::array<double, 6> gt{};
+        bands = 0;
+        if (!ds) return gt;
+        ds->GetGeoTransform(gt.data());
+        bands = ds->GetRasterCount();
+        return gt;
+    };
+    int sarBands = 0, visBands = 0, irBands = 0;
+    const auto sarGt = geo(dir + "/all.tif", sarBands), visGt = geo(dir + "/all_visual.tif", visBands), irGt = geo(dir + "/all_ir.tif", irBands);
+    QCOMPARE(visBands, 3);
+    QCOMPARE(irBands, 2);
+    for (int i = 0; i < 6; ++i) {
+        QCOMPARE(visGt[i], sarGt[i]);
+        QCOMPARE(irGt[i], sarGt[i]);
+    }
 }
 
 void TestMainWindow::captionStaleAndRecallRestoreTheRequest()
