@@ -5,6 +5,7 @@
 #include "MapView.h"
 #include "RequestModel.h"
 #include "TargetImageView.h"
+#include "patch/PatchGeometry.h"
 #include "scene/Scene.h"
 
 #include <QCheckBox>
@@ -38,10 +39,28 @@ class ExerciseMarks : public ui::MapLayer {
 public:
     std::vector<ExerciseTarget> targets;
     std::vector<std::pair<LatLon, LatLon>> answers; ///< (answer, truth)
+    /// The selected trial's patch (far edge first), drawn while its targets are marked: the
+    /// map's own footprint is the current request, which may be another patch by then.
+    std::vector<LatLon> trialPatch;
+    QString trialName;
     void paint(QPainter& p, const ui::MapViewport& v) const override
     {
         p.save();
         p.setRenderHint(QPainter::Antialiasing);
+        if (trialPatch.size() == 4) {
+            QPolygonF square;
+            for (const LatLon& c : trialPatch) square << v.toScreen(c);
+            p.setBrush(Qt::NoBrush);
+            for (auto [w, c] : {std::pair{4.0, QColor(Qt::black)}, std::pair{2.0, QColor(60, 255, 90)}}) {
+                p.setPen(QPen(c, w, Qt::DashLine));
+                p.drawPolygon(square);
+            }
+            const QPointF at = square.boundingRect().bottomLeft() + QPointF(0, 14);
+            p.setPen(Qt::black);
+            p.drawText(at + QPointF(1, 1), trialName);
+            p.setPen(QColor(180, 255, 190));
+            p.drawText(at, trialName);
+        }
         for (const auto& [a, t] : answers) {
             const QPointF sa = v.toScreen(a), st = v.toScreen(t);
             p.setPen(QPen(QColor(0, 230, 255), 1.5, Qt::DashLine));
@@ -377,7 +396,19 @@ void ExercisePanel::refreshMarks()
     auto marks = std::make_shared<ExerciseMarks>();
     const auto& e = controller_->exercise();
     const int i = trials_->currentRow();
-    if (i >= 0 && i < static_cast<int>(e.trials.size())) marks->targets = e.trials[i].targets;
+    if (i >= 0 && i < static_cast<int>(e.trials.size())) {
+        marks->targets = e.trials[i].targets;
+        if (!trainee_) {
+            try {
+                const PatchGeometry g(e.trials[i].request.patch);
+                const int N = g.grid();
+                for (auto [r, c] : {std::pair{0, 0}, {0, N}, {N, N}, {N, 0}}) marks->trialPatch.push_back(g.pixelToLatLon(r, c));
+                marks->trialName = tr("trial: %1").arg(QString::fromStdString(e.trials[i].name));
+            } catch (const std::exception&) {
+                // a trial's request was checked when it was recorded or read; nothing to draw otherwise
+            }
+        }
+    }
     if (!trainee_)
         for (const auto& a : controller_->answers()) marks->answers.push_back({a.answer, a.truth});
     map_->setLayer(ui::kExerciseLayer, marks);
@@ -408,11 +439,11 @@ void ExercisePanel::showResults()
         const auto all = readResults(controller_->resultsJsonlPath().toStdString());
         QStringList lines;
         for (const auto& s : summarizeByTrainee(all))
-            lines << tr("%1: %n answer(s), error median %2 m, p90 %3 m; time median %4 s", nullptr, s.answers)
-                         .arg(QString::fromStdString(s.key)).arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1)
-                         .arg(s.medianTimeS, 0, 'f', 1);
+            lines << tr("%1: answers %2, error median %3 m, p90 %4 m; time median %5 s")
+                         .arg(QString::fromStdString(s.key)).arg(s.answers).arg(s.medianErrorM, 0, 'f', 1)
+                         .arg(s.p90ErrorM, 0, 'f', 1).arg(s.medianTimeS, 0, 'f', 1);
         for (const auto& s : summarizeByTrial(all))
-            lines << tr("%1: %n answer(s), error median %2 m, p90 %3 m", nullptr, s.answers).arg(QString::fromStdString(s.key))
+            lines << tr("%1: answers %2, error median %3 m, p90 %4 m").arg(QString::fromStdString(s.key)).arg(s.answers)
                          .arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1);
         summary_->setText(lines.join('\n') + "\n" + tr("results: %1").arg(controller_->resultsCsvPath()));
     } catch (const std::exception& e) {
