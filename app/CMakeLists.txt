@@ -13,6 +13,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/SceneInfoCommand.cpp
   cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
+  cli/SweepCommand.cpp
   cli/ValidateCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)

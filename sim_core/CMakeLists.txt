@@ -1,6 +1,6 @@
 # sarsnap_core: the simulation library. No Qt, no VTK (README "Architecture"). One target, in
 # folders by layer; a folder includes only itself and the folders below it
-# (base < scene < patch < sensors < sar < output < exercise < batch), checked by tests/layering/check_layering.sh.
+# (base < scene < patch < sensors < sar < study < output < exercise < batch), checked by tests/layering/check_layering.sh.
 # Includes name the folder: #include "scene/Dem.h".
 add_library(sarsnap_core STATIC)
 add_subdirectory(base)
@@ -8,6 +8,7 @@ add_subdirectory(scene)
 add_subdirectory(patch)
 add_subdirectory(sensors)
 add_subdirectory(sar)
+add_subdirectory(study)
 add_subdirectory(output)
 add_subdirectory(batch)
 add_subdirectory(exercise)

@@ -16,6 +16,7 @@ int batchReportCommand(const std::vector<std::string>& args);
 int coverageCommand(const std::vector<std::string>& args);
 int exerciseCommand(const std::vector<std::string>& args);
 int sensorBenchCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args); ///< parameter sweeps (study/Sweep.h)
 int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
 
 } // namespace sarsnap::cli

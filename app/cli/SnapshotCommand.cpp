@@ -12,6 +12,7 @@
 #include "sensors/SensorPipeline.h"
 #include "sar/SnapshotPipeline.h"
 #include "sar/SnapshotRequest.h"
+#include "study/EffectPreset.h"
 
 #include <opencv2/core.hpp>
 
@@ -45,6 +46,8 @@ const char* kHelp =
     "--correlation correlated samples the terrain from the visual database's mesh of at most --polygons\n"
     "triangles (default 4000, up to 1000000) and leaves out SAR-only features; high-density (the default)\n"
     "uses the full DEM and every feature.\n"
+    "--preset NAME|FILE.json applies an effect preset ('defaults', 'report 1989' or a preset file) over\n"
+    "--params; PREFIX.json records its name and the effective parameters' hash.\n"
     "--params reads a request JSON (the GUI's session file);\n"
     "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
 
@@ -54,7 +57,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
 {
     auto opts = sceneOptions();
     for (const auto& o : requestOptions()) opts.push_back(o);
-    for (const char* o : {"mode", "seed", "fidelity", "params", "gain", "out", "threads", "save-request"}) opts.push_back(o);
+    for (const char* o : {"mode", "seed", "fidelity", "params", "gain", "out", "threads", "save-request", "preset"}) opts.push_back(o);
     for (const char* o : {"sensors", "time", "env-preset", "air-temp", "air-swing", "humidity", "wind", "cloud", "band"}) opts.push_back(o);
     for (const auto& o : correlationOptions()) opts.push_back(o);
     const CliArgs args(argv, opts, {"help", "flat-earth", "layers"});
@@ -98,6 +101,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     if (auto sr = args.value("save-request")) outputs.push_back(*sr);
     std::vector<std::string> inputs = {fileName, ref.manifest, ref.dem};
     inputs.insert(inputs.end(), ref.features.begin(), ref.features.end());
+    if (auto p = args.value("preset"); p && !isBuiltInPreset(*p)) inputs.push_back(*p);
     refuseOutputsThatAreInputs(outputs, inputs);
     const auto scene = Scene::load(ref);
     for (const auto& d : scene->dems()) inputs.push_back(d->path());
@@ -111,6 +115,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
         req = requestFromJson(file, fileName, req);
         req.scene = ref;
     }
+    if (auto p = args.value("preset")) applyPreset(resolvePreset(*p), req); // over the file, under the options
     applyRequestOptions(args, req.patch, true);
     if (auto m = args.value("mode")) req.mode = *m;
     if (auto s = args.value("seed")) {

@@ -2,6 +2,7 @@
 
 #include "base/Error.h"
 #include "base/JsonUtil.h"
+#include "study/EffectPreset.h"
 #include "base/Units.h"
 #include "base/AtomicFiles.h"
 
@@ -88,6 +89,10 @@ Json snapshotSummary(const Snapshot& s)
         {"skippedStages", skipped},
         {"totalMs", s.totalMs},
     };
+    // The effect preset the parameters came from ("" when none was applied) and the hash of the
+    // effective parameters (study/EffectPreset.h): equal hashes, equal simulation parameters.
+    summary["preset"] = s.request.preset;
+    summary["effectiveParamsHash"] = snapshotParamsHash(s);
     // The mode and the polygon budget are in the request; the mesh the radar saw, with its error.
     summary["correlation"] = {{"mode", correlationName(s.request.correlation)}, {"polygons", s.request.polygons}};
     if (s.mesh)

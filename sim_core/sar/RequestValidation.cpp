@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 #include "sensors/SolarPosition.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -263,6 +264,10 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     }
     if (!r.sensors.sar && !r.sensors.visual && !r.sensors.ir) c.fail("sensors", "is empty: give at least one of sar, visual, ir");
     c.value("polygons", r.polygons);
+    // The preset's name is a label shown in lists and file summaries: one printable line.
+    if (r.preset.size() > 200 || std::any_of(r.preset.begin(), r.preset.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
+        c.fail("preset", "'" + r.preset.substr(0, 40) + (r.preset.size() > 40 ? "...'" : "'") +
+                             " is not allowed: a preset name is one line of at most 200 characters");
     if (r.correlation != Correlation::HighDensity && r.correlation != Correlation::Correlated)
         c.fail("correlation", std::to_string(static_cast<int>(r.correlation)) + " is not allowed: must be 'high-density' or 'correlated'");
     return c.problems;

@@ -118,7 +118,7 @@ Json requestToJson(const SnapshotRequest& r)
     Json scene;
     if (!r.scene.dem.empty()) scene = {{"dem", r.scene.dem}, {"features", r.scene.features}};
     else scene = r.scene.manifest;
-    return {
+    Json j = {
         {"scene", scene},
         {"patch", {{"lat", r.patch.center.latDeg}, {"lon", r.patch.center.lonDeg}, {"scaleNmi", r.patch.scaleNmi}, {"grid", r.patch.grid}}},
         {"ownship", {{"lat", r.patch.ownship.position.latDeg}, {"lon", r.patch.ownship.position.lonDeg},
@@ -135,6 +135,9 @@ Json requestToJson(const SnapshotRequest& r)
         {"correlation", correlationName(r.correlation)},
         {"polygons", r.polygons},
     };
+    // Only when set: requests without a preset keep the JSON (and the hashes of it) they had.
+    if (!r.preset.empty()) j["preset"] = r.preset;
+    return j;
 }
 
 const char* correlationName(Correlation c) { return c == Correlation::Correlated ? "correlated" : "high-density"; }
@@ -197,6 +200,7 @@ const Json& requestSchema()
     static const Json schema = [] {
         SnapshotRequest r;
         r.scene.dem = "dem";
+        r.preset = "preset";
         return requestToJson(r);
     }();
     return schema;
@@ -279,6 +283,7 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
         else root["correlation"].fail("must be 'high-density' or 'correlated', got '" + c + "'");
     }
     r.polygons = root.intOr("polygons", r.polygons); // its range is checked by validateRequest
+    r.preset = root.strOr("preset", r.preset); // its length is checked by validateRequest
     if (root.has("params")) {
         const JsonField params = root["params"];
         Reader rd{params, ""};

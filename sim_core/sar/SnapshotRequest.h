@@ -37,6 +37,9 @@ struct SnapshotRequest {
     /// Triangle budget of the visual database's terrain mesh (out-the-window view; correlated
     /// mode's plan view). The AVTS image generator's 4,000 by default.
     int polygons = 4000;
+    /// "preset": the name of the effect preset the parameters came from (study/EffectPreset.h);
+    /// a label only (the parameters are all in "params"), written only when set.
+    std::string preset;
 };
 
 /// The request as JSON (every parameter written out, so a saved session is complete).

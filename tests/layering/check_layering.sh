@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The layering rule of sim_core (README "Architecture"): a folder includes only itself and the
-# folders below it, base < scene < patch < sensors < sar < output < exercise < batch < referees; no Qt or VTK anywhere in
+# folders below it, base < scene < patch < sensors < sar < study < output < exercise < batch < referees; no Qt or VTK anywhere in
 # sim_core; and the GUI (app/ outside cli/, widgets/) never includes the referees. CTest runs it.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$top"
-layers=(base scene patch sensors sar output exercise batch referees)
+layers=(base scene patch sensors sar study output exercise batch referees)
 rank() { local i; for i in "${!layers[@]}"; do [ "${layers[$i]}" = "$1" ] && { echo "$i"; return; }; done; echo -1; }
 bad=0
 for dir in sim_core/*/; do
