@@ -35,4 +35,10 @@ for shot in coverage exercise_trainee exercise_score; do
   f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
+# A parameter sweep's contact sheet (issue 12): ambient k1 against the noise sigma on the
+# default scene at 512 px.
+"$top/build/app/sarsnap-cli" snapshot --scene default --grid 512 --out "$tmp/sw" --save-request "$tmp/sweep_base.json" >/dev/null
+"$top/build/app/sarsnap-cli" sweep --params "$tmp/sweep_base.json" --vary incidence.k1=0.1,0.3,0.6 --vary noise.sigma=0,10,25 \
+    --thumb 200 --out "$tmp/sweep" >/dev/null
+cp "$tmp/sweep/contact_sheet.png" "$out/sweep_contact_sheet.png"
 echo "README images updated in $out"

@@ -304,7 +304,11 @@ cv::Mat contactSheet(const SweepRun& base, const std::vector<SweepRun>& runs, co
         cv::cvtColor(small, bgr, cv::COLOR_GRAY2BGR);
         bgr.copyTo(sheet(cv::Rect(x, y, bgr.cols, bgr.rows)));
         std::vector<std::string> lines = {r.name};
-        for (std::size_t a = 0; a < axes.size() && a < r.values.size(); ++a) lines.push_back(axes[a].field + "=" + r.values[a]);
+        for (std::size_t a = 0; a < axes.size() && a < r.values.size(); ++a) {
+            std::string text = axes[a].field + "=" + r.values[a];
+            if (text.size() > 44) text = text.substr(0, 41) + "..."; // a long list (a TLU): its start
+            lines.push_back(text);
+        }
         for (std::size_t l = 0; l < lines.size(); ++l) {
             // Shrunk to the thumbnail's width when long.
             double scale = 0.42;
