@@ -7,8 +7,10 @@
 #include "base/Error.h"
 #include "base/JsonUtil.h"
 #include "base/Progress.h"
+#include "sar/RadarModes.h"
 #include "sar/SnapshotPipeline.h"
 #include "scene/DefaultScene.h"
+#include "study/EffectPreset.h"
 #include "study/ImageStats.h"
 #include "study/Sweep.h"
 #include "TestSupport.h"
@@ -130,6 +132,7 @@ private slots:
     void badValuesRefusedBeforeAnyWork();
     void outputsThatAreInputsRefused();
     void cancelStopsBetweenRuns();
+    void snapshotPresetInTheSummary();
 };
 
 void TestSweep::cliSweepEveryCombinationAndStatistics()
@@ -317,6 +320,44 @@ void TestSweep::cancelStopsBetweenRuns()
     // The noise is linear in sigma on the same uniforms: the nearer sigma to the base's (the map
     // mode's 10), the nearer the image.
     for (std::size_t i = 1; i < r.runs.size(); ++i) QVERIFY(r.runs[i].vsBase.rmse < r.runs[i - 1].vsBase.rmse);
+}
+
+void TestSweep::snapshotPresetInTheSummary()
+{
+    const std::string dir = tempDir("sweep_preset");
+    const std::string base = writeRequest(baseRequest(), dir + "/base.json");
+    QString log;
+    // A built-in preset by name: its name and the hash of its parameters (noise as the mode's).
+    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", "report 1989", "--out",
+                  QString::fromStdString(dir + "/r")}, &log) == 0, qPrintable(log));
+    const Json j = readJsonFile(dir + "/r.json");
+    QCOMPARE(j["preset"].get<std::string>(), std::string("report 1989"));
+    const RadarModeTable modes = RadarModeTable::loadDefault();
+    QCOMPARE(j["effectiveParamsHash"].get<std::string>(),
+             effectiveParamsHash(resolveNoise(builtInPreset("report 1989").params, modes.mode("map"))));
+    // A preset file: the same image as the request with those parameters written in.
+    SnapshotRequest edited = baseRequest();
+    edited.params.farShore.pixels = 7;
+    edited.params.noise.sigma = 4;
+    savePreset(presetFromRequest(edited, "seven"), dir + "/seven.json");
+    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/seven.json"), "--out",
+                  QString::fromStdString(dir + "/p")}, &log) == 0, qPrintable(log));
+    writeRequest(edited, dir + "/edited.json");
+    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(dir + "/edited.json"), "--out", QString::fromStdString(dir + "/e")}, &log) == 0,
+             qPrintable(log));
+    QVERIFY(readBytes(dir + "/p.png") == readBytes(dir + "/e.png"));
+    const Json p = readJsonFile(dir + "/p.json"), e = readJsonFile(dir + "/e.json");
+    QCOMPARE(p["preset"].get<std::string>(), std::string("seven"));
+    QCOMPARE(e["preset"].get<std::string>(), std::string()); // none applied
+    QCOMPARE(p["effectiveParamsHash"].get<std::string>(), e["effectiveParamsHash"].get<std::string>());
+    // A bad preset file is refused naming it and the field; a preset output over its input too.
+    std::ofstream(dir + "/bad.json") << R"({"preset":"b","params":{"blur":{"smallKernel":[0,0,0,0]}}})";
+    QCOMPARE(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/bad.json"), "--out",
+                  QString::fromStdString(dir + "/x")}, &log), 1);
+    QVERIFY2(log.contains("bad.json: params.blur.smallKernel: weights sum to 0"), qPrintable(log));
+    QCOMPARE(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/seven.json"), "--out",
+                  QString::fromStdString(dir + "/seven")}, &log), 1);
+    QVERIFY2(log.contains("seven.json") && log.contains("input"), qPrintable(log));
 }
 
 QTEST_GUILESS_MAIN(TestSweep)
