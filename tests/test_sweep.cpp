@@ -320,6 +320,12 @@ void TestSweep::cancelStopsBetweenRuns()
     // The noise is linear in sigma on the same uniforms: the nearer sigma to the base's (the map
     // mode's 10), the nearer the image.
     for (std::size_t i = 1; i < r.runs.size(); ++i) QVERIFY(r.runs[i].vsBase.rmse < r.runs[i - 1].vsBase.rmse);
+    // A grid sweep: images of other sizes have no pixel difference from the base (NaN), the rest does.
+    const SweepResult g = runSweep(defaultScene(), baseRequest(), {parseSweepAxis("patch.grid=64,128")}, "");
+    QCOMPARE(g.runs[0].image.rows, 64);
+    QVERIFY(std::isnan(g.runs[0].vsBase.rmse));
+    QCOMPARE(g.runs[1].vsBase.rmse, 0.0);
+    QVERIFY(sweepCsv(g).find(",nan,nan,nan,") != std::string::npos);
 }
 
 void TestSweep::snapshotPresetInTheSummary()

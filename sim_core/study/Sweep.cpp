@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -401,7 +402,12 @@ SweepResult runSweep(std::shared_ptr<const Scene> scene, const SnapshotRequest& 
         char name[32];
         std::snprintf(name, sizeof name, "run_%03zu", i + 1);
         SweepRun r = makeRun(name, values, s);
-        r.vsBase = imageDifference(res.base.image, r.image, options.changedTolerance);
+        if (r.image.size() == res.base.image.size()) {
+            r.vsBase = imageDifference(res.base.image, r.image, options.changedTolerance);
+        } else { // a grid sweep: no pixel-wise difference from the base
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            r.vsBase = {static_cast<long long>(r.image.total()), nan, nan, nan};
+        }
         write(r);
         res.runs.push_back(std::move(r));
     }

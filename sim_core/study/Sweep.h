@@ -81,7 +81,7 @@ struct SweepRun {
     std::vector<StageTiming> timings;
     double totalMs = 0.0;
     ImageStats stats;
-    ImageDifference vsBase;             ///< image - base image (zero for the base)
+    ImageDifference vsBase;             ///< image - base image (zero for the base; NaN for another grid)
     std::string paramsHash;             ///< snapshotParamsHash
 };
 
