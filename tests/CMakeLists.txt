@@ -87,4 +87,5 @@ set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRU
 # The visual database's terrain mesh and the correlated vs high-density modes (no VTK), and the
 # out-the-window view in VTK (real window under Xvfb with Mesa).
 sarsnap_add_test(test_terrain_mesh SOURCES test_terrain_mesh.cpp LABELS core)
+sarsnap_add_test(test_surface_normals SOURCES test_surface_normals.cpp LABELS core)
 sarsnap_add_test(test_perspective SOURCES test_perspective.cpp LIBS sarsnap_app VTK::RenderingCore VTK::CommonCore LABELS gui)

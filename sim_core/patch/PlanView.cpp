@@ -37,6 +37,64 @@ bool mayIntersect(const Feature& f, const std::array<double, 4>& patchBox, doubl
     return !(e < patchBox[0] || w > patchBox[2]);
 }
 
+/// The terrain gradient per pixel in the patch frame from gradients at the posts (see
+/// PlanView::terrainSlope), or an empty matrix where the pixels are not finer than the posts.
+/// Post gradients are central differences in post units (one-sided at the window's edge);
+/// the chain rule through the pixel -> post mapping (its Jacobian by central differences of the
+/// pixel coordinates, which the lattice makes locally affine) turns them into rise per metre.
+cv::Mat slopeFromPosts(const PixelCoordinates& pc, const DemWindow& win, double pixM)
+{
+    const int n = pc.n;
+    if (n < 3) return {};
+    auto at = [&](const std::vector<double>& v, int r, int c) { return v[static_cast<std::size_t>(r) * n + c]; };
+    // Posts per pixel step along the pixel axes at the centre: smooth normals only where a post
+    // cell spans several pixels (elsewhere Horn on the pixels already averages over a post).
+    const int m = n / 2;
+    const double pcC = std::hypot(at(pc.demCol, m, m + 1) - at(pc.demCol, m, m - 1), at(pc.demRow, m, m + 1) - at(pc.demRow, m, m - 1)) / 2;
+    const double pcR = std::hypot(at(pc.demCol, m + 1, m) - at(pc.demCol, m - 1, m), at(pc.demRow, m + 1, m) - at(pc.demRow, m - 1, m)) / 2;
+    if (!(pcC < 1 && pcR < 1)) return {};
+
+    const int W = win.width, H = win.height;
+    std::vector<float> gc(static_cast<std::size_t>(W) * H), gr(gc.size());
+    for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) {
+            const int cl = std::max(c - 1, 0), cr = std::min(c + 1, W - 1), ru = std::max(r - 1, 0), rd = std::min(r + 1, H - 1);
+            const float* v = win.values.data();
+            gc[static_cast<std::size_t>(r) * W + c] = cr > cl ? (v[r * W + cr] - v[r * W + cl]) / static_cast<float>(cr - cl) : 0.0f;
+            gr[static_cast<std::size_t>(r) * W + c] = rd > ru ? (v[rd * W + c] - v[ru * W + c]) / static_cast<float>(rd - ru) : 0.0f;
+        }
+    cv::Mat out(n, n, CV_32FC2);
+    const double inv2pix = 1.0 / (2 * pixM);
+    cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
+        for (int r = rows.start; r < rows.end; ++r) {
+            auto* o = out.ptr<cv::Vec2f>(r);
+            const int ru = std::max(r - 1, 0), rd = std::min(r + 1, n - 1);
+            const double yScale = inv2pix * 2 / (rd - ru);
+            for (int c = 0; c < n; ++c) {
+                const double col = at(pc.demCol, r, c) - win.col0, row = at(pc.demRow, r, c) - win.row0;
+                if (!(col >= 0 && row >= 0 && col <= W - 1 && row <= H - 1)) { o[c] = {0, 0}; continue; } // off the DEM: flat fallback
+                const int c0 = std::min(static_cast<int>(col), std::max(0, W - 2)), r0 = std::min(static_cast<int>(row), std::max(0, H - 2));
+                const int c1 = std::min(c0 + 1, W - 1), r1 = std::min(r0 + 1, H - 1);
+                const double fx = col - c0, fy = row - r0;
+                const std::size_t i00 = static_cast<std::size_t>(r0) * W + c0, i10 = static_cast<std::size_t>(r0) * W + c1;
+                const std::size_t i01 = static_cast<std::size_t>(r1) * W + c0, i11 = static_cast<std::size_t>(r1) * W + c1;
+                const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+                const double dzdc = w00 * gc[i00] + w10 * gc[i10] + w01 * gc[i01] + w11 * gc[i11];
+                const double dzdr = w00 * gr[i00] + w10 * gr[i10] + w01 * gr[i01] + w11 * gr[i11];
+                // Jacobian of (post col, post row) per metre along x (columns) and y (up the rows).
+                const int cl = std::max(c - 1, 0), cr = std::min(c + 1, n - 1);
+                const double xScale = inv2pix * 2 / (cr - cl);
+                const double dcdx = (at(pc.demCol, r, cr) - at(pc.demCol, r, cl)) * xScale;
+                const double drdx = (at(pc.demRow, r, cr) - at(pc.demRow, r, cl)) * xScale;
+                const double dcdy = (at(pc.demCol, ru, c) - at(pc.demCol, rd, c)) * yScale;
+                const double drdy = (at(pc.demRow, ru, c) - at(pc.demRow, rd, c)) * yScale;
+                o[c] = {static_cast<float>(dzdc * dcdx + dzdr * drdx), static_cast<float>(dzdc * dcdy + dzdr * drdy)};
+            }
+        }
+    });
+    return out;
+}
+
 } // namespace
 
 double textureNoise(double x, double y, double z, double wavelengthM)
@@ -128,6 +186,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
         }
     });
     stopIfCancelled();
+    if (params.smoothNormals && n == g.grid() && !source.mesh) pv.terrainSlope = slopeFromPosts(pc, win, g.pixelSizeM() * scale);
 
     // Features: cull by bounding box, then rasterise in priority order into a feature-id layer.
     std::array<double, 4> box{1e9, 1e9, -1e9, -1e9}; // relative west, south, relative east, north

@@ -21,6 +21,14 @@ struct PlanView {
     cv::Mat reflectivity; ///< CV_32F, 8-bit scale (0..255) after texture modulation
     cv::Mat water;        ///< CV_8U, 1 where water (water material or sea rule)
     cv::Mat fallback;     ///< CV_8U, 1 where the elevation rests on fallback (void or off the DEM)
+    /// CV_32FC2, the terrain's gradient (rise per metre towards increasing columns, towards
+    /// decreasing rows) in the patch frame, from gradients at the DEM posts (central differences,
+    /// the tangents of a Catmull-Rom patch) interpolated bilinearly to the pixel: continuous
+    /// across post lines, so a smooth hillside has no facets. Empty where pixels are not finer
+    /// than posts or the terrain comes from a mesh: incidence then takes Horn's 3 x 3 gradient of
+    /// the elevation on the pixel grid (fewer than one post per pixel along both pixel axes at the
+    /// patch centre decides, once per patch).
+    cv::Mat terrainSlope;
     double fallbackFraction = 0.0; ///< of pixels
     int featuresDrawn = 0;         ///< features intersecting the patch
     int featuresCulled = 0;        ///< features skipped without rasterising (outside the patch)

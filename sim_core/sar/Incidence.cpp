@@ -19,7 +19,12 @@ double lookupTlu(const std::vector<double>& tlu, double v)
     return tlu[a] + f * (tlu[a + 1] - tlu[a]);
 }
 
-cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
+namespace {
+
+/// I.N per pixel with the gradient per pixel from grad(r, c), a callable returning Gradient.
+template <typename GradFn>
+cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth,
+                         GradFn&& gradAt)
 {
     const int N = surface.rows;
     const double pix = g.sideM() / N;
@@ -31,20 +36,15 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
     const double cd = std::hypot(g.radarX(), g.radarY());
     const double cel = g.grazingDeg(cd, surface.at<float>(N / 2, N / 2), earth) * kDegToRad;
     if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
-    const double inv8 = 1.0 / (8 * pix);
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
         for (int r = rows.start; r < rows.end; ++r) {
-            // Horn's 3x3 neighbourhood with edge rows and columns clamped (as gdaldem does).
-            const float* up = surface.ptr<float>(std::max(r - 1, 0));
             const float* mid = surface.ptr<float>(r);
-            const float* dn = surface.ptr<float>(std::min(r + 1, N - 1));
             float* o = out.ptr<float>(r);
             double x = 0, y = 0;
             g.pixelToXY(r + 0.5, 0.5, x, y);
             const double hy = g.radarY() - y, hy2 = hy * hy;
             for (int c = 0; c < N; ++c) {
-                const int cl = std::max(c - 1, 0), cr = std::min(c + 1, N - 1);
-                const Gradient grad = hornGradient(up, mid, dn, cl, c, cr, inv8, inv8);
+                const Gradient grad = gradAt(r, c);
                 double ix, iy, iz;
                 if (p.collimated) {
                     // Unit vector towards the radar: opposite of the line of sight, up by the
@@ -77,6 +77,42 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
         }
     });
     return out;
+}
+
+/// Horn's gradient of `m` at (r, c), edge rows and columns clamped (as gdaldem does).
+inline Gradient hornAt(const cv::Mat& m, int r, int c, double inv8)
+{
+    const int N = m.rows;
+    const float* up = m.ptr<float>(std::max(r - 1, 0));
+    const float* mid = m.ptr<float>(r);
+    const float* dn = m.ptr<float>(std::min(r + 1, N - 1));
+    return hornGradient(up, mid, dn, std::max(c - 1, 0), c, std::min(c + 1, m.cols - 1), inv8, inv8);
+}
+
+} // namespace
+
+cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
+{
+    const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
+    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) { return hornAt(surface, r, c, inv8); });
+}
+
+cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const IncidenceParams& p, const EarthModel& earth)
+{
+    const cv::Mat surface = pv.elevation + pv.height;
+    if (pv.terrainSlope.empty()) return incidenceDot(g, surface, p, earth);
+    const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
+    const cv::Mat& s = pv.terrainSlope;
+    if (!pv.any3d)
+        return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
+            const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
+            return Gradient{v[0], v[1]};
+        });
+    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
+        const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
+        const Gradient f = hornAt(pv.height, r, c, inv8);
+        return Gradient{v[0] + f.dzdx, v[1] + f.dzdy};
+    });
 }
 
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,

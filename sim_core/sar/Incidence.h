@@ -1,7 +1,7 @@
 #pragma once
 // Stage 3, incidence (report section IV): Ro = Ri (k1 + TLU(k2 I.N)) with I the unit vector to
 // the antenna per pixel and N the surface normal of terrain + features (Horn's 3x3 gradient, as
-// gdaldem); vertical-surface brightening at leading edges of feature-height steps; far-shore
+// gdaldem, or the terrain's continuous gradient from its posts where pixels are finer than posts); vertical-surface brightening at leading edges of feature-height steps; far-shore
 // enhancement behind water-to-land transitions; then the smoothed shadow mask is merged.
 #include "patch/PatchGeometry.h"
 #include "patch/PlanView.h"
@@ -27,6 +27,13 @@ struct IncidenceResult {
 /// I.N per pixel. Normals from z = elevation + height on the pixel grid; I from the pixel to the
 /// radar (4/3 earth unless flat), or from the patch centre for every pixel when collimated.
 cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth);
+
+/// I.N per pixel of a plan view, what the pipeline runs: where the plan view carries the
+/// terrain's continuous gradient (PlanView::terrainSlope, pixels finer than posts) the normal is
+/// that gradient plus Horn's gradient of the feature heights (Horn is linear, so this equals
+/// Horn on elevation + height with the terrain's facets removed); elsewhere as above on
+/// elevation + height.
+cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const IncidenceParams& p, const EarthModel& earth);
 
 /// TLU lookup: linear between entries equally spaced over [0, 1]; inputs clamped to [0, 1].
 double lookupTlu(const std::vector<double>& tlu, double v);

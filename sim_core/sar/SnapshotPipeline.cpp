@@ -141,7 +141,7 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         const std::string dotKey = pKey + (req.params.incidence.collimated ? "c" : "r") + (earth.curved ? "k" : "f") +
                                    std::to_string(earth.kFactor);
         if (dotKey != c.dotKey) {
-            c.iDotN = incidenceDot(g, c.planView->elevation + c.planView->height, req.params.incidence, earth);
+            c.iDotN = incidenceDot(g, *c.planView, req.params.incidence, earth);
             c.dotKey = dotKey;
         }
         auto inc = std::make_shared<IncidenceResult>(applyIncidence(g, *c.planView, *c.shadows, c.iDotN, req.params.incidence,

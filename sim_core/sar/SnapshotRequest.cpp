@@ -19,6 +19,7 @@ void visitParams(V& v, SnapshotParams& p)
     v.group("planView");
     v.field("supersample", p.planView.supersample);
     v.field("texture", p.planView.texture);
+    v.field("smoothNormals", p.planView.smoothNormals);
     v.group("shadow");
     v.field("rays", p.shadow.rays);
     v.field("intrapatchGrid", p.shadow.intrapatchGrid);
