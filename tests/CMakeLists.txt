@@ -88,4 +88,5 @@ set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRU
 # out-the-window view in VTK (real window under Xvfb with Mesa).
 sarsnap_add_test(test_terrain_mesh SOURCES test_terrain_mesh.cpp LABELS core)
 sarsnap_add_test(test_surface_normals SOURCES test_surface_normals.cpp LABELS core)
+sarsnap_add_test(test_footprints SOURCES test_footprints.cpp LABELS core)
 sarsnap_add_test(test_perspective SOURCES test_perspective.cpp LIBS sarsnap_app VTK::RenderingCore VTK::CommonCore LABELS gui)

@@ -2,6 +2,8 @@
 target_sources(sarsnap_core PRIVATE
   Coverage.cpp
   Coverage.h
+  FeatureRaster.cpp
+  FeatureRaster.h
   PatchGeometry.cpp
   PatchGeometry.h
   PatchParams.h

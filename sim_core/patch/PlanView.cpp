@@ -1,5 +1,6 @@
 #include "patch/PlanView.h"
 
+#include "patch/FeatureRaster.h"
 #include "patch/PatchSampling.h"
 
 #include <opencv2/imgproc.hpp>
@@ -208,39 +209,31 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
         return scene.features()[a].priority < scene.features()[b].priority;
     });
     cv::Mat ids(n, n, CV_32S, cv::Scalar(0));
-    constexpr int kShift = 8; // fixed-point fractional bits for OpenCV's rasteriser
-    const double fix = 1 << kShift;
     auto toPt = [&](LatLon p) {
         double row = 0, col = 0;
         g.latLonToPixel(p, row, col);
-        // Our pixel centres sit at +0.5; OpenCV's at integers.
-        return cv::Point(static_cast<int>(std::lround((col / scale - 0.5) * fix)), static_cast<int>(std::lround((row / scale - 0.5) * fix)));
+        return cv::Point2d(col / scale, row / scale);
     };
     const double pixM = g.pixelSizeM() * scale;
+    // Footprints area-true: pixel centres inside (patch/FeatureRaster.h).
+    std::vector<std::vector<cv::Point2d>> rings;
     for (std::size_t k = 0; k < order.size(); ++k) {
         if ((k & 255) == 0 && !band.poll()) throw Cancelled();
         const int idx = order[k];
         const Feature& f = scene.features()[idx];
-        const cv::Scalar value(idx + 1);
-        std::vector<std::vector<cv::Point>> rings;
-        for (const auto& ring : f.rings) {
-            rings.emplace_back();
-            for (const LatLon& p : ring) rings.back().push_back(toPt(p));
+        rings.resize(f.rings.size());
+        for (std::size_t i = 0; i < f.rings.size(); ++i) {
+            rings[i].clear();
+            for (const LatLon& p : f.rings[i]) rings[i].push_back(toPt(p));
         }
         switch (f.kind) {
-        case GeometryKind::Polygon:
-            cv::fillPoly(ids, rings, value, cv::LINE_8, kShift);
+        case GeometryKind::Polygon: fillPolygonCentres(ids, rings, idx + 1); break;
+        case GeometryKind::Line:
+            if (!rings.empty()) drawLineCentres(ids, rings.front(), f.widthM / pixM, idx + 1);
             break;
-        case GeometryKind::Line: {
-            const int thick = std::max(1, static_cast<int>(std::lround(f.widthM / pixM)));
-            cv::polylines(ids, rings, false, value, thick, cv::LINE_8, kShift);
+        case GeometryKind::Point:
+            if (!rings.empty() && !rings.front().empty()) drawPointCentres(ids, rings.front().front(), f.widthM / pixM, idx + 1);
             break;
-        }
-        case GeometryKind::Point: {
-            const int radius = std::max(0, static_cast<int>(std::lround(f.widthM / 2 / pixM * fix)));
-            cv::circle(ids, rings.front().front(), radius, value, cv::FILLED, cv::LINE_8, kShift);
-            break;
-        }
         }
         ++pv.featuresDrawn;
     }
@@ -294,6 +287,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     pv.reflIndex = index;
     pv.water = water;
     pv.fallback = fallback;
+    pv.featureId = ids;
     pv.fallbackFraction = cv::countNonZero(pv.fallback) / static_cast<double>(n) / n;
     pv.anyWater = cv::countNonZero(pv.water) > 0;
     double hmax = 0;

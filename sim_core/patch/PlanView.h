@@ -21,6 +21,9 @@ struct PlanView {
     cv::Mat reflectivity; ///< CV_32F, 8-bit scale (0..255) after texture modulation
     cv::Mat water;        ///< CV_8U, 1 where water (water material or sea rule)
     cv::Mat fallback;     ///< CV_8U, 1 where the elevation rests on fallback (void or off the DEM)
+    /// CV_32S, 1 + the index in Scene::features() of the feature drawn at the pixel (the highest
+    /// priority whose footprint holds the pixel centre, patch/FeatureRaster.h), 0 where none.
+    cv::Mat featureId;
     /// CV_32FC2, the terrain's gradient (rise per metre towards increasing columns, towards
     /// decreasing rows) in the patch frame, from gradients at the DEM posts (central differences,
     /// the tangents of a Catmull-Rom patch) interpolated bilinearly to the pixel: continuous
