@@ -35,4 +35,21 @@ for shot in coverage exercise_trainee exercise_score; do
   f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
+# A terrain surface without facets (issue 13): the same São Tomé patch (the closest real 3" DTED
+# in ../shared/data to the issue's Andorra case) with the faceted normals of before and the
+# continuous ones, crops of I.N (incidence layer) and of the final image.
+sao="$top/../shared/data/sao_tome/n00_e006_3arc_v2.dt1"
+if [ -f "$sao" ]; then
+  echo '{"params": {"planView": {"smoothNormals": false}}}' > "$tmp/faceted.json"
+  for v in before after; do
+    extra=(); [ "$v" = before ] && extra=(--params "$tmp/faceted.json")
+    "$top/build/app/sarsnap-cli" snapshot --dem "$sao" --center 0.215,6.59 --scale 1.3 --grid 1024 --range 8 --bearing 45 \
+        --alt 25000 --heading 315 "${extra[@]}" --out "$tmp/sao_$v" --layers >/dev/null
+    GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale -0.2 1 0 255 -srcwin 352 352 320 320 "$tmp/sao_${v}_incidence.tif" \
+        "$out/surface_${v}_incidence.png"
+    GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -srcwin 352 352 320 320 "$tmp/sao_$v.png" "$out/surface_${v}_image.png"
+  done
+else
+  echo "no $sao: the surface before/after crops were not regenerated" >&2
+fi
 echo "README images updated in $out"
