@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <mutex>
+#include <sstream>
 
 namespace sarsnap::core {
 
@@ -98,23 +101,48 @@ cv::Mat slopeFromPosts(const PixelCoordinates& pc, const DemWindow& win, double 
 
 } // namespace
 
-double textureNoise(double x, double y, double z, double wavelengthM)
+namespace {
+
+/// The eight lattice values around the last cell looked up: neighbouring pixels mostly share a
+/// cell (a 10 m wavelength spans four 2.4 m pixels), so a row loop hashes once per cell instead
+/// of eight times per pixel. Same arithmetic, same values: a cache, not an approximation.
+struct TextureCell {
+    std::int64_t ix = 0, iy = 0, iz = 0;
+    double wavelengthM = -1;
+    double v[2][2][2]{};
+};
+
+double textureNoiseCached(double x, double y, double z, double wavelengthM, TextureCell& cell)
 {
     x /= wavelengthM;
     y /= wavelengthM;
     z /= wavelengthM;
     const double fx0 = std::floor(x), fy0 = std::floor(y), fz0 = std::floor(z);
     const auto ix = static_cast<std::int64_t>(fx0), iy = static_cast<std::int64_t>(fy0), iz = static_cast<std::int64_t>(fz0);
+    if (ix != cell.ix || iy != cell.iy || iz != cell.iz || wavelengthM != cell.wavelengthM) {
+        for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+                for (int c = 0; c < 2; ++c) cell.v[a][b][c] = latticeValue(ix + a, iy + b, iz + c);
+        cell.ix = ix;
+        cell.iy = iy;
+        cell.iz = iz;
+        cell.wavelengthM = wavelengthM;
+    }
     auto s = [](double t) { return t * t * (3 - 2 * t); };
     const double fx = s(x - fx0), fy = s(y - fy0), fz = s(z - fz0);
-    double v[2][2][2];
-    for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-            for (int c = 0; c < 2; ++c) v[a][b][c] = latticeValue(ix + a, iy + b, iz + c);
+    const auto& v = cell.v;
     auto lerp = [](double p, double q, double t) { return p + (q - p) * t; };
     const double x00 = lerp(v[0][0][0], v[1][0][0], fx), x10 = lerp(v[0][1][0], v[1][1][0], fx);
     const double x01 = lerp(v[0][0][1], v[1][0][1], fx), x11 = lerp(v[0][1][1], v[1][1][1], fx);
     return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
+}
+
+} // namespace
+
+double textureNoise(double x, double y, double z, double wavelengthM)
+{
+    TextureCell cell;
+    return textureNoiseCached(x, y, z, wavelengthM, cell);
 }
 
 const Dem& demForPatch(const Scene& scene, const PatchGeometry& g)
@@ -127,6 +155,121 @@ const Dem& demForPatch(const Scene& scene, const PatchGeometry& g)
 }
 
 namespace {
+
+/// The feature-id layer of an n x n grid (see PlanView::featureId): cull by bounding box, then
+/// rasterise in priority order.
+cv::Mat rasteriseFeatures(const Scene& scene, const PatchGeometry& g, int n, const PlanViewSource& source, ProgressBand& band,
+                          int& drawn, int& culled)
+{
+    const double scale = static_cast<double>(g.grid()) / n;
+    // Features: cull by bounding box, then rasterise in priority order into a feature-id layer.
+    std::array<double, 4> box{1e9, 1e9, -1e9, -1e9}; // relative west, south, relative east, north
+    const double lonC = g.request().center.lonDeg;
+    for (double fr : {0.0, 0.5, 1.0})
+        for (double fc : {0.0, 0.5, 1.0}) {
+            const LatLon p = g.pixelToLatLon(fr * g.grid(), fc * g.grid());
+            box[0] = std::min(box[0], wrap180(p.lonDeg - lonC)); box[2] = std::max(box[2], wrap180(p.lonDeg - lonC));
+            box[1] = std::min(box[1], p.latDeg); box[3] = std::max(box[3], p.latDeg);
+        }
+    const bool polar = std::abs(g.request().center.latDeg) > 88.0;
+    std::vector<int> order;
+    for (std::size_t i = 0; i < scene.features().size(); ++i) {
+        if (source.visualFeaturesOnly && scene.features()[i].sarOnly) continue; // not in the visual database
+        if (mayIntersect(scene.features()[i], box, lonC, polar)) order.push_back(static_cast<int>(i));
+        else ++culled;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return scene.features()[a].priority < scene.features()[b].priority;
+    });
+    cv::Mat ids(n, n, CV_32S, cv::Scalar(0));
+    auto toPt = [&](LatLon p) {
+        double row = 0, col = 0;
+        g.latLonToPixel(p, row, col);
+        return cv::Point2d(col / scale, row / scale);
+    };
+    const double pixM = g.pixelSizeM() * scale;
+    // Footprints area-true: pixel centres inside (patch/FeatureRaster.h).
+    std::vector<std::vector<cv::Point2d>> rings;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        if ((k & 255) == 0 && !band.poll()) throw Cancelled();
+        const int idx = order[k];
+        const Feature& f = scene.features()[idx];
+        rings.resize(f.rings.size());
+        for (std::size_t i = 0; i < f.rings.size(); ++i) {
+            rings[i].clear();
+            for (const LatLon& p : f.rings[i]) rings[i].push_back(toPt(p));
+        }
+        switch (f.kind) {
+        case GeometryKind::Polygon: fillPolygonCentres(ids, rings, idx + 1); break;
+        case GeometryKind::Line:
+            if (!rings.empty()) drawLineCentres(ids, rings.front(), f.widthM / pixM, idx + 1);
+            break;
+        case GeometryKind::Point:
+            if (!rings.empty() && !rings.front().empty()) drawPointCentres(ids, rings.front().front(), f.widthM / pixM, idx + 1);
+            break;
+        }
+        ++drawn;
+    }
+
+    return ids;
+}
+
+/// The feature layers of the last few pixel grids. The layer depends on the scene's features and
+/// on where the grid's pixels lie, not on the ownship: a new altitude, heading or range along the
+/// same line of sight keeps the grid, and the features are not drawn again. The key is the
+/// grid's corner and centre positions (to the last bit) and a fingerprint of the features.
+class FeatureRasterCache {
+public:
+    struct Entry {
+        std::string key;
+        cv::Mat ids;
+        int drawn = 0, culled = 0;
+    };
+    static std::string keyOf(const Scene& scene, const PatchGeometry& g, int n, const PlanViewSource& source)
+    {
+        std::ostringstream k;
+        k << std::setprecision(17) << n << ' ' << source.visualFeaturesOnly << ' ' << &scene << ' ' << scene.sourcePath() << ' '
+          << scene.features().size();
+        double fp = 0;
+        for (const Feature& f : scene.features()) fp += f.bbox[0] + 3 * f.bbox[1] + 5 * f.bbox[2] + 7 * f.bbox[3] + f.priority + f.widthM;
+        k << ' ' << fp;
+        for (double fr : {0.0, 0.5, 1.0})
+            for (double fc : {0.0, 1.0}) {
+                const LatLon p = g.pixelToLatLon(fr * g.grid(), fc * g.grid());
+                k << ' ' << p.latDeg << ' ' << p.lonDeg;
+            }
+        return k.str();
+    }
+    bool find(const std::string& key, Entry& out)
+    {
+        std::lock_guard lock(m_);
+        for (const Entry& e : entries_)
+            if (e.key == key) {
+                out = {e.key, e.ids.clone(), e.drawn, e.culled}; // a copy: callers own their layer
+                return true;
+            }
+        return false;
+    }
+    void store(Entry e)
+    {
+        // At most two grids and 64 MB: the cache saves redrawing, it is no store of patches.
+        if (static_cast<double>(e.ids.total()) * e.ids.elemSize() > 64.0 * (1 << 20)) return;
+        e.ids = e.ids.clone();
+        std::lock_guard lock(m_);
+        entries_.insert(entries_.begin(), std::move(e));
+        if (entries_.size() > 2) entries_.pop_back();
+    }
+
+private:
+    std::mutex m_;
+    std::vector<Entry> entries_;
+};
+
+FeatureRasterCache& featureRasterCache()
+{
+    static FeatureRasterCache cache;
+    return cache;
+}
 
 /// The plan view sampled at the centres of an n x n grid over the patch.
 PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, int n, ProgressBand& band,
@@ -189,53 +332,19 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     stopIfCancelled();
     if (params.smoothNormals && n == g.grid() && !source.mesh) pv.terrainSlope = slopeFromPosts(pc, win, g.pixelSizeM() * scale);
 
-    // Features: cull by bounding box, then rasterise in priority order into a feature-id layer.
-    std::array<double, 4> box{1e9, 1e9, -1e9, -1e9}; // relative west, south, relative east, north
-    const double lonC = g.request().center.lonDeg;
-    for (double fr : {0.0, 0.5, 1.0})
-        for (double fc : {0.0, 0.5, 1.0}) {
-            const LatLon p = g.pixelToLatLon(fr * g.grid(), fc * g.grid());
-            box[0] = std::min(box[0], wrap180(p.lonDeg - lonC)); box[2] = std::max(box[2], wrap180(p.lonDeg - lonC));
-            box[1] = std::min(box[1], p.latDeg); box[3] = std::max(box[3], p.latDeg);
+    // Features: drawn once per pixel grid (FeatureRasterCache).
+    cv::Mat ids;
+    {
+        const std::string key = FeatureRasterCache::keyOf(scene, g, n, source);
+        FeatureRasterCache::Entry e;
+        if (!featureRasterCache().find(key, e)) {
+            e.key = key;
+            e.ids = rasteriseFeatures(scene, g, n, source, band, e.drawn, e.culled);
+            featureRasterCache().store(e);
         }
-    const bool polar = std::abs(g.request().center.latDeg) > 88.0;
-    std::vector<int> order;
-    for (std::size_t i = 0; i < scene.features().size(); ++i) {
-        if (source.visualFeaturesOnly && scene.features()[i].sarOnly) continue; // not in the visual database
-        if (mayIntersect(scene.features()[i], box, lonC, polar)) order.push_back(static_cast<int>(i));
-        else ++pv.featuresCulled;
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return scene.features()[a].priority < scene.features()[b].priority;
-    });
-    cv::Mat ids(n, n, CV_32S, cv::Scalar(0));
-    auto toPt = [&](LatLon p) {
-        double row = 0, col = 0;
-        g.latLonToPixel(p, row, col);
-        return cv::Point2d(col / scale, row / scale);
-    };
-    const double pixM = g.pixelSizeM() * scale;
-    // Footprints area-true: pixel centres inside (patch/FeatureRaster.h).
-    std::vector<std::vector<cv::Point2d>> rings;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        if ((k & 255) == 0 && !band.poll()) throw Cancelled();
-        const int idx = order[k];
-        const Feature& f = scene.features()[idx];
-        rings.resize(f.rings.size());
-        for (std::size_t i = 0; i < f.rings.size(); ++i) {
-            rings[i].clear();
-            for (const LatLon& p : f.rings[i]) rings[i].push_back(toPt(p));
-        }
-        switch (f.kind) {
-        case GeometryKind::Polygon: fillPolygonCentres(ids, rings, idx + 1); break;
-        case GeometryKind::Line:
-            if (!rings.empty()) drawLineCentres(ids, rings.front(), f.widthM / pixM, idx + 1);
-            break;
-        case GeometryKind::Point:
-            if (!rings.empty() && !rings.front().empty()) drawPointCentres(ids, rings.front().front(), f.widthM / pixM, idx + 1);
-            break;
-        }
-        ++pv.featuresDrawn;
+        ids = e.ids;
+        pv.featuresDrawn = e.drawn;
+        pv.featuresCulled = e.culled;
     }
 
     // Per-pixel attributes: feature where drawn, else land cover, else the sea rule, else the
@@ -244,6 +353,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const auto origin = ecefOf(g.request().center);
     const bool useLandCover = !scene.landCovers().empty();
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
+        TextureCell cell;
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
             for (int c = 0; c < n; ++c) {
@@ -267,8 +377,8 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
                 double value = mats.reflectivity8(m.reflectivityIndex);
                 if (params.texture && m.textureAmplitude > 0) {
                     const auto& e = pc.ecef[i];
-                    value *= 1.0 + m.textureAmplitude * textureNoise(origin[0] + e[0], origin[1] + e[1], origin[2] + e[2],
-                                                                     m.textureWavelengthM);
+                    value *= 1.0 + m.textureAmplitude * textureNoiseCached(origin[0] + e[0], origin[1] + e[1], origin[2] + e[2],
+                                                                           m.textureWavelengthM, cell);
                 }
                 height.at<float>(r, c) = static_cast<float>(h);
                 material.at<std::uint16_t>(r, c) = static_cast<std::uint16_t>(mat);
