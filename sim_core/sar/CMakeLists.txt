@@ -25,3 +25,6 @@ target_sources(sarsnap_core PRIVATE
   SnapshotRequest.cpp
   SnapshotRequest.h
 )
+# Incidence's I.N rows vectorise only when sqrt need not set errno and selected-away divisions may
+# be evaluated (checked with -fopt-info-vec): neither flag changes an IEEE result.
+set_source_files_properties(Incidence.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
 namespace sarsnap::core {
 
@@ -36,44 +38,62 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
     const double cd = std::hypot(g.radarX(), g.radarY());
     const double cel = g.grazingDeg(cd, surface.at<float>(N / 2, N / 2), earth) * kDegToRad;
     if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
+    const double rX = g.radarX(), rY = g.radarY();
+    const double ciX = -cx * std::cos(cel), ciY = -cy * std::cos(cel), ciZ = std::sin(cel);
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+        // Rows in two passes: the gradients into buffers, then I.N in a loop without calls or
+        // branches that the compiler vectorises (checked with -fopt-info-vec); the arithmetic is
+        // the per-pixel one, operation for operation, so the values are the same.
+        std::vector<double> gx(N), gy(N);
         for (int r = rows.start; r < rows.end; ++r) {
             const float* mid = surface.ptr<float>(r);
             float* o = out.ptr<float>(r);
-            double x = 0, y = 0;
-            g.pixelToXY(r + 0.5, 0.5, x, y);
-            const double hy = g.radarY() - y, hy2 = hy * hy;
             for (int c = 0; c < N; ++c) {
                 const Gradient grad = gradAt(r, c);
-                double ix, iy, iz;
-                if (p.collimated) {
-                    // Unit vector towards the radar: opposite of the line of sight, up by the
-                    // grazing angle at the centre.
-                    ix = -cx * std::cos(cel);
-                    iy = -cy * std::cos(cel);
-                    iz = std::sin(cel);
-                } else {
-                    // Direction to the antenna in the pixel's local frame on the effective
-                    // sphere: horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with
-                    // t = d / Re (flat earth: d and H - h). No trigonometric call per pixel: t is
-                    // below 0.01 rad within 40 nmi, where the series below are exact to 1e-12.
-                    const double hx = g.radarX() - (x + c * pix);
+                gx[c] = grad.dzdx;
+                gy[c] = grad.dzdy;
+            }
+            double x = 0, y = 0;
+            g.pixelToXY(r + 0.5, 0.5, x, y);
+            const double hy = rY - y, hy2 = hy * hy;
+            const double* gxp = gx.data();
+            const double* gyp = gy.data();
+            if (p.collimated) {
+                // Unit vector towards the radar: opposite of the line of sight, up by the grazing
+                // angle at the centre.
+                for (int c = 0; c < N; ++c)
+                    o[c] = static_cast<float>((-gxp[c] * ciX - gyp[c] * ciY + ciZ) / std::sqrt(gxp[c] * gxp[c] + gyp[c] * gyp[c] + 1));
+                continue;
+            }
+            // Direction to the antenna in the pixel's local frame on the effective sphere:
+            // horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with t = d / Re (flat
+            // earth: d and H - h). No trigonometric call per pixel: t is below 0.01 rad within
+            // 40 nmi, where the series below are exact to 1e-12.
+            const double ReH = Re + H;
+            auto rowDot = [&](auto curvedTag) {
+                constexpr bool curved = decltype(curvedTag)::value;
+                for (int c = 0; c < N; ++c) {
+                    const double hx = rX - (x + c * pix);
                     const double d = std::sqrt(hx * hx + hy2);
                     const double h = mid[c];
                     double horiz = d, vert = H - h;
-                    if (earth.curved) {
+                    if constexpr (curved) {
                         const double t = d / Re, t2 = t * t;
                         const double sinT = t * (1 - t2 / 6 * (1 - t2 / 20)), cosT = 1 - t2 / 2 * (1 - t2 / 12);
-                        horiz = (Re + H) * sinT;
-                        vert = (Re + H) * cosT - (Re + h);
+                        horiz = ReH * sinT;
+                        vert = ReH * cosT - (Re + h);
                     }
                     const double n = std::sqrt(horiz * horiz + vert * vert);
-                    ix = d < 1e-6 ? 0 : horiz / n * hx / d;
-                    iy = d < 1e-6 ? 0 : horiz / n * hy / d;
-                    iz = d < 1e-6 ? 1 : vert / n;
+                    // Computed unconditionally, then selected (no division to skip: vectorisable).
+                    const bool above = d < 1e-6;
+                    const double dd = above ? 1 : d;
+                    const double qx = horiz / n * hx / dd, qy = horiz / n * hy / dd, qz = vert / n;
+                    const double ix = above ? 0 : qx, iy = above ? 0 : qy, iz = above ? 1 : qz;
+                    o[c] = static_cast<float>((-gxp[c] * ix - gyp[c] * iy + iz) / std::sqrt(gxp[c] * gxp[c] + gyp[c] * gyp[c] + 1));
                 }
-                o[c] = static_cast<float>(dotWithNormal(grad, ix, iy, iz));
-            }
+            };
+            if (earth.curved) rowDot(std::true_type{});
+            else rowDot(std::false_type{});
         }
     });
     return out;
