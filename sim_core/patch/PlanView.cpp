@@ -245,7 +245,7 @@ public:
         std::lock_guard lock(m_);
         for (const Entry& e : entries_)
             if (e.key == key) {
-                out = {e.key, e.ids.clone(), e.drawn, e.culled}; // a copy: callers own their layer
+                out = e; // shared, not copied: the layer is never written after it is drawn
                 return true;
             }
         return false;
@@ -254,7 +254,6 @@ public:
     {
         // At most two grids and 64 MB: the cache saves redrawing, it is no store of patches.
         if (static_cast<double>(e.ids.total()) * e.ids.elemSize() > 64.0 * (1 << 20)) return;
-        e.ids = e.ids.clone();
         std::lock_guard lock(m_);
         entries_.insert(entries_.begin(), std::move(e));
         if (entries_.size() > 2) entries_.pop_back();

@@ -23,6 +23,7 @@ struct PlanView {
     cv::Mat fallback;     ///< CV_8U, 1 where the elevation rests on fallback (void or off the DEM)
     /// CV_32S, 1 + the index in Scene::features() of the feature drawn at the pixel (the highest
     /// priority whose footprint holds the pixel centre, patch/FeatureRaster.h), 0 where none.
+    /// Read-only: its buffer is shared with the plan view's cache of feature layers per grid.
     cv::Mat featureId;
     /// CV_32FC2, the terrain's gradient (rise per metre towards increasing columns, towards
     /// decreasing rows) in the patch frame, from gradients at the DEM posts (central differences,
