@@ -92,7 +92,9 @@ cv::Mat slopeFromPosts(const PixelCoordinates& pc, const DemWindow& win, double 
                 const double drdx = (at(pc.demRow, r, cr) - at(pc.demRow, r, cl)) * xScale;
                 const double dcdy = (at(pc.demCol, ru, c) - at(pc.demCol, rd, c)) * yScale;
                 const double drdy = (at(pc.demRow, ru, c) - at(pc.demRow, rd, c)) * yScale;
-                o[c] = {static_cast<float>(dzdc * dcdx + dzdr * drdx), static_cast<float>(dzdc * dcdy + dzdr * drdy)};
+                const double sx = dzdc * dcdx + dzdr * drdx, sy = dzdc * dcdy + dzdr * drdy;
+                // A neighbour the DEM's CRS cannot place (non-finite post coordinates): flat.
+                o[c] = std::isfinite(sx) && std::isfinite(sy) ? cv::Vec2f(static_cast<float>(sx), static_cast<float>(sy)) : cv::Vec2f(0, 0);
             }
         }
     });
