@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
 namespace sarsnap::core {
 
@@ -19,7 +21,12 @@ double lookupTlu(const std::vector<double>& tlu, double v)
     return tlu[a] + f * (tlu[a + 1] - tlu[a]);
 }
 
-cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
+namespace {
+
+/// I.N per pixel with the gradient per pixel from grad(r, c), a callable returning Gradient.
+template <typename GradFn>
+cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth,
+                         GradFn&& gradAt)
 {
     const int N = surface.rows;
     const double pix = g.sideM() / N;
@@ -31,52 +38,101 @@ cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const Incid
     const double cd = std::hypot(g.radarX(), g.radarY());
     const double cel = g.grazingDeg(cd, surface.at<float>(N / 2, N / 2), earth) * kDegToRad;
     if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
-    const double inv8 = 1.0 / (8 * pix);
+    const double rX = g.radarX(), rY = g.radarY();
+    const double ciX = -cx * std::cos(cel), ciY = -cy * std::cos(cel), ciZ = std::sin(cel);
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+        // Rows in two passes: the gradients into buffers, then I.N in a loop without calls or
+        // branches that the compiler vectorises (checked with -fopt-info-vec); the arithmetic is
+        // the per-pixel one, operation for operation, so the values are the same.
+        std::vector<double> gx(N), gy(N);
         for (int r = rows.start; r < rows.end; ++r) {
-            // Horn's 3x3 neighbourhood with edge rows and columns clamped (as gdaldem does).
-            const float* up = surface.ptr<float>(std::max(r - 1, 0));
             const float* mid = surface.ptr<float>(r);
-            const float* dn = surface.ptr<float>(std::min(r + 1, N - 1));
             float* o = out.ptr<float>(r);
+            for (int c = 0; c < N; ++c) {
+                const Gradient grad = gradAt(r, c);
+                gx[c] = grad.dzdx;
+                gy[c] = grad.dzdy;
+            }
             double x = 0, y = 0;
             g.pixelToXY(r + 0.5, 0.5, x, y);
-            const double hy = g.radarY() - y, hy2 = hy * hy;
-            for (int c = 0; c < N; ++c) {
-                const int cl = std::max(c - 1, 0), cr = std::min(c + 1, N - 1);
-                const Gradient grad = hornGradient(up, mid, dn, cl, c, cr, inv8, inv8);
-                double ix, iy, iz;
-                if (p.collimated) {
-                    // Unit vector towards the radar: opposite of the line of sight, up by the
-                    // grazing angle at the centre.
-                    ix = -cx * std::cos(cel);
-                    iy = -cy * std::cos(cel);
-                    iz = std::sin(cel);
-                } else {
-                    // Direction to the antenna in the pixel's local frame on the effective
-                    // sphere: horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with
-                    // t = d / Re (flat earth: d and H - h). No trigonometric call per pixel: t is
-                    // below 0.01 rad within 40 nmi, where the series below are exact to 1e-12.
-                    const double hx = g.radarX() - (x + c * pix);
+            const double hy = rY - y, hy2 = hy * hy;
+            const double* gxp = gx.data();
+            const double* gyp = gy.data();
+            if (p.collimated) {
+                // Unit vector towards the radar: opposite of the line of sight, up by the grazing
+                // angle at the centre.
+                for (int c = 0; c < N; ++c)
+                    o[c] = static_cast<float>((-gxp[c] * ciX - gyp[c] * ciY + ciZ) / std::sqrt(gxp[c] * gxp[c] + gyp[c] * gyp[c] + 1));
+                continue;
+            }
+            // Direction to the antenna in the pixel's local frame on the effective sphere:
+            // horizontal (Re + H) sin t, vertical (Re + H) cos t - (Re + h), with t = d / Re (flat
+            // earth: d and H - h). No trigonometric call per pixel: t is below 0.01 rad within
+            // 40 nmi, where the series below are exact to 1e-12.
+            const double ReH = Re + H;
+            auto rowDot = [&](auto curvedTag) {
+                constexpr bool curved = decltype(curvedTag)::value;
+                for (int c = 0; c < N; ++c) {
+                    const double hx = rX - (x + c * pix);
                     const double d = std::sqrt(hx * hx + hy2);
                     const double h = mid[c];
                     double horiz = d, vert = H - h;
-                    if (earth.curved) {
+                    if constexpr (curved) {
                         const double t = d / Re, t2 = t * t;
                         const double sinT = t * (1 - t2 / 6 * (1 - t2 / 20)), cosT = 1 - t2 / 2 * (1 - t2 / 12);
-                        horiz = (Re + H) * sinT;
-                        vert = (Re + H) * cosT - (Re + h);
+                        horiz = ReH * sinT;
+                        vert = ReH * cosT - (Re + h);
                     }
                     const double n = std::sqrt(horiz * horiz + vert * vert);
-                    ix = d < 1e-6 ? 0 : horiz / n * hx / d;
-                    iy = d < 1e-6 ? 0 : horiz / n * hy / d;
-                    iz = d < 1e-6 ? 1 : vert / n;
+                    // Computed unconditionally, then selected (no division to skip: vectorisable).
+                    const bool above = d < 1e-6;
+                    const double dd = above ? 1 : d;
+                    const double qx = horiz / n * hx / dd, qy = horiz / n * hy / dd, qz = vert / n;
+                    const double ix = above ? 0 : qx, iy = above ? 0 : qy, iz = above ? 1 : qz;
+                    o[c] = static_cast<float>((-gxp[c] * ix - gyp[c] * iy + iz) / std::sqrt(gxp[c] * gxp[c] + gyp[c] * gyp[c] + 1));
                 }
-                o[c] = static_cast<float>(dotWithNormal(grad, ix, iy, iz));
-            }
+            };
+            if (earth.curved) rowDot(std::true_type{});
+            else rowDot(std::false_type{});
         }
     });
     return out;
+}
+
+/// Horn's gradient of `m` at (r, c), edge rows and columns clamped (as gdaldem does).
+inline Gradient hornAt(const cv::Mat& m, int r, int c, double inv8)
+{
+    const int N = m.rows;
+    const float* up = m.ptr<float>(std::max(r - 1, 0));
+    const float* mid = m.ptr<float>(r);
+    const float* dn = m.ptr<float>(std::min(r + 1, N - 1));
+    return hornGradient(up, mid, dn, std::max(c - 1, 0), c, std::min(c + 1, m.cols - 1), inv8, inv8);
+}
+
+} // namespace
+
+cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
+{
+    const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
+    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) { return hornAt(surface, r, c, inv8); });
+}
+
+cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const IncidenceParams& p, const EarthModel& earth)
+{
+    const cv::Mat surface = pv.elevation + pv.height;
+    if (pv.terrainSlope.empty()) return incidenceDot(g, surface, p, earth);
+    const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
+    const cv::Mat& s = pv.terrainSlope;
+    if (!pv.any3d)
+        return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
+            const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
+            return Gradient{v[0], v[1]};
+        });
+    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
+        const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
+        const Gradient f = hornAt(pv.height, r, c, inv8);
+        return Gradient{v[0] + f.dzdx, v[1] + f.dzdy};
+    });
 }
 
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
