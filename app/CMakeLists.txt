@@ -14,6 +14,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
   cli/ValidateCommand.cpp
+  cli/WorkbenchBenchCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
 target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_otw sarsnap_core GDAL::GDAL)
@@ -42,6 +43,7 @@ target_sources(sarsnap_app PRIVATE
   panels/RequestPanel.cpp panels/RequestPanel.h
   panels/SarPanel.cpp panels/SarPanel.h
   panels/PerspectivePanel.cpp panels/PerspectivePanel.h
+  panels/WorkbenchPanel.cpp panels/WorkbenchPanel.h
 )
 target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widgets Qt6::Concurrent)
@@ -51,7 +53,9 @@ qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sars
     main.cpp CoverageController.cpp ExerciseController.cpp FileDialogs.cpp Labels.cpp MainWindow.cpp
     RequestModel.cpp SessionAutosave.cpp SnapshotController.cpp
     panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
-    panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp
+    panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp panels/WorkbenchPanel.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/CurveEditor.cpp ${PROJECT_SOURCE_DIR}/widgets/KernelEditor.cpp
+    ${PROJECT_SOURCE_DIR}/widgets/NoiseHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/PsfPreview.cpp ${PROJECT_SOURCE_DIR}/widgets/SquintDial.cpp
     ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/LinkedViews.cpp
     ${PROJECT_SOURCE_DIR}/widgets/MapPainter.cpp ${PROJECT_SOURCE_DIR}/widgets/MapView.cpp
     ${PROJECT_SOURCE_DIR}/widgets/PerspectiveView.cpp ${PROJECT_SOURCE_DIR}/widgets/SarView.cpp

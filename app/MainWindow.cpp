@@ -14,6 +14,7 @@
 #include "panels/RequestPanel.h"
 #include "panels/PerspectivePanel.h"
 #include "panels/SarPanel.h"
+#include "panels/WorkbenchPanel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
 #include "SarView.h"
@@ -79,6 +80,10 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(correlation, tr("SAR / visual / IR"));
     connect(this, &MainWindow::snapshotShown, correlation, [this, correlation] { correlation->showSnapshot(currentSnapshot()); });
     addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
+    auto* workbench = new WorkbenchPanel(model_, this); // issue 12: every effect tunable live
+    addViewPanel(workbench, tr("Workbench"));
+    connect(workbench, &WorkbenchPanel::edited, this, &MainWindow::requestSnapshot);
+    connect(this, &MainWindow::snapshotShown, workbench, [this, workbench] { workbench->showSnapshot(currentSnapshot()); });
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

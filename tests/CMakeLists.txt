@@ -63,6 +63,7 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 sarsnap_add_test(test_coverage SOURCES test_coverage.cpp LABELS core)
 sarsnap_add_test(test_exercise SOURCES test_exercise.cpp LABELS core)
 sarsnap_add_test(test_exercise_gui SOURCES test_exercise_gui.cpp LIBS sarsnap_app ${GeographicLib_LIBRARIES} LABELS gui)
+sarsnap_add_test(test_workbench_gui SOURCES test_workbench_gui.cpp LIBS sarsnap_app LABELS gui) # issue 12
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)

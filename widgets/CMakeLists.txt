@@ -2,6 +2,8 @@
 add_library(sarsnap_widgets STATIC)
 target_sources(sarsnap_widgets PRIVATE
   CoverageOverlay.cpp CoverageOverlay.h MapLayer.h
+  CurveEditor.cpp CurveEditor.h KernelEditor.cpp KernelEditor.h NoiseHistogram.cpp NoiseHistogram.h
+  PsfPreview.cpp PsfPreview.h SquintDial.cpp SquintDial.h
   GainHistogram.cpp GainHistogram.h
   LinkedViews.cpp LinkedViews.h
   MapPainter.cpp MapPainter.h

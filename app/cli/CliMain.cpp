@@ -29,6 +29,7 @@ const char* kUsage =
     "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
     "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
     "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
+    "  bench-workbench ... re-run time of one edit in each workbench panel\n"
     "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n";
 
 } // namespace
@@ -59,6 +60,7 @@ int main(int argc, char** argv)
         if (cmd == "coverage") return sarsnap::cli::coverageCommand(args);
         if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
         if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
+        if (cmd == "bench-workbench") return sarsnap::cli::workbenchBenchCommand(args);
         if (cmd == "render") return sarsnap::cli::renderCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;

@@ -1,0 +1,712 @@
+#include "WorkbenchPanel.h"
+
+#include "base/Resources.h"
+#include "CurveEditor.h"
+#include "KernelEditor.h"
+#include "LinkedViews.h"
+#include "NoiseHistogram.h"
+#include "PsfPreview.h"
+#include "RequestModel.h"
+#include "sar/RequestValidation.h"
+#include "SquintDial.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStringList>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+namespace sarsnap::app {
+
+namespace {
+
+using core::SnapshotRequest;
+
+QString rangeTip(const char* field)
+{
+    return WorkbenchPanel::tr("%1: %2").arg(QString::fromLatin1(field), QString::fromStdString(core::describeRange(core::fieldRange(field))));
+}
+
+QWidget* scrolled(QWidget* inner)
+{
+    auto* s = new QScrollArea;
+    s->setWidget(inner);
+    s->setWidgetResizable(true);
+    s->setFrameShape(QFrame::NoFrame);
+    return s;
+}
+
+QLabel* note(const QString& text)
+{
+    auto* l = new QLabel(text);
+    l->setWordWrap(true);
+    l->setStyleSheet("color: palette(mid);");
+    return l;
+}
+
+/// Separable Gaussian, rows x cols, sigmas in pixels, sum 1.
+void gaussian(int rows, int cols, double sr, double sc, std::vector<double>& w)
+{
+    w.assign(static_cast<std::size_t>(rows) * cols, 0.0);
+    double sum = 0;
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const double y = r - (rows - 1) / 2.0, x = c - (cols - 1) / 2.0;
+            const double v = std::exp(-0.5 * (y * y / (sr * sr) + x * x / (sc * sc)));
+            w[static_cast<std::size_t>(r) * cols + c] = v;
+            sum += v;
+        }
+    for (double& v : w) v /= sum;
+}
+
+std::vector<ui::KernelEditor::Preset> blurPresets()
+{
+    using P = ui::KernelEditor::Preset;
+    return {
+        P{WorkbenchPanel::tr("report 1 × 4 (squint 15..60°)"), [](int& r, int& c, std::vector<double>& w) { r = 1; c = 4; w.assign(4, 0.25); }},
+        P{WorkbenchPanel::tr("report 4 × 8 (squint below 15°)"), [](int& r, int& c, std::vector<double>& w) { r = 4; c = 8; w.assign(32, 1.0 / 32); }},
+        P{WorkbenchPanel::tr("Gaussian 5 × 9 (σ 1 × 2 px)"), [](int& r, int& c, std::vector<double>& w) { r = 5; c = 9; gaussian(5, 9, 1.0, 2.0, w); }},
+        P{WorkbenchPanel::tr("Gaussian azimuth 1 × 7 (σ 1.5 px)"), [](int& r, int& c, std::vector<double>& w) { r = 1; c = 7; gaussian(1, 7, 1, 1.5, w); }},
+        P{WorkbenchPanel::tr("sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)"),
+          [](int& r, int& c, std::vector<double>& w) {
+              // An azimuth-compressed point target: sinc(x / 2) under a Hann window, side lobes negative.
+              r = 1;
+              c = 9;
+              w.assign(9, 0.0);
+              double sum = 0;
+              for (int i = 0; i < 9; ++i) {
+                  const double x = (i - 4) / 2.0;
+                  const double sinc = x == 0 ? 1.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x);
+                  const double hann = 0.5 + 0.5 * std::cos(std::numbers::pi * (i - 4) / 5.0);
+                  w[static_cast<std::size_t>(i)] = sinc * hann;
+                  sum += w[static_cast<std::size_t>(i)];
+              }
+              for (double& v : w) v /= sum;
+          }},
+        P{WorkbenchPanel::tr("none (1 × 1)"), [](int& r, int& c, std::vector<double>& w) { r = 1; c = 1; w = {1.0}; }},
+    };
+}
+
+std::vector<ui::KernelEditor::Preset> smoothPresets()
+{
+    using P = ui::KernelEditor::Preset;
+    return {
+        P{WorkbenchPanel::tr("report 3 × 3 box"), [](int& r, int& c, std::vector<double>& w) { r = 3; c = 3; w.assign(9, 1.0 / 9); }},
+        P{WorkbenchPanel::tr("Gaussian 5 × 5 (σ 1 px)"), [](int& r, int& c, std::vector<double>& w) { r = 5; c = 5; gaussian(5, 5, 1, 1, w); }},
+        P{WorkbenchPanel::tr("none (1 × 1: hard shadow edges)"), [](int& r, int& c, std::vector<double>& w) { r = 1; c = 1; w = {1.0}; }},
+    };
+}
+
+} // namespace
+
+WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(parent), model_(model)
+{
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(4, 4, 4, 4);
+    outer->addWidget(split);
+
+    auto* left = new QWidget(split);
+    auto* lv = new QVBoxLayout(left);
+    lv->setContentsMargins(0, 0, 0, 0);
+    sections_ = new QTabWidget(left);
+    sections_->setObjectName("workbenchSections");
+    sections_->addTab(scrolled(buildFarShore()), tr("Far shore"));
+    sections_->addTab(scrolled(buildBrightening()), tr("Brightening"));
+    sections_->addTab(scrolled(buildBlur()), tr("Blur"));
+    sections_->addTab(scrolled(buildIncidence()), tr("Incidence"));
+    sections_->addTab(scrolled(buildNoise()), tr("Noise"));
+    sections_->addTab(scrolled(buildShadow()), tr("Shadows, fidelity"));
+    sections_->addTab(scrolled(buildThermal()), tr("IR materials"));
+    lv->addWidget(sections_, 1);
+    message_ = new QLabel(left);
+    message_->setObjectName("workbenchMessage");
+    message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    message_->setStyleSheet("QLabel { color: #f0a090; }");
+    message_->hide();
+    lv->addWidget(message_);
+
+    auto* right = new QWidget(split);
+    auto* rv = new QVBoxLayout(right);
+    rv->setContentsMargins(0, 0, 0, 0);
+    caption_ = new QLabel(tr("No snapshot yet: request one (F5); every edit here re-runs it."), right);
+    caption_->setWordWrap(true);
+    rv->addWidget(caption_);
+    preview_ = new ui::LinkedViews(right);
+    preview_->setMode(ui::LinkedViews::Mode::Single);
+    rv->addWidget(preview_, 1);
+    timings_ = new QLabel(right);
+    timings_->setWordWrap(true);
+    timings_->setObjectName("workbenchTimings");
+    rv->addWidget(timings_);
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 3);
+    split->setChildrenCollapsible(false);
+    split->setSizes({560, 700});
+
+    connect(model_, &RequestModel::changed, this, &WorkbenchPanel::sync);
+    sync();
+}
+
+// ---- editors bound to one field
+
+QDoubleSpinBox* WorkbenchPanel::doubleSpin(const char* field, int decimals, double step, Get get, Set set)
+{
+    const core::FieldRange& r = core::fieldRange(field);
+    auto* s = new QDoubleSpinBox;
+    s->setObjectName(QString::fromLatin1(field));
+    s->setDecimals(decimals);
+    s->setSingleStep(step);
+    s->setRange(r.special ? std::min(r.min, *r.special) : r.min, r.max);
+    s->setKeyboardTracking(false); // one re-run when the value is entered, not per keystroke
+    s->setToolTip(rangeTip(field));
+    if (!r.unit.empty() && r.unit != "grey levels") s->setSuffix(" " + QString::fromStdString(r.unit));
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this, set](double v) {
+        SnapshotRequest c = model_->request();
+        set(c, v);
+        commit(c);
+    });
+    bound_.push_back({s, std::move(get)});
+    return s;
+}
+
+QSpinBox* WorkbenchPanel::intSpin(const char* field, Get get, Set set)
+{
+    const core::FieldRange& r = core::fieldRange(field);
+    auto* s = new QSpinBox;
+    s->setObjectName(QString::fromLatin1(field));
+    s->setRange(static_cast<int>(r.special ? std::min(r.min, *r.special) : r.min), static_cast<int>(r.max));
+    s->setKeyboardTracking(false);
+    s->setToolTip(rangeTip(field));
+    if (r.unit == "px") s->setSuffix(tr(" px"));
+    connect(s, &QSpinBox::valueChanged, this, [this, set](int v) {
+        SnapshotRequest c = model_->request();
+        set(c, v);
+        commit(c);
+    });
+    bound_.push_back({s, std::move(get)});
+    return s;
+}
+
+QCheckBox* WorkbenchPanel::check(const char* field, const QString& text, Get get, Set set)
+{
+    auto* b = new QCheckBox(text);
+    b->setObjectName(QString::fromLatin1(field));
+    connect(b, &QCheckBox::toggled, this, [this, set](bool on) {
+        SnapshotRequest c = model_->request();
+        set(c, on ? 1.0 : 0.0);
+        commit(c);
+    });
+    bound_.push_back({b, std::move(get)});
+    return b;
+}
+
+// ---- sections
+
+QWidget* WorkbenchPanel::buildFarShore()
+{
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->addRow(check("params.farShore.enabled", tr("Enhance land behind water-to-land transitions"),
+                    [](const SnapshotRequest& r) { return r.params.farShore.enabled; },
+                    [](SnapshotRequest& r, double v) { r.params.farShore.enabled = v != 0; }));
+    auto* shift = intSpin("params.farShore.shift", [](const SnapshotRequest& r) { return r.params.farShore.shift; },
+                          [](SnapshotRequest& r, double v) { r.params.farShore.shift = static_cast<int>(v); });
+    shoreFactor_ = new QLabel;
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("2^")));
+    row->addWidget(shift);
+    row->addWidget(shoreFactor_, 1);
+    f->addRow(tr("Factor"), row);
+    f->addRow(tr("Pixels behind the transition"),
+              intSpin("params.farShore.pixels", [](const SnapshotRequest& r) { return r.params.farShore.pixels; },
+                      [](SnapshotRequest& r, double v) { r.params.farShore.pixels = static_cast<int>(v); }));
+    f->addRow(tr("Water threshold (pre-shadow reflectivity)"),
+              intSpin("params.farShore.waterThreshold", [](const SnapshotRequest& r) { return r.params.farShore.waterThreshold; },
+                      [](SnapshotRequest& r, double v) { r.params.farShore.waterThreshold = static_cast<int>(v); }));
+    shoreOverlay_ = new QCheckBox(tr("Mark the pixels it touched (cyan)"));
+    shoreOverlay_->setObjectName("shoreOverlay");
+    shoreOverlay_->setChecked(true);
+    connect(shoreOverlay_, &QCheckBox::toggled, this, &WorkbenchPanel::updatePreview);
+    f->addRow(shoreOverlay_);
+    f->addRow(note(tr("Water is where the plan view's water flag is set or the pre-shadow reflectivity is at most the threshold "
+                      "(the report's 0..3); the land pixels behind a transition, away from the radar, are multiplied by the factor "
+                      "and limited to 255.")));
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildBrightening()
+{
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->addRow(check("params.brightening.enabled", tr("Brighten beyond the leading edges of features"),
+                    [](const SnapshotRequest& r) { return r.params.brightening.enabled; },
+                    [](SnapshotRequest& r, double v) { r.params.brightening.enabled = v != 0; }));
+    f->addRow(tr("Height step"), doubleSpin("params.brightening.stepM", 2, 0.5, [](const SnapshotRequest& r) { return r.params.brightening.stepM; },
+                                            [](SnapshotRequest& r, double v) { r.params.brightening.stepM = v; }));
+    f->addRow(tr("Pixels"), intSpin("params.brightening.pixels", [](const SnapshotRequest& r) { return r.params.brightening.pixels; },
+                                    [](SnapshotRequest& r, double v) { r.params.brightening.pixels = static_cast<int>(v); }));
+    auto* shift = intSpin("params.brightening.shift", [](const SnapshotRequest& r) { return r.params.brightening.shift; },
+                          [](SnapshotRequest& r, double v) { r.params.brightening.shift = static_cast<int>(v); });
+    brightFactor_ = new QLabel;
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("2^")));
+    row->addWidget(shift);
+    row->addWidget(brightFactor_, 1);
+    f->addRow(tr("Factor"), row);
+    brightOverlay_ = new QCheckBox(tr("Mark the pixels it touched (magenta)"));
+    brightOverlay_->setObjectName("brightOverlay");
+    brightOverlay_->setChecked(true);
+    connect(brightOverlay_, &QCheckBox::toggled, this, &WorkbenchPanel::updatePreview);
+    f->addRow(brightOverlay_);
+    f->addRow(note(tr("A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the "
+                      "radar); the pixels beyond it are multiplied by the factor and limited to 255.")));
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildBlur()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    auto* f = new QFormLayout;
+    f->addRow(tr("Large kernel below squint"),
+              doubleSpin("params.blur.narrowBelowDeg", 1, 1, [](const SnapshotRequest& r) { return r.params.blur.narrowBelowDeg; },
+                         [](SnapshotRequest& r, double x) { r.params.blur.narrowBelowDeg = x; }));
+    f->addRow(tr("No blur above squint"),
+              doubleSpin("params.blur.noneAboveDeg", 1, 1, [](const SnapshotRequest& r) { return r.params.blur.noneAboveDeg; },
+                         [](SnapshotRequest& r, double x) { r.params.blur.noneAboveDeg = x; }));
+    v->addLayout(f);
+    auto* dialRow = new QHBoxLayout;
+    dial_ = new ui::SquintDial;
+    psf_ = new ui::PsfPreview;
+    dialRow->addWidget(dial_, 2);
+    dialRow->addWidget(psf_, 3);
+    v->addLayout(dialRow);
+    blurNow_ = new QLabel;
+    v->addWidget(blurNow_);
+    const core::FieldRange& lr = core::fieldRange("params.blur.largeRows");
+    const core::FieldRange& lc = core::fieldRange("params.blur.largeCols");
+    v->addWidget(new QLabel(tr("<b>Large kernel</b> (squint below the first threshold; report 4 × 8)")));
+    large_ = new ui::KernelEditor;
+    large_->setObjectName("params.blur.largeKernel");
+    large_->setSizeLimits(static_cast<int>(lr.max), static_cast<int>(lc.max));
+    large_->setPresets(blurPresets());
+    v->addWidget(large_);
+    v->addWidget(new QLabel(tr("<b>Small kernel</b> (squint between the thresholds; report 1 × 4)")));
+    const core::FieldRange& sr = core::fieldRange("params.blur.smallRows");
+    const core::FieldRange& sc = core::fieldRange("params.blur.smallCols");
+    small_ = new ui::KernelEditor;
+    small_->setObjectName("params.blur.smallKernel");
+    small_->setSizeLimits(static_cast<int>(sr.max), static_cast<int>(sc.max));
+    small_->setPresets(blurPresets());
+    v->addWidget(small_);
+    connect(large_, &ui::KernelEditor::kernelEdited, this, [this](int r, int c, const std::vector<double>& k) {
+        SnapshotRequest q = model_->request();
+        q.params.blur.largeRows = r;
+        q.params.blur.largeCols = c;
+        q.params.blur.largeKernel = k;
+        commit(q);
+    });
+    connect(small_, &ui::KernelEditor::kernelEdited, this, [this](int r, int c, const std::vector<double>& k) {
+        SnapshotRequest q = model_->request();
+        q.params.blur.smallRows = r;
+        q.params.blur.smallCols = c;
+        q.params.blur.smallKernel = k;
+        commit(q);
+    });
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildIncidence()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    auto* f = new QFormLayout;
+    f->addRow(tr("k1 (ambient)"), doubleSpin("params.incidence.k1", 3, 0.05, [](const SnapshotRequest& r) { return r.params.incidence.k1; },
+                                             [](SnapshotRequest& r, double x) { r.params.incidence.k1 = x; }));
+    f->addRow(tr("k2 (multiplicative)"),
+              doubleSpin("params.incidence.k2", 3, 0.05, [](const SnapshotRequest& r) { return r.params.incidence.k2; },
+                         [](SnapshotRequest& r, double x) { r.params.incidence.k2 = x; }));
+    f->addRow(check("params.incidence.collimated", tr("Collimated illumination (one direction for the patch, as gdaldem)"),
+                    [](const SnapshotRequest& r) { return r.params.incidence.collimated; },
+                    [](SnapshotRequest& r, double x) { r.params.incidence.collimated = x != 0; }));
+    v->addLayout(f);
+    v->addWidget(note(tr("Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction "
+                         "to the antenna (on flat ground the sine of the grazing angle).")));
+    tlu_ = new ui::CurveEditor;
+    tlu_->setObjectName("params.incidence.tlu");
+    tlu_->setMinimumHeight(420);
+    v->addWidget(tlu_, 1);
+    connect(tlu_, &ui::CurveEditor::curveEdited, this, [this](const std::vector<double>& t) {
+        SnapshotRequest q = model_->request();
+        q.params.incidence.tlu = t;
+        commit(q);
+    });
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildNoise()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    v->addWidget(note(tr("Rayleigh speckle by radar mode. Pick a mode by its row; the current mode's sigma and threshold can be "
+                         "edited (they become the request's own values: %1 and %2).")
+                          .arg(rangeTip("params.noise.sigma"), rangeTip("params.noise.threshold"))));
+    modes_ = new QTableWidget(0, 4);
+    modes_->setObjectName("modeTable");
+    modes_->setHorizontalHeaderLabels({tr("mode"), tr("sigma"), tr("threshold"), tr("description")});
+    modes_->horizontalHeader()->setStretchLastSection(true);
+    modes_->verticalHeader()->setVisible(false);
+    modes_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    modes_->setSelectionMode(QAbstractItemView::SingleSelection);
+    modes_->setMinimumHeight(150);
+    v->addWidget(modes_);
+    connect(modes_, &QTableWidget::cellClicked, this, [this](int row, int) {
+        const QString name = modes_->item(row, 0)->text();
+        if (name.toStdString() == model_->request().mode) return;
+        SnapshotRequest c = model_->request();
+        c.mode = name.toStdString();
+        commit(c);
+    });
+    connect(modes_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() != 1 && item->column() != 2) return;
+        SnapshotRequest c = model_->request();
+        const double x = ui::KernelEditor::parseWeight(item->text());
+        (item->column() == 1 ? c.params.noise.sigma : c.params.noise.threshold) = x;
+        commit(c);
+    });
+    auto* row = new QHBoxLayout;
+    modeValues_ = new QPushButton(tr("Use the mode's values"));
+    modeValues_->setToolTip(tr("Sigma and threshold back to the radar mode's (-1 in the request)"));
+    connect(modeValues_, &QPushButton::clicked, this, [this] {
+        SnapshotRequest c = model_->request();
+        c.params.noise.sigma = -1;
+        c.params.noise.threshold = -1;
+        commit(c);
+    });
+    row->addWidget(modeValues_);
+    row->addStretch(1);
+    row->addWidget(new QLabel(tr("Seed")));
+    seed_ = new QSpinBox;
+    seed_->setObjectName("seed");
+    seed_->setRange(0, std::numeric_limits<int>::max());
+    seed_->setKeyboardTracking(false);
+    connect(seed_, &QSpinBox::valueChanged, this, [this](int s) {
+        SnapshotRequest c = model_->request();
+        c.seed = static_cast<std::uint64_t>(s);
+        commit(c);
+    });
+    row->addWidget(seed_);
+    v->addLayout(row);
+    v->addWidget(new QLabel(tr("Noise added (last snapshot) against the Rayleigh density")));
+    noiseHist_ = new ui::NoiseHistogram;
+    noiseHist_->setMinimumHeight(150);
+    v->addWidget(noiseHist_, 1);
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildShadow()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    auto* f = new QFormLayout;
+    fidelity_ = new QComboBox;
+    fidelity_->setObjectName("fidelity");
+    for (auto fi : {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference})
+        fidelity_->addItem(QString::fromStdString(core::fidelityName(fi)), static_cast<int>(fi));
+    fidelity_->setToolTip(tr("A preset of the accuracy knobs below, as a starting point"));
+    connect(fidelity_, &QComboBox::activated, this, [this](int i) {
+        SnapshotRequest c = model_->request();
+        c.fidelity = static_cast<core::Fidelity>(fidelity_->itemData(i).toInt());
+        core::applyFidelity(c.fidelity, c.params);
+        commit(c);
+    });
+    f->addRow(tr("Start from preset"), fidelity_);
+    f->addRow(tr("Intervening rays"), intSpin("params.shadow.rays", [](const SnapshotRequest& r) { return r.params.shadow.rays; },
+                                              [](SnapshotRequest& r, double x) { r.params.shadow.rays = static_cast<int>(x); }));
+    f->addRow(tr("Intrapatch grid"),
+              intSpin("params.shadow.intrapatchGrid", [](const SnapshotRequest& r) { return r.params.shadow.intrapatchGrid; },
+                      [](SnapshotRequest& r, double x) { r.params.shadow.intrapatchGrid = static_cast<int>(x); }));
+    sweep_ = new QComboBox;
+    sweep_->setObjectName("params.shadow.sweep");
+    sweep_->addItem(tr("parallel (the report's columns)"), 0);
+    sweep_->addItem(tr("radial (rays from the radar)"), 1);
+    connect(sweep_, &QComboBox::activated, this, [this](int i) {
+        SnapshotRequest c = model_->request();
+        c.params.shadow.sweep = i == 1 ? core::SweepKind::Radial : core::SweepKind::Parallel;
+        commit(c);
+    });
+    f->addRow(tr("Sweep"), sweep_);
+    f->addRow(check("params.shadow.reportDistance", tr("The report's range-only distance in the sweep's tangent"),
+                    [](const SnapshotRequest& r) { return r.params.shadow.reportDistance; },
+                    [](SnapshotRequest& r, double x) { r.params.shadow.reportDistance = x != 0; }));
+    f->addRow(check("params.shadow.curvature", tr("Earth curvature with refraction"),
+                    [](const SnapshotRequest& r) { return r.params.shadow.curvature; },
+                    [](SnapshotRequest& r, double x) { r.params.shadow.curvature = x != 0; }));
+    f->addRow(tr("k-factor"), doubleSpin("params.shadow.kFactor", 3, 0.05, [](const SnapshotRequest& r) { return r.params.shadow.kFactor; },
+                                         [](SnapshotRequest& r, double x) { r.params.shadow.kFactor = x; }));
+    f->addRow(tr("Ray samples per DEM post"),
+              doubleSpin("params.shadow.raySamplesPerPost", 2, 0.25, [](const SnapshotRequest& r) { return r.params.shadow.raySamplesPerPost; },
+                         [](SnapshotRequest& r, double x) { r.params.shadow.raySamplesPerPost = x; }));
+    f->addRow(tr("Plan-view supersampling"),
+              intSpin("params.planView.supersample", [](const SnapshotRequest& r) { return r.params.planView.supersample; },
+                      [](SnapshotRequest& r, double x) { r.params.planView.supersample = static_cast<int>(x); }));
+    f->addRow(check("params.planView.texture", tr("Material texture (SAR only)"),
+                    [](const SnapshotRequest& r) { return r.params.planView.texture; },
+                    [](SnapshotRequest& r, double x) { r.params.planView.texture = x != 0; }));
+    v->addLayout(f);
+    v->addWidget(new QLabel(tr("<b>Shadow smoothing kernel</b> (low-pass on the shadow mask before it is merged)")));
+    smooth_ = new ui::KernelEditor;
+    smooth_->setObjectName("params.shadow.smoothKernel");
+    smooth_->setSizeLimits(static_cast<int>(core::fieldRange("params.shadow.smoothRows").max),
+                           static_cast<int>(core::fieldRange("params.shadow.smoothCols").max));
+    smooth_->setPresets(smoothPresets());
+    v->addWidget(smooth_, 1);
+    connect(smooth_, &ui::KernelEditor::kernelEdited, this, [this](int r, int c, const std::vector<double>& k) {
+        SnapshotRequest q = model_->request();
+        q.params.shadow.smoothRows = r;
+        q.params.shadow.smoothCols = c;
+        q.params.shadow.smoothKernel = k;
+        commit(q);
+    });
+    return w;
+}
+
+QWidget* WorkbenchPanel::buildThermal()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    thermal_ = new QTableWidget(0, 7);
+    thermal_->setObjectName("thermalTable");
+    thermal_->setHorizontalHeaderLabels({tr("material"), tr("albedo"), tr("emissivity"), tr("k W/(m K)"), tr("ρc MJ/(m³ K)"),
+                                         tr("evaporative"), tr("water")});
+    thermal_->verticalHeader()->setVisible(false);
+    thermal_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    thermal_->horizontalHeader()->setStretchLastSection(true);
+    v->addWidget(thermal_, 1);
+    QString where;
+    try {
+        where = QString::fromStdString(core::resourcePath("thermal.json"));
+        std::ifstream in(where.toStdString());
+        const nlohmann::json j = nlohmann::json::parse(in);
+        for (const auto& [name, m] : j.at("materials").items()) {
+            const int r = thermal_->rowCount();
+            thermal_->insertRow(r);
+            auto num = [&](const char* key) { return m.contains(key) ? QString::number(m[key].get<double>(), 'g', 4) : QString("–"); };
+            const QStringList cells{QString::fromStdString(name), num("albedo"), num("emissivity"), num("conductivityWmK"),
+                                    num("heatCapacityMJm3K"), num("evaporativeFraction"),
+                                    m.value("water", false) ? tr("yes (swing %1 K)").arg(num("waterSwingK")) : QString()};
+            for (int c = 0; c < cells.size(); ++c) thermal_->setItem(r, c, new QTableWidgetItem(cells[c]));
+        }
+    } catch (const std::exception& e) {
+        v->addWidget(note(tr("The thermal table could not be read: %1").arg(QString::fromStdString(e.what()))));
+    }
+    thermal_->resizeColumnsToContents();
+    v->addWidget(note(tr("The IR sensor's thermal table per material (%1), shown read-only: it is not a request field yet, so an edit "
+                         "here could not be saved with a session or reproduced by sarsnap-cli. Edit the file and reopen the scene.")
+                          .arg(where)));
+    return w;
+}
+
+// ---- model <-> editors
+
+bool WorkbenchPanel::commit(const core::SnapshotRequest& candidate)
+{
+    // The problems this edit adds, in the validation's own words (the model applies the same
+    // rule: a change may not add a problem).
+    const std::vector<std::string> before = model_->problems(model_->request());
+    QStringList added;
+    for (const std::string& p : model_->problems(candidate))
+        if (std::find(before.begin(), before.end(), p) == before.end()) added << QString::fromStdString(p);
+    if (!added.isEmpty()) {
+        refuse(added.join('\n'));
+        sync(); // the editor goes back to the request's value
+        return false;
+    }
+    if (core::requestToJson(candidate) == core::requestToJson(model_->request())) return true;
+    if (!model_->setRequest(candidate)) return false;
+    lastRefusal_.clear();
+    message_->hide();
+    emit edited();
+    return true;
+}
+
+void WorkbenchPanel::refuse(const QString& message)
+{
+    lastRefusal_ = message;
+    message_->setText(tr("Not applied (the last good image stays): %1").arg(message));
+    message_->show();
+    emit refused(message);
+}
+
+void WorkbenchPanel::sync()
+{
+    const SnapshotRequest& r = model_->request();
+    for (const Bound& b : bound_) {
+        QSignalBlocker block(b.widget);
+        const double v = b.get(r);
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(b.widget)) d->setValue(v);
+        else if (auto* i = qobject_cast<QSpinBox*>(b.widget)) i->setValue(static_cast<int>(v));
+        else if (auto* c = qobject_cast<QCheckBox*>(b.widget)) c->setChecked(v != 0);
+    }
+    const core::BlurParams& bl = r.params.blur;
+    large_->setKernel(bl.largeRows, bl.largeCols, bl.largeKernel);
+    small_->setKernel(bl.smallRows, bl.smallCols, bl.smallKernel);
+    smooth_->setKernel(r.params.shadow.smoothRows, r.params.shadow.smoothCols, r.params.shadow.smoothKernel);
+    tlu_->setCurve(r.params.incidence.tlu);
+    tlu_->setIllumination(r.params.incidence.k1, r.params.incidence.k2);
+    {
+        QSignalBlocker a(fidelity_), b(sweep_), c(seed_);
+        fidelity_->setCurrentIndex(fidelity_->findData(static_cast<int>(r.fidelity)));
+        sweep_->setCurrentIndex(r.params.shadow.sweep == core::SweepKind::Radial ? 1 : 0);
+        seed_->setValue(static_cast<int>(std::min<std::uint64_t>(r.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
+    }
+    {
+        QSignalBlocker b(modes_);
+        modes_->setRowCount(0);
+        std::vector<core::RadarMode> list;
+        if (const core::RadarModeTable* t = model_->modeTable())
+            for (const auto& [name, m] : t->modes()) list.push_back(m);
+        if (std::none_of(list.begin(), list.end(), [&](const core::RadarMode& m) { return m.name == r.mode; }))
+            list.push_back(core::RadarMode{r.mode, model_->sigmaInUse(), -1, tr("(not in the mode table)").toStdString()});
+        for (const core::RadarMode& m : list) {
+            const int row = modes_->rowCount();
+            modes_->insertRow(row);
+            const bool current = m.name == r.mode;
+            const double sigma = current ? model_->sigmaInUse() : m.sigma;
+            const double thr = current ? model_->thresholdInUse() : (m.threshold >= 0 ? m.threshold : 16.0);
+            QString sigmaText = QString::number(sigma, 'g', 6), thrText = QString::number(thr, 'g', 6);
+            auto* name = new QTableWidgetItem(QString::fromStdString(m.name));
+            name->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+            auto* s = new QTableWidgetItem(sigmaText);
+            auto* t = new QTableWidgetItem(thrText);
+            auto* d = new QTableWidgetItem(QString::fromStdString(m.description));
+            d->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+            for (QTableWidgetItem* it : {s, t}) {
+                it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                // Only the current mode's values are the request's to change.
+                it->setFlags(current ? Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable : Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+            }
+            if (current) {
+                QFont bold = name->font();
+                bold.setBold(true);
+                name->setFont(bold);
+                s->setToolTip(model_->sigmaFromMode() ? tr("the mode's value") : tr("the request's own value (the mode's is %1)").arg(m.sigma));
+                t->setToolTip(model_->thresholdFromMode() ? tr("the mode's value") : tr("the request's own value"));
+                if (!model_->sigmaFromMode()) s->setFont(bold);
+                if (!model_->thresholdFromMode()) t->setFont(bold);
+            }
+            modes_->setItem(row, 0, name);
+            modes_->setItem(row, 1, s);
+            modes_->setItem(row, 2, t);
+            modes_->setItem(row, 3, d);
+            if (current) modes_->selectRow(row);
+        }
+        modes_->resizeColumnsToContents();
+        modes_->horizontalHeader()->setStretchLastSection(true);
+        modeValues_->setEnabled(!model_->sigmaFromMode() || !model_->thresholdFromMode());
+    }
+    updateDerived();
+}
+
+void WorkbenchPanel::updateDerived()
+{
+    const SnapshotRequest& r = model_->request();
+    shoreFactor_->setText(tr("= × %1").arg(1 << std::clamp(r.params.farShore.shift, 0, 30)));
+    brightFactor_->setText(tr("= × %1").arg(1 << std::clamp(r.params.brightening.shift, 0, 30)));
+    const core::BlurParams& b = r.params.blur;
+    dial_->setThresholds(b.narrowBelowDeg, b.noneAboveDeg);
+    double squint = std::numeric_limits<double>::quiet_NaN();
+    if (model_->hasScene()) squint = core::foldSquintDeg(model_->bearingDeg(), r.patch.ownship.headingDeg);
+    dial_->setSquint(squint);
+    psf_->setKernel(0, b.largeRows, b.largeCols, b.largeKernel, tr("large"));
+    psf_->setKernel(1, b.smallRows, b.smallCols, b.smallKernel, tr("small"));
+    const int regime = dial_->regime();
+    psf_->setActive(regime == 0 ? 0 : regime == 1 ? 1 : -1);
+    blurNow_->setText(regime == -2 ? QString()
+                      : regime == -1 ? tr("At the current geometry (squint %1°) no blur applies.").arg(dial_->foldedSquintDeg(), 0, 'f', 1)
+                                     : tr("At the current geometry (squint %1°) the %2 kernel applies.")
+                                           .arg(dial_->foldedSquintDeg(), 0, 'f', 1)
+                                           .arg(regime == 0 ? tr("large") : tr("small")));
+}
+
+void WorkbenchPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snapshot)
+{
+    shown_ = std::move(snapshot);
+    if (!shown_) {
+        preview_->setImages({}, {});
+        noiseHist_->setNoise({}, {}, 0, 0);
+        timings_->clear();
+        return;
+    }
+    noiseHist_->setNoise(shown_->prenoise, shown_->noisy, shown_->noiseThreshold, shown_->sigma);
+    QStringList ran, reused;
+    for (const core::StageTiming& t : shown_->timings) {
+        if (t.stage == "brightening" || t.stage == "farShore") continue; // inside incidence
+        if (t.cached) reused << QString::fromStdString(t.stage);
+        else ran << tr("%1 %2 ms").arg(QString::fromStdString(t.stage)).arg(t.ms, 0, 'f', 1);
+    }
+    timings_->setText(tr("Re-ran: %1. Reused: %2. Total %3 ms.")
+                          .arg(ran.isEmpty() ? tr("nothing") : ran.join(", "), reused.isEmpty() ? tr("nothing") : reused.join(", "))
+                          .arg(shown_->totalMs, 0, 'f', 1));
+    const auto& q = shown_->request;
+    caption_->setText(tr("Mode %1, seed %2, %3 px, blur kernel %4, sigma %5")
+                          .arg(QString::fromStdString(q.mode))
+                          .arg(q.seed)
+                          .arg(q.patch.grid)
+                          .arg(QString::fromLatin1(core::blurName(shown_->blur)))
+                          .arg(shown_->sigma));
+    updatePreview();
+}
+
+QImage WorkbenchPanel::previewImage() const
+{
+    if (!shown_ || shown_->image.empty()) return {};
+    const cv::Mat& im = shown_->image;
+    QImage out(im.cols, im.rows, QImage::Format_RGB32);
+    const bool shore = shoreOverlay_->isChecked() && shown_->incidence && !shown_->incidence->shoreMask.empty();
+    const bool bright = brightOverlay_->isChecked() && shown_->incidence && !shown_->incidence->brightMask.empty();
+    for (int r = 0; r < im.rows; ++r) {
+        const std::uint8_t* g = im.ptr<std::uint8_t>(r);
+        const std::uint8_t* sm = shore ? shown_->incidence->shoreMask.ptr<std::uint8_t>(r) : nullptr;
+        const std::uint8_t* bm = bright ? shown_->incidence->brightMask.ptr<std::uint8_t>(r) : nullptr;
+        auto* o = reinterpret_cast<QRgb*>(out.scanLine(r));
+        for (int c = 0; c < im.cols; ++c) {
+            const int v = g[c];
+            // Marked pixels keep their brightness in one channel pair, so the image stays readable.
+            if (sm && sm[c]) o[c] = qRgb(v / 3, std::max(v, 140), std::max(v, 200));
+            else if (bm && bm[c]) o[c] = qRgb(std::max(v, 200), v / 3, std::max(v, 200));
+            else o[c] = qRgb(v, v, v);
+        }
+    }
+    return out;
+}
+
+void WorkbenchPanel::updatePreview()
+{
+    if (!shown_) return;
+    preview_->setImages({previewImage()}, {tr("current")});
+}
+
+} // namespace sarsnap::app

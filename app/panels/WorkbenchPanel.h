@@ -1,0 +1,134 @@
+#pragma once
+// The experimenter's workbench (issue 12): every effect parameter of the request tunable live,
+// one section per stage (far shore, vertical-surface brightening, blur, incidence, noise by
+// radar mode, shadow smoothing and fidelity, IR materials), beside a preview of the last
+// snapshot with the touched pixels marked and the re-run timings.
+//
+// Every edit builds a candidate request and goes through the RequestModel (sim_core's request
+// validation, the one table of ranges): an accepted edit emits edited() and the window re-runs
+// the snapshot, where SnapshotPipeline's stage cache re-runs only the stages after the edited
+// one; a refused edit shows the validation's own message (field, value, allowed range) in the
+// panel, the editor goes back to the request's value and the last good image stays. Spin boxes
+// take their ranges from sar/RequestValidation's fieldRange(), so they offer only values the core
+// accepts; the free-text tables (kernels, TLU) are where a bad entry can be typed, and refused.
+#include "sar/Snapshot.h"
+
+#include <QString>
+#include <QWidget>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QAbstractSpinBox;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTabWidget;
+class QTableWidget;
+
+namespace sarsnap::ui {
+class CurveEditor;
+class KernelEditor;
+class LinkedViews;
+class NoiseHistogram;
+class PsfPreview;
+class SquintDial;
+} // namespace sarsnap::ui
+
+namespace sarsnap::app {
+
+class RequestModel;
+
+class WorkbenchPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit WorkbenchPanel(RequestModel* model, QWidget* parent = nullptr);
+
+    /// The snapshot to preview (the window's current one); nullptr clears.
+    void showSnapshot(std::shared_ptr<const core::Snapshot> snapshot);
+    std::shared_ptr<const core::Snapshot> snapshot() const { return shown_; }
+
+    /// Offers `candidate` (the request with one edit) to the model: applied (edited() follows)
+    /// or refused with the validation's message shown in the panel; returns whether applied.
+    bool commit(const core::SnapshotRequest& candidate);
+
+    /// The last refusal shown (empty after an accepted edit).
+    QString lastRefusal() const { return lastRefusal_; }
+
+    // The editors, for tests and the window. Spin boxes and check boxes are also named after
+    // their request field (objectName "params.farShore.pixels"), so findChild finds them.
+    QTabWidget* sections() const { return sections_; }
+    QLabel* messageLabel() const { return message_; }
+    QLabel* timingsLabel() const { return timings_; }
+    ui::LinkedViews* preview() const { return preview_; }
+    ui::KernelEditor* largeKernel() const { return large_; }
+    ui::KernelEditor* smallKernel() const { return small_; }
+    ui::KernelEditor* smoothKernel() const { return smooth_; }
+    ui::CurveEditor* tluEditor() const { return tlu_; }
+    ui::PsfPreview* psfPreview() const { return psf_; }
+    ui::SquintDial* squintDial() const { return dial_; }
+    ui::NoiseHistogram* noiseHistogram() const { return noiseHist_; }
+    QTableWidget* modeTable() const { return modes_; }
+    QTableWidget* thermalTable() const { return thermal_; }
+    QCheckBox* shoreOverlay() const { return shoreOverlay_; }
+    QCheckBox* brightOverlay() const { return brightOverlay_; }
+    QComboBox* fidelityCombo() const { return fidelity_; }
+    QComboBox* sweepCombo() const { return sweep_; }
+    QSpinBox* seedSpin() const { return seed_; }
+    QPushButton* modeValuesButton() const { return modeValues_; }
+    /// The image the preview shows (the snapshot, touched pixels marked when asked).
+    QImage previewImage() const;
+
+signals:
+    /// An edit was applied to the request: re-run (only the later stages run).
+    void edited();
+    void refused(const QString& message);
+
+private:
+    QWidget* buildFarShore();
+    QWidget* buildBrightening();
+    QWidget* buildBlur();
+    QWidget* buildIncidence();
+    QWidget* buildNoise();
+    QWidget* buildShadow();
+    QWidget* buildThermal();
+    using Get = std::function<double(const core::SnapshotRequest&)>;
+    using Set = std::function<void(core::SnapshotRequest&, double)>;
+    /// A spin box for one request field: range and tooltip from the validation's table.
+    QDoubleSpinBox* doubleSpin(const char* field, int decimals, double step, Get get, Set set);
+    QSpinBox* intSpin(const char* field, Get get, Set set);
+    QCheckBox* check(const char* field, const QString& text, Get get, Set set);
+    void sync();           ///< the request -> every editor
+    void updatePreview();
+    void updateDerived();  ///< dial, PSF, factor labels from the request
+    void refuse(const QString& message);
+
+    RequestModel* model_;
+    std::shared_ptr<const core::Snapshot> shown_;
+    QString lastRefusal_;
+    QTabWidget* sections_ = nullptr;
+    QLabel *message_ = nullptr, *timings_ = nullptr, *caption_ = nullptr;
+    ui::LinkedViews* preview_ = nullptr;
+    ui::KernelEditor *large_ = nullptr, *small_ = nullptr, *smooth_ = nullptr;
+    ui::CurveEditor* tlu_ = nullptr;
+    ui::PsfPreview* psf_ = nullptr;
+    ui::SquintDial* dial_ = nullptr;
+    ui::NoiseHistogram* noiseHist_ = nullptr;
+    QTableWidget *modes_ = nullptr, *thermal_ = nullptr;
+    QCheckBox *shoreOverlay_ = nullptr, *brightOverlay_ = nullptr;
+    QComboBox *fidelity_ = nullptr, *sweep_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QPushButton* modeValues_ = nullptr;
+    struct Bound {
+        QWidget* widget;
+        Get get;
+    };
+    std::vector<Bound> bound_; ///< every spin and check box with its field's getter
+    QLabel *shoreFactor_ = nullptr, *brightFactor_ = nullptr, *blurNow_ = nullptr;
+};
+
+} // namespace sarsnap::app

@@ -1,0 +1,357 @@
+// Issue 12's tuning panels in the real window under Xvfb: each editor of the experimenter's
+// workbench changes exactly its request field (the request JSON before and after differs in that
+// field only); an accepted edit re-runs only the stages after it; invalid entries (a kernel of
+// zeros, text that is not a number, a TLU entry out of range, crossed blur thresholds) are
+// refused with sim_core's own validation message and the image stays; the far-shore edit
+// changes the incidence image only where far shore acts, the TLU edit only lit pixels; and after
+// edits in every panel the session saved from the GUI gives the same image bytes from
+// `sarsnap-cli snapshot --params`. Screenshot for the README: workbench.png.
+#include "CurveEditor.h"
+#include "KernelEditor.h"
+#include "MainWindow.h"
+#include "NoiseHistogram.h"
+#include "RequestModel.h"
+#include "SnapshotController.h"
+#include "SquintDial.h"
+#include "TestSupport.h"
+#include "WindowFixture.h"
+#include "panels/WorkbenchPanel.h"
+#include "sar/RequestValidation.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <map>
+#include <set>
+
+using namespace sarsnap;
+using test::windowWithDefaultScene;
+
+namespace {
+
+/// Every leaf of a JSON value by its path ("params.blur.smallKernel[2]").
+void flatten(const nlohmann::json& j, const std::string& path, std::map<std::string, std::string>& out)
+{
+    if (j.is_object()) {
+        for (auto it = j.begin(); it != j.end(); ++it) flatten(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) flatten(j[i], path + "[" + std::to_string(i) + "]", out);
+        if (j.empty()) out[path] = "[]";
+    } else {
+        out[path] = j.dump();
+    }
+}
+
+/// The leaf paths that differ between two requests, with array indices dropped
+/// ("params.blur.smallKernel") so that a resized kernel names its field once.
+std::set<std::string> changedFields(const core::SnapshotRequest& a, const core::SnapshotRequest& b)
+{
+    std::map<std::string, std::string> fa, fb;
+    flatten(core::requestToJson(a), "", fa);
+    flatten(core::requestToJson(b), "", fb);
+    std::set<std::string> keys;
+    for (const auto& [k, v] : fa) keys.insert(k);
+    for (const auto& [k, v] : fb) keys.insert(k);
+    std::set<std::string> changed;
+    for (const std::string& k : keys) {
+        const auto ia = fa.find(k), ib = fb.find(k);
+        if (ia == fa.end() || ib == fb.end() || ia->second != ib->second) changed.insert(k.substr(0, k.find('[')));
+    }
+    return changed;
+}
+
+QString show(const std::set<std::string>& s)
+{
+    QStringList l;
+    for (const auto& x : s) l << QString::fromStdString(x);
+    return l.join(", ");
+}
+
+QString screenshotDir()
+{
+    static const QString dir = QString::fromStdString(test::tempDir("screenshots_workbench"));
+    return dir;
+}
+
+} // namespace
+
+class TestWorkbenchGui : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void eachEditorChangesOnlyItsField();
+    void invalidEntriesAreRefused();
+    void editsReRunOnlyLaterStages();
+    void effectsActOnlyWhereTheyShould();
+    void guiSessionMatchesCliBytes();
+    void cleanupTestCase() { w_.reset(); }
+
+private:
+    /// Requests a snapshot of the current request and waits until it is shown.
+    bool snapshotNow();
+    /// Waits until the shown snapshot is of the model's current request and nothing runs.
+    bool settle();
+    std::unique_ptr<app::MainWindow> w_;
+    app::WorkbenchPanel* bench_ = nullptr;
+};
+
+bool TestWorkbenchGui::snapshotNow()
+{
+    QSignalSpy shown(w_.get(), &app::MainWindow::snapshotShown);
+    w_->requestSnapshot();
+    return shown.wait(test::kLoadMs) && settle();
+}
+
+bool TestWorkbenchGui::settle()
+{
+    for (int i = 0; i < 1200; ++i) {
+        const auto s = w_->currentSnapshot();
+        if (s && !w_->controller()->busy() && app::requestKey(s->request) == app::requestKey(w_->model()->request())) return true;
+        QTest::qWait(50);
+    }
+    return false;
+}
+
+void TestWorkbenchGui::initTestCase()
+{
+    w_ = windowWithDefaultScene();
+    QVERIFY(w_);
+    bench_ = w_->findChild<app::WorkbenchPanel*>();
+    QVERIFY(bench_);
+    w_->views()->setCurrentWidget(bench_);
+    QVERIFY(snapshotNow());
+    QVERIFY(bench_->snapshot());
+}
+
+void TestWorkbenchGui::eachEditorChangesOnlyItsField()
+{
+    struct Edit {
+        std::string field; ///< the only field allowed to change
+        std::function<void()> act;
+    };
+    auto spin = [this](const char* name, double v) {
+        return [this, name, v] {
+            if (auto* d = bench_->findChild<QDoubleSpinBox*>(name)) d->setValue(v);
+            else if (auto* i = bench_->findChild<QSpinBox*>(name)) i->setValue(static_cast<int>(v));
+            else QFAIL(qPrintable(QString("no editor for %1").arg(name)));
+        };
+    };
+    auto toggle = [this](const char* name) {
+        return [this, name] {
+            auto* c = bench_->findChild<QCheckBox*>(name);
+            QVERIFY2(c, name);
+            c->toggle();
+        };
+    };
+    const std::vector<Edit> edits = {
+        {"params.farShore.pixels", spin("params.farShore.pixels", 5)},
+        {"params.farShore.shift", spin("params.farShore.shift", 2)},
+        {"params.farShore.waterThreshold", spin("params.farShore.waterThreshold", 4)},
+        {"params.farShore.enabled", toggle("params.farShore.enabled")},
+        {"params.farShore.enabled", toggle("params.farShore.enabled")},
+        {"params.brightening.stepM", spin("params.brightening.stepM", 3.5)},
+        {"params.brightening.pixels", spin("params.brightening.pixels", 3)},
+        {"params.brightening.shift", spin("params.brightening.shift", 2)},
+        {"params.brightening.enabled", toggle("params.brightening.enabled")},
+        {"params.brightening.enabled", toggle("params.brightening.enabled")},
+        {"params.blur.narrowBelowDeg", spin("params.blur.narrowBelowDeg", 20)},
+        {"params.blur.noneAboveDeg", spin("params.blur.noneAboveDeg", 65)},
+        {"params.blur.smallKernel", [this] { bench_->smallKernel()->editWeight(0, 1, 0.5); }},
+        {"params.blur.largeKernel", [this] { bench_->largeKernel()->editWeight(2, 3, 0.1); }},
+        {"params.incidence.k1", spin("params.incidence.k1", 0.25)},
+        {"params.incidence.k2", spin("params.incidence.k2", 1.25)},
+        {"params.incidence.collimated", toggle("params.incidence.collimated")},
+        {"params.incidence.collimated", toggle("params.incidence.collimated")},
+        {"params.incidence.tlu", [this] { bench_->tluEditor()->editValue(7, 0.3); }},
+        {"params.noise.sigma", [this] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("7.5"); }},
+        {"params.noise.threshold", [this] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 2)->setText("20"); }},
+        {"seed", [this] { bench_->seedSpin()->setValue(42); }},
+        {"params.shadow.rays", spin("params.shadow.rays", 12)},
+        {"params.shadow.intrapatchGrid", spin("params.shadow.intrapatchGrid", 64)},
+        {"params.shadow.kFactor", spin("params.shadow.kFactor", 1.2)},
+        {"params.shadow.raySamplesPerPost", spin("params.shadow.raySamplesPerPost", 1.5)},
+        {"params.shadow.curvature", toggle("params.shadow.curvature")},
+        {"params.shadow.curvature", toggle("params.shadow.curvature")},
+        {"params.shadow.reportDistance", toggle("params.shadow.reportDistance")},
+        {"params.shadow.smoothKernel", [this] { bench_->smoothKernel()->editWeight(1, 1, 0.3); }},
+        {"params.planView.supersample", spin("params.planView.supersample", 2)},
+        {"params.planView.supersample", spin("params.planView.supersample", 1)},
+    };
+    for (const Edit& e : edits) {
+        const core::SnapshotRequest before = w_->model()->request();
+        e.act();
+        const std::set<std::string> changed = changedFields(before, w_->model()->request());
+        QVERIFY2(changed == std::set<std::string>{e.field},
+                 qPrintable(QString("editing %1 changed: %2 (refusal: %3)").arg(QString::fromStdString(e.field), show(changed), bench_->lastRefusal())));
+    }
+    // A resized kernel changes its size and weights only.
+    const core::SnapshotRequest before = w_->model()->request();
+    bench_->smallKernel()->resize(1, 6);
+    QCOMPARE(changedFields(before, w_->model()->request()), (std::set<std::string>{"params.blur.smallCols", "params.blur.smallKernel"}));
+    QCOMPARE(w_->model()->request().params.blur.smallKernel.size(), std::size_t(6));
+    QVERIFY(settle());
+}
+
+void TestWorkbenchGui::invalidEntriesAreRefused()
+{
+    // A 1 x 1 small kernel first (a valid edit), so that one entry makes a kernel of zeros.
+    bench_->smallKernel()->resize(1, 1);
+    QVERIFY(settle());
+    const auto shownBefore = w_->currentSnapshot();
+    const int runsBefore = w_->controller()->runsCompleted();
+    const core::SnapshotRequest good = w_->model()->request();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Each bad entry: the refusal carries the validation's own words for that candidate, the
+    // request stays, the editor shows the good value again.
+    auto expectRefused = [&](const char* what, const std::function<void()>& act, const std::function<void(core::SnapshotRequest&)>& same) {
+        core::SnapshotRequest candidate = good;
+        same(candidate);
+        const std::vector<std::string> problems = core::requestProblems(candidate, w_->model()->modeTable());
+        QVERIFY2(!problems.empty(), what);
+        act();
+        QVERIFY2(bench_->lastRefusal().contains(QString::fromStdString(problems.front())),
+                 qPrintable(QString("%1: refusal '%2' lacks '%3'").arg(what, bench_->lastRefusal(), QString::fromStdString(problems.front()))));
+        QVERIFY(bench_->messageLabel()->isVisible());
+        QCOMPARE(core::requestToJson(w_->model()->request()).dump(), core::requestToJson(good).dump());
+    };
+    expectRefused("a kernel of zeros", [&] { bench_->smallKernel()->editWeight(0, 0, 0.0); },
+                  [](core::SnapshotRequest& c) { c.params.blur.smallKernel = {0.0}; });
+    QCOMPARE(bench_->smallKernel()->weights(), good.params.blur.smallKernel);
+    QCOMPARE(bench_->smallKernel()->table()->item(0, 0)->text(), QString::number(good.params.blur.smallKernel[0], 'g', 6));
+    expectRefused("text in a kernel cell", [&] { bench_->largeKernel()->table()->item(0, 0)->setText("abc"); },
+                  [&](core::SnapshotRequest& c) { c.params.blur.largeKernel[0] = nan; });
+    QCOMPARE(bench_->largeKernel()->weights(), good.params.blur.largeKernel);
+    expectRefused("a TLU entry out of range", [&] { bench_->tluEditor()->editValue(3, 5.0); },
+                  [](core::SnapshotRequest& c) { c.params.incidence.tlu[3] = 5.0; });
+    QCOMPARE(bench_->tluEditor()->curve(), good.params.incidence.tlu);
+    expectRefused("NaN in the TLU table", [&] { bench_->tluEditor()->table()->item(4, 1)->setText("nan"); },
+                  [&](core::SnapshotRequest& c) { c.params.incidence.tlu[4] = nan; });
+    expectRefused("crossed blur thresholds",
+                  [&] { bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->setValue(good.params.blur.noneAboveDeg + 5); },
+                  [&](core::SnapshotRequest& c) { c.params.blur.narrowBelowDeg = good.params.blur.noneAboveDeg + 5; });
+    QCOMPARE(bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->value(), good.params.blur.narrowBelowDeg);
+    expectRefused("a negative sigma in the mode table",
+                  [&] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("-5"); },
+                  [](core::SnapshotRequest& c) { c.params.noise.sigma = -5; });
+    // The spin boxes offer only the validation's range.
+    const core::FieldRange& r = core::fieldRange("params.farShore.pixels");
+    auto* pixels = bench_->findChild<QSpinBox*>("params.farShore.pixels");
+    QCOMPARE(pixels->maximum(), static_cast<int>(r.max));
+    QCOMPARE(pixels->minimum(), static_cast<int>(r.min));
+    QVERIFY(pixels->toolTip().contains(QString::fromStdString(core::describeRange(r))));
+    // Nothing re-ran: the last good image stays.
+    QTest::qWait(300);
+    QCOMPARE(w_->controller()->runsCompleted(), runsBefore);
+    QCOMPARE(w_->currentSnapshot(), shownBefore);
+    QCOMPARE(bench_->snapshot(), shownBefore);
+    // A good edit clears the message.
+    bench_->smallKernel()->resize(1, 4);
+    QVERIFY(bench_->lastRefusal().isEmpty());
+    QVERIFY(!bench_->messageLabel()->isVisible());
+    QVERIFY(settle());
+}
+
+void TestWorkbenchGui::editsReRunOnlyLaterStages()
+{
+    QVERIFY(settle());
+    auto rerun = [this](const std::function<void()>& edit) -> std::set<std::string> {
+        QSignalSpy shown(w_.get(), &app::MainWindow::snapshotShown);
+        edit();
+        if (!shown.wait(test::kLoadMs) || !settle()) return {"timeout"};
+        std::set<std::string> ran;
+        for (const auto& t : w_->currentSnapshot()->timings)
+            if (!t.cached && t.stage != "brightening" && t.stage != "farShore") ran.insert(t.stage);
+        return ran;
+    };
+    auto* sigmaItem = [this] { return bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1); }();
+    QCOMPARE(rerun([&] { sigmaItem->setText("9"); }), (std::set<std::string>{"noise"}));
+    QCOMPARE(rerun([this] { bench_->smallKernel()->editWeight(0, 0, 0.2); bench_->largeKernel()->editWeight(0, 0, 0.02); }),
+             (std::set<std::string>{"blur", "noise"}));
+    QCOMPARE(rerun([this] { bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(2); }),
+             (std::set<std::string>{"incidence", "blur", "noise"}));
+    QCOMPARE(rerun([this] { bench_->tluEditor()->applyPreset("lambert"); }), (std::set<std::string>{"incidence", "blur", "noise"}));
+    QCOMPARE(rerun([this] { bench_->smoothKernel()->applyPreset(1); }), (std::set<std::string>{"shadows", "incidence", "blur", "noise"}));
+}
+
+void TestWorkbenchGui::effectsActOnlyWhereTheyShould()
+{
+    QVERIFY(settle());
+    // Far shore: the incidence image changes only where either run's far-shore mask is set.
+    auto* pixels = bench_->findChild<QSpinBox*>("params.farShore.pixels");
+    pixels->setValue(1);
+    QVERIFY(settle());
+    const auto a = w_->currentSnapshot();
+    pixels->setValue(6);
+    QVERIFY(settle());
+    const auto b = w_->currentSnapshot();
+    QVERIFY(a != b);
+    cv::Mat diff = a->incidence->image != b->incidence->image;
+    const int changed = cv::countNonZero(diff);
+    QVERIFY2(changed > 0, "the default scene has water: far shore must change something");
+    cv::Mat outside = diff & ~(a->incidence->shoreMask | b->incidence->shoreMask);
+    QCOMPARE(cv::countNonZero(outside), 0);
+    // Far shore reaches at most its pixel count behind a transition: 6 px now, 1 before, so the
+    // second mask holds the first.
+    QCOMPARE(cv::countNonZero(a->incidence->shoreMask & ~b->incidence->shoreMask), 0);
+
+    // The TLU: only lit pixels change (the shadowed ones are the shadow merge's, not the TLU's).
+    bench_->tluEditor()->applyPreset("sqrt");
+    QVERIFY(settle());
+    const auto c = w_->currentSnapshot();
+    bench_->tluEditor()->applyPreset("cos-law");
+    QVERIFY(settle());
+    const auto d = w_->currentSnapshot();
+    const cv::Mat tluDiff = c->incidence->incidence != d->incidence->incidence;
+    QVERIFY(cv::countNonZero(tluDiff) > 0);
+    // Incidence before shadow: a pixel facing away (I.N <= 0) looks the TLU up at 0 either way.
+    cv::Mat facingAway = c->incidence->iDotN <= 0;
+    QCOMPARE(cv::countNonZero(tluDiff & facingAway), 0);
+}
+
+void TestWorkbenchGui::guiSessionMatchesCliBytes()
+{
+    QVERIFY(settle());
+    // An edit in every panel.
+    bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(4);
+    bench_->findChild<QDoubleSpinBox*>("params.brightening.stepM")->setValue(1.5);
+    bench_->smallKernel()->applyPreset(4);  // sinc-like azimuth
+    bench_->largeKernel()->applyPreset(2);  // Gaussian 5 x 9
+    bench_->findChild<QDoubleSpinBox*>("params.blur.noneAboveDeg")->setValue(70);
+    bench_->findChild<QDoubleSpinBox*>("params.incidence.k1")->setValue(0.2);
+    bench_->tluEditor()->applyPreset("report");
+    bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("12.5");
+    bench_->seedSpin()->setValue(77);
+    bench_->smoothKernel()->applyPreset(1); // Gaussian 5 x 5
+    bench_->findChild<QSpinBox*>("params.shadow.rays")->setValue(15);
+    QVERIFY(settle());
+    QVERIFY(bench_->lastRefusal().isEmpty());
+    // The screenshot for the README: the blur section with its dial and PSF.
+    bench_->sections()->setCurrentIndex(2);
+    QTest::qWait(200);
+    QVERIFY(w_->grab().save(screenshotDir() + "/workbench.png"));
+
+    const QString dir = QString::fromStdString(test::tempDir("workbench_cli"));
+    QVERIFY(w_->saveSession(dir + "/session.json"));
+    QString log;
+    const int rc = test::runProcess(qEnvironmentVariable("SARSNAP_CLI"),
+                                    {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
+    QVERIFY2(rc == 0, qPrintable(log));
+    const cv::Mat cli = cv::imread((dir + "/cli.png").toStdString(), cv::IMREAD_UNCHANGED);
+    const cv::Mat gui = w_->currentSnapshot()->displayed();
+    QVERIFY(!cli.empty());
+    QCOMPARE(cli.type(), gui.type());
+    QCOMPARE(cli.size(), gui.size());
+    QCOMPARE(cv::countNonZero(cli != gui), 0);
+}
+
+QTEST_MAIN(TestWorkbenchGui)
+#include "test_workbench_gui.moc"
