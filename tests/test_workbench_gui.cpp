@@ -24,6 +24,8 @@
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QSplitter>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
@@ -226,7 +228,7 @@ void TestWorkbenchGui::invalidEntriesAreRefused()
     expectRefused("a kernel of zeros", [&] { bench_->smallKernel()->editWeight(0, 0, 0.0); },
                   [](core::SnapshotRequest& c) { c.params.blur.smallKernel = {0.0}; });
     QCOMPARE(bench_->smallKernel()->weights(), good.params.blur.smallKernel);
-    QCOMPARE(bench_->smallKernel()->table()->item(0, 0)->text(), QString::number(good.params.blur.smallKernel[0], 'g', 6));
+    QCOMPARE(bench_->smallKernel()->table()->item(0, 0)->text(), QString::number(good.params.blur.smallKernel[0], 'g', 4));
     expectRefused("text in a kernel cell", [&] { bench_->largeKernel()->table()->item(0, 0)->setText("abc"); },
                   [&](core::SnapshotRequest& c) { c.params.blur.largeKernel[0] = nan; });
     QCOMPARE(bench_->largeKernel()->weights(), good.params.blur.largeKernel);
@@ -297,11 +299,15 @@ void TestWorkbenchGui::effectsActOnlyWhereTheyShould()
     cv::Mat diff = a->incidence->image != b->incidence->image;
     const int changed = cv::countNonZero(diff);
     QVERIFY2(changed > 0, "the default scene has water: far shore must change something");
-    cv::Mat outside = diff & ~(a->incidence->shoreMask | b->incidence->shoreMask);
+    QCOMPARE(changedFields(a->request, b->request), (std::set<std::string>{"params.farShore.pixels"}));
+    // (The masks hold 0/1: compared to 0/255 before the bitwise logic.)
+    const cv::Mat maskA = a->incidence->shoreMask != 0, maskB = b->incidence->shoreMask != 0;
+    cv::Mat outside = diff & ~(maskA | maskB);
     QCOMPARE(cv::countNonZero(outside), 0);
     // Far shore reaches at most its pixel count behind a transition: 6 px now, 1 before, so the
     // second mask holds the first.
-    QCOMPARE(cv::countNonZero(a->incidence->shoreMask & ~b->incidence->shoreMask), 0);
+    QCOMPARE(cv::countNonZero(maskA & ~maskB), 0);
+    QVERIFY(cv::countNonZero(maskB) > cv::countNonZero(maskA));
 
     // The TLU: only lit pixels change (the shadowed ones are the shadow merge's, not the TLU's).
     bench_->tluEditor()->applyPreset("sqrt");
@@ -336,7 +342,8 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     QVERIFY(bench_->lastRefusal().isEmpty());
     // The screenshot for the README: the blur section with its dial and PSF.
     bench_->sections()->setCurrentIndex(2);
-    QTest::qWait(200);
+    w_->splitter()->setSizes({360, 1240});
+    QTest::qWait(300);
     QVERIFY(w_->grab().save(screenshotDir() + "/workbench.png"));
 
     const QString dir = QString::fromStdString(test::tempDir("workbench_cli"));

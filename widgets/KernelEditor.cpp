@@ -40,7 +40,7 @@ KernelEditor::KernelEditor(QWidget* parent) : QWidget(parent)
     top->addWidget(normalise_);
     v->addLayout(top);
     table_ = new QTableWidget(this);
-    table_->horizontalHeader()->setDefaultSectionSize(46);
+    table_->horizontalHeader()->setDefaultSectionSize(54);
     table_->verticalHeader()->setDefaultSectionSize(22);
     table_->horizontalHeader()->setMinimumSectionSize(30);
     table_->setMinimumHeight(80);
@@ -155,10 +155,16 @@ void KernelEditor::fillTable()
             const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
             const double x = i < weights_.size() ? weights_[i] : 0.0;
             sum += x;
-            auto* item = new QTableWidgetItem(QString::number(x, 'g', 6));
+            // Four digits fit the cell; the tooltip has the full value (an untouched cell keeps it).
+            auto* item = new QTableWidgetItem(QString::number(x, 'g', 4));
+            item->setToolTip(QString::number(x, 'g', 17));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(r, c, item);
         }
+    // Columns as wide as their numbers, the table as tall as its rows (no empty area under it).
+    table_->resizeColumnsToContents();
+    table_->setFixedHeight(table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() +
+                           2 * table_->frameWidth() + (cols_ > 8 ? 16 : 4));
     sum_->setText(tr("%1 × %2 weights, sum %3").arg(rows_).arg(cols_).arg(QString::number(sum, 'g', 6)));
 }
 

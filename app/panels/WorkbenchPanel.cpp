@@ -22,6 +22,8 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStackedWidget>
+#include <QListWidget>
 #include <QStringList>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -127,16 +129,30 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
     auto* left = new QWidget(split);
     auto* lv = new QVBoxLayout(left);
     lv->setContentsMargins(0, 0, 0, 0);
-    sections_ = new QTabWidget(left);
+    // A list of sections beside one page (a tab bar would not hold them all in the width).
+    auto* pick = new QHBoxLayout;
+    sectionList_ = new QListWidget(left);
+    sectionList_->setObjectName("workbenchSectionList");
+    sectionList_->setFixedWidth(112);
+    sections_ = new QStackedWidget(left);
     sections_->setObjectName("workbenchSections");
-    sections_->addTab(scrolled(buildFarShore()), tr("Far shore"));
-    sections_->addTab(scrolled(buildBrightening()), tr("Brightening"));
-    sections_->addTab(scrolled(buildBlur()), tr("Blur"));
-    sections_->addTab(scrolled(buildIncidence()), tr("Incidence"));
-    sections_->addTab(scrolled(buildNoise()), tr("Noise"));
-    sections_->addTab(scrolled(buildShadow()), tr("Shadows, fidelity"));
-    sections_->addTab(scrolled(buildThermal()), tr("IR materials"));
-    lv->addWidget(sections_, 1);
+    auto add = [this](QWidget* page, const QString& title) {
+        sections_->addWidget(scrolled(page));
+        sectionList_->addItem(title);
+    };
+    add(buildFarShore(), tr("Far shore"));
+    add(buildBrightening(), tr("Brightening"));
+    add(buildBlur(), tr("Blur"));
+    add(buildIncidence(), tr("Incidence"));
+    add(buildNoise(), tr("Noise"));
+    add(buildShadow(), tr("Shadows, fidelity"));
+    add(buildThermal(), tr("IR materials"));
+    connect(sectionList_, &QListWidget::currentRowChanged, sections_, &QStackedWidget::setCurrentIndex);
+    connect(sections_, &QStackedWidget::currentChanged, sectionList_, [this](int i) { sectionList_->setCurrentRow(i); });
+    sectionList_->setCurrentRow(0);
+    pick->addWidget(sectionList_);
+    pick->addWidget(sections_, 1);
+    lv->addLayout(pick, 1);
     message_ = new QLabel(left);
     message_->setObjectName("workbenchMessage");
     message_->setWordWrap(true);
@@ -160,10 +176,10 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
     rv->addWidget(timings_);
     split->addWidget(left);
     split->addWidget(right);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
     split->setChildrenCollapsible(false);
-    split->setSizes({560, 700});
+    split->setSizes({620, 420});
 
     connect(model_, &RequestModel::changed, this, &WorkbenchPanel::sync);
     sync();
@@ -304,16 +320,18 @@ QWidget* WorkbenchPanel::buildBlur()
     dialRow->addWidget(psf_, 3);
     v->addLayout(dialRow);
     blurNow_ = new QLabel;
+    blurNow_->setWordWrap(true);
     v->addWidget(blurNow_);
     const core::FieldRange& lr = core::fieldRange("params.blur.largeRows");
     const core::FieldRange& lc = core::fieldRange("params.blur.largeCols");
-    v->addWidget(new QLabel(tr("<b>Large kernel</b> (squint below the first threshold; report 4 × 8)")));
+    v->addWidget(note(tr("<b>Large kernel</b> (squint below the first threshold; report 4 × 8)")));
     large_ = new ui::KernelEditor;
     large_->setObjectName("params.blur.largeKernel");
     large_->setSizeLimits(static_cast<int>(lr.max), static_cast<int>(lc.max));
     large_->setPresets(blurPresets());
     v->addWidget(large_);
-    v->addWidget(new QLabel(tr("<b>Small kernel</b> (squint between the thresholds; report 1 × 4)")));
+    v->addSpacing(6);
+    v->addWidget(note(tr("<b>Small kernel</b> (squint between the thresholds; report 1 × 4)")));
     const core::FieldRange& sr = core::fieldRange("params.blur.smallRows");
     const core::FieldRange& sc = core::fieldRange("params.blur.smallCols");
     small_ = new ui::KernelEditor;
@@ -321,6 +339,7 @@ QWidget* WorkbenchPanel::buildBlur()
     small_->setSizeLimits(static_cast<int>(sr.max), static_cast<int>(sc.max));
     small_->setPresets(blurPresets());
     v->addWidget(small_);
+    v->addStretch(1);
     connect(large_, &ui::KernelEditor::kernelEdited, this, [this](int r, int c, const std::vector<double>& k) {
         SnapshotRequest q = model_->request();
         q.params.blur.largeRows = r;
@@ -476,13 +495,14 @@ QWidget* WorkbenchPanel::buildShadow()
                     [](const SnapshotRequest& r) { return r.params.planView.texture; },
                     [](SnapshotRequest& r, double x) { r.params.planView.texture = x != 0; }));
     v->addLayout(f);
-    v->addWidget(new QLabel(tr("<b>Shadow smoothing kernel</b> (low-pass on the shadow mask before it is merged)")));
+    v->addWidget(note(tr("<b>Shadow smoothing kernel</b> (low-pass on the shadow mask before it is merged)")));
     smooth_ = new ui::KernelEditor;
     smooth_->setObjectName("params.shadow.smoothKernel");
     smooth_->setSizeLimits(static_cast<int>(core::fieldRange("params.shadow.smoothRows").max),
                            static_cast<int>(core::fieldRange("params.shadow.smoothCols").max));
     smooth_->setPresets(smoothPresets());
-    v->addWidget(smooth_, 1);
+    v->addWidget(smooth_);
+    v->addStretch(1);
     connect(smooth_, &ui::KernelEditor::kernelEdited, this, [this](int r, int c, const std::vector<double>& k) {
         SnapshotRequest q = model_->request();
         q.params.shadow.smoothRows = r;

@@ -27,7 +27,8 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSpinBox;
-class QTabWidget;
+class QListWidget;
+class QStackedWidget;
 class QTableWidget;
 
 namespace sarsnap::ui {
@@ -61,7 +62,8 @@ public:
 
     // The editors, for tests and the window. Spin boxes and check boxes are also named after
     // their request field (objectName "params.farShore.pixels"), so findChild finds them.
-    QTabWidget* sections() const { return sections_; }
+    QStackedWidget* sections() const { return sections_; }
+    QListWidget* sectionList() const { return sectionList_; }
     QLabel* messageLabel() const { return message_; }
     QLabel* timingsLabel() const { return timings_; }
     ui::LinkedViews* preview() const { return preview_; }
@@ -110,7 +112,8 @@ private:
     RequestModel* model_;
     std::shared_ptr<const core::Snapshot> shown_;
     QString lastRefusal_;
-    QTabWidget* sections_ = nullptr;
+    QStackedWidget* sections_ = nullptr;
+    QListWidget* sectionList_ = nullptr;
     QLabel *message_ = nullptr, *timings_ = nullptr, *caption_ = nullptr;
     ui::LinkedViews* preview_ = nullptr;
     ui::KernelEditor *large_ = nullptr, *small_ = nullptr, *smooth_ = nullptr;
