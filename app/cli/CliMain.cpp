@@ -30,6 +30,7 @@ const char* kUsage =
     "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
     "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
     "  bench-workbench ... re-run time of one edit in each workbench panel\n"
+    "  sweep ...           a parameter sweep: every combination of --vary values, images, contact sheet, CSV\n"
     "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n";
 
 } // namespace
@@ -61,6 +62,7 @@ int main(int argc, char** argv)
         if (cmd == "exercise") return sarsnap::cli::exerciseCommand(args);
         if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
         if (cmd == "bench-workbench") return sarsnap::cli::workbenchBenchCommand(args);
+        if (cmd == "sweep") return sarsnap::cli::sweepCommand(args);
         if (cmd == "render") return sarsnap::cli::renderCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;

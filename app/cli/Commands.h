@@ -17,6 +17,7 @@ int coverageCommand(const std::vector<std::string>& args);
 int exerciseCommand(const std::vector<std::string>& args);
 int sensorBenchCommand(const std::vector<std::string>& args);
 int workbenchBenchCommand(const std::vector<std::string>& args); ///< issue 12: re-run time per workbench panel
+int sweepCommand(const std::vector<std::string>& args); ///< parameter sweeps (study/Sweep.h)
 int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
 
 } // namespace sarsnap::cli
