@@ -15,6 +15,7 @@
 #include "panels/PerspectivePanel.h"
 #include "panels/SarPanel.h"
 #include "panels/WorkbenchPanel.h"
+#include "panels/ABComparePanel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
 #include "SarView.h"
@@ -84,6 +85,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(workbench, tr("Workbench"));
     connect(workbench, &WorkbenchPanel::edited, this, &MainWindow::requestSnapshot);
     connect(this, &MainWindow::snapshotShown, workbench, [this, workbench] { workbench->showSnapshot(currentSnapshot()); });
+    addViewPanel(new ABComparePanel(model_, this), tr("A/B"));
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);

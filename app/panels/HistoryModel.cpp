@@ -1,6 +1,7 @@
 #include "panels/HistoryModel.h"
 
 #include "base/Units.h"
+#include "study/EffectPreset.h"
 #include "Labels.h"
 #include "RequestModel.h"
 #include "Settings.h"
@@ -60,6 +61,7 @@ HistoryModel::Place HistoryModel::add(std::shared_ptr<const core::Snapshot> snap
     v.key = requestKey(snapshot->request);
     v.totalMs = snapshot->totalMs;
     v.sigma = snapshot->sigma;
+    v.paramsHash = core::snapshotParamsHash(*snapshot);
     v.centerRangeM = snapshot->geometry->centerRangeM();
     v.bytes = SnapshotController::estimate(snapshot->request).bytes;
     v.thumbnail = thumbnailOf(snapshot->image);
@@ -181,10 +183,14 @@ QString HistoryModel::variantLabel(int row, int v) const
     const core::SnapshotRequest& r = var.request;
     const QString sigma = r.params.noise.sigma < 0 ? tr("σ %1 (from mode)").arg(Labels::num(var.sigma, 1))
                                                    : tr("σ %1").arg(Labels::num(var.sigma, 1));
-    return tr("%1, %2, seed %3, %4")
+    QString label = tr("%1, %2, seed %3, %4")
         .arg(Labels::mode(r.mode), sigma)
         .arg(r.seed)
         .arg(var.time.toString("HH:mm:ss"));
+    // The workbench's preset and the hash of the effective parameters (issue 12).
+    if (!r.preset.empty()) label += tr(", preset %1").arg(QString::fromStdString(r.preset));
+    if (!var.paramsHash.empty()) label += tr(", params %1").arg(QString::fromStdString(var.paramsHash));
+    return label;
 }
 
 QVariant HistoryModel::data(const QModelIndex& index, int role) const

@@ -35,6 +35,7 @@ public:
         QDateTime time;
         std::string key; ///< requestKey
         double totalMs = 0, sigma = 0, centerRangeM = 0;
+        std::string paramsHash; ///< of the effective parameters (study/EffectPreset.h); empty when restored
         double bytes = 0;     ///< what its layers hold (the request's estimate)
         QImage thumbnail;     ///< null for a restored variant never rendered here
         std::uint64_t used = 0; ///< when it was last added or shown (larger = later)

@@ -6,7 +6,9 @@
 #include "LinkedViews.h"
 #include "NoiseHistogram.h"
 #include "PsfPreview.h"
+#include "FileDialogs.h"
 #include "RequestModel.h"
+#include "panels/SweepDialog.h"
 #include "sar/RequestValidation.h"
 #include "SquintDial.h"
 
@@ -16,6 +18,8 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
@@ -133,24 +137,45 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
     auto* pick = new QHBoxLayout;
     sectionList_ = new QListWidget(left);
     sectionList_->setObjectName("workbenchSectionList");
-    sectionList_->setFixedWidth(112);
+    sectionList_->setFixedWidth(120);
     sections_ = new QStackedWidget(left);
     sections_->setObjectName("workbenchSections");
     auto add = [this](QWidget* page, const QString& title) {
         sections_->addWidget(scrolled(page));
         sectionList_->addItem(title);
     };
+    using S = core::EffectSection;
+    presets_ = core::builtInPresets();
+    add(buildPresets(), tr("Presets"));
+    pageSections_.push_back({});
     add(buildFarShore(), tr("Far shore"));
+    pageSections_.push_back({S::FarShore});
     add(buildBrightening(), tr("Brightening"));
+    pageSections_.push_back({S::Brightening});
     add(buildBlur(), tr("Blur"));
+    pageSections_.push_back({S::Blur});
     add(buildIncidence(), tr("Incidence"));
+    pageSections_.push_back({S::Incidence});
     add(buildNoise(), tr("Noise"));
+    pageSections_.push_back({S::Noise});
     add(buildShadow(), tr("Shadows, fidelity"));
+    pageSections_.push_back({S::Shadow, S::PlanView});
     add(buildThermal(), tr("IR materials"));
+    pageSections_.push_back({});
     connect(sectionList_, &QListWidget::currentRowChanged, sections_, &QStackedWidget::setCurrentIndex);
     connect(sections_, &QStackedWidget::currentChanged, sectionList_, [this](int i) { sectionList_->setCurrentRow(i); });
     sectionList_->setCurrentRow(0);
-    pick->addWidget(sectionList_);
+    auto* listCol = new QVBoxLayout;
+    listCol->addWidget(sectionList_, 1);
+    resetPage_ = new QPushButton(tr("Reset section"), left);
+    resetPage_->setObjectName("resetSection");
+    resetPage_->setToolTip(tr("This section's parameters back to the base preset's values"));
+    connect(resetPage_, &QPushButton::clicked, this, [this] { resetPage(sections_->currentIndex()); });
+    connect(sections_, &QStackedWidget::currentChanged, this,
+            [this](int i) { resetPage_->setEnabled(i >= 0 && i < static_cast<int>(pageSections_.size()) && !pageSections_[i].empty()); });
+    resetPage_->setEnabled(false);
+    listCol->addWidget(resetPage_);
+    pick->addLayout(listCol);
     pick->addWidget(sections_, 1);
     lv->addLayout(pick, 1);
     message_ = new QLabel(left);
@@ -239,6 +264,172 @@ QCheckBox* WorkbenchPanel::check(const char* field, const QString& text, Get get
 }
 
 // ---- sections
+
+QWidget* WorkbenchPanel::buildPresets()
+{
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    v->addWidget(note(tr("A preset is a named set of the request's effect sections (plan view, shadows, incidence, brightening, "
+                         "far shore, blur, noise) as a JSON file. The built-in presets are read-only.")));
+    auto* row = new QHBoxLayout;
+    presetCombo_ = new QComboBox;
+    presetCombo_->setObjectName("presetCombo");
+    row->addWidget(presetCombo_, 1);
+    auto* apply = new QPushButton(tr("Apply"));
+    apply->setObjectName("applyPreset");
+    connect(apply, &QPushButton::clicked, this, [this] { applyPresetNamed(presetCombo_->currentData().toString()); });
+    row->addWidget(apply);
+    v->addLayout(row);
+    auto* files = new QHBoxLayout;
+    auto* load = new QPushButton(tr("Load…"));
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString p = openFileDialog(this, FileKind::Session, tr("Load preset"), tr("Preset JSON (*.json)"));
+        if (!p.isEmpty()) loadPresetFile(p);
+    });
+    auto* save = new QPushButton(tr("Save as…"));
+    connect(save, &QPushButton::clicked, this, [this] {
+        bool ok = false;
+        const QString name = QInputDialog::getText(this, tr("Save preset"), tr("Preset name:"), QLineEdit::Normal, QString(), &ok);
+        if (!ok || name.trimmed().isEmpty()) return;
+        const QString p = saveFileDialog(this, FileKind::Session, tr("Save preset"), tr("Preset JSON (*.json)"));
+        if (!p.isEmpty()) savePresetAs(name.trimmed(), p.endsWith(".json") ? p : p + ".json");
+    });
+    auto* resetAll = new QPushButton(tr("Reset all sections"));
+    resetAll->setObjectName("resetAll");
+    connect(resetAll, &QPushButton::clicked, this, &WorkbenchPanel::resetAllSections);
+    files->addWidget(load);
+    files->addWidget(save);
+    files->addStretch(1);
+    files->addWidget(resetAll);
+    v->addLayout(files);
+    presetLabel_ = new QLabel;
+    presetLabel_->setObjectName("presetLabel");
+    presetLabel_->setWordWrap(true);
+    presetLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    v->addWidget(presetLabel_);
+    v->addWidget(note(tr("The preset's name and the hash of the effective parameters (noise resolved for the mode) are stored with "
+                         "each snapshot (its JSON summary) and shown in the history's variant list; equal hashes mean equal "
+                         "simulation parameters. A session saved with File > Save session reproduces the image byte for byte "
+                         "with sarsnap-cli snapshot --params FILE.")));
+    auto* sweep = new QPushButton(tr("Parameter sweep…"));
+    sweep->setObjectName("sweepButton");
+    connect(sweep, &QPushButton::clicked, this, [this] {
+        auto* d = new SweepDialog(model_, this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
+    v->addWidget(sweep, 0, Qt::AlignLeft);
+    v->addStretch(1);
+    fillPresetCombo();
+    return w;
+}
+
+void WorkbenchPanel::fillPresetCombo()
+{
+    QSignalBlocker b(presetCombo_);
+    const QString keep = presetCombo_->currentText();
+    presetCombo_->clear();
+    for (const core::EffectPreset& p : presets_)
+        presetCombo_->addItem(p.builtIn ? tr("%1 (built-in, read-only)").arg(QString::fromStdString(p.name)) : QString::fromStdString(p.name),
+                              QString::fromStdString(p.name));
+    const int i = presetCombo_->findData(keep);
+    if (i >= 0) presetCombo_->setCurrentIndex(i);
+}
+
+const core::EffectPreset& WorkbenchPanel::basePreset() const
+{
+    for (const core::EffectPreset& p : presets_)
+        if (p.name == model_->request().preset) return p;
+    return core::builtInPreset("defaults");
+}
+
+bool WorkbenchPanel::applyPresetNamed(const QString& name)
+{
+    for (const core::EffectPreset& p : presets_)
+        if (QString::fromStdString(p.name) == name) {
+            SnapshotRequest c = model_->request();
+            core::applyPreset(p, c);
+            return commit(c);
+        }
+    refuse(tr("no preset named %1").arg(name));
+    return false;
+}
+
+bool WorkbenchPanel::savePresetAs(const QString& name, const QString& path)
+{
+    try {
+        core::EffectPreset p = core::presetFromRequest(model_->request(), name.toStdString());
+        core::savePreset(p, path.toStdString());
+        rememberFolder(FileKind::Session, path);
+        presets_.erase(std::remove_if(presets_.begin(), presets_.end(), [&](const core::EffectPreset& q) { return !q.builtIn && q.name == p.name; }),
+                       presets_.end());
+        presets_.push_back(p);
+        fillPresetCombo();
+        presetCombo_->setCurrentIndex(presetCombo_->findData(name));
+        // The request now names the preset it equals.
+        SnapshotRequest c = model_->request();
+        c.preset = p.name;
+        model_->setRequest(c);
+        message_->hide();
+        lastRefusal_.clear();
+        return true;
+    } catch (const std::exception& e) {
+        refuse(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool WorkbenchPanel::loadPresetFile(const QString& path)
+{
+    try {
+        const core::EffectPreset p = core::loadPreset(path.toStdString());
+        rememberFolder(FileKind::Session, path);
+        presets_.erase(std::remove_if(presets_.begin(), presets_.end(), [&](const core::EffectPreset& q) { return !q.builtIn && q.name == p.name; }),
+                       presets_.end());
+        presets_.push_back(p);
+        fillPresetCombo();
+        presetCombo_->setCurrentIndex(presetCombo_->findData(QString::fromStdString(p.name)));
+        SnapshotRequest c = model_->request();
+        core::applyPreset(p, c);
+        return commit(c);
+    } catch (const std::exception& e) {
+        refuse(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool WorkbenchPanel::resetPage(int page)
+{
+    if (page < 0 || page >= static_cast<int>(pageSections_.size()) || pageSections_[page].empty()) return false;
+    SnapshotRequest c = model_->request();
+    for (core::EffectSection s : pageSections_[page]) core::resetSection(c.params, s, basePreset().params);
+    return commit(c);
+}
+
+bool WorkbenchPanel::resetAllSections()
+{
+    SnapshotRequest c = model_->request();
+    core::resetAll(c.params, basePreset().params);
+    return commit(c);
+}
+
+QString WorkbenchPanel::presetLabel() const
+{
+    const SnapshotRequest& r = model_->request();
+    const core::EffectPreset& base = basePreset();
+    const bool edited = !core::parameterDifferences(base.params, r.params).empty();
+    core::SnapshotParams q = r.params;
+    if (const core::RadarModeTable* t = model_->modeTable()) {
+        try {
+            q = core::resolveNoise(r.params, t->mode(r.mode));
+        } catch (const std::exception&) {
+        }
+    }
+    const QString name = r.preset.empty() ? tr("no preset (based on %1)").arg(QString::fromStdString(base.name)) : QString::fromStdString(r.preset);
+    return tr("Preset: %1%2 · params %3")
+        .arg(name, edited ? tr(" (edited)") : QString())
+        .arg(QString::fromStdString(core::effectiveParamsHash(q)));
+}
 
 QWidget* WorkbenchPanel::buildFarShore()
 {
@@ -648,6 +839,7 @@ void WorkbenchPanel::sync()
         modeValues_->setEnabled(!model_->sigmaFromMode() || !model_->thresholdFromMode());
     }
     updateDerived();
+    presetLabel_->setText(presetLabel());
 }
 
 void WorkbenchPanel::updateDerived()
@@ -691,12 +883,14 @@ void WorkbenchPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snapshot
                           .arg(ran.isEmpty() ? tr("nothing") : ran.join(", "), reused.isEmpty() ? tr("nothing") : reused.join(", "))
                           .arg(shown_->totalMs, 0, 'f', 1));
     const auto& q = shown_->request;
-    caption_->setText(tr("Mode %1, seed %2, %3 px, blur kernel %4, sigma %5")
+    caption_->setText(tr("Preset %6 · params %7\nMode %1, seed %2, %3 px, blur kernel %4, sigma %5")
                           .arg(QString::fromStdString(q.mode))
                           .arg(q.seed)
                           .arg(q.patch.grid)
                           .arg(QString::fromLatin1(core::blurName(shown_->blur)))
-                          .arg(shown_->sigma));
+                          .arg(shown_->sigma)
+                          .arg(q.preset.empty() ? tr("none") : QString::fromStdString(q.preset))
+                          .arg(QString::fromStdString(core::snapshotParamsHash(*shown_))));
     updatePreview();
 }
 

@@ -12,6 +12,7 @@
 // take their ranges from sar/RequestValidation's fieldRange(), so they offer only values the core
 // accepts; the free-text tables (kernels, TLU) are where a bad entry can be typed, and refused.
 #include "sar/Snapshot.h"
+#include "study/EffectPreset.h"
 
 #include <QString>
 #include <QWidget>
@@ -57,6 +58,24 @@ public:
     /// or refused with the validation's message shown in the panel; returns whether applied.
     bool commit(const core::SnapshotRequest& candidate);
 
+    // Presets (study/EffectPreset.h): the built-ins are read-only; files saved or loaded here are
+    // added to the list for this session. Each returns whether it was done (a refusal is shown).
+    /// Applies the listed preset of that name to the request (its effect sections and name).
+    bool applyPresetNamed(const QString& name);
+    /// Saves the request's effect sections as preset `name` to `path` (refuses built-in names).
+    bool savePresetAs(const QString& name, const QString& path);
+    /// Loads a preset file, lists it and applies it.
+    bool loadPresetFile(const QString& path);
+    /// Puts the sections edited on page `page` back to the base preset's values (the preset the
+    /// request names, else "defaults"); resetAllSections() every section.
+    bool resetPage(int page);
+    bool resetAllSections();
+    /// The preset the request came from and whether it has been edited since, with the hash of
+    /// the effective parameters ("report 1989 (edited) · params 0123abcd...").
+    QString presetLabel() const;
+    const std::vector<core::EffectPreset>& presets() const { return presets_; }
+    QComboBox* presetCombo() const { return presetCombo_; }
+
     /// The last refusal shown (empty after an accepted edit).
     QString lastRefusal() const { return lastRefusal_; }
 
@@ -91,6 +110,7 @@ signals:
     void refused(const QString& message);
 
 private:
+    QWidget* buildPresets();
     QWidget* buildFarShore();
     QWidget* buildBrightening();
     QWidget* buildBlur();
@@ -130,7 +150,14 @@ private:
         QWidget* widget;
         Get get;
     };
-    std::vector<Bound> bound_; ///< every spin and check box with its field's getter
+    std::vector<Bound> bound_;
+    std::vector<core::EffectPreset> presets_;
+    std::vector<std::vector<core::EffectSection>> pageSections_; ///< per page, the sections it edits
+    const core::EffectPreset& basePreset() const;
+    void fillPresetCombo();
+    QComboBox* presetCombo_ = nullptr;
+    QLabel* presetLabel_ = nullptr;
+    QPushButton* resetPage_ = nullptr; ///< every spin and check box with its field's getter
     QLabel *shoreFactor_ = nullptr, *brightFactor_ = nullptr, *blurNow_ = nullptr;
 };
 
