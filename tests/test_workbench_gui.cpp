@@ -16,6 +16,17 @@
 #include "TestSupport.h"
 #include "WindowFixture.h"
 #include "panels/WorkbenchPanel.h"
+#include "panels/ABComparePanel.h"
+#include "panels/HistoryModel.h"
+#include "panels/HistoryPanel.h"
+#include "panels/SweepDialog.h"
+#include "LinkedViews.h"
+#include "study/EffectPreset.h"
+#include "study/ImageStats.h"
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QProgressBar>
 #include "sar/RequestValidation.h"
 
 #include <QCheckBox>
@@ -95,6 +106,9 @@ private slots:
     void editsReRunOnlyLaterStages();
     void effectsActOnlyWhereTheyShould();
     void guiSessionMatchesCliBytes();
+    void presets();
+    void abComparison();
+    void sweepDialog();
     void cleanupTestCase() { w_.reset(); }
 
 private:
@@ -358,6 +372,165 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     QCOMPARE(cli.type(), gui.type());
     QCOMPARE(cli.size(), gui.size());
     QCOMPARE(cv::countNonZero(cli != gui), 0);
+}
+
+void TestWorkbenchGui::presets()
+{
+    QVERIFY(settle());
+    // A built-in preset: every effect section takes its values, the request names it.
+    QVERIFY(bench_->applyPresetNamed("report 1989"));
+    const core::EffectPreset& report = core::builtInPreset("report 1989");
+    QVERIFY(core::parameterDifferences(report.params, w_->model()->request().params).empty());
+    QCOMPARE(w_->model()->request().preset, std::string("report 1989"));
+    QVERIFY(bench_->presetLabel().startsWith("Preset: report 1989 · params "));
+    QVERIFY(settle());
+    // The snapshot and the history carry the preset and the hash of its effective parameters.
+    const std::string hash = core::snapshotParamsHash(*w_->currentSnapshot());
+    QCOMPARE(hash.size(), std::size_t(16));
+    QVERIFY(bench_->presetLabel().endsWith(QString::fromStdString(hash)));
+    auto* history = w_->historyPanel()->model();
+    bool inHistory = false;
+    for (int row = 0; row < history->rowCount(); ++row)
+        for (int v = 0; v < history->data(history->index(row), app::HistoryModel::VariantCountRole).toInt(); ++v)
+            inHistory = inHistory || (history->variantLabel(row, v).contains("preset report 1989") &&
+                                      history->variantLabel(row, v).contains(QString::fromStdString(hash)));
+    QVERIFY(inHistory);
+
+    // Reset one section: only it goes back to the base preset.
+    bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(7);
+    bench_->findChild<QDoubleSpinBox*>("params.brightening.stepM")->setValue(4.5);
+    QVERIFY(bench_->presetLabel().contains("(edited)"));
+    QVERIFY(bench_->resetPage(1)); // far shore
+    QCOMPARE(w_->model()->request().params.farShore.pixels, report.params.farShore.pixels);
+    QCOMPARE(w_->model()->request().params.brightening.stepM, 4.5);
+    QVERIFY(bench_->resetAllSections());
+    QVERIFY(core::parameterDifferences(report.params, w_->model()->request().params).empty());
+
+    // Save and load: the file round-trips the request's effect sections.
+    bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(5);
+    bench_->tluEditor()->applyPreset("cos-law");
+    const QString dir = QString::fromStdString(test::tempDir("workbench_presets"));
+    QVERIFY2(bench_->savePresetAs("mine", dir + "/mine.json"), qPrintable(bench_->lastRefusal()));
+    const core::EffectPreset back = core::loadPreset((dir + "/mine.json").toStdString());
+    QCOMPARE(back.name, std::string("mine"));
+    QVERIFY(core::parameterDifferences(back.params, w_->model()->request().params).empty());
+    // Built-ins are read-only: saving under their name is refused, nothing written.
+    QVERIFY(!bench_->savePresetAs("defaults", dir + "/defaults.json"));
+    QVERIFY(!bench_->lastRefusal().isEmpty());
+    QVERIFY(!QFileInfo::exists(dir + "/defaults.json"));
+    QVERIFY(bench_->applyPresetNamed("defaults"));
+    QVERIFY(core::parameterDifferences(core::builtInPreset("defaults").params, w_->model()->request().params).empty());
+    QVERIFY(bench_->loadPresetFile(dir + "/mine.json"));
+    QVERIFY(core::parameterDifferences(back.params, w_->model()->request().params).empty());
+    QCOMPARE(w_->model()->request().preset, std::string("mine"));
+    QVERIFY(settle());
+}
+
+void TestWorkbenchGui::abComparison()
+{
+    QVERIFY(settle());
+    auto* ab = w_->findChild<app::ABComparePanel*>();
+    QVERIFY(ab);
+    w_->views()->setCurrentWidget(ab);
+    // Identical sets: the difference is zero everywhere, nothing is listed as changed.
+    ab->setA(core::builtInPreset("defaults"));
+    ab->setB(core::builtInPreset("defaults"));
+    QSignalSpy done(ab, &app::ABComparePanel::compared);
+    QVERIFY(ab->compare());
+    QVERIFY(done.wait(test::kLoadMs));
+    QCOMPARE(done.last().at(0).toBool(), true);
+    QCOMPARE(ab->difference().rmse, 0.0);
+    QCOMPARE(ab->difference().maxAbs, 0.0);
+    QCOMPARE(ab->difference().changedFraction, 0.0);
+    QVERIFY(ab->changed().empty());
+    QCOMPARE(ab->changedTable()->rowCount(), 0);
+
+    // Defaults against the current request (far shore and TLU edited): the changed parameters are
+    // the preset difference, and the statistics are recomputed here from the two images.
+    ab->takeCurrentAsB();
+    QVERIFY(ab->compare());
+    QVERIFY(done.wait(test::kLoadMs));
+    QCOMPARE(done.last().at(0).toBool(), true);
+    const auto expected = core::parameterDifferences(core::builtInPreset("defaults").params, w_->model()->request().params);
+    QVERIFY(!expected.empty());
+    QCOMPARE(ab->changed().size(), expected.size());
+    QCOMPARE(ab->changedTable()->rowCount(), static_cast<int>(expected.size()));
+    QCOMPARE(ab->changedTable()->item(0, 0)->text(), QString::fromStdString(expected.front().field));
+    const cv::Mat ia = ab->snapshotA()->displayed(), ib = ab->snapshotB()->displayed();
+    QCOMPARE(ab->snapshotA()->request.seed, ab->snapshotB()->request.seed);
+    QCOMPARE(ab->snapshotA()->request.mode, ab->snapshotB()->request.mode);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(ib, mean, sd);
+    QVERIFY(std::abs(ab->statsB().mean - mean[0]) < 1e-9);
+    QVERIFY(std::abs(ab->statsB().stdDev - sd[0]) < 1e-6);
+    cv::Mat da, db;
+    ia.convertTo(da, CV_64F);
+    ib.convertTo(db, CV_64F);
+    const cv::Mat d = db - da;
+    const double rmse = std::sqrt(cv::mean(d.mul(d))[0]);
+    QVERIFY(rmse > 0);
+    QVERIFY(std::abs(ab->difference().rmse - rmse) < 1e-9);
+    QCOMPARE(ab->difference().changedFraction, cv::countNonZero(ia != ib) / double(ia.total()));
+    // The difference image is white where A and B agree.
+    const QImage diff = ab->differenceImage();
+    QCOMPARE(diff.size(), QSize(ia.cols, ia.rows));
+    std::vector<cv::Point> same;
+    cv::findNonZero(ia == ib, same);
+    QVERIFY(!same.empty());
+    QCOMPARE(diff.pixel(same.front().x, same.front().y), qRgb(255, 255, 255));
+
+    // Flip with the key: A, B, A.
+    ab->setView(app::ABComparePanel::View::SideBySide);
+    QCOMPARE(ab->views()->mode(), ui::LinkedViews::Mode::SideBySide);
+    QCOMPARE(ab->views()->count(), 3);
+    ab->activateWindow();
+    ab->views()->setFocus();
+    QTest::keyClick(ab->views(), Qt::Key_F);
+    QCOMPARE(ab->views()->mode(), ui::LinkedViews::Mode::Single);
+    QCOMPARE(ab->flipped(), 0);
+    QTest::keyClick(ab->views(), Qt::Key_F);
+    QCOMPARE(ab->flipped(), 1);
+    QTest::keyClick(ab->views(), Qt::Key_F);
+    QCOMPARE(ab->flipped(), 0);
+    // README screenshot: side by side with the difference.
+    ab->setView(app::ABComparePanel::View::SideBySide);
+    QTest::qWait(300);
+    QVERIFY(w_->grab().save(screenshotDir() + "/workbench_ab.png"));
+}
+
+void TestWorkbenchGui::sweepDialog()
+{
+    QVERIFY(settle());
+    app::SweepDialog d(w_->model());
+    d.show();
+    // Refused before any run, with the sweep's own message naming the field.
+    d.axesEdit()->setPlainText("farShore.pixels=999");
+    QVERIFY(!d.start());
+    QVERIFY2(d.statusLabel()->text().contains("params.farShore.pixels"), qPrintable(d.statusLabel()->text()));
+    // A sweep of two values.
+    const QString dir = QString::fromStdString(test::tempDir("workbench_sweep"));
+    d.folderEdit()->setText(dir);
+    d.axesEdit()->setPlainText("farShore.pixels=1,4");
+    QSignalSpy finished(&d, &app::SweepDialog::finished);
+    QVERIFY(d.start());
+    QVERIFY(finished.wait(test::kLoadMs));
+    QCOMPARE(finished.last().at(0).toBool(), true);
+    QVERIFY(d.result());
+    QCOMPARE(d.result()->runs.size(), std::size_t(2));
+    QVERIFY(QFileInfo::exists(dir + "/contact_sheet.png"));
+    QVERIFY(QFileInfo::exists(dir + "/sweep.csv"));
+    QVERIFY(!d.sheetLabel()->pixmap().isNull());
+    QCOMPARE(d.progressBar()->value(), 100);
+    // Cancel: a long sweep stops, and says so.
+    d.axesEdit()->setPlainText("noise.sigma=1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26,27,28,29,30\n"
+                               "brightening.stepM=1,2,3");
+    d.folderEdit()->setText(QString::fromStdString(test::tempDir("workbench_sweep_cancel")));
+    QVERIFY(d.start());
+    d.cancel();
+    QVERIFY(finished.wait(test::kLoadMs));
+    QCOMPARE(finished.last().at(0).toBool(), false);
+    QVERIFY2(d.statusLabel()->text().startsWith("Cancelled"), qPrintable(d.statusLabel()->text()));
+    QVERIFY(!d.result());
 }
 
 QTEST_MAIN(TestWorkbenchGui)

@@ -1,7 +1,7 @@
 // sarsnap-cli bench-workbench: what one edit in each of the experimenter's workbench panels
 // costs (issue 12: "the bench reports the re-run time of each panel's stage"). On the default
 // scene's default request at the given grid, the pipeline is warmed once; then for each panel its
-// parameter is toggled between two values, run after run, on the same SnapshotPipeline the GUI
+// parameter is edited and un-edited, run after run, on the same SnapshotPipeline the GUI
 // uses, so only the stages after the edit re-run (the stage cache). Prints the median, minimum
 // and maximum of the whole re-run and the stages that ran. Timings are printed, never asserted.
 #include "Commands.h"
@@ -35,7 +35,7 @@ double median(std::vector<double> v)
 struct PanelEdit {
     const char* panel;
     const char* field;
-    std::function<void(SnapshotRequest&, bool)> set; ///< the two values: false, true
+    std::function<void(SnapshotRequest&)> edit; ///< one edit of the base request
 };
 
 } // namespace
@@ -61,20 +61,21 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
     const Snapshot first = pipe.run(base);
 
     const std::vector<PanelEdit> edits = {
-        {"far shore", "params.farShore.pixels", [](SnapshotRequest& r, bool b) { r.params.farShore.pixels = b ? 4 : 3; }},
-        {"brightening", "params.brightening.stepM", [](SnapshotRequest& r, bool b) { r.params.brightening.stepM = b ? 3.0 : 2.0; }},
-        {"incidence (TLU)", "params.incidence.tlu", [](SnapshotRequest& r, bool b) { r.params.incidence.tlu[16] = b ? 0.5 : 0.7071067811865476; }},
-        {"incidence (k1)", "params.incidence.k1", [](SnapshotRequest& r, bool b) { r.params.incidence.k1 = b ? 0.35 : 0.3; }},
+        {"far shore", "params.farShore.pixels", [](SnapshotRequest& r) { r.params.farShore.pixels += 1; }},
+        {"brightening", "params.brightening.stepM", [](SnapshotRequest& r) { r.params.brightening.stepM += 1; }},
+        {"incidence (TLU)", "params.incidence.tlu", [](SnapshotRequest& r) { r.params.incidence.tlu[16] *= 0.8; }},
+        {"incidence (k1)", "params.incidence.k1", [](SnapshotRequest& r) { r.params.incidence.k1 += 0.05; }},
         {"blur (kernel)", "params.blur.smallKernel+largeKernel",
-         [](SnapshotRequest& r, bool b) {
+         [](SnapshotRequest& r) {
              // Both kernels, so the one in use at this squint is edited whichever it is.
-             r.params.blur.smallKernel[0] = b ? 0.3 : 0.25;
-             r.params.blur.largeKernel[0] = b ? 0.04 : 1.0 / 32;
+             r.params.blur.smallKernel[0] *= 1.2;
+             r.params.blur.largeKernel[0] *= 1.2;
+             r.params.blur.noneAboveDeg = 90; // so that a kernel applies even broadside
          }},
-        {"noise", "params.noise.sigma", [](SnapshotRequest& r, bool b) { r.params.noise.sigma = b ? 11.0 : 10.0; }},
-        {"shadow smoothing", "params.shadow.smoothKernel", [](SnapshotRequest& r, bool b) { r.params.shadow.smoothKernel[4] = b ? 0.2 : 1.0 / 9; }},
-        {"fidelity (rays)", "params.shadow.rays", [](SnapshotRequest& r, bool b) { r.params.shadow.rays = b ? 10 : 9; }},
-        {"gain", "params.gain.intercept", [](SnapshotRequest& r, bool b) { r.params.gain.intercept = b ? 10.0 : 0.0; }},
+        {"noise", "params.noise.sigma", [](SnapshotRequest& r) { r.params.noise.sigma = 11.0; }},
+        {"shadow smoothing", "params.shadow.smoothKernel", [](SnapshotRequest& r) { r.params.shadow.smoothKernel[0] *= 1.5; }},
+        {"fidelity (rays)", "params.shadow.rays", [](SnapshotRequest& r) { r.params.shadow.rays = r.params.shadow.rays == 0 ? 9 : r.params.shadow.rays + 1; }},
+        {"gain", "params.gain.intercept", [](SnapshotRequest& r) { r.params.gain.intercept = 10.0; }},
     };
     std::printf("bench-workbench: default scene, grid %d x %d, %d runs per panel, %d threads; full snapshot %.1f ms\n", grid, grid,
                 runs, cv::getNumThreads(), first.totalMs);
@@ -82,16 +83,19 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
     for (const PanelEdit& e : edits) {
         std::vector<double> ms;
         std::set<std::string> ran;
-        SnapshotRequest r = base;
+        SnapshotRequest edited = base;
+        e.edit(edited);
+        // Alternately the edit and the base (blur's edit also sets noneAboveDeg, so its base is
+        // the same with the kernels as they were): each run differs from the last in one edit.
+        SnapshotRequest undone = base;
+        if (std::string(e.panel) == "blur (kernel)") undone.params.blur.noneAboveDeg = 90;
+        pipe.run(undone); // untimed: the start of this panel's runs
         for (int k = 0; k < runs; ++k) {
-            e.set(r, k % 2 == 0);
-            const Snapshot s = pipe.run(r);
+            const Snapshot s = pipe.run(k % 2 == 0 ? edited : undone);
             ms.push_back(s.totalMs);
             for (const StageTiming& t : s.timings)
                 if (!t.cached && t.stage != "brightening" && t.stage != "farShore") ran.insert(t.stage);
         }
-        e.set(r, false);
-        pipe.run(r); // back to the base for the next panel
         std::string stages;
         // In pipeline order.
         for (const char* st : {"geometry", "planView", "shadows", "incidence", "blur", "noise"})

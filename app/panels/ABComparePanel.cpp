@@ -115,6 +115,7 @@ ABComparePanel::ABComparePanel(RequestModel* model, QWidget* parent) : QWidget(p
     hists->addWidget(new QLabel(tr("Histogram B")));
     hists->addWidget(histB_, 1);
     bl->addLayout(hists, 2);
+    bottom->setMinimumHeight(240);
     split->addWidget(bottom);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 1);
