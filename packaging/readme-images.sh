@@ -2,7 +2,7 @@
 # Regenerates the pictures in README.md from the current build: a default-scene snapshot with
 # its reflectivity and shadow layers, the instructor, trainee, coverage and exercise screenshots
 # the GUI tests write, the out-the-window view from sarsnap-cli render and the out-the-window tab
-# test_perspective writes.
+# test_perspective writes, and the workbench screenshots of test_workbench_gui.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,6 +33,10 @@ cp "$tmp/s_ir.png" "$out/snapshot_default_ir.png"
 cp "$tmp/n_ir.png" "$out/snapshot_default_ir_night.png"
 for shot in coverage exercise_trainee exercise_score; do
   f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
+  if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
+done
+for shot in workbench workbench_ab; do # written by test_workbench_gui (issue 12)
+  f="$top/build/tests/tmp/screenshots_workbench/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
 echo "README images updated in $out"

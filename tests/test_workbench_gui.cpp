@@ -355,7 +355,7 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     QVERIFY(settle());
     QVERIFY(bench_->lastRefusal().isEmpty());
     // The screenshot for the README: the blur section with its dial and PSF.
-    bench_->sections()->setCurrentIndex(2);
+    bench_->sections()->setCurrentIndex(3); // Blur
     w_->splitter()->setSizes({360, 1240});
     QTest::qWait(300);
     QVERIFY(w_->grab().save(screenshotDir() + "/workbench.png"));

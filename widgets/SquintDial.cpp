@@ -42,7 +42,7 @@ void SquintDial::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.fillRect(rect(), QColor(40, 42, 46));
     p.setRenderHint(QPainter::Antialiasing);
-    const double r = std::min(width() - 50.0, height() - 34.0);
+    const double r = std::min(width() - 50.0, height() - 42.0); // room for the 0° label above
     const QPointF o(24, height() - 22);
     const QRectF circle(o.x() - r, o.y() - r, 2 * r, 2 * r);
     // Squint 0 (looking along the heading) points up, 90 (broadside) to the right.

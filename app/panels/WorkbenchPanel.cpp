@@ -64,7 +64,6 @@ QLabel* note(const QString& text)
 {
     auto* l = new QLabel(text);
     l->setWordWrap(true);
-    l->setStyleSheet("color: palette(mid);");
     return l;
 }
 
@@ -100,7 +99,8 @@ std::vector<ui::KernelEditor::Preset> blurPresets()
               double sum = 0;
               for (int i = 0; i < 9; ++i) {
                   const double x = (i - 4) / 2.0;
-                  const double sinc = x == 0 ? 1.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x);
+                  // Exact zeros at the sinc's zero crossings (sin(k pi) is 1e-16, not 0).
+                  const double sinc = x == 0 ? 1.0 : (std::fmod(x, 1.0) == 0 ? 0.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x));
                   const double hann = 0.5 + 0.5 * std::cos(std::numbers::pi * (i - 4) / 5.0);
                   w[static_cast<std::size_t>(i)] = sinc * hann;
                   sum += w[static_cast<std::size_t>(i)];
