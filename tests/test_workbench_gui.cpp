@@ -199,6 +199,10 @@ void TestWorkbenchGui::eachEditorChangesOnlyItsField()
         {"params.shadow.curvature", toggle("params.shadow.curvature")},
         {"params.shadow.reportDistance", toggle("params.shadow.reportDistance")},
         {"params.shadow.smoothKernel", [this] { bench_->smoothKernel()->editWeight(1, 1, 0.3); }},
+        {"params.planView.texture", toggle("params.planView.texture")},
+        {"params.planView.texture", toggle("params.planView.texture")},
+        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(1 - bench_->sweepCombo()->currentIndex()); }},
+        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(1 - bench_->sweepCombo()->currentIndex()); }},
         {"params.planView.supersample", spin("params.planView.supersample", 2)},
         {"params.planView.supersample", spin("params.planView.supersample", 1)},
     };
@@ -359,6 +363,12 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     w_->splitter()->setSizes({360, 1240});
     QTest::qWait(300);
     QVERIFY(w_->grab().save(screenshotDir() + "/workbench.png"));
+    // Every section, for looking at (not in the README).
+    for (int i = 0; i < bench_->sections()->count(); ++i) {
+        bench_->sections()->setCurrentIndex(i);
+        QTest::qWait(100);
+        QVERIFY(bench_->grab().save(screenshotDir() + QString("/section_%1.png").arg(i)));
+    }
 
     const QString dir = QString::fromStdString(test::tempDir("workbench_cli"));
     QVERIFY(w_->saveSession(dir + "/session.json"));

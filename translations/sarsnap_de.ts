@@ -102,12 +102,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="156"/>
+        <location filename="../app/SessionAutosave.cpp" line="149"/>
         <source>The autosaved session %1 could not be read (%2); it was moved to %1.corrupt</source>
         <translation>Die automatisch gespeicherte Sitzung %1 konnte nicht gelesen werden (%2); sie wurde nach %1.corrupt verschoben</translation>
     </message>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="162"/>
+        <location filename="../app/SessionAutosave.cpp" line="155"/>
         <source>not a sarsnap autosave</source>
         <translation>keine automatische Sicherung von sarsnap</translation>
     </message>
@@ -133,6 +133,181 @@
         <location filename="../app/main.cpp" line="29"/>
         <source>Scene manifest to open</source>
         <translation>Zu öffnendes Szenenmanifest</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::ABComparePanel</name>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="58"/>
+        <source>A ← current request</source>
+        <translation>A ← aktuelle Anforderung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="59"/>
+        <source>B ← current request</source>
+        <translation>B ← aktuelle Anforderung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="64"/>
+        <source>&lt;b&gt;A&lt;/b&gt;</source>
+        <translation>&lt;b&gt;A&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="68"/>
+        <source>&lt;b&gt;B&lt;/b&gt;</source>
+        <translation>&lt;b&gt;B&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="73"/>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="75"/>
+        <source>Run A and B on the current patch, mode and seed</source>
+        <translation>A und B auf dem aktuellen Ausschnitt, Modus und Startwert rechnen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="78"/>
+        <source>side by side</source>
+        <translation>nebeneinander</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="78"/>
+        <source>flip (F)</source>
+        <translation>umschalten (F)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="78"/>
+        <source>difference B − A</source>
+        <translation>Differenz B − A</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="83"/>
+        <source>Choose A and B, then Compare.</source>
+        <translation>A und B wählen, dann Vergleichen.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="95"/>
+        <source>changed parameter</source>
+        <translation>geänderter Parameter</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="95"/>
+        <location filename="../app/panels/ABComparePanel.cpp" line="102"/>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="95"/>
+        <location filename="../app/panels/ABComparePanel.cpp" line="102"/>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>mean</source>
+        <translation>Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>std</source>
+        <translation>Std.-Abw.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>in shadow</source>
+        <translation>im Schatten</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>saturated</source>
+        <translation>gesättigt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>RMSE B − A</source>
+        <translation>RMSE B − A</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="103"/>
+        <source>max |B − A|</source>
+        <translation>max |B − A|</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="104"/>
+        <source>pixels changed</source>
+        <translation>Pixel geändert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="111"/>
+        <source>Histogram of A (grey levels 0..255)</source>
+        <translation>Histogramm von A (Graustufen 0..255)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="112"/>
+        <source>Histogram of B (grey levels 0..255)</source>
+        <translation>Histogramm von B (Graustufen 0..255)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="113"/>
+        <source>Histogram A</source>
+        <translation>Histogramm A</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="115"/>
+        <source>Histogram B</source>
+        <translation>Histogramm B</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="136"/>
+        <source>preset…</source>
+        <translation>Voreinstellung…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="158"/>
+        <location filename="../app/panels/ABComparePanel.cpp" line="164"/>
+        <source>current request</source>
+        <translation>aktuelle Anforderung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="158"/>
+        <location filename="../app/panels/ABComparePanel.cpp" line="164"/>
+        <source> (as edited)</source>
+        <translation> (bearbeitet)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="176"/>
+        <source>Running A and B…</source>
+        <translation>A und B werden gerechnet…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="197"/>
+        <source>Not compared: %1</source>
+        <translation>Nicht verglichen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/panels/ABComparePanel.cpp" line="235"/>
+        <source>A: %1 · params %2    B: %3 · params %4    %n parameter(s) differ; RMSE %5 grey levels</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="248"/>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="248"/>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ABComparePanel.cpp" line="249"/>
+        <source>B − A (red brighter, blue darker; ±%1)</source>
+        <translation>B − A (rot heller, blau dunkler; ±%1)</translation>
     </message>
 </context>
 <context>
@@ -360,57 +535,57 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::ExerciseController</name>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="20"/>
+        <location filename="../app/ExerciseController.cpp" line="23"/>
         <source>New exercise</source>
         <translation>Neue Übung</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="27"/>
+        <location filename="../app/ExerciseController.cpp" line="30"/>
         <source>Trial %1 could not be rendered: %2</source>
         <translation>Durchgang %1 konnte nicht berechnet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="62"/>
+        <location filename="../app/ExerciseController.cpp" line="76"/>
         <source>Trial &apos;%1&apos; has no target yet: mark one on the map first.</source>
         <translation>Durchgang „%1“ hat noch kein Ziel: zuerst eines auf der Karte markieren.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="63"/>
+        <location filename="../app/ExerciseController.cpp" line="77"/>
         <source>The exercise has no trial yet: record the current request first.</source>
         <translation>Die Übung hat noch keinen Durchgang: zuerst die aktuelle Anforderung aufzeichnen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="76"/>
+        <location filename="../app/ExerciseController.cpp" line="97"/>
         <source>trial %1</source>
         <translation>Durchgang %1</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="79"/>
+        <location filename="../app/ExerciseController.cpp" line="100"/>
         <source>A trial named &apos;%1&apos; exists already.</source>
         <translation>Ein Durchgang „%1“ existiert bereits.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="83"/>
+        <location filename="../app/ExerciseController.cpp" line="104"/>
         <source>No scene is loaded.</source>
         <translation>Keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="96"/>
+        <location filename="../app/ExerciseController.cpp" line="117"/>
         <source>Select a trial first.</source>
         <translation>Zuerst einen Durchgang auswählen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="99"/>
+        <location filename="../app/ExerciseController.cpp" line="120"/>
         <source>%1, %2 is outside the patch of trial &apos;%3&apos;.</source>
         <translation>%1, %2 liegt außerhalb des Patches von Durchgang „%3“.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="100"/>
+        <location filename="../app/ExerciseController.cpp" line="121"/>
         <source>target %1</source>
         <translation>Ziel %1</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="152"/>
+        <location filename="../app/ExerciseController.cpp" line="173"/>
         <source>No trial is running.</source>
         <translation>Kein Durchgang läuft.</translation>
     </message>
@@ -681,37 +856,47 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::HistoryModel</name>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="183"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="184"/>
         <source>σ %1 (from mode)</source>
         <translation>σ %1 (vom Modus)</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="184"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="185"/>
         <source>σ %1</source>
         <translation>σ %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="185"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="186"/>
         <source>%1, %2, seed %3, %4</source>
         <translation>%1, %2, Startwert %3, %4</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="200"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="191"/>
+        <source>, preset %1</source>
+        <translation>, Voreinstellung %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/HistoryModel.cpp" line="192"/>
+        <source>, params %1</source>
+        <translation>, Parameter %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/HistoryModel.cpp" line="205"/>
         <source>%1 · %2 · %3</source>
         <translation>%1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="201"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="206"/>
         <source>hdg %1</source>
         <translation>Kurs %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="202"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="207"/>
         <source>%1 at %2</source>
         <translation>%1 in %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/panels/HistoryModel.cpp" line="203"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="208"/>
         <source> · %n variants</source>
         <translation>
             <numerusform> · %n Variante</numerusform>
@@ -719,17 +904,17 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="204"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="209"/>
         <source>#%1 %2</source>
         <translation>#%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="208"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="213"/>
         <source>Patch %1, %2; grid %3; %4 preset; %5 ms</source>
         <translation>Patch %1, %2; Raster %3; Stufe %4; %5 ms</translation>
     </message>
     <message>
-        <location filename="../app/panels/HistoryModel.cpp" line="213"/>
+        <location filename="../app/panels/HistoryModel.cpp" line="218"/>
         <source>Not held in memory: selecting it re-makes it (same image)</source>
         <translation>Nicht im Speicher: beim Auswählen wird sie neu erzeugt (dasselbe Bild)</translation>
     </message>
@@ -755,248 +940,258 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="64"/>
+        <location filename="../app/MainWindow.cpp" line="66"/>
         <source>sarsnap</source>
         <translation>sarsnap</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="128"/>
+        <location filename="../app/MainWindow.cpp" line="135"/>
         <source>Snapshot cancelled; the previous one stays on screen</source>
         <translation>Aufnahme abgebrochen; die vorige bleibt angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="132"/>
+        <location filename="../app/MainWindow.cpp" line="139"/>
         <source>Snapshot refused</source>
         <translation>Aufnahme abgelehnt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="73"/>
+        <location filename="../app/MainWindow.cpp" line="75"/>
         <source>SAR</source>
         <translation>SAR</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="75"/>
+        <location filename="../app/MainWindow.cpp" line="77"/>
         <source>Exercise</source>
         <translation>Übung</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="79"/>
+        <location filename="../app/MainWindow.cpp" line="81"/>
         <source>SAR / visual / IR</source>
         <translation>SAR / Sicht / IR</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="81"/>
+        <location filename="../app/MainWindow.cpp" line="83"/>
         <source>Out the window</source>
         <translation>Außensicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="92"/>
+        <location filename="../app/MainWindow.cpp" line="85"/>
+        <source>Workbench</source>
+        <translation>Werkbank</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="88"/>
+        <source>A/B</source>
+        <translation>A/B</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="99"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="181"/>
+        <location filename="../app/MainWindow.cpp" line="188"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="182"/>
+        <location filename="../app/MainWindow.cpp" line="189"/>
         <source>&amp;Open scene…</source>
         <translation>Szene ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="184"/>
+        <location filename="../app/MainWindow.cpp" line="191"/>
         <source>Open a scene manifest (JSON)</source>
         <translation>Ein Szenenmanifest (JSON) öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="185"/>
+        <location filename="../app/MainWindow.cpp" line="192"/>
         <source>Open &amp;DEM…</source>
         <translation>&amp;DGM öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="185"/>
+        <location filename="../app/MainWindow.cpp" line="192"/>
         <source>Open a bare DEM, with optional feature files</source>
         <translation>Ein reines DGM öffnen, wahlweise mit Objektdateien</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="186"/>
+        <location filename="../app/MainWindow.cpp" line="193"/>
         <source>Open &amp;default scene</source>
         <translation>&amp;Standardszene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="187"/>
+        <location filename="../app/MainWindow.cpp" line="194"/>
         <source>The embedded default scene generated by sarsnap</source>
         <translation>Die von sarsnap erzeugte eingebaute Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="188"/>
+        <location filename="../app/MainWindow.cpp" line="195"/>
         <source>&amp;Recent scenes</source>
         <translation>&amp;Zuletzt geöffnete Szenen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="190"/>
+        <location filename="../app/MainWindow.cpp" line="197"/>
         <source>&amp;Save session…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="191"/>
+        <location filename="../app/MainWindow.cpp" line="198"/>
         <source>Save session</source>
         <translation>Sitzung speichern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="191"/>
-        <location filename="../app/MainWindow.cpp" line="196"/>
+        <location filename="../app/MainWindow.cpp" line="198"/>
+        <location filename="../app/MainWindow.cpp" line="203"/>
         <source>Request JSON (*.json)</source>
         <translation>Anforderungs-JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="195"/>
+        <location filename="../app/MainWindow.cpp" line="202"/>
         <source>&amp;Load session…</source>
         <translation>Sitzung &amp;laden…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="196"/>
+        <location filename="../app/MainWindow.cpp" line="203"/>
         <source>Load session</source>
         <translation>Sitzung laden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="199"/>
+        <location filename="../app/MainWindow.cpp" line="206"/>
         <source>&amp;Export snapshot…</source>
         <translation>Aufnahme &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="200"/>
+        <location filename="../app/MainWindow.cpp" line="207"/>
         <source>Export snapshot</source>
         <translation>Aufnahme exportieren</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="200"/>
+        <location filename="../app/MainWindow.cpp" line="207"/>
         <source>PNG image (*.png);;GeoTIFF (*.tif)</source>
         <translation>PNG-Bild (*.png);;GeoTIFF (*.tif)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="205"/>
+        <location filename="../app/MainWindow.cpp" line="212"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="208"/>
+        <location filename="../app/MainWindow.cpp" line="215"/>
         <source>&amp;Snapshot</source>
         <translation>&amp;Aufnahme</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="209"/>
+        <location filename="../app/MainWindow.cpp" line="216"/>
         <source>&amp;Request snapshot</source>
         <translation>Aufnahme &amp;anfordern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="211"/>
+        <location filename="../app/MainWindow.cpp" line="218"/>
         <source>&amp;Cancel snapshot</source>
         <translation>Aufnahme a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="215"/>
+        <location filename="../app/MainWindow.cpp" line="222"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="216"/>
+        <location filename="../app/MainWindow.cpp" line="223"/>
         <source>&amp;Trainee view</source>
         <translation>&amp;Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="224"/>
+        <location filename="../app/MainWindow.cpp" line="231"/>
         <source>&amp;Fit snapshot</source>
         <translation>Aufnahme &amp;einpassen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="249"/>
+        <location filename="../app/MainWindow.cpp" line="256"/>
         <source>Loading %1…</source>
         <translation>Lade %1…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="273"/>
+        <location filename="../app/MainWindow.cpp" line="280"/>
         <source>%1 not opened; %2 stays loaded</source>
         <translation>%1 nicht geöffnet; %2 bleibt geladen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="305"/>
+        <location filename="../app/MainWindow.cpp" line="312"/>
         <source>Session restored after an unexpected exit: request a snapshot (F5) or pick one from the history</source>
         <translation>Sitzung nach unerwartetem Beenden wiederhergestellt: Aufnahme anfordern (F5) oder eine aus dem Verlauf wählen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="352"/>
+        <location filename="../app/MainWindow.cpp" line="359"/>
         <source>Restored the session autosaved at %1 (the workstation did not exit cleanly)</source>
         <translation>Automatisch gespeicherte Sitzung von %1 wiederhergestellt (der Arbeitsplatz wurde nicht ordnungsgemäß beendet)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="388"/>
+        <location filename="../app/MainWindow.cpp" line="395"/>
         <source>The same request as history entry #%1: shown again, not added</source>
         <translation>Dieselbe Anforderung wie Verlaufseintrag #%1: erneut gezeigt, nicht hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="403"/>
+        <location filename="../app/MainWindow.cpp" line="410"/>
         <source>Re-making history entry #%1…</source>
         <translation>Verlaufseintrag #%1 wird neu erzeugt…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="432"/>
+        <location filename="../app/MainWindow.cpp" line="439"/>
         <source>sarsnap — trainee display</source>
         <translation>sarsnap — Schüleranzeige</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="447"/>
+        <location filename="../app/MainWindow.cpp" line="454"/>
         <source>Leave the trainee view?</source>
         <translation>Schüleransicht verlassen?</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="447"/>
+        <location filename="../app/MainWindow.cpp" line="454"/>
         <source>Trainee view</source>
         <translation>Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="448"/>
+        <location filename="../app/MainWindow.cpp" line="455"/>
         <source>The instructor&apos;s map, request and layer values will be shown on this screen.</source>
         <translation>Karte, Anforderung und Ebenenwerte des Ausbilders werden auf diesem Bildschirm gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="534"/>
+        <location filename="../app/MainWindow.cpp" line="541"/>
         <source>Open DEM</source>
         <translation>DGM öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="535"/>
+        <location filename="../app/MainWindow.cpp" line="542"/>
         <source>DEMs (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;All files (*)</source>
         <translation>DGM (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="539"/>
+        <location filename="../app/MainWindow.cpp" line="546"/>
         <source>DEM not opened</source>
         <translation>DGM nicht geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="541"/>
+        <location filename="../app/MainWindow.cpp" line="548"/>
         <source>Cannot open DEM</source>
         <translation>DGM kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="544"/>
+        <location filename="../app/MainWindow.cpp" line="551"/>
         <source>Feature files (optional)</source>
         <translation>Objektdateien (optional)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="545"/>
+        <location filename="../app/MainWindow.cpp" line="552"/>
         <source>Features (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;All files (*)</source>
         <translation>Objekte (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="279"/>
+        <location filename="../app/MainWindow.cpp" line="286"/>
         <source>Scene not loaded</source>
         <translation>Szene nicht geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/MainWindow.cpp" line="53"/>
+        <location filename="../app/MainWindow.cpp" line="55"/>
         <source>%1 + %n feature file(s)</source>
         <translation>
             <numerusform>%1 + %n Objektdatei</numerusform>
@@ -1004,119 +1199,119 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="55"/>
-        <location filename="../app/MainWindow.cpp" line="176"/>
+        <location filename="../app/MainWindow.cpp" line="57"/>
+        <location filename="../app/MainWindow.cpp" line="183"/>
         <source>default scene</source>
         <translation>Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="123"/>
+        <location filename="../app/MainWindow.cpp" line="130"/>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="164"/>
+        <location filename="../app/MainWindow.cpp" line="171"/>
         <source>The radar mode table could not be read: %1</source>
         <translation>Die Radarmodustabelle konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="219"/>
+        <location filename="../app/MainWindow.cpp" line="226"/>
         <source>Full-screen SAR display with only gain and zoom; leaving it asks for confirmation</source>
         <translation>SAR-Anzeige im Vollbild nur mit Verstärkung und Zoom; Verlassen erfordert eine Bestätigung</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="226"/>
+        <location filename="../app/MainWindow.cpp" line="233"/>
         <source>&amp;History strip</source>
         <translation>&amp;Verlaufsleiste</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="270"/>
+        <location filename="../app/MainWindow.cpp" line="277"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="276"/>
+        <location filename="../app/MainWindow.cpp" line="283"/>
         <source>Cannot open scene</source>
         <translation>Szene kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="290"/>
+        <location filename="../app/MainWindow.cpp" line="297"/>
         <source>Opening %1 instead.</source>
         <translation>Stattdessen wird %1 geöffnet.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="294"/>
+        <location filename="../app/MainWindow.cpp" line="301"/>
         <source>No scene could be opened</source>
         <translation>Keine Szene konnte geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="330"/>
+        <location filename="../app/MainWindow.cpp" line="337"/>
         <source>Showing %1 instead.</source>
         <translation>Stattdessen wird %1 gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="327"/>
+        <location filename="../app/MainWindow.cpp" line="334"/>
         <source>Snapshots cannot run: %1</source>
         <translation>Aufnahmen können nicht laufen: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="338"/>
-        <location filename="../app/MainWindow.cpp" line="432"/>
+        <location filename="../app/MainWindow.cpp" line="345"/>
+        <location filename="../app/MainWindow.cpp" line="439"/>
         <source>sarsnap — %1</source>
         <translation>sarsnap — %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="339"/>
+        <location filename="../app/MainWindow.cpp" line="346"/>
         <source>Scene %1: %2 features</source>
         <translation>Szene %1: %2 Objekte</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="362"/>
+        <location filename="../app/MainWindow.cpp" line="369"/>
         <source>No scene is loaded yet.</source>
         <translation>Noch ist keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="387"/>
+        <location filename="../app/MainWindow.cpp" line="394"/>
         <source>Snapshot in %1 ms (%2 stages reused)</source>
         <translation>Aufnahme in %1 ms (%2 Stufen wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="462"/>
+        <location filename="../app/MainWindow.cpp" line="469"/>
         <source>Session saved to %1</source>
         <translation>Sitzung gespeichert in %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="466"/>
+        <location filename="../app/MainWindow.cpp" line="473"/>
         <source>Cannot save session</source>
         <translation>Sitzung kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="489"/>
+        <location filename="../app/MainWindow.cpp" line="496"/>
         <source>Cannot load session</source>
         <translation>Sitzung kann nicht geladen werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="498"/>
+        <location filename="../app/MainWindow.cpp" line="505"/>
         <source>There is no snapshot to export yet.</source>
         <translation>Es gibt noch keine Aufnahme zum Exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="517"/>
+        <location filename="../app/MainWindow.cpp" line="524"/>
         <source>Exported %1.png, .tif and .json</source>
         <translation>%1.png, .tif und .json exportiert</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="521"/>
+        <location filename="../app/MainWindow.cpp" line="528"/>
         <source>Cannot export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="528"/>
+        <location filename="../app/MainWindow.cpp" line="535"/>
         <source>Open scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="528"/>
+        <location filename="../app/MainWindow.cpp" line="535"/>
         <source>Scene manifests (*.json)</source>
         <translation>Szenenmanifeste (*.json)</translation>
     </message>
@@ -1558,7 +1753,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::SessionAutosave</name>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="123"/>
+        <location filename="../app/SessionAutosave.cpp" line="116"/>
         <source>Cannot autosave the session to %1: %2</source>
         <translation>Sitzung kann nicht automatisch in %1 gespeichert werden: %2</translation>
     </message>
@@ -1602,11 +1797,753 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
+    <name>sarsnap::app::SweepDialog</name>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="28"/>
+        <source>Parameter sweep</source>
+        <translation>Parameterstudie</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="31"/>
+        <source>Every combination of the values below on the current request and seed (as sarsnap-cli sweep): each image, a labelled contact sheet and a CSV of statistics and differences from the base run. One FIELD=V1,V2,... per line, e.g. farShore.pixels=1,3,5 or noise.sigma=5,10,20.</source>
+        <translation>Jede Kombination der Werte unten auf der aktuellen Anforderung und dem Startwert (wie sarsnap-cli sweep): jedes Bild, ein beschrifteter Kontaktabzug und eine CSV mit Statistiken und Abweichungen vom Basislauf. Ein FELD=W1,W2,... je Zeile, z. B. farShore.pixels=1,3,5 oder noise.sigma=5,10,20.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="41"/>
+        <source>Vary</source>
+        <translation>Variieren</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="45"/>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="47"/>
+        <source>Sweep output folder</source>
+        <translation>Ausgabeordner der Parameterstudie</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="52"/>
+        <source>Output folder</source>
+        <translation>Ausgabeordner</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="55"/>
+        <source>Run</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="56"/>
+        <source>Cancel</source>
+        <translation type="unfinished">Abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="96"/>
+        <source>No scene is loaded.</source>
+        <translation type="unfinished">Keine Szene geladen.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="107"/>
+        <source>Not started: %1</source>
+        <translation>Nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="112"/>
+        <source>Not started: the output folder %1 cannot be made</source>
+        <translation>Nicht gestartet: der Ausgabeordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="121"/>
+        <source>Running…</source>
+        <translation>Läuft…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="141"/>
+        <source>Cancelling…</source>
+        <translation type="unfinished">Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="151"/>
+        <source>Cancelled; the images written so far stay in %1.</source>
+        <translation>Abgebrochen; die bisher geschriebenen Bilder bleiben in %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="156"/>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/SweepDialog.cpp" line="162"/>
+        <source>%1 runs in %2 s; %3 and sweep.csv in %4</source>
+        <translation>%1 Läufe in %2 s; %3 und sweep.csv in %4</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::WorkbenchPanel</name>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="51"/>
+        <source>%1: %2</source>
+        <translation type="unfinished">%1, %2 {1:?}</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="89"/>
+        <source>report 1 × 4 (squint 15..60°)</source>
+        <translation>Bericht 1 × 4 (Schielwinkel 15..60°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="90"/>
+        <source>report 4 × 8 (squint below 15°)</source>
+        <translation>Bericht 4 × 8 (Schielwinkel unter 15°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="91"/>
+        <source>Gaussian 5 × 9 (σ 1 × 2 px)</source>
+        <translation>Gauß 5 × 9 (σ 1 × 2 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="92"/>
+        <source>Gaussian azimuth 1 × 7 (σ 1.5 px)</source>
+        <translation>Gauß in Azimut 1 × 7 (σ 1,5 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="93"/>
+        <source>sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)</source>
+        <translation>sinc-artig in Azimut 1 × 9 (Hann-Fenster, Hauptkeule 4 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="110"/>
+        <source>none (1 × 1)</source>
+        <translation>keiner (1 × 1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="118"/>
+        <source>report 3 × 3 box</source>
+        <translation>Bericht 3 × 3 Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="119"/>
+        <source>Gaussian 5 × 5 (σ 1 px)</source>
+        <translation>Gauß 5 × 5 (σ 1 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="120"/>
+        <source>none (1 × 1: hard shadow edges)</source>
+        <translation>keiner (1 × 1: harte Schattenkanten)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="149"/>
+        <source>Presets</source>
+        <translation>Voreinstellungen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="151"/>
+        <source>Far shore</source>
+        <translation>Fernes Ufer</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="153"/>
+        <source>Brightening</source>
+        <translation>Aufhellung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="155"/>
+        <source>Blur</source>
+        <translation>Unschärfe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="157"/>
+        <source>Incidence</source>
+        <translation>Einfall</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="159"/>
+        <source>Noise</source>
+        <translation>Rauschen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="161"/>
+        <source>Shadows, fidelity</source>
+        <translation>Schatten, Genauigkeit</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="163"/>
+        <source>IR materials</source>
+        <translation>IR-Materialien</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="170"/>
+        <source>Reset section</source>
+        <translation>Abschnitt zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="172"/>
+        <source>This section&apos;s parameters back to the base preset&apos;s values</source>
+        <translation>Die Parameter dieses Abschnitts auf die Werte der Basis-Voreinstellung zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="192"/>
+        <source>No snapshot yet: request one (F5); every edit here re-runs it.</source>
+        <translation>Noch kein Schnappschuss: einen anfordern (F5); jede Änderung hier rechnet ihn neu.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="243"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="272"/>
+        <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="278"/>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="284"/>
+        <source>Load…</source>
+        <translation>Laden…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="286"/>
+        <source>Load preset</source>
+        <translation>Voreinstellung laden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="286"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="294"/>
+        <source>Preset JSON (*.json)</source>
+        <translation>Voreinstellung JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="294"/>
+        <source>Save preset</source>
+        <translation>Voreinstellung speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
+        <source>Preset name:</source>
+        <translation>Name der Voreinstellung:</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
+        <source>Reset all sections</source>
+        <translation>Alle Abschnitte zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="310"/>
+        <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="314"/>
+        <source>Parameter sweep…</source>
+        <translation>Parameterstudie…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="333"/>
+        <source>%1 (built-in, read-only)</source>
+        <translation>%1 (eingebaut, schreibgeschützt)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="354"/>
+        <source>no preset named %1</source>
+        <translation>keine Voreinstellung namens %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="428"/>
+        <source>no preset (based on %1)</source>
+        <translation>keine Voreinstellung (auf Basis von %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="429"/>
+        <source>Preset: %1%2 · params %3</source>
+        <translation>Voreinstellung: %1%2 · Parameter %3</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="430"/>
+        <source> (edited)</source>
+        <translation> (bearbeitet)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="438"/>
+        <source>Enhance land behind water-to-land transitions</source>
+        <translation>Land hinter Wasser-Land-Übergängen verstärken</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="445"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="481"/>
+        <source>2^</source>
+        <translation>2^</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="448"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="484"/>
+        <source>Factor</source>
+        <translation>Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="449"/>
+        <source>Pixels behind the transition</source>
+        <translation>Pixel hinter dem Übergang</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="452"/>
+        <source>Water threshold (pre-shadow reflectivity)</source>
+        <translation>Wasserschwelle (Reflektivität vor Schatten)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="455"/>
+        <source>Mark the pixels it touched (cyan)</source>
+        <translation>Betroffene Pixel markieren (cyan)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="460"/>
+        <source>Water is where the plan view&apos;s water flag is set or the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="470"/>
+        <source>Brighten beyond the leading edges of features</source>
+        <translation>Hinter den Vorderkanten von Objekten aufhellen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="473"/>
+        <source>Height step</source>
+        <translation>Höhenstufe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="475"/>
+        <source>Pixels</source>
+        <translation>Pixel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="485"/>
+        <source>Mark the pixels it touched (magenta)</source>
+        <translation>Betroffene Pixel markieren (magenta)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="490"/>
+        <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="500"/>
+        <source>Large kernel below squint</source>
+        <translation>Großer Kern unter Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="503"/>
+        <source>No blur above squint</source>
+        <translation>Keine Unschärfe über Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="518"/>
+        <source>&lt;b&gt;Large kernel&lt;/b&gt; (squint below the first threshold; report 4 × 8)</source>
+        <translation>&lt;b&gt;Großer Kern&lt;/b&gt; (Schielwinkel unter der ersten Schwelle; Bericht 4 × 8)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="525"/>
+        <source>&lt;b&gt;Small kernel&lt;/b&gt; (squint between the thresholds; report 1 × 4)</source>
+        <translation>&lt;b&gt;Kleiner Kern&lt;/b&gt; (Schielwinkel zwischen den Schwellen; Bericht 1 × 4)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="556"/>
+        <source>k1 (ambient)</source>
+        <translation>k1 (Umgebung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="558"/>
+        <source>k2 (multiplicative)</source>
+        <translation>k2 (multiplikativ)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="561"/>
+        <source>Collimated illumination (one direction for the patch, as gdaldem)</source>
+        <translation>Parallele Beleuchtung (eine Richtung für den Ausschnitt, wie gdaldem)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="565"/>
+        <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="583"/>
+        <source>Rayleigh speckle by radar mode. Pick a mode by its row; the current mode&apos;s sigma and threshold can be edited (they become the request&apos;s own values: %1 and %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
+        <source>mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
+        <source>sigma</source>
+        <translation>Sigma</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
+        <source>threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
+        <source>description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="610"/>
+        <source>Use the mode&apos;s values</source>
+        <translation>Werte des Modus verwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="611"/>
+        <source>Sigma and threshold back to the radar mode&apos;s (-1 in the request)</source>
+        <translation>Sigma und Schwelle zurück auf die des Radarmodus (-1 in der Anforderung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="620"/>
+        <source>Seed</source>
+        <translation type="unfinished">Startwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="632"/>
+        <source>Noise added (last snapshot) against the Rayleigh density</source>
+        <translation>Hinzugefügtes Rauschen (letzter Schnappschuss) gegen die Rayleigh-Dichte</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="648"/>
+        <source>A preset of the accuracy knobs below, as a starting point</source>
+        <translation>Eine Vorgabe der Genauigkeitsregler unten, als Ausgangspunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="655"/>
+        <source>Start from preset</source>
+        <translation>Ausgehend von Vorgabe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="656"/>
+        <source>Intervening rays</source>
+        <translation>Strahlen über Zwischengelände</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="658"/>
+        <source>Intrapatch grid</source>
+        <translation>Raster im Ausschnitt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="663"/>
+        <source>parallel (the report&apos;s columns)</source>
+        <translation>parallel (die Spalten des Berichts)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="664"/>
+        <source>radial (rays from the radar)</source>
+        <translation>radial (Strahlen vom Radar)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="670"/>
+        <source>Sweep</source>
+        <translation>Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="671"/>
+        <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
+        <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="674"/>
+        <source>Earth curvature with refraction</source>
+        <translation>Erdkrümmung mit Refraktion</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="677"/>
+        <source>k-factor</source>
+        <translation>k-Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="679"/>
+        <source>Ray samples per DEM post</source>
+        <translation>Strahlproben je DEM-Stützpunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="682"/>
+        <source>Plan-view supersampling</source>
+        <translation>Überabtastung der Draufsicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="685"/>
+        <source>Material texture (SAR only)</source>
+        <translation>Materialtextur (nur SAR)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="689"/>
+        <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
+        <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>material</source>
+        <translation>Material</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>albedo</source>
+        <translation>Albedo</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>emissivity</source>
+        <translation>Emissionsgrad</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>k W/(m K)</source>
+        <translation>k W/(m K)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>ρc MJ/(m³ K)</source>
+        <translation>ρc MJ/(m³ K)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
+        <source>evaporative</source>
+        <translation>Verdunstung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
+        <source>water</source>
+        <translation>Wasser</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="730"/>
+        <source>yes (swing %1 K)</source>
+        <translation>ja (Schwankung %1 K)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="734"/>
+        <source>The thermal table could not be read: %1</source>
+        <translation>Die Thermaltabelle konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="737"/>
+        <source>The IR sensor&apos;s thermal table per material (%1), shown read-only: it is not a request field yet, so an edit here could not be saved with a session or reproduced by sarsnap-cli. Edit the file and reopen the scene.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="769"/>
+        <source>Not applied (the last good image stays): %1</source>
+        <translation>Nicht übernommen (das letzte gültige Bild bleibt): %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="803"/>
+        <source>(not in the mode table)</source>
+        <translation>(nicht in der Modustabelle)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="826"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="827"/>
+        <source>the mode&apos;s value</source>
+        <translation>der Wert des Modus</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="826"/>
+        <source>the request&apos;s own value (the mode&apos;s is %1)</source>
+        <translation>der eigene Wert der Anforderung (der des Modus ist %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="827"/>
+        <source>the request&apos;s own value</source>
+        <translation>der eigene Wert der Anforderung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="848"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="849"/>
+        <source>= × %1</source>
+        <translation>= × %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="855"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="863"/>
+        <source>large</source>
+        <translation>groß</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="856"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="863"/>
+        <source>small</source>
+        <translation>klein</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="860"/>
+        <source>At the current geometry (squint %1°) no blur applies.</source>
+        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt keine Unschärfe.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="861"/>
+        <source>At the current geometry (squint %1°) the %2 kernel applies.</source>
+        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt der Kern „%2“.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="880"/>
+        <source>%1 %2 ms</source>
+        <translation type="unfinished">%1 ms {1 %2 ?}</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="882"/>
+        <source>Re-ran: %1. Reused: %2. Total %3 ms.</source>
+        <translation>Neu berechnet: %1. Wiederverwendet: %2. Gesamt %3 ms.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="883"/>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="886"/>
+        <source>Preset %6 · params %7
+Mode %1, seed %2, %3 px, blur kernel %4, sigma %5</source>
+        <translation>Voreinstellung %6 · Parameter %7
+Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="892"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="923"/>
+        <source>current</source>
+        <translation>aktuell</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::ui::CurveEditor</name>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="31"/>
+        <source>Presets…</source>
+        <translation>Voreinstellungen…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="32"/>
+        <source>linear in incidence angle</source>
+        <translation>linear im Einfallswinkel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="33"/>
+        <source>sqrt (default)</source>
+        <translation>Wurzel (Standard)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="34"/>
+        <source>report&apos;s PROM (8-bit, accentuates small angles)</source>
+        <translation>PROM des Berichts (8 Bit, betont kleine Winkel)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="35"/>
+        <source>cos-law (I.N)</source>
+        <translation>Kosinusgesetz (I.N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="36"/>
+        <source>Lambert-like (I.N²)</source>
+        <translation>Lambert-artig (I.N²)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="37"/>
+        <source>Replace the TLU by a preset</source>
+        <translation>Die TLU durch eine Vorlage ersetzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="39"/>
+        <source>The TLU: k2 I.N across (0..1), the table&apos;s value up. Drag a point to change it.</source>
+        <translation>Die TLU: k2 I.N nach rechts (0..1), der Tabellenwert nach oben. Einen Punkt ziehen, um ihn zu ändern.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="41"/>
+        <source>Resulting brightness Ro/Ri = k1 + TLU(k2 sin(grazing)) on flat ground, against grazing angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="44"/>
+        <source>input</source>
+        <translation>Eingabe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="44"/>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="52"/>
+        <source>TLU (drag the points)</source>
+        <translation>TLU (Punkte ziehen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CurveEditor.cpp" line="54"/>
+        <source>Brightness against grazing angle</source>
+        <translation>Helligkeit über dem Streifwinkel</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::ui::GainHistogram</name>
     <message>
         <location filename="../widgets/GainHistogram.cpp" line="15"/>
         <source>Histogram of the image (grey bars) with the gain curve over it (yellow): input level across, displayed level up. Levels left of the curve&apos;s foot show black, right of its top white.</source>
         <translation>Histogramm des Bildes (graue Balken) mit der Verstärkungskurve darüber (gelb): Eingangsstufe nach rechts, angezeigte Stufe nach oben. Stufen links vom Fuß der Kurve erscheinen schwarz, rechts von ihrem oberen Ende weiß.</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::ui::KernelEditor</name>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="29"/>
+        <source>Rows (along range)</source>
+        <translation>Zeilen (in Entfernung)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="30"/>
+        <source>Columns (along azimuth)</source>
+        <translation>Spalten (in Azimut)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="31"/>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="36"/>
+        <source>Replace the kernel by a preset</source>
+        <translation>Den Kern durch eine Vorlage ersetzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="38"/>
+        <source>Normalise</source>
+        <translation>Normieren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="39"/>
+        <source>Scale the weights so that they sum to 1</source>
+        <translation>Die Gewichte so skalieren, dass ihre Summe 1 ist</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="89"/>
+        <source>Presets…</source>
+        <translation>Voreinstellungen…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/KernelEditor.cpp" line="168"/>
+        <source>%1 × %2 weights, sum %3</source>
+        <translation>%1 × %2 Gewichte, Summe %3</translation>
     </message>
 </context>
 <context>
@@ -1652,6 +2589,29 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
+    <name>sarsnap::ui::NoiseHistogram</name>
+    <message>
+        <location filename="../widgets/NoiseHistogram.cpp" line="14"/>
+        <source>Histogram of the noise added to each pixel that got noise (grey bars, as a density) and the Rayleigh density for the sigma in use (yellow).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/NoiseHistogram.cpp" line="67"/>
+        <source>no pixel got noise</source>
+        <translation>kein Pixel erhielt Rauschen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NoiseHistogram.cpp" line="67"/>
+        <source>no noise (sigma 0)</source>
+        <translation>kein Rauschen (Sigma 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NoiseHistogram.cpp" line="95"/>
+        <source>0 .. %1 grey levels; %2 pixels, mean %3 (Rayleigh: %4)</source>
+        <translation>0 .. %1 Graustufen; %2 Pixel, Mittel %3 (Rayleigh: %4)</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::ui::PerspectiveView</name>
     <message>
         <location filename="../widgets/PerspectiveView.cpp" line="18"/>
@@ -1667,6 +2627,24 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <location filename="../widgets/PerspectiveView.cpp" line="50"/>
         <source>No scene yet</source>
         <translation>Noch keine Szene</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::ui::PsfPreview</name>
+    <message>
+        <location filename="../widgets/PsfPreview.cpp" line="13"/>
+        <source>Point-spread function: what one bright pixel becomes under each kernel (weights normalised to sum 1); rows along range, columns along azimuth. The kernel in use at the current squint is framed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/PsfPreview.cpp" line="73"/>
+        <source>%1 × %2, peak %3</source>
+        <translation>%1 × %2, Spitze %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PsfPreview.cpp" line="76"/>
+        <source>no valid kernel</source>
+        <translation>kein gültiger Kern</translation>
     </message>
 </context>
 <context>
@@ -1720,6 +2698,34 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <location filename="../widgets/SarView.cpp" line="254"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::ui::SquintDial</name>
+    <message>
+        <location filename="../widgets/SquintDial.cpp" line="14"/>
+        <source>Squint (angle between the look direction and broadside, folded into 0..90°): below the first threshold the large kernel blurs, up to the second the small one, above it none. The needle is the current squint.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/SquintDial.cpp" line="51"/>
+        <source>large</source>
+        <translation>groß</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SquintDial.cpp" line="52"/>
+        <source>small</source>
+        <translation>klein</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SquintDial.cpp" line="53"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SquintDial.cpp" line="77"/>
+        <source>squint %1°</source>
+        <translation>Schielwinkel %1°</translation>
     </message>
 </context>
 </TS>

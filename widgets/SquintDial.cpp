@@ -11,7 +11,7 @@ namespace sarsnap::ui {
 SquintDial::SquintDial(QWidget* parent) : QWidget(parent)
 {
     setMinimumSize(160, 120);
-    setToolTip(tr("Squint (angle between the look direction and broadside, folded into 0..90°): below the first threshold "
+    setToolTip(tr("Squint (angle between the look direction and the heading, folded into 0..90°; 90° is broadside): below the first threshold "
                   "the large kernel blurs, up to the second the small one, above it none. The needle is the current squint."));
 }
 
