@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -304,7 +305,11 @@ cv::Mat contactSheet(const SweepRun& base, const std::vector<SweepRun>& runs, co
         cv::cvtColor(small, bgr, cv::COLOR_GRAY2BGR);
         bgr.copyTo(sheet(cv::Rect(x, y, bgr.cols, bgr.rows)));
         std::vector<std::string> lines = {r.name};
-        for (std::size_t a = 0; a < axes.size() && a < r.values.size(); ++a) lines.push_back(axes[a].field + "=" + r.values[a]);
+        for (std::size_t a = 0; a < axes.size() && a < r.values.size(); ++a) {
+            std::string text = axes[a].field + "=" + r.values[a];
+            if (text.size() > 44) text = text.substr(0, 41) + "..."; // a long list (a TLU): its start
+            lines.push_back(text);
+        }
         for (std::size_t l = 0; l < lines.size(); ++l) {
             // Shrunk to the thumbnail's width when long.
             double scale = 0.42;
@@ -397,7 +402,12 @@ SweepResult runSweep(std::shared_ptr<const Scene> scene, const SnapshotRequest& 
         char name[32];
         std::snprintf(name, sizeof name, "run_%03zu", i + 1);
         SweepRun r = makeRun(name, values, s);
-        r.vsBase = imageDifference(res.base.image, r.image, options.changedTolerance);
+        if (r.image.size() == res.base.image.size()) {
+            r.vsBase = imageDifference(res.base.image, r.image, options.changedTolerance);
+        } else { // a grid sweep: no pixel-wise difference from the base
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            r.vsBase = {static_cast<long long>(r.image.total()), nan, nan, nan};
+        }
         write(r);
         res.runs.push_back(std::move(r));
     }
