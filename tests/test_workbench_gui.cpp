@@ -134,6 +134,9 @@ bool TestWorkbenchGui::settle()
         if (s && !w_->controller()->busy() && app::requestKey(s->request) == app::requestKey(w_->model()->request())) return true;
         QTest::qWait(50);
     }
+    const auto s = w_->currentSnapshot();
+    qWarning() << "not settled: busy" << w_->controller()->busy() << "differs in"
+               << (s ? show(changedFields(s->request, w_->model()->request())) : QString("no snapshot"));
     return false;
 }
 
