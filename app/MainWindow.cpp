@@ -16,6 +16,8 @@
 #include "panels/RequestPanel.h"
 #include "panels/PerspectivePanel.h"
 #include "panels/SarPanel.h"
+#include "panels/WorkbenchPanel.h"
+#include "panels/ABComparePanel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
 #include "SarView.h"
@@ -81,6 +83,11 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(correlation_, tr("SAR / visual / IR"));
     connect(this, &MainWindow::snapshotShown, correlation_, [this] { correlation_->showSnapshot(currentSnapshot()); });
     addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
+    auto* workbench = new WorkbenchPanel(model_, this); // issue 12: every effect tunable live
+    addViewPanel(workbench, tr("Workbench"));
+    connect(workbench, &WorkbenchPanel::edited, this, &MainWindow::requestSnapshot);
+    connect(this, &MainWindow::snapshotShown, workbench, [this, workbench] { workbench->showSnapshot(currentSnapshot()); });
+    addViewPanel(new ABComparePanel(model_, this), tr("A/B"));
     split_ = new QSplitter(Qt::Horizontal, this);
     split_->setObjectName("mapSarSplitter");
     split_->addWidget(requestPanel_);
