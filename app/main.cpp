@@ -4,16 +4,21 @@
 #include "base/Memory.h"
 #include "panels/RequestPanel.h"
 #include "Startup.h"
+#include "PerspectiveViewGl.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QSurfaceFormat>
 #include <QTranslator>
 
 int main(int argc, char** argv)
 {
     sarsnap::core::retainLayerMemory();
+    // The out-the-window view's OpenGL format for every window, before the first (Qt composes a
+    // QOpenGLWidget in its window's context, which must match the widget's).
+    QSurfaceFormat::setDefaultFormat(sarsnap::ui::PerspectiveViewGl::surfaceFormat());
     QApplication app(argc, argv);
     QApplication::setApplicationName("sarsnap");
     QApplication::setOrganizationName("sarsnap");

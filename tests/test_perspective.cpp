@@ -1,5 +1,9 @@
-// The out-the-window view (widgets/PerspectiveView: VTK 9.1 shown in a Qt 6 widget), in a real
-// window under Xvfb with Mesa: the grabbed image differs from the bare sky where the terrain is;
+// The out-the-window view (widgets/PerspectiveView: VTK 9.1 rendering in a Qt 6 QOpenGLWidget), in
+// a real window under Xvfb with Mesa: the view is hosted by the OpenGL widget; its grabbed frame
+// agrees with what sarsnap-cli render (VTK's offscreen window) writes for the same camera and with
+// the read-back path in this process; depth order is right (where a ray cast over the mesh says the
+// terrain hides the patch outline it is hidden, where it says it is seen it is drawn; buildings
+// cover the terrain behind them); the grabbed image differs from the bare sky where the terrain is;
 // the patch centre and corners project through VTK's camera to where our own camera model puts
 // them (within 2 px), also after an orbit, and the patch's near edge is drawn there; the polygon
 // budget holds in what VTK draws; the panel rebuilds on a new budget and its button returns the
@@ -9,6 +13,7 @@
 
 #include "OtwScene.h"
 #include "PerspectiveView.h"
+#include "PerspectiveViewGl.h"
 #include "RequestModel.h"
 #include "panels/PerspectivePanel.h"
 #include "patch/TerrainMesh.h"
@@ -22,12 +27,16 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QSurfaceFormat>
 #include <QtTest>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <fstream>
 
 using namespace sarsnap;
 using namespace sarsnap::core;
@@ -67,6 +76,52 @@ int differingPixels(const QImage& a, const QImage& b, int threshold = 12)
     return n;
 }
 
+/// Mean absolute difference per channel (R, G, B) of two images of one size, grey levels.
+std::array<double, 3> meanAbsDiff(const QImage& a0, const QImage& b0)
+{
+    const QImage a = a0.convertToFormat(QImage::Format_RGB888), b = b0.convertToFormat(QImage::Format_RGB888);
+    std::array<double, 3> sum{0, 0, 0};
+    for (int y = 0; y < a.height(); ++y) {
+        const uchar* pa = a.constScanLine(y);
+        const uchar* pb = b.constScanLine(y);
+        for (int x = 0; x < 3 * a.width(); ++x) sum[x % 3] += std::abs(int(pa[x]) - int(pb[x]));
+    }
+    for (double& v : sum) v /= double(a.width()) * a.height();
+    return sum;
+}
+
+/// The least height (metres) of the straight line from `eye` to `p` above the mesh surface (with
+/// the view's curvature drop), over the part of the line from the eye to `upTo` of the way: an
+/// oracle for what the terrain hides that does not use OpenGL at all.
+double clearanceM(const ui::OtwScene& s, const TerrainMesh& m, const std::array<double, 3>& eye, const std::array<double, 3>& p,
+                  double upTo)
+{
+    double least = 1e300;
+    const int steps = 4000;
+    const double half = m.halfSideM();
+    for (int i = 1; i < steps; ++i) {
+        const double t = upTo * i / steps;
+        const double x = eye[0] + t * (p[0] - eye[0]), y = eye[1] + t * (p[1] - eye[1]), z = eye[2] + t * (p[2] - eye[2]);
+        if (std::abs(x) >= half || std::abs(y) >= half) continue;
+        least = std::min(least, z - s.world(x, y, m.elevationAt(x, y))[2]);
+    }
+    return least;
+}
+
+double loadAverage()
+{
+    std::ifstream f("/proc/loadavg");
+    double l = -1;
+    f >> l;
+    return l;
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
 } // namespace
 
 class TestPerspective : public QObject {
@@ -74,8 +129,12 @@ class TestPerspective : public QObject {
 private slots:
     void initTestCase();
     void rendersTerrainAndProjects();
+    void glAgreesWithOffscreen();
+    void depthOrder();
+    void readbackFallback();
     void panelBudgetAndOwnship();
     void cliRender();
+    void frameRate();
 
 private:
     std::shared_ptr<Scene> scene_;
@@ -98,7 +157,11 @@ void TestPerspective::rendersTerrainAndProjects()
     view.resize(800, 600);
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
+    // Under Xvfb with Mesa the OpenGL widget hosts VTK (not the read-back fallback).
+    QVERIFY2(view.hosting() == ui::PerspectiveView::Hosting::OpenGLWidget, qPrintable(view.hostingDescription()));
     view.setScene(in);
+    QTRY_VERIFY(view.glWidget()->initialised());
+    qInfo("%s", qPrintable(view.hostingDescription()));
     // The budget holds in what VTK draws: the terrain is the mesh, no more.
     QCOMPARE(view.otwScene().terrainTriangles(), static_cast<long>(mesh->triangles.size()));
     QVERIFY(view.otwScene().terrainTriangles() <= kAvtsPolygonBudget);
@@ -185,6 +248,178 @@ void TestPerspective::rendersTerrainAndProjects()
         const auto own = view.otwScene().ownshipCamera().eye;
         QVERIFY(std::hypot(p[0] - own[0], p[1] - own[1], p[2] - own[2]) < 1e-6 * std::hypot(own[0], own[1], own[2]) + 1e-3);
     }
+}
+
+void TestPerspective::glAgreesWithOffscreen()
+{
+    // The same camera (the ownship's), size and multisampling in three ways: the OpenGL widget's
+    // framebuffer, the read-back path in this process, and sarsnap-cli render (another process,
+    // VTK's offscreen window). The drape is left out as `--drape none` does.
+    const SnapshotRequest req = defaultRequest(*scene_);
+    const PatchGeometry g(req.patch, req.limits);
+    auto mesh = std::make_shared<const TerrainMesh>(buildTerrainMesh(*scene_, g, kAvtsPolygonBudget));
+    const ui::OtwInputs in = ui::prepareOtw(*scene_, g, mesh);
+    const QSize size(640, 400);
+
+    ui::PerspectiveView gl(nullptr, ui::PerspectiveView::Hosting::OpenGLWidget);
+    gl.resize(size);
+    gl.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&gl));
+    gl.setScene(in);
+    gl.setMultiSamples(qEnvironmentVariableIsSet("OTW_SAMPLES") ? qEnvironmentVariableIntValue("OTW_SAMPLES") : 4);
+    const QImage a = gl.grabView();
+    QCOMPARE(a.size(), size);
+
+    ui::PerspectiveView rb(nullptr, ui::PerspectiveView::Hosting::Readback);
+    rb.resize(size);
+    rb.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&rb));
+    rb.setScene(in);
+    rb.setMultiSamples(4);
+    const QImage b = rb.grabView();
+    QCOMPARE(b.size(), size);
+
+    const QString dir = QString::fromStdString(test::tempDir("otw_agree"));
+    QProcess p;
+    p.start(qEnvironmentVariable("SARSNAP_CLI"),
+            {"render", "--scene", "default", "--size", "640x400", "--drape", "none", "--out", dir + "/cli_otw.png"});
+    QVERIFY(p.waitForFinished(300000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const QImage c(dir + "/cli_otw.png");
+    QCOMPARE(c.size(), size);
+
+    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
+    QDir().mkpath(shots);
+    QVERIFY(a.save(shots + "/gl_widget.png"));
+    QVERIFY(b.save(shots + "/readback.png"));
+    QVERIFY(c.save(shots + "/cli.png"));
+
+    // The pictures agree: mean absolute difference below 2 grey levels in every channel (the same
+    // Mesa and VTK draw them; a missing depth test, wrong texture unit or a black frame gives tens).
+    const auto ac = meanAbsDiff(a, c), ab = meanAbsDiff(a, b), bc = meanAbsDiff(b, c);
+    qInfo("mean |difference| per channel (R, G, B): widget vs cli %.3f %.3f %.3f; widget vs read-back %.3f %.3f %.3f; "
+          "read-back vs cli %.3f %.3f %.3f",
+          ac[0], ac[1], ac[2], ab[0], ab[1], ab[2], bc[0], bc[1], bc[2]);
+    for (int k = 0; k < 3; ++k) {
+        QVERIFY2(ac[k] < 2.0, qPrintable(QString("widget vs cli, channel %1: %2").arg(k).arg(ac[k])));
+        QVERIFY2(ab[k] < 2.0, qPrintable(QString("widget vs read-back, channel %1: %2").arg(k).arg(ab[k])));
+    }
+    // And it is a picture: the ground is not the sky and not black.
+    QImage dark(size, QImage::Format_RGB888);
+    dark.fill(Qt::black);
+    const auto fromBlack = meanAbsDiff(a, dark);
+    QVERIFY(fromBlack[0] > 40 && fromBlack[1] > 40 && fromBlack[2] > 40);
+}
+
+void TestPerspective::depthOrder()
+{
+    const SnapshotRequest req = defaultRequest(*scene_);
+    const PatchGeometry g(req.patch, req.limits);
+    auto mesh = std::make_shared<const TerrainMesh>(buildTerrainMesh(*scene_, g, kAvtsPolygonBudget));
+    const ui::OtwInputs in = ui::prepareOtw(*scene_, g, mesh);
+    ui::PerspectiveView view(nullptr, ui::PerspectiveView::Hosting::OpenGLWidget);
+    view.resize(960, 600);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.setScene(in);
+    ui::OtwScene& s = view.otwScene();
+    // Low over the terrain the hills hide more: 20 degrees down from the ownship's line, as a
+    // pilot descending would see it (orbit keeps the patch centre in the middle).
+    view.orbit(0, -6);
+    const QImage shot = view.grabView().convertToFormat(QImage::Format_RGB32);
+    const int w = shot.width(), h = shot.height();
+    vtkRenderer* ren = s.renderer();
+    double eyeD[3];
+    ren->GetActiveCamera()->GetPosition(eyeD);
+    const std::array<double, 3> eye{eyeD[0], eyeD[1], eyeD[2]};
+
+    // The patch outline, sampled along its four edges: hidden where the ray cast says the terrain
+    // stands 30 m above the line of sight, drawn where the line clears it by 30 m.
+    const double ph = 0.5 * mesh->patchSideM;
+    const double cx[5] = {-ph, ph, ph, -ph, -ph}, cy[5] = {ph, ph, -ph, -ph, ph};
+    int hidden = 0, seen = 0, hiddenOk = 0, seenOk = 0;
+    for (int e = 0; e < 4; ++e)
+        for (int k = 2; k < 127; k += 3) {
+            const double t = k / 128.0;
+            const double x = cx[e] + t * (cx[e + 1] - cx[e]), y = cy[e] + t * (cy[e + 1] - cy[e]);
+            const auto p = s.world(x, y, mesh->elevationAt(x, y) + 4.0);
+            const QPointF sp = vtkProject(ren, p, h);
+            if (sp.x() < 3 || sp.y() < 3 || sp.x() > w - 4 || sp.y() > h - 4) continue;
+            const double c = clearanceM(s, *mesh, eye, p, 0.97);
+            auto isEdge = [&](const QColor& q) {
+                return e == 0 ? (q.red() > 170 && q.green() < 100 && q.blue() < 100)
+                              : (q.red() > 190 && q.green() > 160 && q.blue() < 100);
+            };
+            auto near = [&](int r) {
+                for (int dy = -r; dy <= r; ++dy)
+                    for (int dx = -r; dx <= r; ++dx)
+                        if (isEdge(shot.pixelColor(int(std::lround(sp.x())) + dx, int(std::lround(sp.y())) + dy))) return true;
+                return false;
+            };
+            if (c < -30) {
+                ++hidden;
+                hiddenOk += !near(1);
+            } else if (c > 30) {
+                ++seen;
+                seenOk += near(2);
+            }
+        }
+    qInfo("outline: %d of %d points the ray cast hides are hidden, %d of %d it sees are drawn", hiddenOk, hidden, seenOk, seen);
+    const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
+    QDir().mkpath(shots);
+    QVERIFY(shot.save(shots + "/depth_low.png"));
+    QVERIFY2(hidden >= 5 && seen >= 20, "the view should have both hidden and seen outline points");
+    QVERIFY(hiddenOk >= 0.95 * hidden);
+    QVERIFY(seenOk >= 0.95 * seen);
+
+    // Buildings in front of the terrain: at the middle of each roof the ray cast sees, the frame
+    // changes when the buildings are hidden (the roof covered the ground behind it).
+    s.setBuildingsVisible(false);
+    const QImage bare = view.grabView().convertToFormat(QImage::Format_RGB32);
+    s.setBuildingsVisible(true);
+    int roofs = 0, covered = 0;
+    for (const auto& b : in.buildings) {
+        double mx = 0, my = 0;
+        for (const auto& q : b.ring) mx += q[0], my += q[1];
+        mx /= b.ring.size();
+        my /= b.ring.size();
+        double area = 0;
+        for (std::size_t i = 0; i < b.ring.size(); ++i) {
+            const auto& u = b.ring[i];
+            const auto& v = b.ring[(i + 1) % b.ring.size()];
+            area += u[0] * v[1] - v[0] * u[1];
+        }
+        if (std::abs(area) / 2 < 1500) continue; // large roofs: several pixels from 30 km
+        const auto p = s.world(mx, my, b.roofM);
+        const QPointF sp = vtkProject(ren, p, h);
+        if (sp.x() < 1 || sp.y() < 1 || sp.x() > w - 2 || sp.y() > h - 2) continue;
+        if (clearanceM(s, *mesh, eye, p, 0.99) < 5) continue;
+        ++roofs;
+        const QColor q1 = shot.pixelColor(sp.toPoint()), q0 = bare.pixelColor(sp.toPoint());
+        covered += std::abs(q1.red() - q0.red()) + std::abs(q1.green() - q0.green()) + std::abs(q1.blue() - q0.blue()) > 20;
+    }
+    qInfo("buildings: %d of %d large roofs in view cover the terrain behind them", covered, roofs);
+    QVERIFY(roofs >= 10);
+    QVERIFY(covered >= 0.9 * roofs);
+}
+
+void TestPerspective::readbackFallback()
+{
+    // The fallback (no OpenGL widget) draws the same scene through VTK's offscreen window and says so.
+    const SnapshotRequest req = defaultRequest(*scene_);
+    const PatchGeometry g(req.patch, req.limits);
+    auto mesh = std::make_shared<const TerrainMesh>(buildTerrainMesh(*scene_, g, 500));
+    ui::PerspectiveView view(nullptr, ui::PerspectiveView::Hosting::Readback);
+    QVERIFY(view.glWidget() == nullptr);
+    QVERIFY(view.hostingDescription().contains("read back"));
+    view.resize(400, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.setScene(ui::prepareOtw(*scene_, g, mesh));
+    const QImage shot = view.grabView();
+    QCOMPARE(shot.size(), QSize(400, 300));
+    const QColor top = shot.pixelColor(200, 2), bottom = shot.pixelColor(200, 297);
+    QVERIFY(std::abs(top.blue() - bottom.blue()) + std::abs(top.red() - bottom.red()) > 40);
 }
 
 void TestPerspective::panelBudgetAndOwnship()
@@ -283,5 +518,80 @@ void TestPerspective::cliRender()
     QVERIFY(QString::fromUtf8(r.readAllStandardError()).contains("polygons: 2000000 is not allowed: must be 2..1000000 triangles"));
 }
 
-QTEST_MAIN(TestPerspective)
+void TestPerspective::frameRate()
+{
+    // A benchmark, not a check: frames a second orbiting 0.25 degrees a frame at 1280 x 800, the
+    // OpenGL widget against the read-back path (render offscreen, read the pixels, paint them) in
+    // this process, each drawn to the (Xvfb) screen, and VTK's offscreen window alone (what
+    // sarsnap-cli render --bench measures). SARSNAP_OTW_BENCH_FRAMES (default 8),
+    // SARSNAP_OTW_BENCH_RUNS (1) and SARSNAP_OTW_BENCH_BUDGETS (4000; e.g. 4000,1000000) set it up.
+    const int frames = qEnvironmentVariableIsSet("SARSNAP_OTW_BENCH_FRAMES") ? qEnvironmentVariableIntValue("SARSNAP_OTW_BENCH_FRAMES") : 8;
+    const int runs = std::max(1, qEnvironmentVariableIntValue("SARSNAP_OTW_BENCH_RUNS"));
+    QStringList budgets = qEnvironmentVariable("SARSNAP_OTW_BENCH_BUDGETS", "4000").split(',');
+    const QSize size(1280, 800);
+    const SnapshotRequest req = defaultRequest(*scene_);
+    const PatchGeometry g(req.patch, req.limits);
+    qInfo("| polygons | terrain triangles | MSAA | widget fps | read-back fps | offscreen only fps | load average |");
+    for (const QString& bs : budgets) {
+        const int budget = bs.toInt();
+        auto mesh = std::make_shared<const TerrainMesh>(buildTerrainMesh(*scene_, g, budget));
+        const ui::OtwInputs in = ui::prepareOtw(*scene_, g, mesh);
+        ui::PerspectiveView gl(nullptr, ui::PerspectiveView::Hosting::OpenGLWidget);
+        gl.resize(size);
+        gl.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&gl));
+        gl.setScene(in);
+        ui::PerspectiveView rb(nullptr, ui::PerspectiveView::Hosting::Readback);
+        rb.resize(size);
+        rb.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&rb));
+        rb.setScene(in);
+        ui::OtwScene off;
+        off.build(in);
+        int swapped = 0;
+        connect(gl.glWidget(), &QOpenGLWidget::frameSwapped, this, [&swapped] { ++swapped; });
+        for (int samples : {0, 4}) {
+            gl.setMultiSamples(samples);
+            rb.setMultiSamples(samples);
+            ui::OffscreenWindow ow(off, size.width(), size.height(), samples);
+            auto time = [&](const std::function<void()>& frame) {
+                std::vector<double> fps;
+                frame(); // the first frame uploads buffers and textures
+                for (int r = 0; r < runs; ++r) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    for (int f = 0; f < frames; ++f) frame();
+                    fps.push_back(frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                }
+                return median(fps);
+            };
+            const int before = swapped;
+            const double fGl = time([&] {
+                gl.orbit(0.25, 0);
+                gl.glWidget()->repaint(); // paintGL, Qt composes the window and swaps
+            });
+            // Every frame reached the screen.
+            QVERIFY(swapped - before >= frames * runs);
+            const double fRb = time([&] {
+                rb.orbit(0.25, 0);
+                rb.repaint();
+            });
+            const double fOff = time([&] {
+                off.orbit(0.25, 0);
+                ow.renderFrame();
+            });
+            qInfo("| %d | %ld | %d | %.1f | %.1f | %.1f | %.1f |", budget, gl.otwScene().terrainTriangles(), samples, fGl, fRb, fOff,
+                  loadAverage());
+        }
+    }
+}
+
+int main(int argc, char** argv)
+{
+    // As the application does (app/main.cpp): the view's OpenGL format for every window.
+    QSurfaceFormat::setDefaultFormat(ui::PerspectiveViewGl::surfaceFormat());
+    QApplication app(argc, argv);
+    TestPerspective t;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&t, argc, argv);
+}
 #include "test_perspective.moc"

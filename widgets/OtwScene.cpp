@@ -212,6 +212,7 @@ struct OtwScene::Impl {
     std::unique_ptr<PatchGeometry> geometry;
     std::vector<vtkSmartPointer<vtkActor>> actors;
     vtkSmartPointer<vtkActor> marker;
+    vtkSmartPointer<vtkActor> buildingsActor;
     long terrainTriangles = 0, buildingTriangles = 0;
     int buildings = 0;
     double buildMs = 0;
@@ -261,6 +262,7 @@ void OtwScene::build(const OtwInputs& in, const DrapeImage* drape)
     Impl& d = *d_;
     for (auto& a : d.actors) d.renderer->RemoveActor(a);
     d.actors.clear();
+    d.buildingsActor = nullptr;
     d.mesh = in.mesh;
     d.patch = in.patch;
     d.geometry = std::make_unique<PatchGeometry>(in.patch, GeometryLimits{1e6, 2, 1 << 16, 0, 1e6});
@@ -374,6 +376,7 @@ void OtwScene::build(const OtwInputs& in, const DrapeImage* drape)
         a->GetProperty()->SetDiffuse(0.8);
         d.renderer->AddActor(a);
         d.actors.push_back(a);
+        d.buildingsActor = a;
     }
 
     // The patch outline on the ground, its far edge red (as on the map), a few metres up.
@@ -518,6 +521,11 @@ void OtwScene::setContentVisible(bool visible)
 {
     for (auto& a : d_->actors) a->SetVisibility(visible);
     if (visible) updateMarker();
+}
+
+void OtwScene::setBuildingsVisible(bool visible)
+{
+    if (d_->buildingsActor) d_->buildingsActor->SetVisibility(visible);
 }
 
 void requireDisplay()

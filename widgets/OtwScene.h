@@ -110,6 +110,8 @@ public:
 
     /// Hides or shows everything but the background (tests compare against the bare background).
     void setContentVisible(bool visible);
+    /// Hides or shows the buildings only (tests: what a building hides of the terrain).
+    void setBuildingsVisible(bool visible);
 
 private:
     struct Impl;

@@ -4,13 +4,11 @@
 // drag orbits about the patch centre, the wheel dollies, returnToOwnship() (a button of the panel)
 // puts it back.
 //
-// How VTK gets into Qt: ARCHITECTURE.md's recipe (a QOpenGLWidget hosting
-// vtkGenericOpenGLRenderWindow) was built and tried first; under Xvfb with Mesa here its frames
-// came out wrong for this scene (black with a multisampled Qt framebuffer; without, surfaces drawn
-// without a working depth test and with the ground colours garbled), while VTK's own offscreen
-// render window gives the right picture (the one sarsnap-cli render writes). So the widget renders
-// through that window (OffscreenWindow) and paints the frame: one read-back per frame, the same
-// pixels as the command line. See README "Out-the-window view" for the figures.
+// How VTK gets into Qt: a QOpenGLWidget child (PerspectiveViewGl) in whose context VTK's
+// vtkGenericOpenGLRenderWindow renders, as VTK's own QVTKOpenGLNativeWidget does (see
+// PerspectiveViewGl.h). Where no OpenGL 3.2 context can be made for a widget (or
+// SARSNAP_OTW_READBACK is set), the view renders through VTK's offscreen window (OffscreenWindow,
+// the one sarsnap-cli render uses) and paints the read-back frame; hosting() says which.
 #include "OtwScene.h"
 
 #include <QImage>
@@ -21,10 +19,14 @@
 
 namespace sarsnap::ui {
 
+class PerspectiveViewGl;
+
 class PerspectiveView : public QWidget {
     Q_OBJECT
 public:
-    explicit PerspectiveView(QWidget* parent = nullptr);
+    enum class Hosting { Auto, OpenGLWidget, Readback };
+    /// `hosting`: Auto takes the OpenGL widget where a context can be made, else the read-back.
+    explicit PerspectiveView(QWidget* parent = nullptr, Hosting hosting = Hosting::Auto);
     ~PerspectiveView() override;
 
     /// Builds the scene from prepared inputs (GUI thread; the preparation is not). `drape`: an RGB
@@ -37,8 +39,18 @@ public:
     void returnToOwnship();
     /// Orbit (degrees) as a left drag does; for keyboard use and tests.
     void orbit(double azimuthDeg, double elevationDeg);
-    /// Renders the current view at the widget's size (device pixels) and returns it.
+    /// Renders the current view at the widget's size (device pixels) and returns it (the OpenGL
+    /// widget's framebuffer, grabFramebuffer(), or the read-back frame).
     QImage grabView();
+
+    /// Which path draws the frames, and (for the panel) a sentence saying so and why.
+    Hosting hosting() const { return hosting_; }
+    QString hostingDescription() const;
+    /// VTK's multisamples (0: none; 4: smooth edges, about half the frame rate under llvmpipe).
+    void setMultiSamples(int samples);
+    int multiSamples() const { return samples_; }
+    /// The OpenGL child (null on the read-back path); for the frame-rate benchmark.
+    PerspectiveViewGl* glWidget() const { return gl_; }
 
 signals:
     void cameraMoved();
@@ -50,9 +62,17 @@ protected:
     void wheelEvent(QWheelEvent* e) override;
 
 private:
+    QImage grabReadback();
+    void redraw();
+
     OtwScene scene_;
-    std::unique_ptr<OffscreenWindow> window_;
+    Hosting hosting_ = Hosting::Readback;
+    QString whyReadback_;
+    PerspectiveViewGl* gl_ = nullptr;
+    std::unique_ptr<OffscreenWindow> window_; // read-back path only
     QSize windowSize_;
+    int windowSamples_ = -1;
+    int samples_ = 0;
     QPoint last_;
 };
 

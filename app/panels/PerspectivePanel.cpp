@@ -58,6 +58,7 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     layout->addWidget(view_, 1);
     status_ = new QLabel(this);
     status_->setWordWrap(true);
+    status_->setText(view_->hostingDescription());
     layout->addWidget(status_);
 
     debounce_ = new QTimer(this);
@@ -166,7 +167,8 @@ void PerspectivePanel::onPrepared()
                              .arg(m.rmsErrorM, 0, 'f', 1)
                              .arg(m.patchMaxErrorM, 0, 'f', 1)
                              .arg(m.patchRmsErrorM, 0, 'f', 1)
-                             .arg(p->ms, 0, 'f', 0));
+                             .arg(p->ms, 0, 'f', 0) +
+                         "\n" + view_->hostingDescription());
         emit sceneShown();
     }
     if (keyOf(model_->request()) != shownKey_) debounce_->start();
