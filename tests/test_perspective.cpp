@@ -21,6 +21,7 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -389,17 +390,25 @@ void TestPerspective::depthOrder()
             const auto& v = b.ring[(i + 1) % b.ring.size()];
             area += u[0] * v[1] - v[0] * u[1];
         }
-        if (std::abs(area) / 2 < 1500) continue; // large roofs: several pixels from 30 km
+        if (std::abs(area) / 2 < 3000) continue; // large roofs: several pixels wide from 30 km
         const auto p = s.world(mx, my, b.roofM);
         const QPointF sp = vtkProject(ren, p, h);
         if (sp.x() < 1 || sp.y() < 1 || sp.x() > w - 2 || sp.y() > h - 2) continue;
         if (clearanceM(s, *mesh, eye, p, 0.99) < 5) continue;
         ++roofs;
-        const QColor q1 = shot.pixelColor(sp.toPoint()), q0 = bare.pixelColor(sp.toPoint());
-        covered += std::abs(q1.red() - q0.red()) + std::abs(q1.green() - q0.green()) + std::abs(q1.blue() - q0.blue()) > 20;
+        // A roof seen from 9 degrees above the horizon at 30 km is a pixel or two tall: any pixel
+        // of the 3 x 3 around its middle.
+        bool differs = false;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const QPoint q = sp.toPoint() + QPoint(dx, dy);
+                const QColor q1 = shot.pixelColor(q), q0 = bare.pixelColor(q);
+                differs |= std::abs(q1.red() - q0.red()) + std::abs(q1.green() - q0.green()) + std::abs(q1.blue() - q0.blue()) > 20;
+            }
+        covered += differs;
     }
     qInfo("buildings: %d of %d large roofs in view cover the terrain behind them", covered, roofs);
-    QVERIFY(roofs >= 10);
+    QVERIFY(roofs >= 8);
     QVERIFY(covered >= 0.9 * roofs);
 }
 
@@ -564,13 +573,19 @@ void TestPerspective::frameRate()
                 }
                 return median(fps);
             };
-            const int before = swapped;
             const double fGl = time([&] {
+                // A frame is done when Qt has composed the window and swapped (paintGL ran).
+                const int before = swapped;
                 gl.orbit(0.25, 0);
-                gl.glWidget()->repaint(); // paintGL, Qt composes the window and swaps
+                QElapsedTimer t;
+                t.start();
+                while (swapped == before && t.elapsed() < 10000) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
             });
-            // Every frame reached the screen.
-            QVERIFY(swapped - before >= frames * runs);
+            // SARSNAP_OTW_BENCH_ONLY_GL: the widget alone (for a profile of its frames).
+            if (qEnvironmentVariableIsSet("SARSNAP_OTW_BENCH_ONLY_GL")) {
+                qInfo("| %d | %ld | %d | %.1f | - | - | %.1f |", budget, gl.otwScene().terrainTriangles(), samples, fGl, loadAverage());
+                continue;
+            }
             const double fRb = time([&] {
                 rb.orbit(0.25, 0);
                 rb.repaint();

@@ -13,6 +13,8 @@
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
+#include <vtkOpenGLTexture.h>
+#include <vtkTextureObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -213,6 +215,7 @@ struct OtwScene::Impl {
     std::vector<vtkSmartPointer<vtkActor>> actors;
     vtkSmartPointer<vtkActor> marker;
     vtkSmartPointer<vtkActor> buildingsActor;
+    std::vector<vtkSmartPointer<vtkTexture>> groundTextures;
     long terrainTriangles = 0, buildingTriangles = 0;
     int buildings = 0;
     double buildMs = 0;
@@ -263,6 +266,7 @@ void OtwScene::build(const OtwInputs& in, const DrapeImage* drape)
     for (auto& a : d.actors) d.renderer->RemoveActor(a);
     d.actors.clear();
     d.buildingsActor = nullptr;
+    d.groundTextures.clear();
     d.mesh = in.mesh;
     d.patch = in.patch;
     d.geometry = std::make_unique<PatchGeometry>(in.patch, GeometryLimits{1e6, 2, 1 << 16, 0, 1e6});
@@ -298,6 +302,7 @@ void OtwScene::build(const OtwInputs& in, const DrapeImage* drape)
     auto addGround = [&](vtkPolyData* pd, const cv::Mat& rgb) {
         auto a = actorOf(pd);
         a->SetTexture(textureOf(rgb));
+        d.groundTextures.push_back(a->GetTexture());
         a->GetProperty()->SetAmbient(0.35);
         a->GetProperty()->SetDiffuse(0.75);
         a->GetProperty()->SetSpecular(0.0);
@@ -523,6 +528,25 @@ void OtwScene::setContentVisible(bool visible)
     if (visible) updateMarker();
 }
 
+bool OtwScene::tuneTextures()
+{
+    // VTK 9.1 samples a mipmapped texture trilinearly (two mip levels a fragment); under llvmpipe
+    // that was half of a frame. The nearest mip level, filtered bilinearly, keeps the distance free
+    // of aliasing at the cost of one sample. VTK sets the filter when it creates the texture object
+    // in the first frame, so it is changed after that (and the texture object sends it on its next
+    // bind).
+    bool changed = false;
+    for (const auto& t : d_->groundTextures) {
+        auto* gt = vtkOpenGLTexture::SafeDownCast(t);
+        vtkTextureObject* to = gt ? gt->GetTextureObject() : nullptr;
+        if (to && to->GetHandle() != 0 && to->GetMinificationFilter() != vtkTextureObject::LinearMipmapNearest) {
+            to->SetMinificationFilter(vtkTextureObject::LinearMipmapNearest);
+            changed = true;
+        }
+    }
+    return changed;
+}
+
 void OtwScene::setBuildingsVisible(bool visible)
 {
     if (d_->buildingsActor) d_->buildingsActor->SetVisibility(visible);
@@ -555,8 +579,9 @@ OffscreenWindow::~OffscreenWindow()
 
 void OffscreenWindow::renderFrame()
 {
-    scene_.updateMarker();
+    // (The marker and clipping range follow the camera in orbit/dolly/resetToOwnship, not here.)
     window_->Render();
+    if (scene_.tuneTextures()) window_->Render(); // the first frame: again with the final filter
     // Reading one pixel waits for the frame to be finished (OpenGL queues its work).
     unsigned char* px = window_->GetPixelData(0, 0, 0, 0, 0);
     delete[] px;

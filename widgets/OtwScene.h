@@ -110,6 +110,10 @@ public:
 
     /// Hides or shows everything but the background (tests compare against the bare background).
     void setContentVisible(bool visible);
+    /// After a frame has created the ground's texture objects: their minification filter set to
+    /// the nearest mip level (bilinear) rather than VTK's trilinear. True when it changed anything
+    /// (the caller renders the frame again, so the first frame looks like every other).
+    bool tuneTextures();
     /// Hides or shows the buildings only (tests: what a building hides of the terrain).
     void setBuildingsVisible(bool visible);
 

@@ -28,7 +28,6 @@ PerspectiveView::PerspectiveView(QWidget* parent, Hosting hosting) : QWidget(par
         gl_->setMultiSamples(samples_);
         // The mouse belongs to this view (tests and the panel talk to it), the child only draws.
         gl_->setAttribute(Qt::WA_TransparentForMouseEvents);
-        gl_->beforeRender = [this] { scene_.updateMarker(); };
         layout->addWidget(gl_);
     } else {
         hosting_ = Hosting::Readback;

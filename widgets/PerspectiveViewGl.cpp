@@ -204,8 +204,8 @@ void PerspectiveViewGl::paintGL()
     st->Reset();
     st->Push();
     st->vtkglDepthFunc(GL_LEQUAL);
-    if (beforeRender) beforeRender();
     window_->Render();
+    if (scene_.tuneTextures()) window_->Render(); // the first frame: again with the final filter
     // A progress event during the render may have made another context current.
     if (QOpenGLContext::currentContext() != context()) makeCurrent();
     // VTK's resolved frame into the QOpenGLWidget's framebuffer object (not 0: that is the window's).

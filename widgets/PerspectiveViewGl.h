@@ -46,8 +46,6 @@ public:
     bool initialised() const { return initialised_; }
     /// Runs `f` with the context current (VTK releases GL objects when the scene is rebuilt).
     void withContext(const std::function<void()>& f);
-    /// Called before each frame (the view updates the ownship marker there).
-    std::function<void()> beforeRender;
 
 protected:
     void initializeGL() override;

@@ -7,6 +7,7 @@
 #include "patch/TerrainMesh.h"
 #include "sar/RequestValidation.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -49,6 +50,11 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     correlation_->addItem(tr("High density (full DEM, SAR-only features)"), QString("high-density"));
     correlation_->addItem(tr("Correlated (this mesh, visual features)"), QString("correlated"));
     row->addWidget(correlation_);
+    smooth_ = new QCheckBox(tr("Smooth edges"), this);
+    smooth_->setObjectName("otwSmooth");
+    smooth_->setChecked(true);
+    smooth_->setToolTip(tr("4x multisampling in VTK's framebuffer; about halves the frame rate with software OpenGL"));
+    row->addWidget(smooth_);
     ownship_ = new QPushButton(tr("Return to ownship"), this);
     ownship_->setObjectName("otwOwnship");
     row->addWidget(ownship_);
@@ -69,6 +75,7 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     connect(model_, &RequestModel::changed, this, &PerspectivePanel::requestChanged);
     connect(model_, &RequestModel::sceneChanged, this, &PerspectivePanel::requestChanged);
     connect(ownship_, &QPushButton::clicked, view_, &ui::PerspectiveView::returnToOwnship);
+    connect(smooth_, &QCheckBox::toggled, this, [this](bool on) { view_->setMultiSamples(on ? 4 : 0); });
     connect(polygons_, &QSpinBox::valueChanged, this, [this](int n) {
         if (n == model_->request().polygons) return;
         core::SnapshotRequest r = model_->request();

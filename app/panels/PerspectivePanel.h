@@ -12,6 +12,7 @@
 
 #include <memory>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -61,6 +62,7 @@ private:
     QSpinBox* polygons_ = nullptr;
     QComboBox* correlation_ = nullptr;
     QPushButton* ownship_ = nullptr;
+    QCheckBox* smooth_ = nullptr;
     QLabel* status_ = nullptr;
     QTimer* debounce_ = nullptr;
     QFutureWatcher<std::shared_ptr<Prepared>> watcher_;
