@@ -446,6 +446,7 @@ void TestPerspective::panelBudgetAndOwnship()
     // The README's picture of the tab (the patch draped with its plan-view materials).
     const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
     QDir().mkpath(shots);
+    QTest::qWait(200); // the status line's new height is laid out (a posted layout request)
     QVERIFY(panel.grab().save(shots + "/perspective_panel.png"));
 
     // A new budget from the panel goes into the request and the view is rebuilt under it.

@@ -64,8 +64,11 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     layout->addWidget(view_, 1);
     status_ = new QLabel(this);
     status_->setWordWrap(true);
-    status_->setText(view_->hostingDescription());
     layout->addWidget(status_);
+    // What draws the view (the OpenGL widget, or the read-back fallback and why), on its own line.
+    hostingLabel_ = new QLabel(view_->hostingDescription(), this);
+    hostingLabel_->setObjectName("otwHosting");
+    layout->addWidget(hostingLabel_);
 
     debounce_ = new QTimer(this);
     debounce_->setSingleShot(true);
@@ -174,8 +177,8 @@ void PerspectivePanel::onPrepared()
                              .arg(m.rmsErrorM, 0, 'f', 1)
                              .arg(m.patchMaxErrorM, 0, 'f', 1)
                              .arg(m.patchRmsErrorM, 0, 'f', 1)
-                             .arg(p->ms, 0, 'f', 0) +
-                         "\n" + view_->hostingDescription());
+                             .arg(p->ms, 0, 'f', 0));
+        hostingLabel_->setText(view_->hostingDescription());
         emit sceneShown();
     }
     if (keyOf(model_->request()) != shownKey_) debounce_->start();

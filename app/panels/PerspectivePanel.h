@@ -64,6 +64,7 @@ private:
     QPushButton* ownship_ = nullptr;
     QCheckBox* smooth_ = nullptr;
     QLabel* status_ = nullptr;
+    QLabel* hostingLabel_ = nullptr;
     QTimer* debounce_ = nullptr;
     QFutureWatcher<std::shared_ptr<Prepared>> watcher_;
     std::string shownKey_, runningKey_;
