@@ -10,6 +10,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
@@ -43,8 +44,13 @@ bool PerspectiveViewGl::available(QString* why)
     static int state = -1; // -1 not probed, 0 no, 1 yes
     static QString reason;
     if (state < 0) {
+        const QString platform = QGuiApplication::platformName();
         if (qEnvironmentVariableIsSet("SARSNAP_OTW_READBACK")) {
             reason = QStringLiteral("SARSNAP_OTW_READBACK is set");
+            state = 0;
+        } else if (platform == "offscreen" || platform == "minimal" || platform == "vnc" || platform == "linuxfb") {
+            // These make GL contexts (offscreen does, with GLX) but cannot compose a QOpenGLWidget.
+            reason = QStringLiteral("the Qt platform '%1' has no OpenGL widgets").arg(platform);
             state = 0;
         } else {
             QOpenGLContext ctx;
