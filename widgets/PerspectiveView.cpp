@@ -24,16 +24,26 @@ PerspectiveView::PerspectiveView(QWidget* parent, Hosting hosting) : QWidget(par
         hosting_ = Hosting::OpenGLWidget;
         auto* layout = new QVBoxLayout(this);
         layout->setContentsMargins(0, 0, 0, 0);
-        gl_ = new PerspectiveViewGl(scene_, this);
-        gl_->setMultiSamples(samples_);
-        // The mouse belongs to this view (tests and the panel talk to it), the child only draws.
-        gl_->setAttribute(Qt::WA_TransparentForMouseEvents);
-        layout->addWidget(gl_);
+        // The OpenGL child is made when the view is first shown (showEvent): a QOpenGLWidget turns
+        // its whole window to OpenGL composition, which under software OpenGL made every repaint
+        // of the main window slow (test_mainwindow) while the tab was not even open.
     } else {
         hosting_ = Hosting::Readback;
         whyReadback_ = why;
         setAttribute(Qt::WA_OpaquePaintEvent);
     }
+}
+
+void PerspectiveView::showEvent(QShowEvent* e)
+{
+    QWidget::showEvent(e);
+    if (hosting_ != Hosting::OpenGLWidget || gl_) return;
+    gl_ = new PerspectiveViewGl(scene_, this);
+    gl_->setMultiSamples(samples_);
+    // The mouse belongs to this view (tests and the panel talk to it), the child only draws.
+    gl_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    layout()->addWidget(gl_);
+    gl_->show();
 }
 
 PerspectiveView::~PerspectiveView()
@@ -48,7 +58,7 @@ PerspectiveView::~PerspectiveView()
 QString PerspectiveView::hostingDescription() const
 {
     if (hosting_ == Hosting::OpenGLWidget) {
-        const QString r = gl_->rendererDescription();
+        const QString r = gl_ ? gl_->rendererDescription() : QString();
         return r.isEmpty() ? tr("Drawn by VTK in an OpenGL widget") : tr("Drawn by VTK in an OpenGL widget (%1)").arg(r);
     }
     return whyReadback_.isEmpty() ? tr("Drawn by VTK offscreen and read back (no OpenGL widget)")
@@ -96,7 +106,7 @@ QImage PerspectiveView::grabView()
 
 void PerspectiveView::paintEvent(QPaintEvent*)
 {
-    if (gl_) return; // the child covers the view
+    if (hosting_ == Hosting::OpenGLWidget) return; // the child covers the view
     QPainter p(this);
     const QImage frame = scene_.built() ? grabReadback() : QImage();
     if (frame.isNull()) {

@@ -49,7 +49,7 @@ public:
     /// VTK's multisamples (0: none; 4: smooth edges, about half the frame rate under llvmpipe).
     void setMultiSamples(int samples);
     int multiSamples() const { return samples_; }
-    /// The OpenGL child (null on the read-back path); for the frame-rate benchmark.
+    /// The OpenGL child (null on the read-back path, and until the view is first shown).
     PerspectiveViewGl* glWidget() const { return gl_; }
 
 signals:
@@ -57,6 +57,7 @@ signals:
 
 protected:
     void paintEvent(QPaintEvent* e) override;
+    void showEvent(QShowEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
