@@ -7,6 +7,7 @@
 #include "patch/TerrainMesh.h"
 #include "sar/RequestValidation.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -49,6 +50,11 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     correlation_->addItem(tr("High density (full DEM, SAR-only features)"), QString("high-density"));
     correlation_->addItem(tr("Correlated (this mesh, visual features)"), QString("correlated"));
     row->addWidget(correlation_);
+    smooth_ = new QCheckBox(tr("Smooth edges"), this);
+    smooth_->setObjectName("otwSmooth");
+    smooth_->setChecked(true);
+    smooth_->setToolTip(tr("4x multisampling in VTK's framebuffer; about halves the frame rate with software OpenGL"));
+    row->addWidget(smooth_);
     ownship_ = new QPushButton(tr("Return to ownship"), this);
     ownship_->setObjectName("otwOwnship");
     row->addWidget(ownship_);
@@ -59,6 +65,10 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     layout->addWidget(status_);
+    // What draws the view (the OpenGL widget, or the read-back fallback and why), on its own line.
+    hostingLabel_ = new QLabel(view_->hostingDescription(), this);
+    hostingLabel_->setObjectName("otwHosting");
+    layout->addWidget(hostingLabel_);
 
     debounce_ = new QTimer(this);
     debounce_->setSingleShot(true);
@@ -68,6 +78,7 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     connect(model_, &RequestModel::changed, this, &PerspectivePanel::requestChanged);
     connect(model_, &RequestModel::sceneChanged, this, &PerspectivePanel::requestChanged);
     connect(ownship_, &QPushButton::clicked, view_, &ui::PerspectiveView::returnToOwnship);
+    connect(smooth_, &QCheckBox::toggled, this, [this](bool on) { view_->setMultiSamples(on ? 4 : 0); });
     connect(polygons_, &QSpinBox::valueChanged, this, [this](int n) {
         if (n == model_->request().polygons) return;
         core::SnapshotRequest r = model_->request();
@@ -167,6 +178,7 @@ void PerspectivePanel::onPrepared()
                              .arg(m.patchMaxErrorM, 0, 'f', 1)
                              .arg(m.patchRmsErrorM, 0, 'f', 1)
                              .arg(p->ms, 0, 'f', 0));
+        hostingLabel_->setText(view_->hostingDescription());
         emit sceneShown();
     }
     if (keyOf(model_->request()) != shownKey_) debounce_->start();

@@ -12,6 +12,7 @@
 
 #include <memory>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -61,7 +62,9 @@ private:
     QSpinBox* polygons_ = nullptr;
     QComboBox* correlation_ = nullptr;
     QPushButton* ownship_ = nullptr;
+    QCheckBox* smooth_ = nullptr;
     QLabel* status_ = nullptr;
+    QLabel* hostingLabel_ = nullptr;
     QTimer* debounce_ = nullptr;
     QFutureWatcher<std::shared_ptr<Prepared>> watcher_;
     std::string shownKey_, runningKey_;
