@@ -3,6 +3,7 @@ add_executable(sarsnap-cli)
 target_sources(sarsnap-cli PRIVATE
   cli/BatchCommand.cpp
   cli/BenchCommand.cpp
+  cli/BenchProfile.cpp
   cli/CliArgs.cpp
   cli/CliMain.cpp
   cli/CliRequest.cpp

@@ -5,7 +5,10 @@
 // LUT. Prints a Markdown table; --csv and --plot write a CSV and a speed-against-error PNG.
 #include "Commands.h"
 
+#include "BenchProfile.h"
+
 #include "base/Error.h"
+#include "base/Geo.h"
 #include "base/Units.h"
 #include "CliArgs.h"
 #include "referees/Referees.h"
@@ -16,8 +19,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <gdal_alg.h>
+#include <gdal_priv.h>
+#include <gdal_utils.h>
+#include <ogr_spatialref.h>
+
 #include <algorithm>
 #include <malloc.h>
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +69,8 @@ struct BenchScene {
     std::string demPath; ///< for the independent tools
     LatLon centre;
     double bearingDeg, altFt;
+    double scaleNmi = 2.6;
+    std::vector<double> ranges; ///< empty: the bench's own ranges
 };
 
 struct Row {
@@ -71,12 +82,15 @@ struct Row {
     double peakMb = 0, bytesPerPixel = 0;
     double shadowDisagreementPct = 0, rmseGrey = 0, maxDiffGrey = 0, incidenceRmse = 0;
     double speedup = 0; ///< reference total / this total
+    std::vector<std::string> skipped; ///< "stage: why" for every stage with nothing to do
+    std::string skippedStages;        ///< their names, ';'-separated (the CSV column)
+    double peerRatio = 0;             ///< our shadow cells/s over gdal_viewshed's (default preset; 0: not measured)
 };
 
 SnapshotRequest requestFor(const BenchScene& s, int grid, double rangeNmi, Fidelity f)
 {
     SnapshotRequest r;
-    r.patch = patchAtRangeBearing(s.centre, 2.6, grid, rangeNmi, s.bearingDeg, s.altFt, s.bearingDeg + 90);
+    r.patch = patchAtRangeBearing(s.centre, s.scaleNmi, grid, rangeNmi, s.bearingDeg, s.altFt, s.bearingDeg + 90);
     r.fidelity = f;
     r.params = paramsFor(f);
     r.seed = 1;
@@ -105,10 +119,100 @@ Snapshot timeRuns(const std::shared_ptr<Scene>& scene, const SnapshotRequest& re
         totals.push_back(last.totalMs);
         for (const auto& t : last.timings) stages[t.stage].push_back(t.ms);
     }
+    row.skipped.clear();
+    row.skippedStages.clear();
+    for (const auto& t : last.timings)
+        if (t.skipped) {
+            row.skipped.push_back(t.stage + ": " + t.note);
+            row.skippedStages += (row.skippedStages.empty() ? "" : ";") + t.stage;
+        }
     row.totalMs = median(totals);
     for (auto& [k, v] : stages) row.stageMs[k] = median(v);
     row.bytesPerPixel = row.peakMb * 1024 * 1024 / (static_cast<double>(req.patch.grid) * req.patch.grid);
     return last;
+}
+
+/// The peer: gdal_viewshed on a raster with as many cells as the patch has pixels, the DEM
+/// window under the radar's path and the patch warped to an azimuthal equidistant CRS on the
+/// radar (the metric CRS its curvature needs), square cells. Median of `runs` timings of
+/// GDALViewshedGenerate alone (the warp is preparation, timed apart).
+struct PeerTiming {
+    double viewshedMs = 0, warpMs = 0;
+    long cells = 0;
+    int cols = 0, rows = 0;
+    double cellM = 0;
+    std::string error;
+};
+PeerTiming viewshedPeer(const std::string& demPath, const SnapshotRequest& req, int runs)
+{
+    PeerTiming out;
+    GDALAllRegister();
+    const PatchGeometry g(req.patch, req.limits);
+    const LatLon own = req.patch.ownship.position;
+    // AEQD coordinates of the patch corners and the radar (at the origin).
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    for (double fr : {0.0, 1.0})
+        for (double fc : {0.0, 1.0}) {
+            const GeodesicInverse gi = geodesicInverse(own, g.pixelToLatLon(fr * g.grid(), fc * g.grid()));
+            const double a = gi.azimuth1Deg * kPi / 180;
+            const double x = gi.distanceM * std::sin(a), y = gi.distanceM * std::cos(a);
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+            y0 = std::min(y0, y);
+            y1 = std::max(y1, y);
+        }
+    const double m = g.pixelSizeM() * 2;
+    x0 -= m; x1 += m; y0 -= m; y1 += m;
+    const double N = g.grid();
+    out.cellM = std::sqrt((x1 - x0) * (y1 - y0) / (N * N));
+    out.cols = std::max(2, static_cast<int>(std::lround((x1 - x0) / out.cellM)));
+    out.rows = std::max(2, static_cast<int>(std::lround((y1 - y0) / out.cellM)));
+    out.cells = static_cast<long>(out.cols) * out.rows;
+    char srs[256];
+    std::snprintf(srs, sizeof srs, "+proj=aeqd +lat_0=%.9f +lon_0=%.9f +datum=WGS84 +units=m +no_defs", own.latDeg, own.lonDeg);
+    auto t0 = Clock::now();
+    GDALDatasetUniquePtr src(GDALDataset::Open(demPath.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!src) {
+        out.error = "cannot open " + demPath;
+        return out;
+    }
+    std::vector<std::string> args = {"-of", "MEM", "-t_srs", srs, "-r", "bilinear", "-te", std::to_string(x0), std::to_string(y0),
+                                     std::to_string(x0 + out.cols * out.cellM), std::to_string(y0 + out.rows * out.cellM), "-ts",
+                                     std::to_string(out.cols), std::to_string(out.rows), "-ot", "Float32", "-dstnodata", "None"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    GDALWarpAppOptions* wo = GDALWarpAppOptionsNew(argv.data(), nullptr);
+    GDALDatasetH srcH = GDALDataset::ToHandle(src.get());
+    int usage = 0;
+    GDALDatasetUniquePtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &srcH, wo, &usage)));
+    GDALWarpAppOptionsFree(wo);
+    out.warpMs = msSince(t0);
+    if (!warped) {
+        out.error = std::string("gdalwarp failed: ") + CPLGetLastErrorMsg();
+        return out;
+    }
+    const double cc = req.params.shadow.curvature ? 1.0 - 1.0 / req.params.shadow.kFactor : 0.0;
+    // Observer height above the warped DEM under it (the terrain under the radar).
+    float under = 0;
+    const int oc = std::clamp(static_cast<int>(-x0 / out.cellM), 0, out.cols - 1);
+    const int orow = std::clamp(static_cast<int>((y0 + out.rows * out.cellM) / out.cellM), 0, out.rows - 1);
+    if (warped->GetRasterBand(1)->RasterIO(GF_Read, oc, orow, 1, 1, &under, 1, 1, GDT_Float32, 0, 0) != CE_None || !(under > -1000))
+        under = 0;
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        t0 = Clock::now();
+        GDALDatasetUniquePtr vis(GDALDataset::FromHandle(GDALViewshedGenerate(
+            GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, std::max(1.0, g.radarAltM() - under), 0.0, 255, 0, 0, -1, cc,
+            GVM_Edge, 0.0, nullptr, nullptr, GVOT_NORMAL, nullptr)));
+        ms.push_back(msSince(t0));
+        if (!vis) {
+            out.error = std::string("gdal viewshed failed: ") + CPLGetLastErrorMsg();
+            return out;
+        }
+    }
+    out.viewshedMs = median(ms);
+    return out;
 }
 
 void compare(const Snapshot& s, const Snapshot& ref, Row& row)
@@ -176,20 +280,25 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
 }
 
 const char* kHelp =
-    "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--data DIR]\n"
+    "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--profile FILE.md] [--no-profile] [--no-peer]\n"
+    "                         [--data DIR]\n"
     "For each scene (the default scene, and São Tomé, Monaco, Mt Hood from ../shared/data where present),\n"
     "each preset (report1989, fast, default, reference), grid 256/1024/4096 and range 5/20/40 nmi where the\n"
     "DEM holds the geometry: median of N runs (default 5) of every stage and of the whole snapshot (scene\n"
     "loaded), peak memory over the loaded footprint, and error against `reference` on the same request\n"
     "(shadow disagreement %, final image RMSE and max difference in grey levels, incidence RMSE). Then\n"
     "gdal_viewshed and gdaldem hillshade against our stages on the same DEM window, late-stage re-runs and\n"
-    "the gain LUT at 1024 x 1024. --quick: the default scene at 256 and 1024, 20 nmi (under a minute).\n";
+    "the gain LUT at 1024 x 1024. Monaco with its OSM buildings (1.3 nmi, 12 nmi, 8,000 ft) is always included\n"
+    "when the data is present. Per case: the stages skipped and why; the peer: gdal_viewshed on as many cells\n"
+    "as the patch has pixels, our shadow stage's cells/s over its own; the profile: perf record on one more\n"
+    "run per default-preset case, top 5 symbols per stage (also written to --profile). CSV: the columns\n"
+    "skipped_stages and peer_ratio are appended at the end. --quick: 256 and 1024, 20 nmi (12 for Monaco).\n";
 
 } // namespace
 
 int benchCommand(const std::vector<std::string>& argv)
 {
-    const CliArgs args(argv, {"runs", "csv", "plot", "data"}, {"help", "quick"});
+    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile"}, {"help", "quick", "no-profile", "no-peer"});
     if (args.flag("help")) {
         std::cout << kHelp;
         return 0;
@@ -202,7 +311,18 @@ int benchCommand(const std::vector<std::string>& argv)
     std::vector<BenchScene> scenes;
     {
         const auto def = Scene::loadManifest(defaultSceneManifest());
-        scenes.push_back({"default", def, def->dems().front()->path(), def->defaults().patchCenter, 180, 15000});
+        scenes.push_back({"default", def, def->dems().front()->path(), def->defaults().patchCenter, 180, 15000, 2.6, {}});
+    }
+    // A feature-dense real scene: Monaco's OSM buildings on SRTM, 1.3 nmi from the sea to the
+    // south at 12 nmi, 8,000 ft (the referee's feature case), in --quick too.
+    {
+        const std::string dem = "/vsizip/" + data + "/monaco/N43E007.hgt.zip/N43E007.hgt", osm = data + "/monaco/monaco.osm.gz";
+        if (std::filesystem::exists(data + "/monaco/N43E007.hgt.zip") && std::filesystem::exists(osm)) {
+            BenchScene m{"monaco_osm", Scene::fromFiles(dem, {osm}), dem, {43.737, 7.423}, 0, 8000, 1.3, {12}};
+            scenes.push_back(m);
+        } else {
+            std::printf("(monaco_osm skipped: %s absent)\n", osm.c_str());
+        }
     }
     if (!quick) {
         auto addReal = [&](const char* name, const std::string& dem, LatLon c, double bearing, double alt) {
@@ -211,7 +331,7 @@ int benchCommand(const std::vector<std::string>& argv)
                 std::printf("(%s skipped: %s absent)\n", name, file.c_str());
                 return;
             }
-            scenes.push_back({name, Scene::fromFiles(dem, {}), dem, c, bearing, alt});
+            scenes.push_back({name, Scene::fromFiles(dem, {}), dem, c, bearing, alt, 2.6, {}});
         };
         // The referees' real scenes (one table: referees/Referees.h), the first case of each DEM
         // for its centre and bearing; the bench flies them all at 15,000 ft.
@@ -237,7 +357,7 @@ int benchCommand(const std::vector<std::string>& argv)
         std::fflush(stdout);
     };
     for (const BenchScene& s : scenes)
-        for (double range : ranges) {
+        for (double range : s.ranges.empty() ? ranges : s.ranges) {
             const auto own = pointAtRangeBearingTo(s.centre, nmiToM(range), s.bearingDeg);
             if (!s.scene->elevation(own).onDem) {
                 std::printf("| %s | (range %.0f nmi: the ownship would be off the DEM) |\n", s.name.c_str(), range);
@@ -268,6 +388,81 @@ int benchCommand(const std::vector<std::string>& argv)
                 rows.push_back(ref);
             }
         }
+
+    // Stages with nothing to do, per case (the `default` preset), and why.
+    std::printf("\nstages skipped (nothing to do), default preset:\n");
+    for (const Row& r : rows) {
+        if (r.preset != "default") continue;
+        std::printf("  %s %d %.0f nmi:", r.scene.c_str(), r.grid, r.rangeNmi);
+        if (r.skipped.empty()) std::printf(" none");
+        for (const std::string& k : r.skipped) std::printf(" [%s]", k.c_str());
+        std::printf("\n");
+    }
+
+    // The peer in the same run: gdal_viewshed on as many cells as the patch has pixels.
+    if (!args.flag("no-peer")) {
+        std::printf("\npeer: gdal_viewshed (GDAL API, observer = radar, 4/3 earth) on a raster of N x N cells over the radar's path and "
+                    "the patch (AEQD on the radar), against our shadow stage (default preset), cells per second:\n");
+        for (const BenchScene& s : scenes) {
+            const double range = s.ranges.empty() ? 20 : s.ranges.front();
+            for (int grid : grids) {
+                auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& r) {
+                    return r.scene == s.name && r.preset == "default" && r.grid == grid && r.rangeNmi == range;
+                });
+                if (it == rows.end()) continue;
+                const PeerTiming p = viewshedPeer(s.demPath, requestFor(s, grid, range, Fidelity::Default), grid >= 4096 ? 3 : 5);
+                if (!p.error.empty()) {
+                    std::printf("  %s %d: %s\n", s.name.c_str(), grid, p.error.c_str());
+                    continue;
+                }
+                const double ours = static_cast<double>(grid) * grid / (it->stageMs.at("shadows") / 1000);
+                const double theirs = p.cells / (p.viewshedMs / 1000);
+                it->peerRatio = ours / theirs;
+                std::printf("  %s %d: ours %.1f ms (%.1f M px/s); gdal_viewshed %.1f ms on %d x %d cells of %.1f m (%.1f M cells/s; warp %.0f ms "
+                            "apart): ratio %.2f%s\n",
+                            s.name.c_str(), grid, it->stageMs.at("shadows"), ours / 1e6, p.viewshedMs, p.cols, p.rows, p.cellM, theirs / 1e6,
+                            p.warpMs, it->peerRatio, grid >= 1024 && it->peerRatio < 1.0 ? " (MISS: target >= 1.0)" : "");
+            }
+        }
+    }
+
+    // The profile: one more run of every default-preset case under perf, samples per stage.
+    if (!args.flag("no-profile")) {
+        const std::string tmp = (std::filesystem::temp_directory_path() / ("sarsnap-bench-" + std::to_string(getpid()) + ".perf")).string();
+        std::vector<ProfiledCase> cases;
+        for (const BenchScene& s : scenes) {
+            const double range = s.ranges.empty() ? 20 : s.ranges.front();
+            for (int grid : grids) {
+                ProfiledCase c;
+                c.name = s.name + " " + std::to_string(grid) + " " + std::to_string(static_cast<int>(range)) + " nmi, default";
+                cases.push_back(c);
+            }
+        }
+        PerfSession perf(tmp);
+        if (perf.available()) {
+            std::size_t k = 0;
+            for (const BenchScene& s : scenes) {
+                const double range = s.ranges.empty() ? 20 : s.ranges.front();
+                for (int grid : grids) {
+                    const StageClock clock;
+                    SnapshotPipeline pipe(s.scene);
+                    pipe.run(requestFor(s, grid, range, Fidelity::Default), &clock);
+                    clock.end();
+                    cases[k++].marks = clock.marks();
+                }
+            }
+            perf.finish(cases);
+            const std::string md = profileMarkdown(cases);
+            std::printf("\nprofile (perf record, all threads, samples attributed to the stage running; top 5 per stage):\n\n%s", md.c_str());
+            if (auto pf = args.value("profile")) {
+                std::ofstream out(*pf);
+                out << "# sarsnap-cli bench: profile summary\n\n" << md;
+                if (!out) throw InputError("--profile " + *pf + ": cannot write");
+            }
+        } else {
+            std::printf("\nprofile: not taken (%s)\n", perf.why().c_str());
+        }
+    }
 
     // The independent tools on the same DEM window, as ratios.
     std::printf("\nindependent tools (grid 256, same DEM window):\n");
@@ -337,12 +532,14 @@ int benchCommand(const std::vector<std::string>& argv)
     if (auto csv = args.value("csv")) {
         std::ofstream out(*csv);
         out << "scene,preset,grid,range_nmi,total_ms,plan_view_ms,shadows_ms,incidence_ms,blur_ms,noise_ms,"
-               "shadow_disagreement_pct,rmse_grey,maxdiff_grey,incidence_rmse,peak_mb,bytes_per_pixel,speedup_vs_reference\n";
+               "shadow_disagreement_pct,rmse_grey,maxdiff_grey,incidence_rmse,peak_mb,bytes_per_pixel,speedup_vs_reference,"
+               "skipped_stages,peer_ratio\n";
         for (const Row& r : rows)
             out << r.scene << "," << r.preset << "," << r.grid << "," << r.rangeNmi << "," << r.totalMs << "," << r.stageMs.at("planView")
                 << "," << r.stageMs.at("shadows") << "," << r.stageMs.at("incidence") << "," << r.stageMs.at("blur") << ","
                 << r.stageMs.at("noise") << "," << r.shadowDisagreementPct << "," << r.rmseGrey << "," << r.maxDiffGrey << ","
-                << r.incidenceRmse << "," << r.peakMb << "," << r.bytesPerPixel << "," << r.speedup << "\n";
+                << r.incidenceRmse << "," << r.peakMb << "," << r.bytesPerPixel << "," << r.speedup << "," << r.skippedStages << ","
+                << (r.peerRatio > 0 ? std::to_string(r.peerRatio) : std::string()) << "\n";
         if (!out) throw InputError("--csv " + *csv + ": cannot write");
     }
     if (auto plot = args.value("plot")) drawPlot(rows, *plot);
