@@ -461,7 +461,7 @@ void TestPipeline::lateStageChangesReuseEarlierLayers()
     req.params.farShore.pixels = 5;
     const Snapshot c = pipe.run(req);
     for (const auto& t : c.timings) {
-        const bool early = t.stage == "geometry" || t.stage == "planView" || t.stage == "shadows";
+        const bool early = t.stage == "geometry" || t.stage == "planView" || t.stage == "shadows" || t.stage == "intrapatchSweep";
         QVERIFY2(early ? t.cached : !t.cached, qPrintable(QString::fromStdString(t.stage)));
     }
     req.params.gain = {2.0, 30.0}; // display only: nothing re-runs
@@ -481,6 +481,10 @@ void TestPipeline::skippedStagesSaySo()
     QVERIFY(t["brightening"].skipped && QString::fromStdString(t["brightening"].note).contains("no 3-D features"));
     QVERIFY(QString::fromStdString(t["shadows"].note).contains("intervening terrain casts no shadow"));
     QVERIFY(t["blur"].skipped); // broadside
+    // Flat ground seen from 10,000 ft: nothing in the patch can shade the patch.
+    QVERIFY(t["intrapatchSweep"].skipped && QString::fromStdString(t["intrapatchSweep"].note).contains("back-facing slope"));
+    QCOMPARE(s.shadows->intrapatchSamples, 0L);
+    QCOMPARE(s.shadows->shadowedPixels, 0);
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)

@@ -6,25 +6,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <numeric>
 
 namespace sarsnap::core {
 
 namespace {
 
-/// Bilinear on a CV_32F grid at fractional pixel coordinates (pixel centres at +0.5), clamped.
-float bilinear(const cv::Mat& m, double row, double col)
+/// Bilinear at pixel coordinates (centres at +0.5), clamped; the sweep's inner loop, inlined.
+inline float bilinearClamped(const float* data, std::size_t stride, int rows, int cols, double row, double col)
 {
-    const double r = std::clamp(row - 0.5, 0.0, m.rows - 1.0), c = std::clamp(col - 0.5, 0.0, m.cols - 1.0);
-    const int r0 = std::min(static_cast<int>(r), m.rows - 2), c0 = std::min(static_cast<int>(c), m.cols - 2);
+    const double r = std::clamp(row - 0.5, 0.0, rows - 1.0), c = std::clamp(col - 0.5, 0.0, cols - 1.0);
+    const int r0 = std::min(static_cast<int>(r), rows - 2), c0 = std::min(static_cast<int>(c), cols - 2);
     const double fy = r - r0, fx = c - c0;
-    const float* a = m.ptr<float>(r0);
-    const float* b = m.ptr<float>(r0 + 1);
+    const float* a = data + static_cast<std::size_t>(r0) * stride;
+    const float* b = a + stride;
     return static_cast<float>((1 - fy) * ((1 - fx) * a[c0] + fx * a[c0 + 1]) + fy * ((1 - fx) * b[c0] + fx * b[c0 + 1]));
 }
 
-/// Distance along a ray (origin o, unit direction u) at which it enters the square |x|,|y| <= h;
-/// returns false if it misses. t0 is clamped at 0 (radar inside the patch).
 bool enterSquare(double ox, double oy, double ux, double uy, double h, double& t0, double& t1)
 {
     t0 = 0;
@@ -108,7 +107,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                     continue;
                 }
                 const double a = below ? dx / dy : std::atan2(dx, dy);
-                rayOf[i] = std::clamp(static_cast<int>(std::lround((a - amin) / step)), 0, rays - 1);
+                rayOf[i] = std::clamp(static_cast<int>(std::floor((a - amin) / step + 0.5)), 0, rays - 1);
                 distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
             }
         }
@@ -165,8 +164,87 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         maxBackM = std::min(2e5, std::max(0.0, std::max(hmaxScene, hmaxPatch) - hmin) / std::max(src.tanElevation, 1e-4));
     }
     std::vector<int> skipped(rays, 0), taken(rays, 0);
-    ProgressBand band(progress, fromPercent, toPercent, rays);
+    // Where the DEM is coarser than the pixels, the intervening horizon does not change between
+    // neighbouring pixel rays: `default` (raySamplesPerPost <= 1) traces one ray in `stride`, so
+    // that traced rays are at most half a post apart where they enter the patch, and interpolates
+    // the entry tangent linearly between them (the report's own rule across the near edge);
+    // `reference` traces every ray.
+    int stride = 1;
+    if (below && p.raySamplesPerPost <= 1.0 && maxDistanceM <= 0) {
+        const double lateralM = step * (-half - oy); // between neighbouring rays at the near edge
+        stride = std::clamp(static_cast<int>(std::floor(0.5 * dem.postSpacingM() / std::max(lateralM, 1e-9))), 1, 64);
+    }
+    res.rayStride = stride;
+    auto rayDir = [&](int k, double& ux, double& uy, double& rox, double& roy) {
+        const double a = amin + k * step;
+        const double un = below ? 1.0 / std::sqrt(1 + a * a) : 0.0;
+        ux = inf ? lx : below ? a * un : std::sin(a);
+        uy = inf ? ly : below ? un : std::cos(a);
+        // The ray's origin: the radar, or at infinity the point of the ray at s = 0.
+        rox = inf ? a * nx + s0 * lx : ox;
+        roy = inf ? a * ny + s0 * ly : oy;
+    };
+    // Entry distance of ray k into the patch (from its origin); false when it misses the square.
+    auto entry = [&](int k, double& t0) {
+        double ux, uy, rox, roy, t1 = 0;
+        rayDir(k, ux, uy, rox, roy);
+        if (enterSquare(rox, roy, ux, uy, half, t0, t1)) return true;
+        const int b = count[k], e = count[k + 1];
+        if (b == e) return false;
+        t0 = distOf[order[b]];
+        return true;
+    };
+    // Intervening terrain: DEM samples from the radar to the patch edge (at infinity: from the
+    // patch edge back towards the source), for the traced rays.
+    std::vector<double> entryTan(rays, 1e300);
+    std::vector<int> traced;
+    for (int k = 0; k < rays; k += stride) traced.push_back(k);
+    if (traced.back() != rays - 1) traced.push_back(rays - 1);
+    res.interveningRays = static_cast<int>(traced.size());
+    ProgressBand band(progress, fromPercent, toPercent, static_cast<long>(traced.size()) + rays);
+    cv::parallel_for_(cv::Range(0, static_cast<int>(traced.size())), [&](const cv::Range& range) {
+        for (int j = range.start; j < range.end; ++j) {
+            if (!band.advance()) return;
+            const int k = traced[j];
+            // Rays with no pixels of their own still matter when they carry neighbours' horizons.
+            if (stride == 1 && count[k] == count[k + 1]) continue;
+            double t0 = 0;
+            if (!entry(k, t0)) continue;
+            double ux, uy, rox, roy;
+            rayDir(k, ux, uy, rox, roy);
+            const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
+            if (n <= 0) continue;
+            const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
+                                            : terrain.trace(ux, uy, demStep, n);
+            entryTan[k] = t.tanMin;
+            offLen[k] = t.offDemM;
+            totLen[k] = n * demStep;
+            skipped[k] = t.skipped;
+            taken[k] = t.samples;
+        }
+    });
+    checkCancel(progress);
+    if (stride > 1)
+        for (std::size_t j = 0; j + 1 < traced.size(); ++j) {
+            const int ka = traced[j], kb = traced[j + 1];
+            const double ta = entryTan[ka], tb = entryTan[kb];
+            for (int k = ka + 1; k < kb; ++k) {
+                const double f = static_cast<double>(k - ka) / (kb - ka);
+                entryTan[k] = (ta > 1e299 || tb > 1e299) ? std::min(ta, tb) : ta + f * (tb - ta);
+            }
+        }
+
+    // Inside the patch: the radar above every back-facing slope shades nothing by the patch's
+    // own surface, so each pixel is judged against its ray's entry horizon alone.
+    const bool selfShadow = inf || maxDistanceM > 0 || intrapatchCanShadow(g, surface, ox, oy, A, twoRe);
+    res.intrapatchSkipped = !selfShadow;
+    const float* sdata = surface.ptr<float>(0);
+    const std::size_t sstride = surface.step1();
+    const double cN = N / 2.0;
+    std::vector<long> inSamples(rays, 0);
+    std::uint8_t* maskData = res.mask.ptr<std::uint8_t>(0); // continuous N x N, indexed as `order`
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
+        std::vector<double> tanPrefix; // running minimum tangent after each half-pixel sample
         for (int k = range.start; k < range.end; ++k) {
             if (!band.advance()) return; // cancelled: the stage throws below, on its own thread
             const int b = count[k], e = count[k + 1];
@@ -181,56 +259,55 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
             } else if (!below) {
                 std::sort(order.begin() + b, order.begin() + e, [&](int i, int j) { return distOf[i] < distOf[j]; });
             }
-            const double a = amin + k * step;
-            const double un = below ? 1.0 / std::sqrt(1 + a * a) : 0.0;
-            const double ux = inf ? lx : below ? a * un : std::sin(a), uy = inf ? ly : below ? un : std::cos(a);
-            // The ray's origin: the radar, or at infinity the point of the ray at s = 0.
-            const double rox = inf ? a * nx + s0 * lx : ox, roy = inf ? a * ny + s0 * ly : oy;
-            double t0 = 0, t1 = 0;
-            if (!enterSquare(rox, roy, ux, uy, half, t0, t1)) { t0 = distOf[order[b]]; t1 = distOf[order[e - 1]]; }
-            // Intervening terrain: DEM samples from the radar to the patch edge (at infinity:
-            // from the patch edge back towards the source).
-            double tanMin = 1e300;
-            const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
-            if (n > 0) {
-                const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
-                                                : terrain.trace(ux, uy, demStep, n);
-                tanMin = t.tanMin;
-                offLen[k] = t.offDemM;
-                totLen[k] = n * demStep;
-                skipped[k] = t.skipped;
-                taken[k] = t.samples;
+            double ux, uy, rox, roy, t0 = 0;
+            rayDir(k, ux, uy, rox, roy);
+            if (!entry(k, t0)) t0 = distOf[order[b]];
+            const double eTan = entryTan[k];
+            // Pixel coordinates along the ray are linear in the distance.
+            const double c0 = rox / pix + cN, r0 = cN - roy / pix, dc = ux / pix, dr = -uy / pix;
+            // Through the patch: samples at half-pixel steps from dStart, their running minimum
+            // tangent filled once per ray; a pixel at distance dp sees the samples before its
+            // own neighbourhood (d < dp - inStep / 2).
+            const double dStart = std::max(t0, inStep);
+            double dLast = distOf[order[e - 1]];
+            if (maxDistanceM > 0) dLast = std::min(dLast, maxDistanceM);
+            const long nS = selfShadow ? std::max(0L, static_cast<long>(std::ceil((dLast - 0.5 * inStep - dStart) / inStep))) : 0;
+            tanPrefix.resize(static_cast<std::size_t>(nS));
+            // Two passes: the samples' tangents (independent, pipelined), then their running minimum.
+            double* tp = tanPrefix.data();
+            if (inf) {
+                for (long q = 0; q < nS; ++q) {
+                    const double d = dStart + q * inStep;
+                    const double h = bilinearClamped(sdata, sstride, N, N, r0 + d * dr, c0 + d * dc);
+                    tp[q] = sunTangent(h, rox + d * ux, roy + d * uy, d, src.tanElevation, twoRe);
+                }
+            } else {
+                const double invTwoRe = twoRe > 0 ? 1.0 / twoRe : 0.0;
+                for (long q = 0; q < nS; ++q) {
+                    const double d = dStart + q * inStep;
+                    const double h = bilinearClamped(sdata, sstride, N, N, r0 + d * dr, c0 + d * dc);
+                    tp[q] = (A - h + d * d * invTwoRe) / d;
+                }
             }
-            const double entryTan = tanMin;
-            // Through the patch: half-pixel steps on the surface, answering the ray's pixels in
-            // order of distance.
-            double d = std::max(t0, inStep);
+            double running = eTan;
+            for (long q = 0; q < nS; ++q) tp[q] = running = std::min(running, tp[q]);
+            inSamples[k] = nS;
             for (int q = b; q < e; ++q) {
                 const int i = order[q];
                 const double dp = distOf[i];
                 if (maxDistanceM > 0 && dp > maxDistanceM) break; // the bin is sorted by distance
-                // Advance the horizon up to (not including) the pixel's own neighbourhood.
-                for (; d < dp - 0.5 * inStep; d += inStep) {
-                    double rr = 0, cc = 0;
-                    const double px = rox + d * ux, py = roy + d * uy;
-                    g.xyToPixel(px, py, rr, cc);
-                    const double h = bilinear(surface, rr, cc);
-                    tanMin = std::min(tanMin, inf ? sunTangent(h, px, py, d, src.tanElevation, twoRe) : depressionTangent(A, h, d, twoRe));
-                }
-                const int r = i / N, c = i % N;
-                if (dp < 1e-6 && !inf) { res.mask.at<std::uint8_t>(r, c) = 1; continue; }
+                if (dp < 1e-6 && !inf) { maskData[i] = 1; continue; }
+                const long K = std::clamp(static_cast<long>(std::ceil((dp - 0.5 * inStep - dStart) / inStep)), 0L, nS);
+                const double tanMin = K > 0 ? tanPrefix[K - 1] : eTan;
                 // The pixel is judged at the ray's own point at its distance (within half a pixel
                 // of its centre), so horizon and target come from one profile: judging the centre
                 // against a laterally offset profile would shadow pixels on side slopes by
                 // themselves.
-                double rr = 0, cc = 0;
-                const double px = rox + dp * ux, py = roy + dp * uy;
-                g.xyToPixel(px, py, rr, cc);
-                const double h = bilinear(surface, rr, cc);
-                const double t = inf ? sunTangent(h, px, py, dp, src.tanElevation, twoRe) : depressionTangent(A, h, dp, twoRe);
+                const double h = bilinearClamped(sdata, sstride, N, N, r0 + dp * dr, c0 + dp * dc);
+                const double t = inf ? sunTangent(h, rox + dp * ux, roy + dp * uy, dp, src.tanElevation, twoRe) : depressionTangent(A, h, dp, twoRe);
                 const bool lit = t <= tanMin + 1e-12;
-                res.mask.at<std::uint8_t>(r, c) = lit ? 1 : 0;
-                if (!lit && t > entryTan) ++hidden[k];
+                maskData[i] = lit ? 1 : 0;
+                if (!lit && t > eTan) ++hidden[k];
             }
         }
     });
@@ -243,8 +320,42 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         res.skippedSamples += skipped[k];
         res.samples += taken[k];
     }
+    for (long n : inSamples) res.intrapatchSamples += n;
     res.offDemFraction = tot > 0 ? off / tot : 0;
     return res;
+}
+
+bool intrapatchCanShadow(const PatchGeometry& g, const cv::Mat& surface, double ox, double oy, double altM, double twoRe)
+{
+    const int N = surface.rows;
+    const double pix = g.pixelSizeM(), half = g.sideM() / 2;
+    if (std::abs(ox) <= half + pix && std::abs(oy) <= half + pix) return true;
+    std::atomic<bool> can{false};
+    cv::parallel_for_(cv::Range(0, N - 1), [&](const cv::Range& rr) {
+        for (int r = rr.start; r < rr.end && !can.load(std::memory_order_relaxed); ++r) {
+            const float* a = surface.ptr<float>(r);
+            const float* b = surface.ptr<float>(r + 1);
+            double x = 0, y = 0;
+            g.pixelToXY(r + 1.0, 1.0, x, y); // the cell between pixel centres r, r + 1 and c, c + 1
+            for (int c = 0; c + 1 < N; ++c) {
+                const double cx = x + c * pix - ox, cy = y - oy;
+                const double dist = std::hypot(cx, cy);
+                const double ux = cx / dist, uy = cy / dist;
+                // Gradient bounds in the patch frame (x along columns, y against rows).
+                const double gx0 = (a[c + 1] - a[c]) / pix, gx1 = (b[c + 1] - b[c]) / pix;
+                const double gy0 = -(b[c] - a[c]) / pix, gy1 = -(b[c + 1] - a[c + 1]) / pix;
+                const double back = -(std::min(gx0 * ux, gx1 * ux) + std::min(gy0 * uy, gy1 * uy));
+                const double hmax = std::max(std::max(a[c], a[c + 1]), std::max(b[c], b[c + 1]));
+                const double dfar = dist + pix; // farthest point of the cell, the lowest line of sight
+                const double los = (altM - hmax) / dfar - (twoRe > 0 ? dfar / twoRe : 0.0);
+                if (back >= 0.999 * los) {
+                    can.store(true, std::memory_order_relaxed);
+                    break;
+                }
+            }
+        }
+    });
+    return can.load();
 }
 
 } // namespace sarsnap::core

@@ -22,7 +22,19 @@ struct RadialShadowResult {
     int hiddenByIntervening = 0; ///< pixels already below the horizon on entering the patch
     int samples = 0;            ///< intervening samples taken
     int skippedSamples = 0;     ///< intervening samples not needed (rays stopped early)
+    int interveningRays = 0;    ///< rays traced over the DEM (one every rayStride of the pixel rays)
+    int rayStride = 1;          ///< > 1: intervening horizons traced for one ray in rayStride, linear between
+    bool intrapatchSkipped = false; ///< the patch cannot shade itself (see intrapatchCanShadow)
+    long intrapatchSamples = 0; ///< surface samples taken inside the patch
 };
+
+/// False when no point of `surface` (CV_32F, metres, the patch grid) can shade another seen from
+/// a radar at patch coordinates (ox, oy) and altitude altM: along every ray the surface falls
+/// away from the radar more gently than the line of sight, -dh/dd < (A - h) / d - d / twoRe, the
+/// condition for the depression tangent never to rise along the ray. Checked per cell of the
+/// bilinear surface on the bound of its gradient (conservative: a steep wall, a building, fails
+/// it). The radar over the patch: always true.
+bool intrapatchCanShadow(const PatchGeometry& g, const cv::Mat& surface, double ox, double oy, double altM, double twoRe);
 
 /// `surface` is the intrapatch terrain + feature height on the patch grid (CV_32F, metres).
 /// Cancellable per ray: with `progress`, rays report fromPercent..toPercent and the sweep throws

@@ -264,10 +264,13 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
         const RadialShadowResult rad = radialShadows(scene, g, surface, p, progress, fromPercent, toPercent);
         res.mask = rad.mask;
         res.intervening.offDemFraction = rad.offDemFraction;
-        res.intervening.rayTangents.assign(rad.rays, 0.0); // one radial ray per pixel of arc
         res.shadowedByIntervening = rad.hiddenByIntervening;
         res.intervening.skipped = rad.skippedSamples;
         res.intervening.samples = rad.samples;
+        res.intervening.rayTangents.assign(rad.interveningRays, 0.0);
+        res.intrapatchSkipped = rad.intrapatchSkipped;
+        res.rayStride = rad.rayStride;
+        res.intrapatchSamples = rad.intrapatchSamples;
     } else {
         res.intervening = traceIntervening(scene, g, p, progress);
         parallelSweep(g, surface, p, res);

@@ -32,6 +32,9 @@ struct ShadowResult {
     int shadowedPixels = 0;
     int shadowedByIntervening = 0; ///< shadow pixels already hidden at the sweep's start tangent
     bool interveningOccludes = false; ///< false: nothing in the radar's path rises above the rays
+    bool intrapatchSkipped = false; ///< radial: the radar above every back-facing slope, no sweep inside the patch
+    int rayStride = 1;              ///< radial: one pixel ray in rayStride traced over the DEM
+    long intrapatchSamples = 0;     ///< radial: surface samples inside the patch
 };
 
 /// Depression tangent from the radar (altitude altM) to a point at ground distance d and

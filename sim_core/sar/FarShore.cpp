@@ -1,5 +1,8 @@
 #include "sar/FarShore.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace sarsnap::core {
 
 cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p)
@@ -7,19 +10,26 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
     const int N = water.rows;
     cv::Mat mask(N, N, CV_8U, cv::Scalar(0));
     if (!p.enabled || p.pixels <= 0) return mask;
-    auto isWater = [&](int r, int c) {
-        // The report's test on the pre-shadow reflectivity (0..threshold is water), and the
-        // water flag: never the shadowed image, whose shadow edges would look like shores.
-        return water.at<std::uint8_t>(r, c) != 0 || reflectivity.at<float>(r, c) <= p.waterThreshold + 0.5f;
-    };
+    // One pass down the rows (near range first) with a per-column count of land pixels still to
+    // enhance: water arms it, land spends it. The same pixels as walking each column from every
+    // water-to-land transition, but row by row through memory, the columns of a band together.
+    const float wt = static_cast<float>(p.waterThreshold) + 0.5f;
+    const int pixels = p.pixels;
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
-        for (int c = cols.start; c < cols.end; ++c)
-            for (int r = N - 1; r >= 1; --r) {
-                if (!isWater(r, c) || isWater(r - 1, c)) continue;
-                // Water at row r (radar side), land at r - 1: enhance land pixels behind it.
-                for (int k = 0; k < p.pixels && r - 1 - k >= 0 && !isWater(r - 1 - k, c); ++k)
-                    mask.at<std::uint8_t>(r - 1 - k, c) = 1;
+        std::vector<int> pending(static_cast<std::size_t>(cols.end - cols.start), 0);
+        for (int r = N - 1; r >= 0; --r) {
+            // The report's test on the pre-shadow reflectivity (0..threshold is water), and the
+            // water flag: never the shadowed image, whose shadow edges would look like shores.
+            const std::uint8_t* w = water.ptr<std::uint8_t>(r);
+            const float* f = reflectivity.ptr<float>(r);
+            std::uint8_t* m = mask.ptr<std::uint8_t>(r);
+            for (int c = cols.start; c < cols.end; ++c) {
+                int& left = pending[c - cols.start];
+                const bool isWater = w[c] != 0 || f[c] <= wt;
+                m[c] = !isWater && left > 0;
+                left = isWater ? pixels : std::max(0, left - 1);
             }
+        }
     });
     return mask;
 }

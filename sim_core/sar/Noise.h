@@ -7,8 +7,9 @@
 
 namespace sarsnap::core {
 
-/// Rayleigh variate with scale sigma for a pixel: sigma sqrt(-2 ln(1 - u)), u uniform from a hash
-/// of (seed, row, col).
+/// Rayleigh variate with scale sigma for a pixel: sigma sqrt(-2 ln u), u in (0, 1) from Philox on
+/// (seed, row, col) (base/Random.h), in double precision; applyNoise draws the same u and takes
+/// its logarithm in single precision (within 1e-5 relative of this).
 double rayleighNoise(std::uint64_t seed, int row, int col, double sigma);
 
 /// Adds noise to pixels at or above the threshold. Returns the noisy image (CV_32F, unclipped,

@@ -125,6 +125,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         note << sh->intervening.rayTangents.size() << " intervening rays, " << 100 * sh->intervening.offDemFraction
              << " % of ray length off the DEM, " << sh->intervening.skipped
              << " samples skipped (rays stopped once they could no longer rise); " << sh->shadowedPixels << " shadow pixels";
+        if (sh->rayStride > 1) note << " (one per " << sh->rayStride << " pixel rays, horizons interpolated between)";
+        if (sh->intrapatchSkipped) note << "; intrapatch sweep skipped (radar above every back-facing slope)";
         if (!sh->interveningOccludes) note << "; intervening terrain casts no shadow into the patch";
         if (!c.planView->any3d) note << "; no 3-D features (terrain only)";
         t.note = note.str();
@@ -133,6 +135,9 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         c.incidenceKey.clear();
     });
     s.shadows = c.shadows;
+    s.timings.push_back({"intrapatchSweep", 0.0, c.shadows->intrapatchSkipped, s.timings.back().cached,
+                         c.shadows->intrapatchSkipped ? "the radar is above every back-facing slope and there are no 3-D features"
+                                                      : "included in shadows"});
     if (progress) progress->update(60);
 
     const EarthModel earth = earthModelOf(req.params.shadow);
