@@ -5,6 +5,8 @@ target_sources(sarsnap_core PRIVATE
   PatchGeometry.cpp
   PatchGeometry.h
   PatchParams.h
+  OuterFeatures.cpp
+  OuterFeatures.h
   PatchSampling.cpp
   PatchSampling.h
   PlanView.cpp

@@ -1,6 +1,7 @@
 #include "patch/RadialShadows.h"
 
 #include "base/Units.h"
+#include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/Shadows.h"
 
@@ -236,13 +237,16 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
 
     // Inside the patch: the radar above every back-facing slope shades nothing by the patch's
     // own surface, so each pixel is judged against its ray's entry horizon alone.
-    const bool selfShadow = inf || maxDistanceM > 0 || intrapatchCanShadow(g, surface, ox, oy, A, twoRe);
+    const bool selfShadow = inf || maxDistanceM > 0 || options.alwaysSweep || intrapatchCanShadow(g, surface, ox, oy, A, twoRe);
     res.intrapatchSkipped = !selfShadow;
     const float* sdata = surface.ptr<float>(0);
     const std::size_t sstride = surface.step1();
     const double cN = N / 2.0;
     std::vector<long> inSamples(rays, 0);
     std::uint8_t* maskData = res.mask.ptr<std::uint8_t>(0); // continuous N x N, indexed as `order`
+    const cv::Mat* outerTop = !inf && options.outer && !options.outer->empty() ? &options.outer->top : nullptr;
+    const OuterFeatures* outer = options.outer;
+    std::vector<int> shadedByOuter(rays, 0);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
         std::vector<double> tanPrefix; // running minimum tangent after each half-pixel sample
         for (int k = range.start; k < range.end; ++k) {
@@ -262,9 +266,25 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
             double ux, uy, rox, roy, t0 = 0;
             rayDir(k, ux, uy, rox, roy);
             if (!entry(k, t0)) t0 = distOf[order[b]];
-            const double eTan = entryTan[k];
+            double eTan = entryTan[k];
             // Pixel coordinates along the ray are linear in the distance.
             const double c0 = rox / pix + cN, r0 = cN - roy / pix, dc = ux / pix, dr = -uy / pix;
+            if (outerTop) {
+                // Feature tops in the frame before the patch: nearest frame pixel, half-pixel steps,
+                // from where the ray enters the frame to where it enters the patch.
+                const int E = outerTop->cols, Mg = outer->margin;
+                const float* od = outerTop->ptr<float>(0);
+                const double from = std::max(inStep, t0 - Mg * pix * 1.5);
+                const double before = eTan;
+                for (double d = from; d < t0; d += inStep) {
+                    const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg, ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg;
+                    if (re < 0 || ce < 0 || re >= E || ce >= E) continue;
+                    const float v = od[static_cast<std::size_t>(re) * E + ce];
+                    if (v == OuterFeatures::kNone) continue;
+                    eTan = std::min(eTan, depressionTangent(A, v, d, twoRe));
+                }
+                if (eTan < before) ++shadedByOuter[k];
+            }
             // Through the patch: samples at half-pixel steps from dStart, their running minimum
             // tangent filled once per ray; a pixel at distance dp sees the samples before its
             // own neighbourhood (d < dp - inStep / 2).
@@ -321,6 +341,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         res.samples += taken[k];
     }
     for (long n : inSamples) res.intrapatchSamples += n;
+    for (int n : shadedByOuter) res.raysShadedByOuter += n;
     res.offDemFraction = tot > 0 ? off / tot : 0;
     return res;
 }

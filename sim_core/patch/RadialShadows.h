@@ -15,6 +15,8 @@
 
 namespace sarsnap::core {
 
+struct OuterFeatures;
+
 struct RadialShadowResult {
     cv::Mat mask;               ///< CV_8U, 1 lit, 0 shadow
     int rays = 0;
@@ -26,6 +28,7 @@ struct RadialShadowResult {
     int rayStride = 1;          ///< > 1: intervening horizons traced for one ray in rayStride, linear between
     bool intrapatchSkipped = false; ///< the patch cannot shade itself (see intrapatchCanShadow)
     long intrapatchSamples = 0; ///< surface samples taken inside the patch
+    int raysShadedByOuter = 0;  ///< rays whose entry horizon a feature outside the patch raised
 };
 
 /// False when no point of `surface` (CV_32F, metres, the patch grid) can shade another seen from
@@ -46,6 +49,11 @@ struct RadialOptions {
     /// > 0: step along the rays inside the patch (default: half a pixel or half a post, whichever
     /// is finer); a coverage grid coarser than the DEM steps at half a cell.
     double surfaceStepM = 0;
+    /// Feature tops in a frame around the patch (patch/OuterFeatures.h), joined to each ray's
+    /// horizon before it enters the patch (nearest frame pixel at half-pixel steps); radar only.
+    const OuterFeatures* outer = nullptr;
+    /// Sweep inside the patch even where intrapatchCanShadow says nothing can shade (tests).
+    bool alwaysSweep = false;
 };
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
                                  const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100,

@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "base/Kernel.h"
 #include "base/Knots.h"
+#include "patch/OuterFeatures.h"
 #include "patch/PatchSampling.h"
 #include "patch/RadialShadows.h"
 
@@ -261,7 +262,16 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     cv::Mat surface = res.intrapatchTerrain + pv.height;
 
     if (p.sweep == SweepKind::Radial) {
-        const RadialShadowResult rad = radialShadows(scene, g, surface, p, progress, fromPercent, toPercent);
+        // What stands just outside the patch shades it too (patch/OuterFeatures.h).
+        const OuterFeatures outer = outerFeatureTops(scene, g, surface);
+        RadialOptions opt;
+        opt.outer = &outer;
+        const RadialShadowResult rad = radialShadows(scene, g, surface, p, progress, fromPercent, toPercent, opt);
+        res.outerFeatures = outer.features;
+        res.outerMarginPx = outer.margin;
+        res.outerReachM = outer.reachM;
+        res.outerCapped = outer.capped;
+        res.raysShadedByOuter = rad.raysShadedByOuter;
         res.mask = rad.mask;
         res.intervening.offDemFraction = rad.offDemFraction;
         res.shadowedByIntervening = rad.hiddenByIntervening;

@@ -35,6 +35,11 @@ struct ShadowResult {
     bool intrapatchSkipped = false; ///< radial: the radar above every back-facing slope, no sweep inside the patch
     int rayStride = 1;              ///< radial: one pixel ray in rayStride traced over the DEM
     long intrapatchSamples = 0;     ///< radial: surface samples inside the patch
+    int outerFeatures = 0;          ///< radial: 3-D features outside the patch within their longest shadow
+    int outerMarginPx = 0;          ///< radial: the frame around the patch they were rasterised in
+    double outerReachM = 0;         ///< radial: the longest shadow they can cast, metres
+    bool outerCapped = false;       ///< radial: the frame was limited to half the patch side
+    int raysShadedByOuter = 0;      ///< radial: rays whose horizon they raised
 };
 
 /// Depression tangent from the radar (altitude altM) to a point at ground distance d and

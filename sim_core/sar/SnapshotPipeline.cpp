@@ -126,6 +126,10 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
              << " % of ray length off the DEM, " << sh->intervening.skipped
              << " samples skipped (rays stopped once they could no longer rise); " << sh->shadowedPixels << " shadow pixels";
         if (sh->rayStride > 1) note << " (one per " << sh->rayStride << " pixel rays, horizons interpolated between)";
+        if (sh->outerFeatures > 0)
+            note << "; " << sh->outerFeatures << " features outside the patch within their longest shadow (" << sh->outerReachM
+                 << " m" << (sh->outerCapped ? ", frame capped at half the patch side" : "") << ") raise " << sh->raysShadedByOuter
+                 << " rays' horizons";
         if (sh->intrapatchSkipped) note << "; intrapatch sweep skipped (radar above every back-facing slope)";
         if (!sh->interveningOccludes) note << "; intervening terrain casts no shadow into the patch";
         if (!c.planView->any3d) note << "; no 3-D features (terrain only)";

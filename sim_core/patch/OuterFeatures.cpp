@@ -1,0 +1,160 @@
+#include "patch/OuterFeatures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sarsnap::core {
+
+namespace {
+
+struct Pt {
+    double r, c; ///< extended-grid pixel coordinates (centres at +0.5)
+};
+
+/// Even-odd scanline fill of pixel centres inside the rings, frame pixels only, keeping the
+/// highest top where footprints overlap.
+void fillRings(const std::vector<std::vector<Pt>>& rings, float top, int N, int M, cv::Mat& out, long& pixels, bool& any)
+{
+    const int E = N + 2 * M;
+    double rmin = 1e300, rmax = -1e300;
+    for (const auto& ring : rings)
+        for (const Pt& p : ring) {
+            rmin = std::min(rmin, p.r);
+            rmax = std::max(rmax, p.r);
+        }
+    const int r0 = std::max(0, static_cast<int>(std::floor(rmin - 0.5))), r1 = std::min(E - 1, static_cast<int>(std::ceil(rmax + 0.5)));
+    std::vector<double> xs;
+    for (int r = r0; r <= r1; ++r) {
+        const double y = r + 0.5;
+        xs.clear();
+        for (const auto& ring : rings)
+            for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+                const Pt& a = ring[i];
+                const Pt& b = ring[(i + 1) % n];
+                if ((a.r <= y) == (b.r <= y)) continue;
+                xs.push_back(a.c + (y - a.r) / (b.r - a.r) * (b.c - a.c));
+            }
+        std::sort(xs.begin(), xs.end());
+        float* row = out.ptr<float>(r);
+        const bool innerRow = r >= M && r < M + N;
+        for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+            // Pixel centres c + 0.5 within [xs[k], xs[k + 1]).
+            const int c0 = std::max(0, static_cast<int>(std::ceil(xs[k] - 0.5))), c1 = std::min(E - 1, static_cast<int>(std::ceil(xs[k + 1] - 0.5)) - 1);
+            for (int c = c0; c <= c1; ++c) {
+                if (innerRow && c >= M && c < M + N) continue; // the patch's own surface has it
+                if (row[c] == OuterFeatures::kNone) ++pixels;
+                row[c] = std::max(row[c], top);
+                any = true;
+            }
+        }
+    }
+}
+
+} // namespace
+
+OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const cv::Mat& patchSurface)
+{
+    OuterFeatures out;
+    double hmax = 0;
+    for (const Feature& f : scene.features()) hmax = std::max(hmax, f.heightM);
+    if (hmax <= 0) return out;
+    const int N = g.grid();
+    const double pix = g.pixelSizeM(), half = g.sideM() / 2;
+    double smin = 0, smax = 0;
+    cv::minMaxLoc(patchSurface, &smin, &smax);
+    double D = 0;
+    for (double cx : {-half, half})
+        for (double cy : {-half, half}) D = std::max(D, std::hypot(cx - g.radarX(), cy - g.radarY()));
+    // The radar over the patch: nothing stands between; features beside it are the next patch's.
+    if (std::abs(g.radarX()) <= half && std::abs(g.radarY()) <= half) return out;
+    const double A = g.radarAltM() - smin;
+    const double cap = half;
+    out.reachM = A > hmax ? hmax * D / (A - hmax) : 1e300;
+    out.capped = out.reachM > cap;
+    const double reach = std::min(out.reachM, cap);
+    const int M = std::max(1, static_cast<int>(std::ceil(reach / pix)) + 1);
+    const int E = N + 2 * M;
+
+    // The frame's extent in degrees, for culling (the patch's corners pushed out by the reach).
+    double west = 1e300, east = -1e300, south = 1e300, north = -1e300;
+    for (double fr : {-M * 1.0, N + M * 1.0})
+        for (double fc : {-M * 1.0, N + M * 1.0}) {
+            const LatLon q = g.pixelToLatLon(fr, fc);
+            west = std::min(west, q.lonDeg);
+            east = std::max(east, q.lonDeg);
+            south = std::min(south, q.latDeg);
+            north = std::max(north, q.latDeg);
+        }
+    // Terrain under a frame pixel: lat/lon from the patch's local affine map (second-order error
+    // about r^2 / 2R: under a metre over a few kilometres, far below a DEM post).
+    const LatLon c0 = g.pixelToLatLon(N / 2.0, N / 2.0), cr = g.pixelToLatLon(N / 2.0 + 1, N / 2.0), cc = g.pixelToLatLon(N / 2.0, N / 2.0 + 1);
+    auto latLonOf = [&](double r, double c) {
+        const double dr = r - N / 2.0, dc = c - N / 2.0;
+        return LatLon{c0.latDeg + dr * (cr.latDeg - c0.latDeg) + dc * (cc.latDeg - c0.latDeg),
+                      c0.lonDeg + dr * (cr.lonDeg - c0.lonDeg) + dc * (cc.lonDeg - c0.lonDeg)};
+    };
+
+    cv::Mat heights(E, E, CV_32F, cv::Scalar(OuterFeatures::kNone));
+    std::vector<std::vector<Pt>> rings;
+    for (const Feature& f : scene.features()) {
+        if (f.heightM <= 0) continue;
+        // bbox: west, south, east, north
+        if (f.bbox[2] < west || f.bbox[0] > east || f.bbox[3] < south || f.bbox[1] > north) continue;
+        rings.clear();
+        auto toPt = [&](LatLon p) {
+            double r = 0, c = 0;
+            g.latLonToPixel(p, r, c);
+            return Pt{r + M, c + M};
+        };
+        if (f.kind == GeometryKind::Polygon) {
+            for (const auto& ring : f.rings) {
+                rings.emplace_back();
+                for (const LatLon& p : ring) rings.back().push_back(toPt(p));
+            }
+        } else if (f.kind == GeometryKind::Line) {
+            // Each segment as a rectangle of the line's width (at least one pixel).
+            const double w = std::max(f.widthM, pix) / 2 / pix;
+            if (f.rings.empty()) continue;
+            const auto& line = f.rings.front();
+            for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+                const Pt a = toPt(line[i]), b = toPt(line[i + 1]);
+                const double l = std::hypot(b.r - a.r, b.c - a.c);
+                if (l <= 0) continue;
+                const double nr = -(b.c - a.c) / l * w, nc = (b.r - a.r) / l * w;
+                rings.push_back({{a.r + nr, a.c + nc}, {b.r + nr, b.c + nc}, {b.r - nr, b.c - nc}, {a.r - nr, a.c - nc}});
+            }
+        } else {
+            if (f.rings.empty() || f.rings.front().empty()) continue;
+            const Pt p = toPt(f.rings.front().front());
+            const double rad = std::max(f.widthM, pix) / 2 / pix;
+            rings.emplace_back();
+            for (int k = 0; k < 16; ++k) rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
+        }
+        bool any = false;
+        const long before = out.pixels;
+        fillRings(rings, static_cast<float>(f.heightM), N, M, heights, out.pixels, any);
+        if (any && out.pixels > before) ++out.features;
+    }
+    if (out.pixels == 0) return out;
+    // Terrain + height at the covered pixels, the DEM sampled in one batch.
+    std::vector<LatLon> pts;
+    std::vector<int> at;
+    for (int r = 0; r < E; ++r) {
+        const float* h = heights.ptr<float>(r);
+        for (int c = 0; c < E; ++c)
+            if (h[c] != OuterFeatures::kNone) {
+                pts.push_back(latLonOf(r - M + 0.5, c - M + 0.5));
+                at.push_back(r * E + c);
+            }
+    }
+    std::vector<ElevationSample> el(pts.size());
+    scene.elevations(pts.data(), static_cast<int>(pts.size()), el.data());
+    float* hd = heights.ptr<float>(0);
+    for (std::size_t i = 0; i < at.size(); ++i) hd[at[i]] = static_cast<float>(el[i].elevationM + hd[at[i]]);
+    out.top = heights;
+    out.margin = M;
+    return out;
+}
+
+} // namespace sarsnap::core

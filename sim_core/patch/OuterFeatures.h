@@ -1,0 +1,34 @@
+#pragma once
+// Shadows from what stands just outside the patch: buildings, towers, canopies between the radar
+// and the patch (or beside it, at a squint) shade pixels inside it. The intervening rays see the
+// DEM only, so the feature tops in a frame around the patch, as far out as the longest shadow a
+// feature can cast (h D / (A - h) for the tallest, D the farthest patch point from the radar, A
+// the radar's height above the lowest patch surface), are rasterised here at the patch's pixel
+// spacing (pixel centre inside the footprint, as gdal_rasterize without ALL_TOUCHED) and joined
+// to each radial ray's horizon before it enters the patch.
+#include "patch/PatchGeometry.h"
+#include "scene/Scene.h"
+
+#include <opencv2/core.hpp>
+
+namespace sarsnap::core {
+
+struct OuterFeatures {
+    /// CV_32F, (N + 2 margin)^2, the patch's pixel grid extended by `margin` pixels on every side:
+    /// terrain + feature height (metres MSL) where a 3-D feature covers a pixel centre outside the
+    /// patch, kNone elsewhere (inside the patch, and bare ground: the DEM rays see that).
+    cv::Mat top;
+    int margin = 0;
+    int features = 0;   ///< features with a pixel in the frame
+    long pixels = 0;    ///< frame pixels covered
+    double reachM = 0;  ///< the longest possible shadow (before the cap)
+    bool capped = false; ///< reach limited to half the patch side
+    static constexpr float kNone = -1e9f;
+    bool empty() const { return pixels == 0; }
+};
+
+/// The frame of feature tops around the patch for a radar at g's ownship; empty when the scene
+/// has no 3-D features near the patch. `patchSurface` (CV_32F, N x N) gives the lowest surface.
+OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const cv::Mat& patchSurface);
+
+} // namespace sarsnap::core

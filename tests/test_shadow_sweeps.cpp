@@ -1,0 +1,239 @@
+// The radial shadow engine's shortcuts against the full computation (issue 13): features just
+// outside the patch shading it (an analytic shadow length, and a patch twice the size that holds
+// the features inside as the oracle), the intrapatch sweep skipped only where it would change
+// nothing, intervening rays spaced to the DEM within 0.5 % of every ray traced, and the far-shore
+// pass against a direct walk of each column.
+#include "PipelineFixtures.h"
+#include "TestSupport.h"
+#include "patch/OuterFeatures.h"
+#include "patch/PlanView.h"
+#include "patch/RadialShadows.h"
+#include "patch/Shadows.h"
+#include "sar/FarShore.h"
+#include "sar/SnapshotPipeline.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace sarsnap::core;
+using namespace sarsnap::test;
+
+namespace {
+
+const LatLon kCentre{10.0, 20.0};
+constexpr double kGround = 100.0;
+
+std::shared_ptr<Scene> flatScene(const std::string& dir, const std::vector<std::string>& features)
+{
+    const std::string dem = writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001,
+                                             [](double, double) { return kGround; });
+    return Scene::fromFiles(dem, {writeGeoJson(dir + "/features.geojson", features)});
+}
+
+/// A lat/lon box around patch-frame rectangle [x0, x1] x [y0, y1] (metres) of g.
+std::string boxAt(const PatchGeometry& g, double x0, double x1, double y0, double y1, double heightM)
+{
+    double s = 1e9, w = 1e9, n = -1e9, e = -1e9;
+    for (double x : {x0, x1})
+        for (double y : {y0, y1}) {
+            const LatLon p = g.xyToLatLon(x, y);
+            s = std::min(s, p.latDeg);
+            n = std::max(n, p.latDeg);
+            w = std::min(w, p.lonDeg);
+            e = std::max(e, p.lonDeg);
+        }
+    return boxFeature(s, w, n, e, R"({"building":"yes","height":")" + std::to_string(static_cast<int>(heightM)) + R"("})");
+}
+
+SnapshotRequest flatEarthDefault(SnapshotRequest r)
+{
+    r.fidelity = Fidelity::Default;
+    r.params.shadow = paramsFor(Fidelity::Default).shadow;
+    r.params.shadow.curvature = false;
+    return r;
+}
+
+/// Pixels within `radius` of a change in the mask.
+cv::Mat nearEdge(const cv::Mat& m, int radius)
+{
+    cv::Mat lo, hi;
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
+    cv::erode(m, lo, k);
+    cv::dilate(m, hi, k);
+    return lo != hi;
+}
+
+} // namespace
+
+class TestShadowSweeps : public QObject {
+    Q_OBJECT
+private slots:
+    void rowJustOutsideTheNearEdge();
+    void featuresOutsideAgreeWithALargerPatch();
+    void intrapatchSkipChangesNothing();
+    void raysSpacedToTheDem();
+    void farShoreMatchesAColumnWalk();
+};
+
+void TestShadowSweeps::rowJustOutsideTheNearEdge()
+{
+    const std::string dir = tempDir("outer_row");
+    SnapshotRequest req = flatEarthDefault(analyticRequest(kCentre, 5, 0.0, 3000, 0.65, 256));
+    const PatchGeometry g0(req.patch);
+    const double half = g0.sideM() / 2, h = 20.0;
+    // A row of buildings across the whole near edge, its far wall 10 m before the edge.
+    const double wallFarY = -half - 10.0;
+    const auto scene = flatScene(dir, {boxAt(g0, -half - 200, half + 200, wallFarY - 8.0, wallFarY, h)});
+    SnapshotPipeline pipe(scene);
+    const Snapshot s = pipe.run(req);
+    const PatchGeometry& g = *s.geometry;
+    QCOMPARE(cv::countNonZero(s.planView->height), 0); // the buildings are outside the patch
+    const int N = g.grid(), col = N / 2;
+    int shadowRows = 0;
+    for (int r = N - 1; r >= 0 && s.shadows->mask.at<std::uint8_t>(r, col) == 0; --r) ++shadowRows;
+    // Flat earth: the far wall's top at distance Dw hides the ground out to Dw A / (A - h). The
+    // wall's y is where its lat/lon box puts it: the box is drawn around the rectangle, so take
+    // its far edge back from the box (the test placed it; the box may stand out by a fraction of
+    // a metre where the frame is rotated against lat/lon).
+    double x = 0, y = 0;
+    g.pixelToXY(N - 0.5, col + 0.5, x, y);
+    const double Dw = wallFarY - g.radarY(), A = g.radarAltM() - kGround;
+    const double endY = g.radarY() + Dw * A / (A - h);
+    const double expectedPx = (endY - (-half)) / g.pixelSizeM();
+    qInfo("shadow from the row outside: %d px into the patch, analytic %.2f px (pixel %.2f m, %d features outside, frame %d px)", shadowRows,
+          expectedPx, g.pixelSizeM(), s.shadows->outerFeatures, s.shadows->outerMarginPx);
+    QVERIFY(expectedPx > 10);
+    QVERIFY2(std::abs(shadowRows - expectedPx) <= 1.0, qPrintable(QString("%1 vs %2").arg(shadowRows).arg(expectedPx)));
+    QVERIFY(s.shadows->outerFeatures >= 1);
+}
+
+void TestShadowSweeps::featuresOutsideAgreeWithALargerPatch()
+{
+    // Buildings in front of the near edge by a corner (their shadows enter through the near edge
+    // and leave through the side edge) and one beside the patch (its shadow leans away from the
+    // patch: in the line-of-sight-up frame the radar is at x = 0, so nothing beside the patch
+    // can shade it). The oracle: a patch twice the side at the same pixel spacing, holding them
+    // all inside, cropped to the small patch.
+    const std::string dir = tempDir("outer_big");
+    SnapshotRequest small = flatEarthDefault(analyticRequest(kCentre, 4, 0.0, 2000, 0.65, 256));
+    const PatchGeometry g0(small.patch);
+    const double half = g0.sideM() / 2;
+    const auto scene = flatScene(dir, {boxAt(g0, -half - 30, -half + 40, -half - 60, -half - 40, 30),
+                                       boxAt(g0, half - 80, half - 50, -half - 25, -half - 5, 25),
+                                       boxAt(g0, -half - 60, -half - 20, -50, 50, 40)});
+    SnapshotRequest big = small;
+    big.patch.scaleNmi *= 2;
+    big.patch.grid *= 2;
+    SnapshotPipeline a(scene), b(scene);
+    const Snapshot s = a.run(small), t = b.run(big);
+    const int N = small.patch.grid;
+    const cv::Mat crop = t.shadows->mask(cv::Rect(N / 2, N / 2, N, N)).clone();
+    const int shadowSmall = N * N - cv::countNonZero(s.shadows->mask), shadowBig = N * N - cv::countNonZero(crop);
+    const cv::Mat differ = s.shadows->mask != crop;
+    // Footprints: the plan view draws the larger patch's buildings (its own rasteriser), the
+    // frame draws the small patch's (pixel centre inside); boundary pixels of either may differ.
+    const cv::Mat far = differ & ~(nearEdge(crop, 1) | nearEdge(s.shadows->mask, 1));
+    const int bigBuildingPx = cv::countNonZero(t.planView->height);
+    qInfo("building pixels in the larger patch's plan view: %d (the three footprints cover %.0f px of area)", bigBuildingPx,
+          (70.0 * 20 + 30 * 20 + 40 * 100) / (s.geometry->pixelSizeM() * s.geometry->pixelSizeM()));
+    qInfo("small patch %d shadow px, the larger patch's crop %d; %d differ, %d of them more than a pixel from its shadow edges",
+          shadowSmall, shadowBig, cv::countNonZero(differ), cv::countNonZero(far));
+    QVERIFY(shadowBig > 100);
+    QCOMPARE(cv::countNonZero(far), 0);
+    // Without the frame the small patch would see none of it.
+    const PlanView& pv = *s.planView;
+    QCOMPARE(cv::countNonZero(pv.height), 0);
+    const RadialShadowResult bare = radialShadows(*scene, *s.geometry, pv.elevation + pv.height, small.params.shadow);
+    QCOMPARE(cv::countNonZero(bare.mask), N * N);
+}
+
+void TestShadowSweeps::intrapatchSkipChangesNothing()
+{
+    const std::string dir = tempDir("skip_hill");
+    // A gentle hill (slopes under 6 %) seen from high up: skipped; the same hill seen from low:
+    // swept. Either way the mask equals the full sweep's.
+    auto hill = [](double lat, double lon) {
+        const double dy = (lat - kCentre.latDeg) * 110600, dx = (lon - kCentre.lonDeg) * 109000;
+        return kGround + 60.0 * std::exp(-(dx * dx + dy * dy) / (2 * 800.0 * 800.0));
+    };
+    const std::string dem = writeDemFunction(dir + "/hill.tif", kCentre.latDeg, kCentre.lonDeg, 0.3, 0.0005, hill);
+    const auto scene = Scene::fromFiles(dem, {});
+    for (double altFt : {30000.0, 1500.0}) {
+        SnapshotRequest req = analyticRequest(kCentre, 6, 0.0, altFt, 1.3, 256);
+        req.fidelity = Fidelity::Default;
+        req.params.shadow = paramsFor(Fidelity::Default).shadow;
+        const PatchGeometry g(req.patch);
+        const PlanView pv = buildPlanView(*scene, g, req.params.planView);
+        const cv::Mat surface = pv.elevation + pv.height;
+        RadialOptions always;
+        always.alwaysSweep = true;
+        const RadialShadowResult fast = radialShadows(*scene, g, surface, req.params.shadow);
+        const RadialShadowResult full = radialShadows(*scene, g, surface, req.params.shadow, nullptr, 0, 100, always);
+        qInfo("%.0f ft: sweep %s, %d shadow px", altFt, fast.intrapatchSkipped ? "skipped" : "run", g.grid() * g.grid() - cv::countNonZero(full.mask));
+        QCOMPARE(fast.intrapatchSkipped, altFt > 10000);
+        QCOMPARE(cv::countNonZero(fast.mask != full.mask), 0);
+        if (altFt < 10000) QVERIFY(cv::countNonZero(full.mask) < g.grid() * g.grid()); // the low radar sees the hill shade itself
+    }
+}
+
+void TestShadowSweeps::raysSpacedToTheDem()
+{
+    const std::string dir = tempDir("ray_stride");
+    // Ridges across the radar's path on a 3" DEM (about 90 m posts) and a patch of 2.4 m pixels:
+    // the default traces one ray in many over the DEM.
+    auto ridges = [](double lat, double lon) {
+        const double dy = (lat - kCentre.latDeg) * 110600, dx = (lon - kCentre.lonDeg) * 109000;
+        return 200.0 + 150.0 * std::sin(dy / 700.0) * std::cos(dx / 1300.0) + 0.02 * dx;
+    };
+    const std::string dem = writeDemFunction(dir + "/ridges.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 1.0 / 1200, ridges);
+    const auto scene = Scene::fromFiles(dem, {});
+    SnapshotRequest req = analyticRequest(kCentre, 10, 20.0, 3000, 1.3, 1024);
+    const PatchGeometry g(req.patch);
+    const PlanView pv = buildPlanView(*scene, g, req.params.planView);
+    const cv::Mat surface = pv.elevation + pv.height;
+    ShadowParams every = paramsFor(Fidelity::Default).shadow;
+    const RadialShadowResult spaced = radialShadows(*scene, g, surface, every);
+    // The same sweep with every ray traced: the stride only applies to raySamplesPerPost <= 1,
+    // so trace every ray at that sampling by asking for a hair more.
+    every.raySamplesPerPost = 1.0000001;
+    const RadialShadowResult all = radialShadows(*scene, g, surface, every);
+    const double N2 = static_cast<double>(g.grid()) * g.grid();
+    const double pct = 100.0 * cv::countNonZero(spaced.mask != all.mask) / N2;
+    qInfo("one ray in %d traced over the DEM (%d of %d): %.4f %% of pixels differ from every ray traced (%.1f %% shadow)",
+          spaced.rayStride, spaced.interveningRays, all.interveningRays, pct, 100.0 * (N2 - cv::countNonZero(all.mask)) / N2);
+    QVERIFY(spaced.rayStride > 4);
+    QCOMPARE(all.rayStride, 1);
+    QVERIFY(all.hiddenByIntervening > 1000); // the ridges outside do shade the patch
+    QVERIFY2(pct < 0.5, qPrintable(QString::number(pct)));
+}
+
+void TestShadowSweeps::farShoreMatchesAColumnWalk()
+{
+    cv::RNG rng(7);
+    cv::Mat water(300, 300, CV_8U), refl(300, 300, CV_32F);
+    for (int r = 0; r < 300; ++r)
+        for (int c = 0; c < 300; ++c) {
+            // Blobs of water with ragged shores, and some low-reflectivity land that counts as water.
+            water.at<std::uint8_t>(r, c) = std::sin(r / 9.0) * std::cos(c / 13.0) + rng.uniform(-0.3, 0.3) > 0.4;
+            refl.at<float>(r, c) = static_cast<float>(rng.uniform(0.0, 60.0));
+        }
+    FarShoreParams p;
+    p.enabled = true;
+    p.pixels = 3;
+    const cv::Mat m = farShoreMask(water, refl, p);
+    cv::Mat expect(300, 300, CV_8U, cv::Scalar(0));
+    auto isWater = [&](int r, int c) { return water.at<std::uint8_t>(r, c) != 0 || refl.at<float>(r, c) <= p.waterThreshold + 0.5f; };
+    for (int c = 0; c < 300; ++c)
+        for (int r = 299; r >= 1; --r) {
+            if (!isWater(r, c) || isWater(r - 1, c)) continue;
+            for (int k = 0; k < p.pixels && r - 1 - k >= 0 && !isWater(r - 1 - k, c); ++k) expect.at<std::uint8_t>(r - 1 - k, c) = 1;
+        }
+    QVERIFY(cv::countNonZero(expect) > 1000);
+    QCOMPARE(cv::countNonZero(m != expect), 0);
+}
+
+QTEST_GUILESS_MAIN(TestShadowSweeps)
+#include "test_shadow_sweeps.moc"
