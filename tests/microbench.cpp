@@ -5,6 +5,8 @@
 #include "patch/PlanView.h"
 #include "patch/Shadows.h"
 #include "sar/Gain.h"
+#include "sar/Blur.h"
+#include "sar/FarShore.h"
 #include "sar/Incidence.h"
 #include "sar/Noise.h"
 #include "sar/SnapshotRequest.h"
@@ -72,6 +74,21 @@ void BM_Noise(benchmark::State& s)
     for (auto _ : s) benchmark::DoNotOptimize(applyNoise(img, 7, 10.0, 16.0));
 }
 
+void BM_FarShore(benchmark::State& s)
+{
+    auto& f = fixture();
+    FarShoreParams p;
+    p.enabled = true;
+    for (auto _ : s) benchmark::DoNotOptimize(farShoreMask(f.plan.water, f.plan.reflectivity, p));
+}
+
+void BM_BlurLarge(benchmark::State& s)
+{
+    const cv::Mat img(1024, 1024, CV_32F, cv::Scalar(100));
+    const BlurParams p;
+    for (auto _ : s) benchmark::DoNotOptimize(applyBlur(img, BlurChoice::Large, p));
+}
+
 void BM_GainLut(benchmark::State& s)
 {
     const cv::Mat img(1024, 1024, CV_8U, cv::Scalar(100));
@@ -85,6 +102,8 @@ BENCHMARK(BM_ShadowsRadial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Incidence)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FarShore)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlurLarge)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GainLut)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv)

@@ -181,33 +181,39 @@ void TestShadowSweeps::intrapatchSkipChangesNothing()
 
 void TestShadowSweeps::raysSpacedToTheDem()
 {
-    const std::string dir = tempDir("ray_stride");
-    // Ridges across the radar's path on a 3" DEM (about 90 m posts) and a patch of 2.4 m pixels:
-    // the default traces one ray in many over the DEM.
-    auto ridges = [](double lat, double lon) {
-        const double dy = (lat - kCentre.latDeg) * 110600, dx = (lon - kCentre.lonDeg) * 109000;
-        return 200.0 + 150.0 * std::sin(dy / 700.0) * std::cos(dx / 1300.0) + 0.02 * dx;
-    };
-    const std::string dem = writeDemFunction(dir + "/ridges.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 1.0 / 1200, ridges);
-    const auto scene = Scene::fromFiles(dem, {});
-    SnapshotRequest req = analyticRequest(kCentre, 10, 20.0, 3000, 1.3, 1024);
-    const PatchGeometry g(req.patch);
-    const PlanView pv = buildPlanView(*scene, g, req.params.planView);
-    const cv::Mat surface = pv.elevation + pv.height;
-    ShadowParams every = paramsFor(Fidelity::Default).shadow;
-    const RadialShadowResult spaced = radialShadows(*scene, g, surface, every);
-    // The same sweep with every ray traced: the stride only applies to raySamplesPerPost <= 1,
-    // so trace every ray at that sampling by asking for a hair more.
-    every.raySamplesPerPost = 1.0000001;
-    const RadialShadowResult all = radialShadows(*scene, g, surface, every);
-    const double N2 = static_cast<double>(g.grid()) * g.grid();
-    const double pct = 100.0 * cv::countNonZero(spaced.mask != all.mask) / N2;
-    qInfo("one ray in %d traced over the DEM (%d of %d): %.4f %% of pixels differ from every ray traced (%.1f %% shadow)",
-          spaced.rayStride, spaced.interveningRays, all.interveningRays, pct, 100.0 * (N2 - cv::countNonZero(all.mask)) / N2);
-    QVERIFY(spaced.rayStride > 4);
-    QCOMPARE(all.rayStride, 1);
-    QVERIFY(all.hiddenByIntervening > 1000); // the ridges outside do shade the patch
-    QVERIFY2(pct < 0.5, qPrintable(QString::number(pct)));
+    // Ridges across the radar's path on a 3" DEM (about 90 m posts) and a patch of 2.4 m pixels.
+    // Long ridges parallel to the near edge give horizons that change slowly across the rays:
+    // most are interpolated. Ridges broken up across the path change them fast: the rays between
+    // disagreeing neighbours are traced too. Either way within 0.5 % of every ray traced.
+    for (bool broken : {false, true}) {
+        const std::string dir = tempDir(broken ? "ray_stride_broken" : "ray_stride_long");
+        auto ridges = [broken](double lat, double lon) {
+            const double dy = (lat - kCentre.latDeg) * 110600, dx = (lon - kCentre.lonDeg) * 109000;
+            return 200.0 + 150.0 * std::sin(dy / 700.0) * (broken ? std::cos(dx / 1300.0) : 1.0) + 0.02 * dx;
+        };
+        const std::string dem = writeDemFunction(dir + "/ridges.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 1.0 / 1200, ridges);
+        const auto scene = Scene::fromFiles(dem, {});
+        SnapshotRequest req = analyticRequest(kCentre, 10, 20.0, 3000, 1.3, 1024);
+        const PatchGeometry g(req.patch);
+        const PlanView pv = buildPlanView(*scene, g, req.params.planView);
+        const cv::Mat surface = pv.elevation + pv.height;
+        ShadowParams every = paramsFor(Fidelity::Default).shadow;
+        const RadialShadowResult spaced = radialShadows(*scene, g, surface, every);
+        // The same sweep with every ray traced: the stride only applies to raySamplesPerPost <= 1,
+        // so trace every ray at that sampling by asking for a hair more.
+        every.raySamplesPerPost = 1.0000001;
+        const RadialShadowResult all = radialShadows(*scene, g, surface, every);
+        const double N2 = static_cast<double>(g.grid()) * g.grid();
+        const double pct = 100.0 * cv::countNonZero(spaced.mask != all.mask) / N2;
+        qInfo("%s ridges: stride %d, %d of %d rays traced over the DEM: %.4f %% of pixels differ from every ray traced (%.1f %% shadow, %d px hidden by the intervening terrain)",
+              broken ? "broken" : "long", spaced.rayStride, spaced.interveningRays, all.interveningRays, pct,
+              100.0 * (N2 - cv::countNonZero(all.mask)) / N2, all.hiddenByIntervening);
+        QVERIFY(spaced.rayStride > 4);
+        QCOMPARE(all.rayStride, 1);
+        QVERIFY(all.hiddenByIntervening > 1000); // the ridges outside do shade the patch
+        if (!broken) QVERIFY(spaced.interveningRays * 3 < all.interveningRays);
+        QVERIFY2(pct < 0.5, qPrintable(QString::number(pct)));
+    }
 }
 
 void TestShadowSweeps::farShoreMatchesAColumnWalk()

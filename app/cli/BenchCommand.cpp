@@ -281,6 +281,7 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
 
 const char* kHelp =
     "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--profile FILE.md] [--no-profile] [--no-peer]\n"
+    "                         [--grids 256,1024,4096] [--ranges 5,20,40] [--scenes default,monaco_osm,...]\n"
     "                         [--data DIR]\n"
     "For each scene (the default scene, and São Tomé, Monaco, Mt Hood from ../shared/data where present),\n"
     "each preset (report1989, fast, default, reference), grid 256/1024/4096 and range 5/20/40 nmi where the\n"
@@ -298,7 +299,7 @@ const char* kHelp =
 
 int benchCommand(const std::vector<std::string>& argv)
 {
-    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile"}, {"help", "quick", "no-profile", "no-peer"});
+    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile", "grids", "ranges", "scenes"}, {"help", "quick", "no-profile", "no-peer"});
     if (args.flag("help")) {
         std::cout << kHelp;
         return 0;
@@ -342,8 +343,27 @@ int benchCommand(const std::vector<std::string>& argv)
             addReal(c.name.substr(0, c.name.find(' ')).c_str(), c.demPath(data), c.centre, c.bearingDeg, 15000);
         }
     }
-    const std::vector<int> grids = quick ? std::vector<int>{256, 1024} : std::vector<int>{256, 1024, 4096};
-    const std::vector<double> ranges = quick ? std::vector<double>{20} : std::vector<double>{5, 20, 40};
+    auto list = [&](const char* name, std::vector<double> def) {
+        const auto v = args.value(name);
+        if (!v) return def;
+        std::vector<double> out;
+        std::stringstream in(*v);
+        for (std::string item; std::getline(in, item, ',');) out.push_back(CliArgs::number(name, item));
+        if (out.empty()) throw InputError(std::string("option --") + name + ": expected a comma-separated list");
+        return out;
+    };
+    if (auto only = args.value("scenes")) {
+        const std::string want = "," + *only + ",";
+        scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [&](const BenchScene& b) { return want.find("," + b.name + ",") == std::string::npos; }),
+                     scenes.end());
+        if (scenes.empty()) throw InputError("option --scenes " + *only + ": no such scene (default, monaco_osm, sao_tome, monaco, mt_hood)");
+    }
+    std::vector<int> grids;
+    for (double gdim : list("grids", quick ? std::vector<double>{256, 1024} : std::vector<double>{256, 1024, 4096})) {
+        if (gdim < 64 || gdim > 4096) throw InputError("option --grids: each grid must be 64..4096");
+        grids.push_back(static_cast<int>(gdim));
+    }
+    const std::vector<double> ranges = list("ranges", quick ? std::vector<double>{20} : std::vector<double>{5, 20, 40});
     const std::vector<Fidelity> presets = {Fidelity::Report1989, Fidelity::Fast, Fidelity::Default};
 
     std::vector<Row> rows;

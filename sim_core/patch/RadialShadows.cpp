@@ -202,38 +202,75 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     for (int k = 0; k < rays; k += stride) traced.push_back(k);
     if (traced.back() != rays - 1) traced.push_back(rays - 1);
     res.interveningRays = static_cast<int>(traced.size());
-    ProgressBand band(progress, fromPercent, toPercent, static_cast<long>(traced.size()) + rays);
-    cv::parallel_for_(cv::Range(0, static_cast<int>(traced.size())), [&](const cv::Range& range) {
-        for (int j = range.start; j < range.end; ++j) {
-            if (!band.advance()) return;
-            const int k = traced[j];
-            // Rays with no pixels of their own still matter when they carry neighbours' horizons.
-            if (stride == 1 && count[k] == count[k + 1]) continue;
-            double t0 = 0;
-            if (!entry(k, t0)) continue;
-            double ux, uy, rox, roy;
-            rayDir(k, ux, uy, rox, roy);
-            const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
-            if (n <= 0) continue;
-            const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
-                                            : terrain.trace(ux, uy, demStep, n);
-            entryTan[k] = t.tanMin;
-            offLen[k] = t.offDemM;
-            totLen[k] = n * demStep;
-            skipped[k] = t.skipped;
-            taken[k] = t.samples;
-        }
-    });
-    checkCancel(progress);
-    if (stride > 1)
+    ProgressBand band(progress, fromPercent, toPercent, 2L * rays);
+    auto traceRays = [&](const std::vector<int>& which) {
+        cv::parallel_for_(cv::Range(0, static_cast<int>(which.size())), [&](const cv::Range& range) {
+            for (int j = range.start; j < range.end; ++j) {
+                if (!band.advance()) return;
+                const int k = which[j];
+                // Rays with no pixels of their own still matter when they carry neighbours' horizons.
+                if (stride == 1 && count[k] == count[k + 1]) continue;
+                double t0 = 0;
+                if (!entry(k, t0)) continue;
+                double ux, uy, rox, roy;
+                rayDir(k, ux, uy, rox, roy);
+                const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
+                if (n <= 0) continue;
+                const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
+                                                : terrain.trace(ux, uy, demStep, n);
+                entryTan[k] = t.tanMin;
+                offLen[k] = t.offDemM;
+                totLen[k] = n * demStep;
+                skipped[k] = t.skipped;
+                taken[k] = t.samples;
+            }
+        });
+        checkCancel(progress);
+    };
+    traceRays(traced);
+    if (stride > 1) {
+        // Each interval's middle ray is traced as a check: where it departs from the line between
+        // its traced neighbours by more than would move a shadow edge a quarter of a pixel (a
+        // pixel's own tangent changes by about t p / d per pixel of range), every ray of the
+        // interval is traced; elsewhere the horizon is linear between them.
+        const double dNear = -half - oy;
+        std::vector<int> mids, refine;
+        std::vector<char> exact(rays, 0);
+        for (std::size_t j = 0; j + 1 < traced.size(); ++j)
+            if (traced[j + 1] - traced[j] > 1) mids.push_back((traced[j] + traced[j + 1]) / 2);
+        traceRays(mids);
+        for (int k : mids) exact[k] = 1;
         for (std::size_t j = 0; j + 1 < traced.size(); ++j) {
             const int ka = traced[j], kb = traced[j + 1];
+            if (kb - ka <= 1) continue;
+            const int km = (ka + kb) / 2;
+            const double ta = entryTan[ka], tb = entryTan[kb], tm = entryTan[km];
+            bool ok = false;
+            if (ta > 1e299 && tb > 1e299) ok = tm > 1e299;
+            else if (ta < 1e299 && tb < 1e299 && tm < 1e299) {
+                const double f = static_cast<double>(km - ka) / (kb - ka);
+                ok = std::abs(tm - (ta + f * (tb - ta))) <= 0.25 * std::max(std::abs(ta), std::abs(tb)) * pix / dNear;
+            }
+            if (!ok)
+                for (int k = ka + 1; k < kb; ++k)
+                    if (k != km) refine.push_back(k);
+        }
+        for (int k : refine) exact[k] = 1;
+        traceRays(refine);
+        res.interveningRays += static_cast<int>(mids.size() + refine.size());
+        // Linear through the traced rays (the ends and the middle of each interval).
+        std::vector<int> knots;
+        for (int k = 0; k < rays; ++k)
+            if (exact[k] || k == 0 || k == rays - 1 || std::binary_search(traced.begin(), traced.end(), k)) knots.push_back(k);
+        for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
+            const int ka = knots[j], kb = knots[j + 1];
             const double ta = entryTan[ka], tb = entryTan[kb];
             for (int k = ka + 1; k < kb; ++k) {
                 const double f = static_cast<double>(k - ka) / (kb - ka);
                 entryTan[k] = (ta > 1e299 || tb > 1e299) ? std::min(ta, tb) : ta + f * (tb - ta);
             }
         }
+    }
 
     // Inside the patch: the radar above every back-facing slope shades nothing by the patch's
     // own surface, so each pixel is judged against its ray's entry horizon alone.
