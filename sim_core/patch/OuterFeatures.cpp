@@ -95,12 +95,19 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
                       c0.lonDeg + dr * (cr.lonDeg - c0.lonDeg) + dc * (cc.lonDeg - c0.lonDeg)};
     };
 
-    cv::Mat heights(E, E, CV_32F, cv::Scalar(OuterFeatures::kNone));
-    std::vector<std::vector<Pt>> rings;
+    // Candidates first: most patches have none near them, and then nothing is allocated.
+    std::vector<const Feature*> near;
     for (const Feature& f : scene.features()) {
         if (f.heightM <= 0) continue;
         // bbox: west, south, east, north
         if (f.bbox[2] < west || f.bbox[0] > east || f.bbox[3] < south || f.bbox[1] > north) continue;
+        near.push_back(&f);
+    }
+    if (near.empty()) return out;
+    cv::Mat heights(E, E, CV_32F, cv::Scalar(OuterFeatures::kNone));
+    std::vector<std::vector<Pt>> rings;
+    for (const Feature* fp : near) {
+        const Feature& f = *fp;
         rings.clear();
         auto toPt = [&](LatLon p) {
             double r = 0, c = 0;
