@@ -84,6 +84,8 @@ std::string shortSymbol(const std::string& s)
     for (const std::string ns : {"sarsnap::core::", "sarsnap::cli::", "::_M_invoke", "GeographicLib::"}) {
         for (std::size_t p; (p = out.find(ns)) != std::string::npos;) out.erase(p, ns.size());
     }
+    for (std::size_t p; (p = out.find("::::")) != std::string::npos;) out.erase(p, 2);
+    for (std::size_t p; (p = out.find("::operator")) != std::string::npos;) out.erase(p, 10);
     while (!out.empty() && (out.back() == ':' || out.back() == ' ')) out.pop_back();
     while (!out.empty() && (out.front() == ':' || out.front() == ' ')) out.erase(0, 1);
     if (out.size() > 2 && out.compare(out.size() - 2, 2, "::") == 0) out.resize(out.size() - 2);

@@ -95,6 +95,10 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
                       c0.lonDeg + dr * (cr.lonDeg - c0.lonDeg) + dc * (cc.lonDeg - c0.lonDeg)};
     };
 
+    // Inverse of the local map (row, col) -> (lat, lon) at the patch centre.
+    const double j00 = cr.latDeg - c0.latDeg, j01 = cc.latDeg - c0.latDeg, j10 = cr.lonDeg - c0.lonDeg, j11 = cc.lonDeg - c0.lonDeg;
+    const double det = j00 * j11 - j01 * j10;
+    const double inv[4] = {j11 / det, -j01 / det, -j10 / det, j00 / det};
     // Candidates first: most patches have none near them, and then nothing is allocated.
     std::vector<const Feature*> near;
     for (const Feature& f : scene.features()) {
@@ -109,10 +113,16 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     for (const Feature* fp : near) {
         const Feature& f = *fp;
         rings.clear();
+        // One exact projection per feature (its first vertex), the rest by the patch's local
+        // linear map from there: footprints are small, the map's rotation across the frame
+        // (meridian convergence, under 1e-3 rad) moves a vertex 200 m away by under 0.2 m.
+        if (f.rings.empty() || f.rings.front().empty()) continue;
+        const LatLon anchor = f.rings.front().front();
+        double ar = 0, ac = 0;
+        g.latLonToPixel(anchor, ar, ac);
         auto toPt = [&](LatLon p) {
-            double r = 0, c = 0;
-            g.latLonToPixel(p, r, c);
-            return Pt{r + M, c + M};
+            const double dlat = p.latDeg - anchor.latDeg, dlon = p.lonDeg - anchor.lonDeg;
+            return Pt{ar + M + inv[0] * dlat + inv[1] * dlon, ac + M + inv[2] * dlat + inv[3] * dlon};
         };
         if (f.kind == GeometryKind::Polygon) {
             for (const auto& ring : f.rings) {
