@@ -15,6 +15,8 @@
 
 namespace sarsnap::core {
 
+struct OuterFeatures;
+
 struct RadialShadowResult {
     cv::Mat mask;               ///< CV_8U, 1 lit, 0 shadow
     int rays = 0;
@@ -22,7 +24,20 @@ struct RadialShadowResult {
     int hiddenByIntervening = 0; ///< pixels already below the horizon on entering the patch
     int samples = 0;            ///< intervening samples taken
     int skippedSamples = 0;     ///< intervening samples not needed (rays stopped early)
+    int interveningRays = 0;    ///< rays traced over the DEM (one every rayStride of the pixel rays)
+    int rayStride = 1;          ///< > 1: intervening horizons traced for one ray in rayStride, linear between
+    bool intrapatchSkipped = false; ///< the patch cannot shade itself (see intrapatchCanShadow)
+    long intrapatchSamples = 0; ///< surface samples taken inside the patch
+    int raysShadedByOuter = 0;  ///< rays whose entry horizon a feature outside the patch raised
 };
+
+/// False when no point of `surface` (CV_32F, metres, the patch grid) can shade another seen from
+/// a radar at patch coordinates (ox, oy) and altitude altM: along every ray the surface falls
+/// away from the radar more gently than the line of sight, -dh/dd < (A - h) / d - d / twoRe, the
+/// condition for the depression tangent never to rise along the ray. Checked per cell of the
+/// bilinear surface on the bound of its gradient (conservative: a steep wall, a building, fails
+/// it). The radar over the patch: always true.
+bool intrapatchCanShadow(const PatchGeometry& g, const cv::Mat& surface, double ox, double oy, double altM, double twoRe);
 
 /// `surface` is the intrapatch terrain + feature height on the patch grid (CV_32F, metres).
 /// Cancellable per ray: with `progress`, rays report fromPercent..toPercent and the sweep throws
@@ -34,6 +49,11 @@ struct RadialOptions {
     /// > 0: step along the rays inside the patch (default: half a pixel or half a post, whichever
     /// is finer); a coverage grid coarser than the DEM steps at half a cell.
     double surfaceStepM = 0;
+    /// Feature tops in a frame around the patch (patch/OuterFeatures.h), joined to each ray's
+    /// horizon before it enters the patch (nearest frame pixel at half-pixel steps); radar only.
+    const OuterFeatures* outer = nullptr;
+    /// Sweep inside the patch even where intrapatchCanShadow says nothing can shade (tests).
+    bool alwaysSweep = false;
 };
 RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p,
                                  const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100,
