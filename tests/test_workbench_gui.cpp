@@ -302,7 +302,8 @@ void TestWorkbenchGui::editsReRunOnlyLaterStages()
     QCOMPARE(rerun([this] { bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(2); }),
              (std::set<std::string>{"incidence", "blur", "noise"}));
     QCOMPARE(rerun([this] { bench_->tluEditor()->applyPreset("lambert"); }), (std::set<std::string>{"incidence", "blur", "noise"}));
-    QCOMPARE(rerun([this] { bench_->smoothKernel()->applyPreset(1); }), (std::set<std::string>{"shadows", "incidence", "blur", "noise"}));
+    // intrapatchSweep: the shadow stage's sub-stage (run or skipped, never cached alone)
+    QCOMPARE(rerun([this] { bench_->smoothKernel()->applyPreset(1); }), (std::set<std::string>{"shadows", "intrapatchSweep", "incidence", "blur", "noise"}));
 }
 
 void TestWorkbenchGui::effectsActOnlyWhereTheyShould()
