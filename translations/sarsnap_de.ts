@@ -102,12 +102,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="149"/>
+        <location filename="../app/SessionAutosave.cpp" line="168"/>
         <source>The autosaved session %1 could not be read (%2); it was moved to %1.corrupt</source>
         <translation>Die automatisch gespeicherte Sitzung %1 konnte nicht gelesen werden (%2); sie wurde nach %1.corrupt verschoben</translation>
     </message>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="155"/>
+        <location filename="../app/SessionAutosave.cpp" line="174"/>
         <source>not a sarsnap autosave</source>
         <translation>keine automatische Sicherung von sarsnap</translation>
     </message>
@@ -115,22 +115,22 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/main.cpp" line="22"/>
+        <location filename="../app/main.cpp" line="27"/>
         <source>SAR snapshot simulation workstation</source>
         <translation>Arbeitsplatz zur Simulation von SAR-Aufnahmen</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="25"/>
+        <location filename="../app/main.cpp" line="30"/>
         <source>User interface language (de, en).</source>
         <translation>Sprache der Bedienoberfläche (de, en).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="26"/>
+        <location filename="../app/main.cpp" line="31"/>
         <source>Open the embedded default scene, not the last session.</source>
         <translation>Die eingebaute Standardszene öffnen, nicht die letzte Sitzung.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="29"/>
+        <location filename="../app/main.cpp" line="34"/>
         <source>Scene manifest to open</source>
         <translation>Zu öffnendes Szenenmanifest</translation>
     </message>
@@ -289,9 +289,9 @@
     <message numerus="yes">
         <location filename="../app/panels/ABComparePanel.cpp" line="235"/>
         <source>A: %1 · params %2    B: %3 · params %4    %n parameter(s) differ; RMSE %5 grey levels</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>A: %1 · Parameter %2    B: %3 · Parameter %4    %n Parameter unterscheidet sich; RMSE %5 Graustufen</numerusform>
+            <numerusform>A: %1 · Parameter %2    B: %3 · Parameter %4    %n Parameter unterscheiden sich; RMSE %5 Graustufen</numerusform>
         </translation>
     </message>
     <message>
@@ -313,100 +313,105 @@
 <context>
     <name>sarsnap::app::CorrelationPanel</name>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="46"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="233"/>
         <source>SAR</source>
         <translation>SAR</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="46"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="233"/>
         <source>Visual</source>
         <translation>Sicht</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="44"/>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="179"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="46"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="233"/>
         <source>IR</source>
         <translation>IR</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="50"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="52"/>
         <source>Local mean solar time of the patch; visual and IR follow, the radar does not change</source>
         <translation>Mittlere Ortszeit des Patches; Sicht und IR folgen ihr, das Radar bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="55"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="57"/>
         <source>LWIR 8-12 um</source>
         <translation>LWIR 8-12 um</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="56"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="58"/>
         <source>MWIR 3-5 um</source>
         <translation>MWIR 3-5 um</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="59"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="61"/>
         <source>White hot</source>
         <translation>Weiß heiß</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="60"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="62"/>
         <source>Black hot</source>
         <translation>Schwarz heiß</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="66"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="68"/>
         <source>Band radiance shown mid-grey, W/(m2 sr)</source>
         <translation>Strahldichte im Band, die als Mittelgrau erscheint, W/(m2 sr)</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="71"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="73"/>
         <source>Grey levels per W/(m2 sr)</source>
         <translation>Graustufen je W/(m2 sr)</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="72"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="74"/>
         <source>Auto gain</source>
         <translation>Auto-Verstärkung</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="157"/>
         <source>Side by side</source>
         <translation>Nebeneinander</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="158"/>
         <source>Single: SAR</source>
         <translation>Einzeln: SAR</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="159"/>
         <source>Single: visual</source>
         <translation>Einzeln: Sicht</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="160"/>
         <source>Single: IR</source>
         <translation>Einzeln: IR</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="77"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="161"/>
         <source>Swipe visual | IR</source>
         <translation>Wischen Sicht | IR</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="162"/>
         <source>Swipe SAR | visual</source>
         <translation>Wischen SAR | Sicht</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="163"/>
+        <source>Swipe SAR | IR</source>
+        <translation>Wischen SAR | IR</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="164"/>
         <source>Blend visual over IR</source>
         <translation>Sicht über IR blenden</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="78"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="165"/>
         <source>Blend SAR over visual</source>
         <translation>SAR über Sicht blenden</translation>
     </message>
@@ -416,85 +421,85 @@
         <translation>Wischposition oder Überblendanteil</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="93"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="94"/>
         <source>Time of day</source>
         <translation>Tageszeit</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="97"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="101"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="101"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="95"/>
         <source>Band</source>
         <translation>Band</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="106"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="110"/>
         <source>Level</source>
         <translation>Pegel</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="108"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="112"/>
         <source>Gain</source>
         <translation>Verstärkung</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="123"/>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="126"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="127"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="130"/>
         <source>%1 local</source>
         <translation>%1 Ortszeit</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="202"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="256"/>
         <source>Visual and IR unavailable: %1</source>
         <translation>Sicht und IR nicht verfügbar: %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="210"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="264"/>
         <source>Computing visual and IR for %1 ...</source>
         <translation>Berechne Sicht und IR für %1 ...</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="229"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="283"/>
         <source>Visual and IR failed: %1</source>
         <translation>Sicht und IR fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="240"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="294"/>
         <source>Sun azimuth %1, elevation %2 deg; visual + IR in %3 ms%4</source>
         <translation>Sonnenazimut %1, Sonnenhöhe %2 Grad; Sicht + IR in %3 ms%4</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="243"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="297"/>
         <source> (thermal tables built in %1 ms)</source>
         <translation> (Wärmetabellen in %1 ms erstellt)</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="243"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="297"/>
         <source> (thermal tables reused)</source>
         <translation> (Wärmetabellen wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="270"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="324"/>
         <source>row %1 col %2  lat %3 lon %4  elevation %5 m  height %6 m  material %7  SAR %8</source>
         <translation>Zeile %1 Spalte %2  Breite %3 Länge %4  Gelände %5 m  Objekthöhe %6 m  Material %7  SAR %8</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="280"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="334"/>
         <source>
 visual RGB %1,%2,%3  %4  IR %5 K (%6 C)  radiance %7 W/(m2 sr)</source>
         <translation>
 Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="284"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="338"/>
         <source>sunlit</source>
         <translation>sonnenbeschienen</translation>
     </message>
     <message>
-        <location filename="../app/panels/CorrelationPanel.cpp" line="284"/>
+        <location filename="../app/panels/CorrelationPanel.cpp" line="338"/>
         <source>sun shadow</source>
         <translation>Sonnenschatten</translation>
     </message>
@@ -545,47 +550,47 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <translation>Durchgang %1 konnte nicht berechnet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="76"/>
+        <location filename="../app/ExerciseController.cpp" line="84"/>
         <source>Trial &apos;%1&apos; has no target yet: mark one on the map first.</source>
         <translation>Durchgang „%1“ hat noch kein Ziel: zuerst eines auf der Karte markieren.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="77"/>
+        <location filename="../app/ExerciseController.cpp" line="85"/>
         <source>The exercise has no trial yet: record the current request first.</source>
         <translation>Die Übung hat noch keinen Durchgang: zuerst die aktuelle Anforderung aufzeichnen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="97"/>
+        <location filename="../app/ExerciseController.cpp" line="105"/>
         <source>trial %1</source>
         <translation>Durchgang %1</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="100"/>
+        <location filename="../app/ExerciseController.cpp" line="108"/>
         <source>A trial named &apos;%1&apos; exists already.</source>
         <translation>Ein Durchgang „%1“ existiert bereits.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="104"/>
+        <location filename="../app/ExerciseController.cpp" line="112"/>
         <source>No scene is loaded.</source>
         <translation>Keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="117"/>
+        <location filename="../app/ExerciseController.cpp" line="125"/>
         <source>Select a trial first.</source>
         <translation>Zuerst einen Durchgang auswählen.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="120"/>
+        <location filename="../app/ExerciseController.cpp" line="128"/>
         <source>%1, %2 is outside the patch of trial &apos;%3&apos;.</source>
         <translation>%1, %2 liegt außerhalb des Patches von Durchgang „%3“.</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="121"/>
+        <location filename="../app/ExerciseController.cpp" line="129"/>
         <source>target %1</source>
         <translation>Ziel %1</translation>
     </message>
     <message>
-        <location filename="../app/ExerciseController.cpp" line="173"/>
+        <location filename="../app/ExerciseController.cpp" line="181"/>
         <source>No trial is running.</source>
         <translation>Kein Durchgang läuft.</translation>
     </message>
@@ -593,239 +598,244 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::ExercisePanel</name>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="83"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="102"/>
         <source>Exercise</source>
         <translation>Übung</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="86"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="105"/>
         <source>exercise name</source>
         <translation>Name der Übung</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="88"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="107"/>
         <source>New</source>
         <translation>Neu</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="89"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="108"/>
         <source>Open...</source>
         <translation>Öffnen...</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="90"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="109"/>
         <source>Save...</source>
         <translation>Speichern...</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="94"/>
-        <location filename="../app/panels/ExercisePanel.cpp" line="228"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="113"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="247"/>
         <source>not saved</source>
         <translation>nicht gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="101"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="120"/>
         <source>Trials and targets</source>
         <translation>Durchgänge und Ziele</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="107"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="126"/>
         <source>trial name</source>
         <translation>Name des Durchgangs</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="108"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="127"/>
         <source>Record current request</source>
         <translation>Aktuelle Anforderung aufzeichnen</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="109"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="128"/>
         <source>Add the request as it is now (scene, patch, ownship, mode, preset, seed) as a trial</source>
         <translation>Die Anforderung im jetzigen Stand (Szene, Patch, eigenes Flugzeug, Modus, Stufe, Startwert) als Durchgang hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="114"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="133"/>
         <source>target name (the trainee&apos;s prompt)</source>
         <translation>Zielname (die Aufgabe für den Schüler)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="115"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="134"/>
         <source>Mark on map</source>
         <translation>Auf Karte markieren</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="116"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="135"/>
         <source>While ticked, a left click on the map adds a target there to the selected trial</source>
         <translation>Solange angehakt, fügt ein Linksklick auf die Karte dort ein Ziel zum gewählten Durchgang hinzu</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="117"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="136"/>
         <source>Snap to features</source>
         <translation>An Objekten einrasten</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="119"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="138"/>
         <source>A click within 10 pixels of a feature&apos;s vertex (a building corner, a road&apos;s junction or bend) takes that vertex</source>
         <translation>Ein Klick bis 10 Pixel neben einem Objektpunkt (Gebäudeecke, Straßenkreuzung oder -knick) übernimmt diesen Punkt</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="131"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="150"/>
         <source>Run and score</source>
         <translation>Durchführen und bewerten</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="135"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="154"/>
         <source>trainee id</source>
         <translation>Schüler-ID</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="136"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="155"/>
         <source>Start trial (trainee view)</source>
         <translation>Durchgang starten (Schüleransicht)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>trainee</source>
         <translation>Schüler</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>trial</source>
         <translation>Durchgang</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>target</source>
         <translation>Ziel</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>error m</source>
         <translation>Fehler m</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>error px</source>
         <translation>Fehler px</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>time s</source>
         <translation>Zeit s</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="140"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="159"/>
         <source>zoom</source>
         <translation>Zoom</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="161"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="180"/>
         <source>No trial running.</source>
         <translation>Kein Durchgang läuft.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="172"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="191"/>
         <source>Receiver gain (right = brighter)</source>
         <translation>Empfängerverstärkung (rechts = heller)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="173"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="192"/>
         <source>Zoom -</source>
         <translation>Zoom -</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="174"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="193"/>
         <source>Zoom +</source>
         <translation>Zoom +</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="175"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="194"/>
         <source>Confirm answer</source>
         <translation>Antwort bestätigen</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="177"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="196"/>
         <source>Gain</source>
         <translation>Verstärkung</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="188"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="207"/>
         <source>New exercise</source>
         <translation>Neue Übung</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="191"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="210"/>
         <source>Open exercise</source>
         <translation>Übung öffnen</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="191"/>
-        <location filename="../app/panels/ExercisePanel.cpp" line="195"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="210"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="214"/>
         <source>Exercise (*.json)</source>
         <translation>Übung (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="195"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="214"/>
         <source>Save exercise</source>
         <translation>Übung speichern</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="217"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="236"/>
         <source>Select a trial first.</source>
         <translation>Zuerst einen Durchgang auswählen.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="218"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="237"/>
         <source>The trial has no target yet.</source>
         <translation>Der Durchgang hat noch kein Ziel.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="222"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="241"/>
         <source>Preparing the image...</source>
         <translation>Bild wird vorbereitet...</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="244"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="263"/>
         <source>Trial complete. Thank you: hand back to the instructor.</source>
         <translation>Durchgang beendet. Danke: bitte an den Ausbilder zurückgeben.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="244"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="263"/>
         <source>Trial complete.</source>
         <translation>Durchgang beendet.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="301"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="320"/>
         <source>Trial &apos;%1&apos;: truth (green) and answer (cyan); error %2 m, %3 px</source>
         <translation>Durchgang „%1“: Sollposition (grün) und Antwort (cyan); Fehler %2 m, %3 px</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="350"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="369"/>
         <source>%1 corner</source>
         <translation>Ecke (%1)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="351"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="370"/>
         <source>%1 junction or bend</source>
         <translation>Kreuzung oder Knick (%1)</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="391"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="406"/>
+        <source>trial: %1</source>
+        <translation>Durchgang: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ExercisePanel.cpp" line="422"/>
         <source>Find %1 (target %2 of %3): click it, zoom or adjust the gain if needed, then Confirm.</source>
         <translation>%1 finden (Ziel %2 von %3): anklicken, bei Bedarf zoomen oder Verstärkung anpassen, dann „Antwort bestätigen“ drücken.</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="411"/>
-        <source>%1: %2 answers, error median %3 m, p90 %4 m; time median %5 s</source>
-        <translation>%1: %2 Antworten, Fehler Median %3 m, P90 %4 m; Zeit Median %5 s</translation>
+        <location filename="../app/panels/ExercisePanel.cpp" line="442"/>
+        <source>%1: answers %2, error median %3 m, p90 %4 m; time median %5 s</source>
+        <translation>%1: Antworten %2, Fehler Median %3 m, P90 %4 m; Zeit Median %5 s</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="415"/>
-        <source>%1: %2 answers, error median %3 m, p90 %4 m</source>
-        <translation>%1: %2 Antworten, Fehler Median %3 m, P90 %4 m</translation>
+        <location filename="../app/panels/ExercisePanel.cpp" line="446"/>
+        <source>%1: answers %2, error median %3 m, p90 %4 m</source>
+        <translation>%1: Antworten %2, Fehler Median %3 m, P90 %4 m</translation>
     </message>
     <message>
-        <location filename="../app/panels/ExercisePanel.cpp" line="417"/>
+        <location filename="../app/panels/ExercisePanel.cpp" line="448"/>
         <source>results: %1</source>
         <translation>Ergebnisse: %1</translation>
     </message>
@@ -940,258 +950,297 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::MainWindow</name>
     <message>
-        <location filename="../app/MainWindow.cpp" line="66"/>
+        <location filename="../app/MainWindow.cpp" line="68"/>
         <source>sarsnap</source>
         <translation>sarsnap</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="135"/>
+        <location filename="../app/MainWindow.cpp" line="137"/>
         <source>Snapshot cancelled; the previous one stays on screen</source>
         <translation>Aufnahme abgebrochen; die vorige bleibt angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="139"/>
+        <location filename="../app/MainWindow.cpp" line="141"/>
         <source>Snapshot refused</source>
         <translation>Aufnahme abgelehnt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="75"/>
+        <location filename="../app/MainWindow.cpp" line="77"/>
+        <location filename="../app/MainWindow.cpp" line="235"/>
         <source>SAR</source>
         <translation>SAR</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="77"/>
+        <location filename="../app/MainWindow.cpp" line="79"/>
         <source>Exercise</source>
         <translation>Übung</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="81"/>
+        <location filename="../app/MainWindow.cpp" line="83"/>
         <source>SAR / visual / IR</source>
         <translation>SAR / Sicht / IR</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="83"/>
+        <location filename="../app/MainWindow.cpp" line="85"/>
         <source>Out the window</source>
         <translation>Außensicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="85"/>
+        <location filename="../app/MainWindow.cpp" line="87"/>
         <source>Workbench</source>
         <translation>Werkbank</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="88"/>
+        <location filename="../app/MainWindow.cpp" line="90"/>
         <source>A/B</source>
         <translation>A/B</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="99"/>
+        <location filename="../app/MainWindow.cpp" line="101"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="188"/>
+        <location filename="../app/MainWindow.cpp" line="190"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="189"/>
+        <location filename="../app/MainWindow.cpp" line="191"/>
         <source>&amp;Open scene…</source>
         <translation>Szene ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="191"/>
+        <location filename="../app/MainWindow.cpp" line="193"/>
         <source>Open a scene manifest (JSON)</source>
         <translation>Ein Szenenmanifest (JSON) öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="192"/>
+        <location filename="../app/MainWindow.cpp" line="194"/>
         <source>Open &amp;DEM…</source>
         <translation>&amp;DGM öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="192"/>
+        <location filename="../app/MainWindow.cpp" line="194"/>
         <source>Open a bare DEM, with optional feature files</source>
         <translation>Ein reines DGM öffnen, wahlweise mit Objektdateien</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="193"/>
+        <location filename="../app/MainWindow.cpp" line="195"/>
         <source>Open &amp;default scene</source>
         <translation>&amp;Standardszene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="194"/>
+        <location filename="../app/MainWindow.cpp" line="196"/>
         <source>The embedded default scene generated by sarsnap</source>
         <translation>Die von sarsnap erzeugte eingebaute Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="195"/>
+        <location filename="../app/MainWindow.cpp" line="197"/>
         <source>&amp;Recent scenes</source>
         <translation>&amp;Zuletzt geöffnete Szenen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="197"/>
+        <location filename="../app/MainWindow.cpp" line="199"/>
         <source>&amp;Save session…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="198"/>
+        <location filename="../app/MainWindow.cpp" line="200"/>
         <source>Save session</source>
         <translation>Sitzung speichern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="198"/>
-        <location filename="../app/MainWindow.cpp" line="203"/>
+        <location filename="../app/MainWindow.cpp" line="200"/>
+        <location filename="../app/MainWindow.cpp" line="205"/>
         <source>Request JSON (*.json)</source>
         <translation>Anforderungs-JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="202"/>
+        <location filename="../app/MainWindow.cpp" line="204"/>
         <source>&amp;Load session…</source>
         <translation>Sitzung &amp;laden…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="203"/>
+        <location filename="../app/MainWindow.cpp" line="205"/>
         <source>Load session</source>
         <translation>Sitzung laden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="206"/>
+        <location filename="../app/MainWindow.cpp" line="208"/>
         <source>&amp;Export snapshot…</source>
         <translation>Aufnahme &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="207"/>
+        <location filename="../app/MainWindow.cpp" line="209"/>
         <source>Export snapshot</source>
         <translation>Aufnahme exportieren</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="207"/>
+        <location filename="../app/MainWindow.cpp" line="209"/>
         <source>PNG image (*.png);;GeoTIFF (*.tif)</source>
         <translation>PNG-Bild (*.png);;GeoTIFF (*.tif)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="212"/>
+        <location filename="../app/MainWindow.cpp" line="214"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="215"/>
+        <location filename="../app/MainWindow.cpp" line="217"/>
         <source>&amp;Snapshot</source>
         <translation>&amp;Aufnahme</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="216"/>
+        <location filename="../app/MainWindow.cpp" line="218"/>
         <source>&amp;Request snapshot</source>
         <translation>Aufnahme &amp;anfordern</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="218"/>
+        <location filename="../app/MainWindow.cpp" line="220"/>
         <source>&amp;Cancel snapshot</source>
         <translation>Aufnahme a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="222"/>
+        <location filename="../app/MainWindow.cpp" line="224"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="223"/>
+        <location filename="../app/MainWindow.cpp" line="225"/>
         <source>&amp;Trainee view</source>
         <translation>&amp;Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="231"/>
+        <location filename="../app/MainWindow.cpp" line="228"/>
+        <source>Full-screen display of the sensors the trainee may see (View &gt; Trainee sees) with only their display controls; leaving it asks for confirmation</source>
+        <translation>Vollbildanzeige der Sensoren, die der Trainee sehen darf (Ansicht &gt; Trainee sieht), nur mit ihren Anzeigereglern; Verlassen fragt nach Bestätigung</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="234"/>
+        <source>Trainee &amp;sees</source>
+        <translation>Trainee &amp;sieht</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="235"/>
+        <source>Visual</source>
+        <translation>Sicht</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="235"/>
+        <source>Infrared</source>
+        <translation>Infrarot</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="251"/>
         <source>&amp;Fit snapshot</source>
         <translation>Aufnahme &amp;einpassen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="256"/>
+        <location filename="../app/MainWindow.cpp" line="276"/>
         <source>Loading %1…</source>
         <translation>Lade %1…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="280"/>
+        <location filename="../app/MainWindow.cpp" line="300"/>
         <source>%1 not opened; %2 stays loaded</source>
         <translation>%1 nicht geöffnet; %2 bleibt geladen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="312"/>
+        <location filename="../app/MainWindow.cpp" line="332"/>
         <source>Session restored after an unexpected exit: request a snapshot (F5) or pick one from the history</source>
         <translation>Sitzung nach unerwartetem Beenden wiederhergestellt: Aufnahme anfordern (F5) oder eine aus dem Verlauf wählen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="359"/>
+        <location filename="../app/MainWindow.cpp" line="379"/>
         <source>Restored the session autosaved at %1 (the workstation did not exit cleanly)</source>
         <translation>Automatisch gespeicherte Sitzung von %1 wiederhergestellt (der Arbeitsplatz wurde nicht ordnungsgemäß beendet)</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/MainWindow.cpp" line="384"/>
+        <source>; exercise &apos;%1&apos; with %n trial(s)%2</source>
+        <translation>
+            <numerusform>; Übung &apos;%1&apos; mit %n Durchgang%2</numerusform>
+            <numerusform>; Übung &apos;%1&apos; mit %n Durchgängen%2</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="395"/>
+        <location filename="../app/MainWindow.cpp" line="386"/>
+        <source>, not saved yet</source>
+        <translation>, noch nicht gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="421"/>
         <source>The same request as history entry #%1: shown again, not added</source>
         <translation>Dieselbe Anforderung wie Verlaufseintrag #%1: erneut gezeigt, nicht hinzugefügt</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="410"/>
+        <location filename="../app/MainWindow.cpp" line="436"/>
         <source>Re-making history entry #%1…</source>
         <translation>Verlaufseintrag #%1 wird neu erzeugt…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="439"/>
+        <location filename="../app/MainWindow.cpp" line="468"/>
         <source>sarsnap — trainee display</source>
         <translation>sarsnap — Schüleranzeige</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="454"/>
+        <location filename="../app/MainWindow.cpp" line="502"/>
         <source>Leave the trainee view?</source>
         <translation>Schüleransicht verlassen?</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="454"/>
+        <location filename="../app/MainWindow.cpp" line="502"/>
         <source>Trainee view</source>
         <translation>Schüleransicht</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="455"/>
+        <location filename="../app/MainWindow.cpp" line="503"/>
         <source>The instructor&apos;s map, request and layer values will be shown on this screen.</source>
         <translation>Karte, Anforderung und Ebenenwerte des Ausbilders werden auf diesem Bildschirm gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="541"/>
+        <location filename="../app/MainWindow.cpp" line="582"/>
+        <source>Exported %1.png, .tif and .json with the visual and IR views (_visual, _ir)</source>
+        <translation>%1.png, .tif und .json mit Sicht- und IR-Bild (_visual, _ir) exportiert</translation>
+    </message>
+    <message>
+        <location filename="../app/MainWindow.cpp" line="601"/>
         <source>Open DEM</source>
         <translation>DGM öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="542"/>
+        <location filename="../app/MainWindow.cpp" line="602"/>
         <source>DEMs (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;All files (*)</source>
         <translation>DGM (*.dt0 *.dt1 *.dt2 *.hgt *.zip *.tif *.tiff *.vrt);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="546"/>
+        <location filename="../app/MainWindow.cpp" line="606"/>
         <source>DEM not opened</source>
         <translation>DGM nicht geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="548"/>
+        <location filename="../app/MainWindow.cpp" line="608"/>
         <source>Cannot open DEM</source>
         <translation>DGM kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="551"/>
+        <location filename="../app/MainWindow.cpp" line="611"/>
         <source>Feature files (optional)</source>
         <translation>Objektdateien (optional)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="552"/>
+        <location filename="../app/MainWindow.cpp" line="612"/>
         <source>Features (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;All files (*)</source>
         <translation>Objekte (*.gpkg *.shp *.geojson *.json *.osm *.pbf *.gz *.sqlite);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="286"/>
+        <location filename="../app/MainWindow.cpp" line="306"/>
         <source>Scene not loaded</source>
         <translation>Szene nicht geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/MainWindow.cpp" line="55"/>
+        <location filename="../app/MainWindow.cpp" line="57"/>
         <source>%1 + %n feature file(s)</source>
         <translation>
             <numerusform>%1 + %n Objektdatei</numerusform>
@@ -1199,119 +1248,114 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="57"/>
-        <location filename="../app/MainWindow.cpp" line="183"/>
+        <location filename="../app/MainWindow.cpp" line="59"/>
+        <location filename="../app/MainWindow.cpp" line="185"/>
         <source>default scene</source>
         <translation>Standardszene</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="130"/>
+        <location filename="../app/MainWindow.cpp" line="132"/>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="171"/>
+        <location filename="../app/MainWindow.cpp" line="173"/>
         <source>The radar mode table could not be read: %1</source>
         <translation>Die Radarmodustabelle konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="226"/>
-        <source>Full-screen SAR display with only gain and zoom; leaving it asks for confirmation</source>
-        <translation>SAR-Anzeige im Vollbild nur mit Verstärkung und Zoom; Verlassen erfordert eine Bestätigung</translation>
-    </message>
-    <message>
-        <location filename="../app/MainWindow.cpp" line="233"/>
+        <location filename="../app/MainWindow.cpp" line="253"/>
         <source>&amp;History strip</source>
         <translation>&amp;Verlaufsleiste</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="277"/>
+        <location filename="../app/MainWindow.cpp" line="297"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="283"/>
+        <location filename="../app/MainWindow.cpp" line="303"/>
         <source>Cannot open scene</source>
         <translation>Szene kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="297"/>
+        <location filename="../app/MainWindow.cpp" line="317"/>
         <source>Opening %1 instead.</source>
         <translation>Stattdessen wird %1 geöffnet.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="301"/>
+        <location filename="../app/MainWindow.cpp" line="321"/>
         <source>No scene could be opened</source>
         <translation>Keine Szene konnte geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="337"/>
+        <location filename="../app/MainWindow.cpp" line="357"/>
         <source>Showing %1 instead.</source>
         <translation>Stattdessen wird %1 gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="334"/>
+        <location filename="../app/MainWindow.cpp" line="354"/>
         <source>Snapshots cannot run: %1</source>
         <translation>Aufnahmen können nicht laufen: %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="345"/>
-        <location filename="../app/MainWindow.cpp" line="439"/>
+        <location filename="../app/MainWindow.cpp" line="365"/>
+        <location filename="../app/MainWindow.cpp" line="468"/>
         <source>sarsnap — %1</source>
         <translation>sarsnap — %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="346"/>
+        <location filename="../app/MainWindow.cpp" line="366"/>
         <source>Scene %1: %2 features</source>
         <translation>Szene %1: %2 Objekte</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="369"/>
+        <location filename="../app/MainWindow.cpp" line="395"/>
         <source>No scene is loaded yet.</source>
         <translation>Noch ist keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="394"/>
+        <location filename="../app/MainWindow.cpp" line="420"/>
         <source>Snapshot in %1 ms (%2 stages reused)</source>
         <translation>Aufnahme in %1 ms (%2 Stufen wiederverwendet)</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="469"/>
+        <location filename="../app/MainWindow.cpp" line="517"/>
         <source>Session saved to %1</source>
         <translation>Sitzung gespeichert in %1</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="473"/>
+        <location filename="../app/MainWindow.cpp" line="521"/>
         <source>Cannot save session</source>
         <translation>Sitzung kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="496"/>
+        <location filename="../app/MainWindow.cpp" line="544"/>
         <source>Cannot load session</source>
         <translation>Sitzung kann nicht geladen werden</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="505"/>
+        <location filename="../app/MainWindow.cpp" line="553"/>
         <source>There is no snapshot to export yet.</source>
         <translation>Es gibt noch keine Aufnahme zum Exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="524"/>
+        <location filename="../app/MainWindow.cpp" line="583"/>
         <source>Exported %1.png, .tif and .json</source>
         <translation>%1.png, .tif und .json exportiert</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="528"/>
+        <location filename="../app/MainWindow.cpp" line="588"/>
         <source>Cannot export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="535"/>
+        <location filename="../app/MainWindow.cpp" line="595"/>
         <source>Open scene</source>
         <translation>Szene öffnen</translation>
     </message>
     <message>
-        <location filename="../app/MainWindow.cpp" line="535"/>
+        <location filename="../app/MainWindow.cpp" line="595"/>
         <source>Scene manifests (*.json)</source>
         <translation>Szenenmanifeste (*.json)</translation>
     </message>
@@ -1319,47 +1363,57 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::PerspectivePanel</name>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="36"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="37"/>
         <source>Polygons:</source>
         <translation>Polygone:</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="44"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="45"/>
         <source>Triangle budget of the visual database&apos;s terrain (AVTS: 4,000)</source>
         <translation>Dreiecksbudget des Geländes der Sichtdatenbank (AVTS: 4.000)</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="46"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="47"/>
         <source>Radar terrain:</source>
         <translation>Radargelände:</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="49"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="50"/>
         <source>High density (full DEM, SAR-only features)</source>
         <translation>Hohe Dichte (volles DGM, Objekte nur für SAR)</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="50"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="51"/>
         <source>Correlated (this mesh, visual features)</source>
         <translation>Korreliert (dieses Netz, Sichtobjekte)</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="52"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="53"/>
+        <source>Smooth edges</source>
+        <translation>Kanten glätten</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="56"/>
+        <source>4x multisampling in VTK&apos;s framebuffer; about halves the frame rate with software OpenGL</source>
+        <translation>4-faches Multisampling im Framebuffer von VTK; halbiert mit Software-OpenGL etwa die Bildrate</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="58"/>
         <source>Return to ownship</source>
         <translation>Zurück zum eigenen Flugzeug</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="126"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="137"/>
         <source>Building the visual database&apos;s terrain (%1 polygons)...</source>
         <translation>Gelände der Sichtdatenbank wird erstellt (%1 Polygone)...</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="155"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="166"/>
         <source>No out-the-window view: %1</source>
         <translation>Keine Außensicht: %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/PerspectivePanel.cpp" line="160"/>
+        <location filename="../app/panels/PerspectivePanel.cpp" line="171"/>
         <source>%1 terrain triangles (budget %2), %3 buildings; terrain error against the DEM: max %4 m, RMS %5 m (in the patch %6 / %7 m); prepared in %8 ms</source>
         <translation>%1 Geländedreiecke (Budget %2), %3 Gebäude; Geländefehler gegenüber dem DGM: max. %4 m, RMS %5 m (im Patch %6 / %7 m); vorbereitet in %8 ms</translation>
     </message>
@@ -1753,7 +1807,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::SessionAutosave</name>
     <message>
-        <location filename="../app/SessionAutosave.cpp" line="116"/>
+        <location filename="../app/SessionAutosave.cpp" line="135"/>
         <source>Cannot autosave the session to %1: %2</source>
         <translation>Sitzung kann nicht automatisch in %1 gespeichert werden: %2</translation>
     </message>
@@ -1836,12 +1890,12 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/SweepDialog.cpp" line="56"/>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <location filename="../app/panels/SweepDialog.cpp" line="96"/>
         <source>No scene is loaded.</source>
-        <translation type="unfinished">Keine Szene geladen.</translation>
+        <translation>Keine Szene geladen.</translation>
     </message>
     <message>
         <location filename="../app/panels/SweepDialog.cpp" line="107"/>
@@ -1861,7 +1915,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/SweepDialog.cpp" line="141"/>
         <source>Cancelling…</source>
-        <translation type="unfinished">Wird abgebrochen…</translation>
+        <translation>Wird abgebrochen…</translation>
     </message>
     <message>
         <location filename="../app/panels/SweepDialog.cpp" line="151"/>
@@ -1884,7 +1938,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="51"/>
         <source>%1: %2</source>
-        <translation type="unfinished">%1, %2 {1:?}</translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="89"/>
@@ -1994,7 +2048,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="272"/>
         <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Vorgabe ist ein benannter Satz der Effektabschnitte der Anforderung (Draufsicht, Schatten, Einfall, Aufhellung, fernes Ufer, Unschärfe, Rauschen) als JSON-Datei. Die eingebauten Vorgaben sind schreibgeschützt.</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="278"/>
@@ -2041,7 +2095,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="310"/>
         <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Name der Vorgabe und der Hash der wirksamen Parameter (Rauschen für den Modus aufgelöst) werden mit jeder Aufnahme (ihrer JSON-Zusammenfassung) gespeichert und in der Variantenliste des Verlaufs gezeigt; gleiche Hashes bedeuten gleiche Simulationsparameter. Eine mit Datei &gt; Sitzung speichern gesicherte Sitzung erzeugt mit sarsnap-cli snapshot --params DATEI dasselbe Bild Byte für Byte.</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="314"/>
@@ -2108,7 +2162,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="460"/>
         <source>Water is where the plan view&apos;s water flag is set or the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wasser ist, wo das Wasserkennzeichen der Draufsicht gesetzt ist oder die Reflektivität vor dem Schatten höchstens die Schwelle ist (im Bericht 0..3); die Landpixel hinter einem Übergang, vom Radar weg, werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="470"/>
@@ -2133,7 +2187,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="490"/>
         <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Anstieg der Objekthöhe um mindestens die Stufe, vom Radar aus gesehen, ist eine Vorderkante (eine dem Radar zugewandte Wand); die Pixel dahinter werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="500"/>
@@ -2173,12 +2227,12 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="565"/>
         <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ro = Ri (k1 + TLU(k2 I.N)); I.N ist der Kosinus des Winkels zwischen Flächennormale und Richtung zur Antenne (auf ebenem Grund der Sinus des Streifwinkels).</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="583"/>
         <source>Rayleigh speckle by radar mode. Pick a mode by its row; the current mode&apos;s sigma and threshold can be edited (they become the request&apos;s own values: %1 and %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Rayleigh-Speckle nach Radarmodus. Einen Modus über seine Zeile wählen; Sigma und Schwelle des aktuellen Modus sind editierbar (sie werden zu eigenen Werten der Anforderung: %1 und %2).</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
@@ -2213,7 +2267,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="620"/>
         <source>Seed</source>
-        <translation type="unfinished">Startwert</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="632"/>
@@ -2338,7 +2392,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="737"/>
         <source>The IR sensor&apos;s thermal table per material (%1), shown read-only: it is not a request field yet, so an edit here could not be saved with a session or reproduced by sarsnap-cli. Edit the file and reopen the scene.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Wärmetabelle des IR-Sensors je Material (%1), nur lesend gezeigt: sie ist noch kein Feld der Anforderung, eine Änderung hier ließe sich also weder mit einer Sitzung speichern noch mit sarsnap-cli nachvollziehen. Die Datei bearbeiten und die Szene neu öffnen.</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="769"/>
@@ -2397,7 +2451,7 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="880"/>
         <source>%1 %2 ms</source>
-        <translation type="unfinished">%1 ms {1 %2 ?}</translation>
+        <translation>%1 %2 ms</translation>
     </message>
     <message>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="882"/>
@@ -2472,7 +2526,7 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     <message>
         <location filename="../widgets/CurveEditor.cpp" line="41"/>
         <source>Resulting brightness Ro/Ri = k1 + TLU(k2 sin(grazing)) on flat ground, against grazing angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Resultierende Helligkeit Ro/Ri = k1 + TLU(k2 sin(Streifwinkel)) auf ebenem Grund über dem Streifwinkel</translation>
     </message>
     <message>
         <location filename="../widgets/CurveEditor.cpp" line="44"/>
@@ -2549,17 +2603,17 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
 <context>
     <name>sarsnap::ui::LinkedViews</name>
     <message>
-        <location filename="../widgets/LinkedViews.cpp" line="176"/>
+        <location filename="../widgets/LinkedViews.cpp" line="197"/>
         <source>%1: not computed yet</source>
         <translation>%1: noch nicht berechnet</translation>
     </message>
     <message>
-        <location filename="../widgets/LinkedViews.cpp" line="196"/>
+        <location filename="../widgets/LinkedViews.cpp" line="217"/>
         <source>%1 over %2 (%3 %)</source>
         <translation>%1 über %2 (%3 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/LinkedViews.cpp" line="209"/>
+        <location filename="../widgets/LinkedViews.cpp" line="230"/>
         <source>%1 | %2</source>
         <translation>%1 | %2</translation>
     </message>
@@ -2593,7 +2647,7 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     <message>
         <location filename="../widgets/NoiseHistogram.cpp" line="14"/>
         <source>Histogram of the noise added to each pixel that got noise (grey bars, as a density) and the Rayleigh density for the sigma in use (yellow).</source>
-        <translation type="unfinished"></translation>
+        <translation>Histogramm des Rauschens, das jedes verrauschte Pixel erhielt (graue Balken, als Dichte), und die Rayleigh-Dichte für das verwendete Sigma (gelb).</translation>
     </message>
     <message>
         <location filename="../widgets/NoiseHistogram.cpp" line="67"/>
@@ -2614,17 +2668,37 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
 <context>
     <name>sarsnap::ui::PerspectiveView</name>
     <message>
-        <location filename="../widgets/PerspectiveView.cpp" line="18"/>
+        <location filename="../widgets/PerspectiveView.cpp" line="19"/>
         <source>Left drag: orbit about the patch; wheel: closer or farther</source>
         <translation>Links ziehen: um den Patch kreisen; Mausrad: näher oder weiter</translation>
     </message>
     <message>
-        <location filename="../widgets/PerspectiveView.cpp" line="50"/>
+        <location filename="../widgets/PerspectiveView.cpp" line="62"/>
+        <source>Drawn by VTK in an OpenGL widget</source>
+        <translation>Von VTK in einem OpenGL-Widget gezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="62"/>
+        <source>Drawn by VTK in an OpenGL widget (%1)</source>
+        <translation>Von VTK in einem OpenGL-Widget gezeichnet (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="64"/>
+        <source>Drawn by VTK offscreen and read back (no OpenGL widget)</source>
+        <translation>Von VTK außerhalb des Bildschirms gezeichnet und zurückgelesen (kein OpenGL-Widget)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="65"/>
+        <source>Drawn by VTK offscreen and read back: no OpenGL widget (%1)</source>
+        <translation>Von VTK außerhalb des Bildschirms gezeichnet und zurückgelesen: kein OpenGL-Widget (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PerspectiveView.cpp" line="114"/>
         <source>No OpenGL display for the view</source>
         <translation>Keine OpenGL-Anzeige für die Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/PerspectiveView.cpp" line="50"/>
+        <location filename="../widgets/PerspectiveView.cpp" line="114"/>
         <source>No scene yet</source>
         <translation>Noch keine Szene</translation>
     </message>
@@ -2634,7 +2708,7 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     <message>
         <location filename="../widgets/PsfPreview.cpp" line="13"/>
         <source>Point-spread function: what one bright pixel becomes under each kernel (weights normalised to sum 1); rows along range, columns along azimuth. The kernel in use at the current squint is framed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktbildfunktion: was aus einem hellen Pixel unter jedem Kern wird (Gewichte auf Summe 1 normiert); Zeilen in Entfernung, Spalten in Azimut. Der beim aktuellen Schielwinkel verwendete Kern ist umrahmt.</translation>
     </message>
     <message>
         <location filename="../widgets/PsfPreview.cpp" line="73"/>
@@ -2704,8 +2778,8 @@ Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     <name>sarsnap::ui::SquintDial</name>
     <message>
         <location filename="../widgets/SquintDial.cpp" line="14"/>
-        <source>Squint (angle between the look direction and broadside, folded into 0..90°): below the first threshold the large kernel blurs, up to the second the small one, above it none. The needle is the current squint.</source>
-        <translation type="unfinished"></translation>
+        <source>Squint (angle between the look direction and the heading, folded into 0..90°; 90° is broadside): below the first threshold the large kernel blurs, up to the second the small one, above it none. The needle is the current squint.</source>
+        <translation>Schielwinkel (Winkel zwischen Blickrichtung und Steuerkurs, auf 0..90° gefaltet; 90° ist seitwärts): unter der ersten Schwelle verwischt der große Kern, bis zur zweiten der kleine, darüber keiner. Die Nadel zeigt den aktuellen Schielwinkel.</translation>
     </message>
     <message>
         <location filename="../widgets/SquintDial.cpp" line="51"/>
