@@ -19,7 +19,7 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$top/build/app/sarsnap-cli" render --sc
     --out "$out/otw_default.png" >/dev/null
 f="$top/build/tests/tmp/screenshots_otw/perspective_panel.png" # written by test_perspective
 if [ -f "$f" ]; then cp "$f" "$out/perspective_panel.png"; else echo "no perspective_panel.png: run packaging/test.sh first" >&2; fi
-for shot in mainwindow trainee; do
+for shot in mainwindow trainee trainee_sar_ir; do
   f="$top/build/tests/tmp/screenshots/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
