@@ -2,7 +2,9 @@
 
 #include "base/Error.h"
 #include "base/Units.h"
+#include "base/AtomicFiles.h"
 #include "scene/DefaultScene.h"
+#include "study/EffectPreset.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,6 +109,20 @@ void applyCorrelationOptions(const CliArgs& args, SnapshotRequest& r)
         if (v != std::floor(v)) throw InputError("option --polygons: '" + *p + "' is not an integer");
         r.polygons = static_cast<int>(std::clamp(v, -1e9, 1e9)); // the range is validateRequest's
     }
+}
+
+std::shared_ptr<Scene> loadSceneRefusingOutputs(const CliArgs& args, const SceneRef& ref, const std::string& requestFile,
+                                                const std::vector<std::string>& outputs)
+{
+    std::vector<std::string> inputs = {requestFile, ref.manifest, ref.dem};
+    inputs.insert(inputs.end(), ref.features.begin(), ref.features.end());
+    if (auto p = args.value("preset"); p && !isBuiltInPreset(*p)) inputs.push_back(*p);
+    refuseOutputsThatAreInputs(outputs, inputs);
+    auto scene = Scene::load(ref);
+    for (const auto& d : scene->dems()) inputs.push_back(d->path());
+    for (const auto& r : scene->featureReports()) inputs.push_back(r.path);
+    refuseOutputsThatAreInputs(outputs, inputs);
+    return scene;
 }
 
 } // namespace sarsnap::cli

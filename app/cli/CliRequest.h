@@ -21,6 +21,12 @@ extern const char* const kRequestHelp;
 /// and `required` is false.
 std::shared_ptr<core::Scene> loadScene(const CliArgs& args, bool required);
 
+/// Loads the scene `ref` names after refusing every output path that is an input of the run
+/// (`requestFile`, the manifest, DEM and feature files, a --preset file): before any work, and
+/// again once the scene has named its own files (a manifest's DEMs and feature sources).
+std::shared_ptr<core::Scene> loadSceneRefusingOutputs(const CliArgs& args, const core::SceneRef& ref, const std::string& requestFile,
+                                                      const std::vector<std::string>& outputs);
+
 /// The scene's default request (patch and ownship), or an empty one without a scene.
 core::PatchRequest sceneDefaults(const core::Scene* scene);
 

@@ -99,14 +99,7 @@ int snapshotCommand(const std::vector<std::string>& argv)
     std::vector<std::string> outputs = sensors.sar ? snapshotOutputPaths(*out, args.flag("layers")) : std::vector<std::string>{};
     for (const auto& p : sensorOutputPaths(*out, sensors)) outputs.push_back(p);
     if (auto sr = args.value("save-request")) outputs.push_back(*sr);
-    std::vector<std::string> inputs = {fileName, ref.manifest, ref.dem};
-    inputs.insert(inputs.end(), ref.features.begin(), ref.features.end());
-    if (auto p = args.value("preset"); p && !isBuiltInPreset(*p)) inputs.push_back(*p);
-    refuseOutputsThatAreInputs(outputs, inputs);
-    const auto scene = Scene::load(ref);
-    for (const auto& d : scene->dems()) inputs.push_back(d->path());
-    for (const auto& r : scene->featureReports()) inputs.push_back(r.path);
-    refuseOutputsThatAreInputs(outputs, inputs);
+    const auto scene = loadSceneRefusingOutputs(args, ref, fileName, outputs);
 
     SnapshotRequest req;
     req.scene = ref;

@@ -72,7 +72,7 @@ int sweepCommand(const std::vector<std::string>& argv)
     std::size_t runs = 1;
     for (const SweepAxis& a : axes) runs *= a.values.size();
 
-    const Json file = readJsonFile(*paramsFile);
+    const Json file = requestJsonOf(readJsonFile(*paramsFile));
     SnapshotRequest fromFile = requestFromJson(file, *paramsFile);
     SceneRef ref = fromFile.scene;
     const auto& m = ref.manifest;
@@ -81,14 +81,7 @@ int sweepCommand(const std::vector<std::string>& argv)
     if (ref.manifest.empty() && ref.dem.empty()) throw InputError(describe(*paramsFile, "scene", "the base request names no scene"));
     // Outputs never overwrite inputs: before any work, and again once the scene named its files.
     const std::vector<std::string> outputs = runs <= 1000 ? sweepOutputPaths(*out, runs) : std::vector<std::string>{};
-    std::vector<std::string> inputs = {*paramsFile, ref.manifest, ref.dem};
-    inputs.insert(inputs.end(), ref.features.begin(), ref.features.end());
-    if (auto p = args.value("preset"); p && !isBuiltInPreset(*p)) inputs.push_back(*p);
-    refuseOutputsThatAreInputs(outputs, inputs);
-    const auto scene = Scene::load(ref);
-    for (const auto& d : scene->dems()) inputs.push_back(d->path());
-    for (const auto& r : scene->featureReports()) inputs.push_back(r.path);
-    refuseOutputsThatAreInputs(outputs, inputs);
+    const auto scene = loadSceneRefusingOutputs(args, ref, *paramsFile, outputs);
 
     SnapshotRequest base;
     base.scene = ref;
