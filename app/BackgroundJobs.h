@@ -9,12 +9,24 @@
 //   compete with the GUI thread on equal terms for the two cores. They run at Linux per-thread
 //   nice 10, so the GUI thread's scheduler weight is about nine times theirs: the window answers
 //   at once and the simulation takes what is left, which is nearly everything.
+#include "base/Progress.h"
+
 #include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <atomic>
 #include <utility>
 
 namespace sarsnap::app {
+
+/// A background job's progress and stop request, shared between the GUI thread (reads percent,
+/// sets cancel) and the job (the pipeline's Progress calls).
+struct AtomicProgress : core::Progress {
+    mutable std::atomic<int> percent{0};
+    std::atomic<bool> cancel{false};
+    void update(double p) const override { percent.store(static_cast<int>(p)); }
+    bool isCancelRequested() const override { return cancel.load(); }
+};
 
 /// The pool the workstation's background jobs share (threads: the core count plus two, so a
 /// cancelled run finishing does not hold up the next).

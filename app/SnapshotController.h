@@ -7,6 +7,7 @@
 // 5..30 and the shadows 30..60 per row and per ray, incidence to 80, blur and noise to 100);
 // heavy requests are estimated
 // before they start from the bench figures in the README.
+#include "BackgroundJobs.h"
 #include "sar/SnapshotPipeline.h"
 
 #include <QFutureWatcher>
@@ -64,12 +65,6 @@ private:
         std::shared_ptr<const core::Snapshot> snapshot;
         QString error;
         bool cancelled = false;
-    };
-    struct AtomicProgress : core::Progress {
-        mutable std::atomic<int> percent{0};
-        std::atomic<bool> cancel{false};
-        void update(double p) const override { percent.store(static_cast<int>(p)); }
-        bool isCancelRequested() const override { return cancel.load(); }
     };
     void start(const core::SnapshotRequest& request);
     void onDone();

@@ -5,6 +5,7 @@
 // runInBackground() with a Qt-free Progress; when it ends the contact sheet is shown and the
 // folder holds every image, contact_sheet.png and sweep.csv. Bad axes are refused before any run
 // with the sweep's own message.
+#include "BackgroundJobs.h"
 #include "study/Sweep.h"
 
 #include <QDialog>
@@ -52,12 +53,6 @@ private:
         std::shared_ptr<core::SweepResult> result;
         QString error;
         bool cancelled = false;
-    };
-    struct AtomicProgress : core::Progress {
-        mutable std::atomic<int> percent{0};
-        std::atomic<bool> cancel{false};
-        void update(double p) const override { percent.store(static_cast<int>(p)); }
-        bool isCancelRequested() const override { return cancel.load(); }
     };
     void onDone();
 
