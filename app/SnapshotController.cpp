@@ -91,6 +91,7 @@ void SnapshotController::start(const core::SnapshotRequest& request)
 {
     progress_.cancel = false;
     progress_.percent = 0;
+    running_ = true;
     auto pipeline = pipeline_;
     const core::Progress* prog = &progress_;
     runGeneration_ = sceneGeneration_;
@@ -111,6 +112,7 @@ void SnapshotController::start(const core::SnapshotRequest& request)
 void SnapshotController::onDone()
 {
     const Result r = watcher_.result();
+    running_ = false;
     if (runGeneration_ != sceneGeneration_) {
         // A run on a scene that has since been replaced: its result belongs to nothing shown.
         emit cancelled();

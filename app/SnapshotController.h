@@ -36,7 +36,11 @@ public:
     /// Asks the running snapshot to stop; cancelling() is emitted at once, cancelled() when it
     /// has stopped.
     void cancel();
-    bool busy() const { return watcher_.isRunning(); }
+    /// True from start until its result has been handled on this thread. Not
+    /// watcher_.isRunning(): that turns false as soon as the worker returns, before onDone runs,
+    /// and a request starting in that gap made setFuture drop the finished result while an
+    /// older pending request stayed queued and then ran last (the image showed stale parameters).
+    bool busy() const { return running_; }
     bool isCancelling() const { return busy() && progress_.cancel.load() && !pending_; }
     /// Percent done of the running snapshot (0..100).
     int progress() const { return progress_.percent.load(); }
@@ -74,6 +78,7 @@ private:
     AtomicProgress progress_;
     std::optional<core::SnapshotRequest> pending_;
     int runs_ = 0;
+    bool running_ = false;
     int sceneGeneration_ = 0; ///< bumped by setScene
     int runGeneration_ = 0;   ///< the generation the running snapshot belongs to
 };

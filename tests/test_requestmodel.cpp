@@ -10,6 +10,8 @@
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
 #include "scene/Scene.h"
+#include "BackgroundJobs.h"
+#include "scene/DefaultScene.h"
 #include "SnapshotController.h"
 #include "TestSupport.h"
 
@@ -62,6 +64,7 @@ private slots:
     void sceneRefJsonKeepsFeatures();
     void sessionSuffix();
     void estimateFromBench();
+    void newestRequestWinsInTheResultGap();
     void labelsReadable();
     void mapPainterPaintsWithoutAWidget();
 };
@@ -269,6 +272,38 @@ void TestRequestModel::estimateFromBench()
     QVERIFY(ms > 11.5 && ms < 96.2);
     QCOMPARE(app::SnapshotController::stageName(5), QString("plan view"));
     QCOMPARE(app::SnapshotController::stageName(45), QString("shadows"));
+}
+
+void TestRequestModel::newestRequestWinsInTheResultGap()
+{
+    // The gap between the worker returning and its result being handled on the GUI thread: a
+    // request made there used to start at once, the finished result was dropped, and an older
+    // pending request then ran last, so the window showed stale parameters (seen in CI as
+    // test_workbench_gui "not settled"). Made on purpose here: wait for the pool without
+    // handling events, then request.
+    auto scene = core::Scene::loadManifest(core::defaultSceneManifest());
+    app::SnapshotController c;
+    QVERIFY(c.setScene(scene).isEmpty());
+    core::SnapshotRequest r;
+    r.scene.manifest = "default";
+    r.patch.center = scene->defaults().patchCenter;
+    r.patch.ownship = scene->defaults().ownship;
+    r.patch.grid = 128;
+    std::vector<std::shared_ptr<const core::Snapshot>> shown;
+    connect(&c, &app::SnapshotController::finished, this, [&](auto s) { shown.push_back(s); });
+    for (int round = 0; round < 3; ++round) {
+        r.seed = 100 + 3 * round;
+        c.request(r); // A: runs
+        r.seed += 1;
+        c.request(r); // B: pending behind A
+        app::backgroundPool()->waitForDone(); // A has returned; its result is not handled yet
+        QVERIFY(c.busy()); // until its result is handled
+        r.seed += 1;
+        c.request(r); // C: the newest, in the gap
+        QTRY_VERIFY_WITH_TIMEOUT(!c.busy(), 60000);
+        QVERIFY(!shown.empty());
+        QCOMPARE(shown.back()->request.seed, r.seed);
+    }
 }
 
 void TestRequestModel::labelsReadable()
