@@ -77,14 +77,17 @@ cv::Mat changed(const cv::Mat& a, const cv::Mat& b, double tol)
 
 /// The report's rule, independently: land pixels up to `pixels` rows beyond (towards row 0, far
 /// range) a water pixel whose far neighbour is land, stopping at water. Water: the flag or the
-/// pre-shadow reflectivity at most the threshold.
-cv::Mat shoreZone(const PlanView& pv, int threshold, int pixels)
+/// pre-shadow reflectivity at most the threshold, or only one of them (`source`).
+cv::Mat shoreZone(const PlanView& pv, int threshold, int pixels, WaterSource source = WaterSource::Either)
 {
     const int n = pv.water.rows;
     cv::Mat water(n, n, CV_8U);
     for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c)
-            water.at<std::uint8_t>(r, c) = pv.water.at<std::uint8_t>(r, c) || pv.reflectivity.at<float>(r, c) <= threshold + 0.5f;
+        for (int c = 0; c < n; ++c) {
+            const bool flag = pv.water.at<std::uint8_t>(r, c) != 0;
+            const bool dark = pv.reflectivity.at<float>(r, c) <= threshold + 0.5f;
+            water.at<std::uint8_t>(r, c) = source == WaterSource::Flag ? flag : source == WaterSource::Reflectivity ? dark : (flag || dark);
+        }
     cv::Mat zone(n, n, CV_8U, cv::Scalar(0));
     for (int c = 0; c < n; ++c)
         for (int r = 1; r < n; ++r) {
@@ -123,6 +126,8 @@ class TestEffects : public QObject {
 private slots:
     void farShore_data();
     void farShore();
+    void farShoreWaterSource_data();
+    void farShoreWaterSource();
     void brightening_data();
     void brightening();
     void blurAlongRowsOnly_data();
@@ -158,6 +163,37 @@ bool TestEffects::scene(Case& c)
 #define SCENE_OR_SKIP(c)                                                                                      \
     Case c;                                                                                                   \
     if (!scene(c)) QSKIP("real data monaco absent (../shared/data/monaco, see ../shared/data/README.md)");
+
+void TestEffects::farShoreWaterSource_data() { addScenes(); }
+void TestEffects::farShoreWaterSource()
+{
+    // Each water source marks exactly the report's zone computed from its own definition of
+    // water (an independent column walk), and the three are not all the same mask.
+    SCENE_OR_SKIP(c);
+    SnapshotPipeline pipe(c.scene);
+    std::map<WaterSource, cv::Mat> masks;
+    for (WaterSource s : {WaterSource::Either, WaterSource::Flag, WaterSource::Reflectivity}) {
+        SnapshotRequest r = c.request;
+        r.params.farShore.pixels = 4;
+        // At the report's 0..3 only water is that dark in these scenes and the sources agree; at
+        // 60 dark land (asphalt, shadowed slopes' materials) passes the reflectivity test too.
+        r.params.farShore.waterThreshold = 60;
+        r.params.farShore.waterSource = s;
+        const Snapshot snap = pipe.run(r);
+        const cv::Mat want = shoreZone(*snap.planView, r.params.farShore.waterThreshold, 4, s);
+        const cv::Mat& got = snap.incidence->shoreMask;
+        cv::Mat diff;
+        cv::bitwise_xor(got != 0, want != 0, diff);
+        qInfo("water source %s: %d pixels enhanced, %d differ from the column walk%s", waterSourceName(s).c_str(), count(got),
+              count(diff), snap.incidence->farShoreSkipped ? " (stage skipped)" : "");
+        QCOMPARE(count(diff), 0);
+        masks[s] = got != 0;
+        // Round trip of the field through the request JSON.
+        QCOMPARE(requestFromJson(requestToJson(r), "round trip").params.farShore.waterSource, s);
+    }
+    const int flagVsDark = cv::countNonZero(masks[WaterSource::Flag] != masks[WaterSource::Reflectivity]);
+    QVERIFY2(flagVsDark > 0, "the flag and the reflectivity test mark the same shore here: the test cannot tell them apart");
+}
 
 void TestEffects::farShore_data() { addScenes(); }
 void TestEffects::farShore()

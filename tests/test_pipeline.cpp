@@ -485,6 +485,22 @@ void TestPipeline::skippedStagesSaySo()
     QVERIFY(t["intrapatchSweep"].skipped && QString::fromStdString(t["intrapatchSweep"].note).contains("back-facing slope"));
     QCOMPARE(s.shadows->intrapatchSamples, 0L);
     QCOMPARE(s.shadows->shadowedPixels, 0);
+    // No water flag, but the reflectivity test at 255 takes every pixel as water: the far-shore
+    // stage must run (skipping it on the flag alone would drop enhancements), unless the
+    // request takes water from the flag only.
+    SnapshotRequest dark = analyticRequest(kCentre, 10, 0.0, 10000, 1.3, 128);
+    dark.params.farShore.waterThreshold = 255;
+    auto farShoreOf = [&](const SnapshotRequest& r) {
+        for (const auto& x : pipe.run(r).timings)
+            if (x.stage == "farShore") return x;
+        return StageTiming{};
+    };
+    QVERIFY(!farShoreOf(dark).skipped);
+    dark.params.farShore.waterSource = WaterSource::Flag;
+    const StageTiming flagOnly = farShoreOf(dark);
+    QVERIFY(flagOnly.skipped && QString::fromStdString(flagOnly.note).contains("water source: flag"));
+    dark.params.farShore.enabled = false;
+    QCOMPARE(QString::fromStdString(farShoreOf(dark).note), QString("switched off"));
 }
 
 QTEST_GUILESS_MAIN(TestPipeline)

@@ -182,6 +182,22 @@ void TestSweep::cliSweepEveryCombinationAndStatistics()
         QCOMPARE(num(r, "max_abs_vs_base"), hi);
         QVERIFY(std::abs(num(r, "changed_fraction_vs_base") - static_cast<double>(cv::countNonZero(img != baseImg)) / img.total()) < 1e-8);
         QVERIFY(num(r, "total_ms") >= 0);
+        // The histogram's 16 bands, against OpenCV's own histogram of the PNG.
+        cv::Mat hist;
+        const int histSize = 16;
+        const float range[] = {0, 256};
+        const float* ranges[] = {range};
+        const int channel = 0;
+        cv::calcHist(&img, 1, &channel, cv::Mat(), hist, 1, &histSize, ranges);
+        double sum = 0;
+        for (int band = 0; band < 16; ++band) {
+            char name[32];
+            std::snprintf(name, sizeof name, "hist_%03d_%03d", 16 * band, 16 * band + 15);
+            const double f = num(r, name);
+            QVERIFY2(std::abs(f - hist.at<float>(band) / img.total()) < 1e-8, name);
+            sum += f;
+        }
+        QVERIFY(std::abs(sum - 1.0) < 1e-6);
         QCOMPARE(r.at("params_hash").size(), std::size_t(16));
         if (r.at("run") != "base") {
             // Only effect parameters vary: geometry, plan view and shadows come from the cache.

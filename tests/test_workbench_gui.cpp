@@ -175,6 +175,8 @@ void TestWorkbenchGui::eachEditorChangesOnlyItsField()
         {"params.farShore.pixels", spin("params.farShore.pixels", 5)},
         {"params.farShore.shift", spin("params.farShore.shift", 2)},
         {"params.farShore.waterThreshold", spin("params.farShore.waterThreshold", 4)},
+        {"params.farShore.waterSource", [this] { emit bench_->waterSourceCombo()->activated(2); }},
+        {"params.farShore.waterSource", [this] { emit bench_->waterSourceCombo()->activated(0); }},
         {"params.farShore.enabled", toggle("params.farShore.enabled")},
         {"params.farShore.enabled", toggle("params.farShore.enabled")},
         {"params.brightening.stepM", spin("params.brightening.stepM", 3.5)},
@@ -414,11 +416,17 @@ void TestWorkbenchGui::presets()
     bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(7);
     bench_->findChild<QDoubleSpinBox*>("params.brightening.stepM")->setValue(4.5);
     QVERIFY(bench_->presetLabel().contains("(edited)"));
+    // The request (and so the snapshot and the history) no longer claims the preset as it was.
+    QCOMPARE(w_->model()->request().preset, std::string("report 1989 (edited)"));
+    QVERIFY(bench_->presetLabel().startsWith("Preset: report 1989 (edited) · "));
+    QVERIFY(settle());
+    QCOMPARE(w_->currentSnapshot()->request.preset, std::string("report 1989 (edited)"));
     QVERIFY(bench_->resetPage(1)); // far shore
     QCOMPARE(w_->model()->request().params.farShore.pixels, report.params.farShore.pixels);
     QCOMPARE(w_->model()->request().params.brightening.stepM, 4.5);
     QVERIFY(bench_->resetAllSections());
     QVERIFY(core::parameterDifferences(report.params, w_->model()->request().params).empty());
+    QCOMPARE(w_->model()->request().preset, std::string("report 1989")); // back to the preset: its name again
 
     // Save and load: the file round-trips the request's effect sections.
     bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(5);

@@ -155,13 +155,13 @@ void ABComparePanel::setB(const core::EffectPreset& p)
 void ABComparePanel::takeCurrentAsA()
 {
     const auto& r = model_->request();
-    setA(core::presetFromRequest(r, r.preset.empty() ? tr("current request").toStdString() : r.preset + tr(" (as edited)").toStdString()));
+    setA(core::presetFromRequest(r, r.preset.empty() ? tr("current request").toStdString() : r.preset));
 }
 
 void ABComparePanel::takeCurrentAsB()
 {
     const auto& r = model_->request();
-    setB(core::presetFromRequest(r, r.preset.empty() ? tr("current request").toStdString() : r.preset + tr(" (as edited)").toStdString()));
+    setB(core::presetFromRequest(r, r.preset.empty() ? tr("current request").toStdString() : r.preset));
 }
 
 bool ABComparePanel::compare()

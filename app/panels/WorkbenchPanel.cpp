@@ -338,8 +338,9 @@ void WorkbenchPanel::fillPresetCombo()
 
 const core::EffectPreset& WorkbenchPanel::basePreset() const
 {
+    const std::string name = core::presetBaseName(model_->request().preset);
     for (const core::EffectPreset& p : presets_)
-        if (p.name == model_->request().preset) return p;
+        if (p.name == name) return p;
     return core::builtInPreset("defaults");
 }
 
@@ -425,7 +426,8 @@ QString WorkbenchPanel::presetLabel() const
         } catch (const std::exception&) {
         }
     }
-    const QString name = r.preset.empty() ? tr("no preset (based on %1)").arg(QString::fromStdString(base.name)) : QString::fromStdString(r.preset);
+    const QString name = r.preset.empty() ? tr("no preset (based on %1)").arg(QString::fromStdString(base.name))
+                                          : QString::fromStdString(core::presetBaseName(r.preset));
     return tr("Preset: %1%2 · params %3")
         .arg(name, edited ? tr(" (edited)") : QString())
         .arg(QString::fromStdString(core::effectiveParamsHash(q)));
@@ -449,6 +451,17 @@ QWidget* WorkbenchPanel::buildFarShore()
     f->addRow(tr("Pixels behind the transition"),
               intSpin("params.farShore.pixels", [](const SnapshotRequest& r) { return r.params.farShore.pixels; },
                       [](SnapshotRequest& r, double v) { r.params.farShore.pixels = static_cast<int>(v); }));
+    waterSource_ = new QComboBox;
+    waterSource_->setObjectName("params.farShore.waterSource");
+    waterSource_->addItem(tr("water flag or reflectivity test"), static_cast<int>(core::WaterSource::Either));
+    waterSource_->addItem(tr("water flag only (features, sea rule)"), static_cast<int>(core::WaterSource::Flag));
+    waterSource_->addItem(tr("pre-shadow reflectivity only (the report's test)"), static_cast<int>(core::WaterSource::Reflectivity));
+    connect(waterSource_, &QComboBox::activated, this, [this](int i) {
+        SnapshotRequest c = model_->request();
+        c.params.farShore.waterSource = static_cast<core::WaterSource>(waterSource_->itemData(i).toInt());
+        commit(c);
+    });
+    f->addRow(tr("Water source"), waterSource_);
     f->addRow(tr("Water threshold (pre-shadow reflectivity)"),
               intSpin("params.farShore.waterThreshold", [](const SnapshotRequest& r) { return r.params.farShore.waterThreshold; },
                       [](SnapshotRequest& r, double v) { r.params.farShore.waterThreshold = static_cast<int>(v); }));
@@ -457,8 +470,9 @@ QWidget* WorkbenchPanel::buildFarShore()
     shoreOverlay_->setChecked(true);
     connect(shoreOverlay_, &QCheckBox::toggled, this, &WorkbenchPanel::updatePreview);
     f->addRow(shoreOverlay_);
-    f->addRow(note(tr("Water is where the plan view's water flag is set or the pre-shadow reflectivity is at most the threshold "
-                      "(the report's 0..3); the land pixels behind a transition, away from the radar, are multiplied by the factor "
+    f->addRow(note(tr("Water is, by the source chosen, where the plan view's water flag is set (water features, the sea rule) "
+                      "and/or where the pre-shadow reflectivity is at most the threshold (the report's 0..3: dark land such as "
+                      "asphalt counts too); the land pixels behind a transition, away from the radar, are multiplied by the factor "
                       "and limited to 255.")));
     return w;
 }
@@ -742,8 +756,20 @@ QWidget* WorkbenchPanel::buildThermal()
 
 // ---- model <-> editors
 
-bool WorkbenchPanel::commit(const core::SnapshotRequest& candidate)
+core::SnapshotRequest WorkbenchPanel::withRecordedPreset(core::SnapshotRequest r) const
 {
+    // The preset the request names follows its effect sections: "NAME (edited)" once they differ.
+    if (!r.preset.empty()) {
+        const std::string base = core::presetBaseName(r.preset);
+        for (const core::EffectPreset& p : presets_)
+            if (p.name == base) r.preset = core::recordedPresetName(p, r.params);
+    }
+    return r;
+}
+
+bool WorkbenchPanel::commit(const core::SnapshotRequest& edit)
+{
+    const core::SnapshotRequest candidate = withRecordedPreset(edit);
     // The problems this edit adds, in the validation's own words (the model applies the same
     // rule: a change may not add a problem).
     const std::vector<std::string> before = model_->problems(model_->request());
@@ -773,6 +799,12 @@ void WorkbenchPanel::refuse(const QString& message)
 
 void WorkbenchPanel::sync()
 {
+    // Edits made elsewhere (the SAR view's noise, a recalled history entry) update the preset
+    // name too; setRequest calls sync again, which then finds nothing to change.
+    if (const core::SnapshotRequest r = withRecordedPreset(model_->request()); r.preset != model_->request().preset) {
+        model_->setRequest(r);
+        return;
+    }
     const SnapshotRequest& r = model_->request();
     for (const Bound& b : bound_) {
         QSignalBlocker block(b.widget);
@@ -788,7 +820,8 @@ void WorkbenchPanel::sync()
     tlu_->setCurve(r.params.incidence.tlu);
     tlu_->setIllumination(r.params.incidence.k1, r.params.incidence.k2);
     {
-        QSignalBlocker a(fidelity_), b(sweep_), c(seed_);
+        QSignalBlocker a(fidelity_), b(sweep_), c(seed_), d(waterSource_);
+        waterSource_->setCurrentIndex(waterSource_->findData(static_cast<int>(r.params.farShore.waterSource)));
         fidelity_->setCurrentIndex(fidelity_->findData(static_cast<int>(r.fidelity)));
         sweep_->setCurrentIndex(r.params.shadow.sweep == core::SweepKind::Radial ? 1 : 0);
         seed_->setValue(static_cast<int>(std::min<std::uint64_t>(r.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));

@@ -57,6 +57,8 @@ public:
     /// Offers `candidate` (the request with one edit) to the model: applied (edited() follows)
     /// or refused with the validation's message shown in the panel; returns whether applied.
     bool commit(const core::SnapshotRequest& candidate);
+    /// `r` with its preset name as core::recordedPresetName() gives for the named preset.
+    core::SnapshotRequest withRecordedPreset(core::SnapshotRequest r) const;
 
     // Presets (study/EffectPreset.h): the built-ins are read-only; files saved or loaded here are
     // added to the list for this session. Each returns whether it was done (a refusal is shown).
@@ -99,6 +101,7 @@ public:
     QCheckBox* brightOverlay() const { return brightOverlay_; }
     QComboBox* fidelityCombo() const { return fidelity_; }
     QComboBox* sweepCombo() const { return sweep_; }
+    QComboBox* waterSourceCombo() const { return waterSource_; }
     QSpinBox* seedSpin() const { return seed_; }
     QPushButton* modeValuesButton() const { return modeValues_; }
     /// The image the preview shows (the snapshot, touched pixels marked when asked).
@@ -143,7 +146,7 @@ private:
     ui::NoiseHistogram* noiseHist_ = nullptr;
     QTableWidget *modes_ = nullptr, *thermal_ = nullptr;
     QCheckBox *shoreOverlay_ = nullptr, *brightOverlay_ = nullptr;
-    QComboBox *fidelity_ = nullptr, *sweep_ = nullptr;
+    QComboBox *fidelity_ = nullptr, *sweep_ = nullptr, *waterSource_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QPushButton* modeValues_ = nullptr;
     struct Bound {

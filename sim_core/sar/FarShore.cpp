@@ -5,6 +5,15 @@
 
 namespace sarsnap::core {
 
+bool farShoreSeesWater(bool anyWaterFlag, const cv::Mat& reflectivity, const FarShoreParams& p)
+{
+    if (p.waterSource != WaterSource::Reflectivity && anyWaterFlag) return true;
+    if (p.waterSource == WaterSource::Flag || reflectivity.empty()) return false;
+    double darkest = 0;
+    cv::minMaxLoc(reflectivity, &darkest);
+    return darkest <= p.waterThreshold + 0.5;
+}
+
 cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p)
 {
     const int N = water.rows;
@@ -13,7 +22,10 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
     // One pass down the rows (near range first) with a per-column count of land pixels still to
     // enhance: water arms it, land spends it. The same pixels as walking each column from every
     // water-to-land transition, but row by row through memory, the columns of a band together.
-    const float wt = static_cast<float>(p.waterThreshold) + 0.5f;
+    // The water source: a threshold below every reflectivity (>= 0) turns the report's test off,
+    // a zero mask the flag, so the loop stays one branch-free test.
+    const float wt = p.waterSource == WaterSource::Flag ? -1.0f : static_cast<float>(p.waterThreshold) + 0.5f;
+    const std::uint8_t flagBits = p.waterSource == WaterSource::Reflectivity ? 0 : 0xff;
     const int pixels = p.pixels;
     cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& cols) {
         std::vector<int> pending(static_cast<std::size_t>(cols.end - cols.start), 0);
@@ -25,7 +37,7 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
             std::uint8_t* m = mask.ptr<std::uint8_t>(r);
             for (int c = cols.start; c < cols.end; ++c) {
                 int& left = pending[c - cols.start];
-                const bool isWater = w[c] != 0 || f[c] <= wt;
+                const bool isWater = (w[c] & flagBits) != 0 || f[c] <= wt;
                 m[c] = !isWater && left > 0;
                 left = isWater ? pixels : std::max(0, left - 1);
             }

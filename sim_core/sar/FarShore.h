@@ -11,4 +11,9 @@ namespace sarsnap::core {
 /// pre-shadow reflectivity; the land pixels behind them to enhance.
 cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p);
 
+/// Whether any pixel counts as water under p.waterSource (else the mask is empty and the stage
+/// can be skipped): `anyWaterFlag` for the flag, the darkest pre-shadow reflectivity against
+/// the threshold for the report's test.
+bool farShoreSeesWater(bool anyWaterFlag, const cv::Mat& reflectivity, const FarShoreParams& p);
+
 } // namespace sarsnap::core

@@ -143,7 +143,7 @@ IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const
     IncidenceResult res;
     res.iDotN = iDotN;
     res.brighteningSkipped = !pv.any3d || !bp.enabled;
-    res.farShoreSkipped = !pv.anyWater || !fp.enabled;
+    res.farShoreSkipped = !fp.enabled || fp.pixels <= 0 || !farShoreSeesWater(pv.anyWater, pv.reflectivity, fp);
     res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
     res.shoreMask = res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
     res.incidence.create(N, N, CV_32F);

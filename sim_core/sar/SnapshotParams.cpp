@@ -33,6 +33,26 @@ std::string fidelityName(Fidelity f)
     return "default";
 }
 
+std::string waterSourceName(WaterSource s)
+{
+    switch (s) {
+    case WaterSource::Flag: return "flag";
+    case WaterSource::Reflectivity: return "reflectivity";
+    case WaterSource::Either: break;
+    }
+    return "either";
+}
+
+bool parseWaterSource(const std::string& name, WaterSource& v)
+{
+    for (WaterSource s : {WaterSource::Either, WaterSource::Flag, WaterSource::Reflectivity})
+        if (name == waterSourceName(s)) {
+            v = s;
+            return true;
+        }
+    return false;
+}
+
 void applyFidelity(Fidelity f, SnapshotParams& p)
 {
     ShadowParams& s = p.shadow;

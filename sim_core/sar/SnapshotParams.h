@@ -30,8 +30,15 @@ struct BrighteningParams {
     int shift = 1;              ///< multiplied by 2^shift, limited to 255
 };
 
+/// What far-shore enhancement takes as water. Either (the default): the plan view's water flag
+/// or the report's reflectivity test; Flag: only the feature/sea-rule water flag (dark land such
+/// as asphalt is not a shore); Reflectivity: only the report's test on the pre-shadow
+/// reflectivity (what the 1989 system had: no flag).
+enum class WaterSource { Either, Flag, Reflectivity };
+
 struct FarShoreParams {
     bool enabled = true;
+    WaterSource waterSource = WaterSource::Either;
     int waterThreshold = 3;     ///< pre-shadow reflectivity 0..threshold is water (report: 0..3)
     int pixels = 3;             ///< land pixels behind a water-to-land transition
     int shift = 1;              ///< multiplied by 2^shift, limited to 255
@@ -75,6 +82,10 @@ struct SnapshotParams {
 enum class Fidelity { Report1989, Fast, Default, Reference };
 Fidelity parseFidelity(const std::string& name); ///< throws InputError naming the value
 std::string fidelityName(Fidelity f);
+/// "either", "flag", "reflectivity" (the request JSON's params.farShore.waterSource).
+std::string waterSourceName(WaterSource s);
+/// False (v unchanged) for any other name.
+bool parseWaterSource(const std::string& name, WaterSource& v);
 /// Sets the accuracy knobs of `p` to the preset's values.
 void applyFidelity(Fidelity f, SnapshotParams& p);
 /// The report's effect parameters with the preset's accuracy knobs.

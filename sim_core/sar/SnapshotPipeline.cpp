@@ -146,6 +146,12 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
 
     const EarthModel earth = earthModelOf(req.params.shadow);
     const bool incidenceCached = iKey == c.incidenceKey;
+    // Why a sub-stage had nothing to do, for the timings and the bench.
+    const std::string brighteningSkip = req.params.brightening.enabled ? "no 3-D features in the patch" : "switched off";
+    const std::string farShoreSkip = !req.params.farShore.enabled || req.params.farShore.pixels <= 0
+                                         ? "switched off"
+                                         : "no water in the patch (water source: " +
+                                               waterSourceName(req.params.farShore.waterSource) + ")";
     stage("incidence", incidenceCached, [&](StageTiming& t) {
         const std::string dotKey = pKey + (req.params.incidence.collimated ? "c" : "r") + (earth.curved ? "k" : "f") +
                                    std::to_string(earth.kFactor);
@@ -155,8 +161,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         }
         auto inc = std::make_shared<IncidenceResult>(applyIncidence(g, *c.planView, *c.shadows, c.iDotN, req.params.incidence,
                                                                     req.params.brightening, req.params.farShore));
-        if (inc->brighteningSkipped) t.note += "vertical-surface brightening skipped (no 3-D features); ";
-        if (inc->farShoreSkipped) t.note += "far-shore enhancement skipped (no water in the patch); ";
+        if (inc->brighteningSkipped) t.note += "vertical-surface brightening skipped (" + brighteningSkip + "); ";
+        if (inc->farShoreSkipped) t.note += "far-shore enhancement skipped (" + farShoreSkip + "); ";
         c.incidence = inc;
         c.incidenceKey = iKey;
         c.blurKey.clear();
@@ -164,9 +170,9 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     s.incidence = c.incidence;
     // Sub-stages reported separately so the timings show what was skipped.
     s.timings.push_back({"brightening", 0.0, c.incidence->brighteningSkipped, incidenceCached,
-                         c.incidence->brighteningSkipped ? "no 3-D features in the patch" : "included in incidence"});
+                         c.incidence->brighteningSkipped ? brighteningSkip : "included in incidence"});
     s.timings.push_back({"farShore", 0.0, c.incidence->farShoreSkipped, incidenceCached,
-                         c.incidence->farShoreSkipped ? "no water in the patch" : "included in incidence"});
+                         c.incidence->farShoreSkipped ? farShoreSkip : "included in incidence"});
     if (progress) progress->update(80);
 
     stage("blur", bKey == c.blurKey, [&](StageTiming& t) {

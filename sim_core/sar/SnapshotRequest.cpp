@@ -43,6 +43,7 @@ void visitParams(V& v, SnapshotParams& p)
     v.field("shift", p.brightening.shift);
     v.group("farShore");
     v.field("enabled", p.farShore.enabled);
+    v.field("waterSource", p.farShore.waterSource);
     v.field("waterThreshold", p.farShore.waterThreshold);
     v.field("pixels", p.farShore.pixels);
     v.field("shift", p.farShore.shift);
@@ -69,6 +70,7 @@ struct Writer {
     void group(const char* name) { g = name; root[g] = Json::object(); }
     template <class T> void field(const char* name, const T& value) { root[g][name] = value; }
     void field(const char* name, const SweepKind& s) { root[g][name] = s == SweepKind::Radial ? "radial" : "parallel"; }
+    void field(const char* name, const WaterSource& s) { root[g][name] = waterSourceName(s); }
 };
 
 struct Reader {
@@ -101,6 +103,12 @@ struct Reader {
         if (s == "parallel") v = SweepKind::Parallel;
         else if (s == "radial") v = SweepKind::Radial;
         else root[g][name].fail("must be 'parallel' or 'radial', got '" + s + "'");
+    }
+    void field(const char* name, WaterSource& v)
+    {
+        if (!present(name)) return;
+        const std::string s = root[g][name].str();
+        if (!parseWaterSource(s, v)) root[g][name].fail("must be 'either', 'flag' or 'reflectivity', got '" + s + "'");
     }
 };
 

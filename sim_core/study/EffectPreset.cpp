@@ -226,6 +226,19 @@ void applyPreset(const EffectPreset& p, SnapshotRequest& r)
     r.preset = p.name;
 }
 
+std::string presetBaseName(const std::string& name)
+{
+    const std::string suffix = kPresetEditedSuffix;
+    if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        return name.substr(0, name.size() - suffix.size());
+    return name;
+}
+
+std::string recordedPresetName(const EffectPreset& p, const SnapshotParams& params)
+{
+    return parameterDifferences(p.params, params).empty() ? p.name : p.name + kPresetEditedSuffix;
+}
+
 void resetSection(SnapshotParams& params, EffectSection s, const SnapshotParams& from) { copySection(params, from, s); }
 
 void resetAll(SnapshotParams& params, const SnapshotParams& from)

@@ -77,6 +77,14 @@ EffectPreset presetFromRequest(const SnapshotRequest& r, const std::string& name
 /// Copies the preset's effect sections into the request (gain and everything else stay) and sets
 /// r.preset to its name.
 void applyPreset(const EffectPreset& p, SnapshotRequest& r);
+/// The suffix a request's preset name carries once its effect sections differ from the preset.
+inline constexpr const char* kPresetEditedSuffix = " (edited)";
+/// `name` without kPresetEditedSuffix.
+std::string presetBaseName(const std::string& name);
+/// The preset name a request with `params` records, starting from preset `p`: p.name while the
+/// effect sections equal p's, p.name + kPresetEditedSuffix once they differ, so a snapshot never
+/// claims a preset whose parameters it no longer has.
+std::string recordedPresetName(const EffectPreset& p, const SnapshotParams& params);
 /// Puts one section of `params` back to `from`'s values (the "defaults" preset unless given).
 void resetSection(SnapshotParams& params, EffectSection s, const SnapshotParams& from = builtInPreset("defaults").params);
 /// Puts every effect section back (gain stays).

@@ -330,7 +330,13 @@ std::string sweepCsv(const SweepResult& res)
     for (const SweepAxis& a : res.axes) o << "," << csvField(a.field);
     for (const std::string& s : sweepStageNames()) o << "," << s << "_ms";
     o << ",cached_stages,total_ms,mean,std,shadow_fraction,saturated_fraction,rmse_vs_base,max_abs_vs_base,changed_fraction_vs_base,"
-         "params_hash\n";
+         "params_hash";
+    // The histogram in 16 bands of 16 grey levels, as fractions of the pixels (hist_000_015 is
+    // grey 0..15), after the hash so that the columns before it keep their places.
+    constexpr int kBand = 16;
+    auto grey3 = [](int g) { return std::string(g < 10 ? "00" : g < 100 ? "0" : "") + std::to_string(g); };
+    for (int b = 0; b < 256; b += kBand) o << ",hist_" << grey3(b) << "_" << grey3(b + kBand - 1);
+    o << "\n";
     auto row = [&](const SweepRun& r) {
         o << r.name << "," << r.name << ".png";
         for (std::size_t a = 0; a < res.axes.size(); ++a) o << "," << csvField(a < r.values.size() ? r.values[a] : "");
@@ -343,7 +349,13 @@ std::string sweepCsv(const SweepResult& res)
         o << "," << cached << "," << fmt("%.3f", r.totalMs) << "," << fmt("%.6f", r.stats.mean) << "," << fmt("%.6f", r.stats.stdDev)
           << "," << fmt("%.8f", r.stats.shadowFraction) << "," << fmt("%.8f", r.stats.saturatedFraction) << ","
           << fmt("%.6f", r.vsBase.rmse) << "," << fmt("%.0f", r.vsBase.maxAbs) << "," << fmt("%.8f", r.vsBase.changedFraction) << ","
-          << r.paramsHash << "\n";
+          << r.paramsHash;
+        for (int b = 0; b < 256; b += kBand) {
+            std::uint64_t n = 0;
+            for (int g = b; g < b + kBand; ++g) n += r.stats.histogram[static_cast<std::size_t>(g)];
+            o << "," << fmt("%.8f", r.stats.pixels > 0 ? static_cast<double>(n) / static_cast<double>(r.stats.pixels) : 0.0);
+        }
+        o << "\n";
     };
     row(res.base);
     for (const SweepRun& r : res.runs) row(r);
