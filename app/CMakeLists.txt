@@ -45,7 +45,7 @@ target_sources(sarsnap_app PRIVATE
   panels/RequestPanel.cpp panels/RequestPanel.h
   panels/SarPanel.cpp panels/SarPanel.h
   panels/PerspectivePanel.cpp panels/PerspectivePanel.h
-  panels/WorkbenchPanel.cpp panels/WorkbenchPanel.h
+  panels/WorkbenchPanel.cpp panels/WorkbenchPanel.h panels/ThermalEditor.cpp panels/ThermalEditor.h
   panels/SweepDialog.cpp panels/SweepDialog.h panels/ABComparePanel.cpp panels/ABComparePanel.h
 )
 target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -56,7 +56,7 @@ qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sars
     main.cpp CoverageController.cpp ExerciseController.cpp FileDialogs.cpp Labels.cpp MainWindow.cpp
     RequestModel.cpp SessionAutosave.cpp SnapshotController.cpp
     panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
-    panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp panels/WorkbenchPanel.cpp
+    panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp panels/WorkbenchPanel.cpp panels/ThermalEditor.cpp
     panels/SweepDialog.cpp panels/ABComparePanel.cpp
     ${PROJECT_SOURCE_DIR}/widgets/CurveEditor.cpp ${PROJECT_SOURCE_DIR}/widgets/KernelEditor.cpp
     ${PROJECT_SOURCE_DIR}/widgets/NoiseHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/PsfPreview.cpp ${PROJECT_SOURCE_DIR}/widgets/SquintDial.cpp

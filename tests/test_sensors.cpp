@@ -15,6 +15,7 @@
 #include "sensors/BandRadiance.h"
 #include "sensors/MaterialColours.h"
 #include "sensors/SensorPipeline.h"
+#include "sensors/SensorSurface.h"
 #include "sensors/SolarPosition.h"
 #include "sensors/ThermalModel.h"
 #include "TestSupport.h"
@@ -91,6 +92,7 @@ private slots:
     void timeOfDayRerunsOnlyTheViews();
     void visualLambertOnATiltedPlane();
     void environmentValidated();
+    void thermalOverridesActOnTheirMaterialOnly();
 };
 
 void TestSensors::solarPositionAgainstPublishedValues()
@@ -401,6 +403,82 @@ void TestSensors::timeOfDayRerunsOnlyTheViews()
     // A change of weather rebuilds the tables.
     env.windMs = 8;
     QVERIFY(!cached(sp.run(s.geometry, s.planView, env, all, req.params.shadow), "thermalTables"));
+}
+
+void TestSensors::thermalOverridesActOnTheirMaterialOnly()
+{
+    // environment.thermal replaces one material's entry: the IR surface temperature changes on
+    // that material's pixels and nowhere else, the tables are rebuilt, and the override survives
+    // the request JSON; bad entries are refused naming the field.
+    const std::string dir = tempDir("sensors_thermal");
+    const auto scene = flatScene(dir, {boxFeature(kCentre.latDeg, kCentre.lonDeg, kCentre.latDeg + 0.002, kCentre.lonDeg + 0.002,
+                                                  R"({"building":"yes","height":"12"})")});
+    SnapshotRequest req = analyticRequest(kCentre, 15, 0, 20000, 1.3, 256);
+    SnapshotPipeline pipe(scene);
+    const Snapshot s = pipe.run(req);
+    const SensorSurface surface = buildSensorSurface(*scene, *s.geometry, *s.planView);
+    QVERIFY(surface.slotMaterials.size() >= 2);
+    // North-east of the centre (the box's south-west corner), line of sight north: inside the roof.
+    const int n = surface.slot.rows;
+    const std::string roof = surface.slotMaterials.at(surface.slot.at<std::uint16_t>(n / 2 - 10, n / 2 + 10));
+    QVERIFY(roof != surface.slotMaterials.at(surface.slot.at<std::uint16_t>(5, 5)));
+    SensorPipeline sp(scene);
+    Environment env;
+    env.time = "2026-06-21T13:00";
+    const SensorSet ir{false, false, true};
+    const SensorViews a = sp.run(s.geometry, s.planView, env, ir, req.params.shadow);
+    ThermalMaterial m = ThermalTable::loadDefault().forMaterial(roof);
+    m.albedo = std::min(0.95, m.albedo + 0.5); // much brighter: cooler at midday
+    env.thermal[roof] = m;
+    const SensorViews b = sp.run(s.geometry, s.planView, env, ir, req.params.shadow);
+    for (const auto& t : b.timings)
+        if (t.stage == "thermalTables") QVERIFY(!t.cached);
+    int inside = 0, outsideChanged = 0, cooler = 0;
+    for (int r = 0; r < a.surfaceK.rows; ++r)
+        for (int c = 0; c < a.surfaceK.cols; ++c) {
+            const bool isRoof = surface.slotMaterials[surface.slot.at<std::uint16_t>(r, c)] == roof;
+            const float d = b.surfaceK.at<float>(r, c) - a.surfaceK.at<float>(r, c);
+            if (isRoof) {
+                ++inside;
+                cooler += d < -0.5f;
+            } else {
+                outsideChanged += std::abs(d) > 1e-4f;
+            }
+        }
+    qInfo("%s albedo +0.5: %d pixels, %d cooler by more than 0.5 K, %d others changed", roof.c_str(), inside, cooler, outsideChanged);
+    QVERIFY(inside > 100);
+    QCOMPARE(cooler, inside);
+    QCOMPARE(outsideChanged, 0);
+
+    // The request JSON round trip, in the thermal file's format.
+    SnapshotRequest q;
+    q.environment.thermal[roof] = m;
+    const Json j = requestToJson(q);
+    QCOMPARE(j["environment"]["thermal"][roof]["albedo"].get<double>(), m.albedo);
+    const SnapshotRequest back = requestFromJson(j, "q.json");
+    QVERIFY(thermalMaterialJson(back.environment.thermal.at(roof)) == thermalMaterialJson(m));
+    QVERIFY(!requestToJson(SnapshotRequest{})["environment"].contains("thermal")); // absent unless set
+    // Refusals: out of range (naming the file and field), an unknown key, NaN made in memory.
+    const std::vector<std::pair<const char*, const char*>> bad = {
+        {R"({"environment": {"thermal": {"asphalt": {"albedo": 1.5, "emissivity": 0.9, "conductivityWmK": 1, "heatCapacityMJm3K": 2}}}})",
+         "q.json: environment.thermal.asphalt.albedo: 1.5 is not allowed: must be 0..1"},
+        {R"({"environment": {"thermal": {"asphalt": {"albedo": 0.1, "emissivity": 0.9, "conductivityWmK": 1, "heatCapacityMJm3K": 2, "colour": 3}}}})",
+         "environment.thermal.asphalt.colour: unknown field"},
+        {R"({"environment": {"thermal": {"asphalt": {"albedo": 0.1}}}})", "environment.thermal.asphalt.emissivity"},
+    };
+    for (const auto& [text, want] : bad) {
+        try {
+            requestFromJson(nlohmann::json::parse(text), "q.json");
+            QFAIL(text);
+        } catch (const InputError& e) {
+            QVERIFY2(std::string(e.what()).find(want) != std::string::npos, e.what());
+        }
+    }
+    q.environment.thermal[roof].emissivity = std::numeric_limits<double>::quiet_NaN();
+    const auto problems = requestProblems(q);
+    QVERIFY(std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+        return p.find("environment.thermal." + roof + ".emissivity: nan is not allowed: must be 0.01..1") != std::string::npos;
+    }));
 }
 
 void TestSensors::visualLambertOnATiltedPlane()

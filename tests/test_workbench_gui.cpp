@@ -16,6 +16,7 @@
 #include "TestSupport.h"
 #include "WindowFixture.h"
 #include "panels/WorkbenchPanel.h"
+#include "panels/ThermalEditor.h"
 #include "panels/ABComparePanel.h"
 #include "panels/HistoryModel.h"
 #include "panels/HistoryPanel.h"
@@ -23,6 +24,8 @@
 #include "LinkedViews.h"
 #include "study/EffectPreset.h"
 #include "study/ImageStats.h"
+#include <gdal_priv.h>
+
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -109,6 +112,7 @@ private slots:
     void presets();
     void abComparison();
     void sweepDialog();
+    void irMaterials();
     void cleanupTestCase() { w_.reset(); }
 
 private:
@@ -553,6 +557,82 @@ void TestWorkbenchGui::sweepDialog()
     QCOMPARE(finished.last().at(0).toBool(), false);
     QVERIFY2(d.statusLabel()->text().startsWith("Cancelled"), qPrintable(d.statusLabel()->text()));
     QVERIFY(!d.result());
+}
+
+void TestWorkbenchGui::irMaterials()
+{
+    w_->views()->setCurrentWidget(bench_); // the A/B test left its own tab in front
+    QVERIFY(settle());
+    QTableWidget* t = bench_->thermalTable();
+    int row = -1;
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, app::ThermalEditor::Material)->text() == "asphalt") row = r;
+    QVERIFY2(row >= 0, "no asphalt row in the thermal table");
+    const core::SnapshotRequest before = w_->model()->request();
+    const core::ThermalMaterial fileEntry = core::ThermalTable::loadDefault().forMaterial("asphalt");
+    // An edit: the request carries the material's entry with that one value changed.
+    t->item(row, app::ThermalEditor::Albedo)->setText("0.5");
+    QVERIFY2(bench_->lastRefusal().isEmpty(), qPrintable(bench_->lastRefusal()));
+    const auto& thermal = w_->model()->request().environment.thermal;
+    QCOMPARE(thermal.size(), std::size_t(1));
+    core::ThermalMaterial want = fileEntry;
+    want.albedo = 0.5;
+    QVERIFY(core::thermalMaterialJson(thermal.at("asphalt")) == core::thermalMaterialJson(want));
+    QVERIFY(core::paramsToJson(w_->model()->request().params) == core::paramsToJson(before.params)); // nothing else
+    QVERIFY(t->item(row, app::ThermalEditor::Albedo)->font().bold());
+    // Bad entries: the validation's words, the request stays, the cell shows the good value.
+    const core::SnapshotRequest good = w_->model()->request();
+    for (const auto& [text, words] : std::vector<std::pair<QString, QString>>{
+             {"1.5", "environment.thermal.asphalt.albedo: 1.5 is not allowed: must be 0..1"},
+             {"abc", "environment.thermal.asphalt.albedo: nan is not allowed"}}) {
+        t->item(row, app::ThermalEditor::Albedo)->setText(text);
+        QVERIFY2(bench_->lastRefusal().contains(words), qPrintable(bench_->lastRefusal()));
+        QCOMPARE(core::requestToJson(w_->model()->request()).dump(), core::requestToJson(good).dump());
+        QCOMPARE(t->item(row, app::ThermalEditor::Albedo)->text(), QString("0.5"));
+    }
+    // Water rows have no conduction to edit.
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, app::ThermalEditor::Material)->text() == "sea")
+            QVERIFY(!(t->item(r, app::ThermalEditor::Conductivity)->flags() & Qt::ItemIsEditable));
+
+    // The preview on the IR page follows the edit.
+    QVERIFY(settle());
+    app::ThermalEditor* editor = bench_->thermalEditor();
+    QSignalSpy previews(editor, &app::ThermalEditor::previewUpdated);
+    bench_->sections()->setCurrentWidget(bench_->sections()->widget(bench_->sections()->count() - 1));
+    QTRY_VERIFY_WITH_TIMEOUT(previews.count() >= 1, 60000);
+    const cv::Mat k05 = editor->previewSurfaceK().clone();
+    t->item(row, app::ThermalEditor::Albedo)->setText("0.05"); // dark asphalt: hotter at 14:00
+    QVERIFY(settle());
+    QTRY_VERIFY_WITH_TIMEOUT(previews.count() >= 2, 60000);
+    const cv::Mat k005 = editor->previewSurfaceK().clone();
+    QCOMPARE(k005.size(), k05.size());
+    QVERIFY(cv::countNonZero(k005 > k05 + 0.5) > 0); // the default scene's town has asphalt
+    QCOMPARE(cv::countNonZero(k005 < k05 - 1e-3), 0);  // and nothing got cooler
+
+    // The session reproduces the IR view with sarsnap-cli (the same surface temperature).
+    core::SnapshotRequest withIr = w_->model()->request();
+    withIr.sensors = {true, false, true};
+    QVERIFY(w_->model()->setRequest(withIr));
+    QVERIFY(snapshotNow());
+    const QString dir = QString::fromStdString(test::tempDir("workbench_ir"));
+    QVERIFY(w_->saveSession(dir + "/session.json"));
+    QString log;
+    const int rc = test::runProcess(qEnvironmentVariable("SARSNAP_CLI"), {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
+    QVERIFY2(rc == 0, qPrintable(log));
+    GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen((dir + "/cli_ir.tif").toStdString().c_str(), GA_ReadOnly));
+    QVERIFY2(ds, qPrintable(log));
+    cv::Mat cliK(ds->GetRasterYSize(), ds->GetRasterXSize(), CV_32F);
+    QCOMPARE(ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, cliK.cols, cliK.rows, cliK.data, cliK.cols, cliK.rows, GDT_Float32, 0, 0), CE_None);
+    GDALClose(ds);
+    QCOMPARE(cliK.size(), k005.size());
+    double worst = 0;
+    cv::minMaxLoc(cv::abs(cliK - k005), nullptr, &worst);
+    QVERIFY2(worst == 0, qPrintable(QString("CLI and GUI surface temperatures differ by up to %1 K").arg(worst)));
+    // Reset drops the overrides.
+    QVERIFY(editor->resetOverrides());
+    QVERIFY(w_->model()->request().environment.thermal.empty());
+    QVERIFY(!t->item(row, app::ThermalEditor::Albedo)->font().bold());
 }
 
 QTEST_MAIN(TestWorkbenchGui)

@@ -1,5 +1,7 @@
 #include "WorkbenchPanel.h"
 
+#include "panels/ThermalEditor.h"
+
 #include "base/Resources.h"
 #include "CurveEditor.h"
 #include "KernelEditor.h"
@@ -163,6 +165,7 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
     add(buildThermal(), tr("IR materials"));
     pageSections_.push_back({});
     connect(sectionList_, &QListWidget::currentRowChanged, sections_, &QStackedWidget::setCurrentIndex);
+    connect(sections_, &QStackedWidget::currentChanged, this, &WorkbenchPanel::updatePreview);
     connect(sections_, &QStackedWidget::currentChanged, sectionList_, [this](int i) { sectionList_->setCurrentRow(i); });
     sectionList_->setCurrentRow(0);
     auto* listCol = new QVBoxLayout;
@@ -718,40 +721,13 @@ QWidget* WorkbenchPanel::buildShadow()
     return w;
 }
 
+QTableWidget* WorkbenchPanel::thermalTable() const { return thermalEditor_->table(); }
+
 QWidget* WorkbenchPanel::buildThermal()
 {
-    auto* w = new QWidget;
-    auto* v = new QVBoxLayout(w);
-    thermal_ = new QTableWidget(0, 7);
-    thermal_->setObjectName("thermalTable");
-    thermal_->setHorizontalHeaderLabels({tr("material"), tr("albedo"), tr("emissivity"), tr("k W/(m K)"), tr("ρc MJ/(m³ K)"),
-                                         tr("evaporative"), tr("water")});
-    thermal_->verticalHeader()->setVisible(false);
-    thermal_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    thermal_->horizontalHeader()->setStretchLastSection(true);
-    v->addWidget(thermal_, 1);
-    QString where;
-    try {
-        where = QString::fromStdString(core::resourcePath("thermal.json"));
-        std::ifstream in(where.toStdString());
-        const nlohmann::json j = nlohmann::json::parse(in);
-        for (const auto& [name, m] : j.at("materials").items()) {
-            const int r = thermal_->rowCount();
-            thermal_->insertRow(r);
-            auto num = [&](const char* key) { return m.contains(key) ? QString::number(m[key].get<double>(), 'g', 4) : QString("–"); };
-            const QStringList cells{QString::fromStdString(name), num("albedo"), num("emissivity"), num("conductivityWmK"),
-                                    num("heatCapacityMJm3K"), num("evaporativeFraction"),
-                                    m.value("water", false) ? tr("yes (swing %1 K)").arg(num("waterSwingK")) : QString()};
-            for (int c = 0; c < cells.size(); ++c) thermal_->setItem(r, c, new QTableWidgetItem(cells[c]));
-        }
-    } catch (const std::exception& e) {
-        v->addWidget(note(tr("The thermal table could not be read: %1").arg(QString::fromStdString(e.what()))));
-    }
-    thermal_->resizeColumnsToContents();
-    v->addWidget(note(tr("The IR sensor's thermal table per material (%1), shown read-only: it is not a request field yet, so an edit "
-                         "here could not be saved with a session or reproduced by sarsnap-cli. Edit the file and reopen the scene.")
-                          .arg(where)));
-    return w;
+    thermalEditor_ = new ThermalEditor(model_, [this](const SnapshotRequest& c) { return commit(c); });
+    connect(thermalEditor_, &ThermalEditor::previewUpdated, this, &WorkbenchPanel::updatePreview);
+    return thermalEditor_;
 }
 
 // ---- model <-> editors
@@ -806,6 +782,7 @@ void WorkbenchPanel::sync()
         return;
     }
     const SnapshotRequest& r = model_->request();
+    thermalEditor_->sync();
     for (const Bound& b : bound_) {
         QSignalBlocker block(b.widget);
         const double v = b.get(r);
@@ -899,6 +876,7 @@ void WorkbenchPanel::updateDerived()
 void WorkbenchPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snapshot)
 {
     shown_ = std::move(snapshot);
+    thermalEditor_->showSnapshot(shown_);
     if (!shown_) {
         preview_->setImages({}, {});
         noiseHist_->setNoise({}, {}, 0, 0);
@@ -953,6 +931,11 @@ QImage WorkbenchPanel::previewImage() const
 void WorkbenchPanel::updatePreview()
 {
     if (!shown_) return;
+    // On the IR materials page the preview is the IR view the edits act on.
+    if (thermalEditor_ && thermalEditor_->isVisible() && !thermalEditor_->preview().isNull()) {
+        preview_->setImages({thermalEditor_->preview()}, {tr("IR (white hot, automatic gain)")});
+        return;
+    }
     preview_->setImages({previewImage()}, {tr("current")});
 }
 

@@ -44,6 +44,7 @@ class SquintDial;
 namespace sarsnap::app {
 
 class RequestModel;
+class ThermalEditor;
 
 class WorkbenchPanel : public QWidget {
     Q_OBJECT
@@ -96,7 +97,8 @@ public:
     ui::SquintDial* squintDial() const { return dial_; }
     ui::NoiseHistogram* noiseHistogram() const { return noiseHist_; }
     QTableWidget* modeTable() const { return modes_; }
-    QTableWidget* thermalTable() const { return thermal_; }
+    QTableWidget* thermalTable() const;
+    ThermalEditor* thermalEditor() const { return thermalEditor_; }
     QCheckBox* shoreOverlay() const { return shoreOverlay_; }
     QCheckBox* brightOverlay() const { return brightOverlay_; }
     QComboBox* fidelityCombo() const { return fidelity_; }
@@ -144,7 +146,8 @@ private:
     ui::PsfPreview* psf_ = nullptr;
     ui::SquintDial* dial_ = nullptr;
     ui::NoiseHistogram* noiseHist_ = nullptr;
-    QTableWidget *modes_ = nullptr, *thermal_ = nullptr;
+    QTableWidget* modes_ = nullptr;
+    ThermalEditor* thermalEditor_ = nullptr;
     QCheckBox *shoreOverlay_ = nullptr, *brightOverlay_ = nullptr;
     QComboBox *fidelity_ = nullptr, *sweep_ = nullptr, *waterSource_ = nullptr;
     QSpinBox* seed_ = nullptr;

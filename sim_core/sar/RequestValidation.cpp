@@ -257,6 +257,10 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     c.value("environment.humidityPct", e.humidityPct);
     c.value("environment.windMs", e.windMs);
     c.value("environment.cloud", e.cloud);
+    for (const auto& [name, m] : e.thermal) {
+        if (name.empty() || name.size() > 100) c.fail("environment.thermal", "'" + name.substr(0, 40) + "': a material name must have 1..100 characters");
+        for (const std::string& p : thermalMaterialProblems(m, "environment.thermal." + name)) c.problems.push_back(describe("request", "", p));
+    }
     try {
         parseIsoTime(e.time, std::isfinite(p.center.lonDeg) ? p.center.lonDeg : 0.0, "environment.time");
     } catch (const InputError& err) {

@@ -144,6 +144,12 @@ Json requestToJson(const SnapshotRequest& r)
         {"correlation", correlationName(r.correlation)},
         {"polygons", r.polygons},
     };
+    // Only when set, like the preset: requests without overrides keep the JSON they had.
+    if (!r.environment.thermal.empty()) {
+        Json t = Json::object();
+        for (const auto& [name, m] : r.environment.thermal) t[name] = thermalMaterialJson(m);
+        j["environment"]["thermal"] = t;
+    }
     // Only when set: requests without a preset keep the JSON (and the hashes of it) they had.
     if (!r.preset.empty()) j["preset"] = r.preset;
     return j;
@@ -189,6 +195,7 @@ void refuseUnknownKeys(const Json& given, const Json& schema, const std::string&
         if (k == "comment" || (!k.empty() && k[0] == '_')) continue;
         const std::string field = path.empty() ? k : path + "." + k;
         const auto s = schema.find(k);
+        if (s != schema.end() && s->is_object() && s->empty()) continue; // a free-form map, checked by its parser
         if (s == schema.end()) {
             std::string best;
             std::size_t bestD = 3; // suggest only close names
@@ -210,7 +217,9 @@ const Json& requestSchema()
         SnapshotRequest r;
         r.scene.dem = "dem";
         r.preset = "preset";
-        return requestToJson(r);
+        Json j = requestToJson(r);
+        j["environment"]["thermal"] = Json::object(); // a map by material: parseThermalMaterial checks its keys
+        return j;
     }();
     return schema;
 }
@@ -283,6 +292,11 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
             const std::string b = e["band"].str();
             if (b != "lwir" && b != "mwir") e["band"].fail("'" + b + "' must be 'lwir' (8-12 um) or 'mwir' (3-5 um)");
             env.band = parseBand(b, "environment.band");
+        }
+        if (e.has("thermal")) {
+            const JsonField t = e["thermal"];
+            env.thermal.clear();
+            for (const std::string& name : t.keys()) env.thermal[name] = parseThermalMaterial(t[name], name);
         }
     }
     if (root.has("correlation")) {

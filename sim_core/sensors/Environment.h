@@ -1,6 +1,9 @@
 #pragma once
 // The environment the visual and IR sensors see: date and time, air, humidity, wind, cloud and
 // the IR band (request JSON "environment"), and which sensors a request asks for ("sensors").
+#include "sensors/ThermalMaterials.h"
+
+#include <map>
 #include <string>
 
 namespace sarsnap::core {
@@ -17,6 +20,9 @@ struct Environment {
     double windMs = 3;        ///< wind speed at about 2 m, metres per second
     double cloud = 0;         ///< cloud cover fraction 0 (clear) .. 1 (overcast)
     IrBand band = IrBand::Lwir; ///< 8-12 um (lwir) or 3-5 um (mwir)
+    /// Thermal-table entries in place of resources/thermal.json's, by material name (request
+    /// JSON environment.thermal, in that file's format; the experimenter's IR edits).
+    std::map<std::string, ThermalMaterial> thermal;
 };
 
 /// "lwir" / "mwir"; parseBand throws InputError naming `field`.

@@ -102,12 +102,8 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
         c.surface = buildSensorSurface(*scene_, g, *planView);
         c.surfacePlan = planView.get();
         c.planHold = planView;
-        c.slotThermal.clear();
         c.slotColours.clear();
-        for (const std::string& m : c.surface->slotMaterials) {
-            c.slotThermal.push_back(c.thermal.forMaterial(m));
-            c.slotColours.push_back(c.colours.forMaterial(m));
-        }
+        for (const std::string& m : c.surface->slotMaterials) c.slotColours.push_back(c.colours.forMaterial(m));
         c.tableKey.clear();
         c.shadowKey.clear();
         t.note = std::to_string(c.surface->slotMaterials.size()) + " materials in the patch";
@@ -127,6 +123,11 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     });
     v.sunLit = c.sunLit;
 
+    // The patch's thermal entries with the request's overrides (a few materials: every run).
+    const ThermalTable thermal = env.thermal.empty() ? c.thermal : c.thermal.withOverrides(env.thermal);
+    c.slotThermal.clear();
+    for (const std::string& m : c.surface->slotMaterials) c.slotThermal.push_back(thermal.forMaterial(m));
+
     if (which.visual)
         stage("visual", false, [&](SensorTiming&) { v.visual = renderVisual(*c.surface, c.slotColours, c.sunLit, v.sun); });
 
@@ -139,6 +140,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
         tk << localDayStartUnixS(v.sun.time, ctr.lonDeg) << ' ' << std::round(ctr.latDeg * 10) << ' ' << std::round(ctr.lonDeg * 10) << ' '
            << env.airTempC << ' ' << env.airSwingK << ' ' << env.humidityPct << ' ' << env.windMs << ' ' << env.cloud;
         for (const std::string& m : c.surface->slotMaterials) tk << ' ' << m;
+        for (const auto& [name, m] : env.thermal) tk << ' ' << name << thermalMaterialJson(m).dump();
         stage("thermalTables", tk.str() == c.tableKey, [&](SensorTiming& t) {
             const DayForcing f = buildDayForcing(env, v.sun.time, std::round(ctr.latDeg * 10) / 10, std::round(ctr.lonDeg * 10) / 10, probe.stepS);
             c.tables = ThermalTables::build(c.slotThermal, f);
