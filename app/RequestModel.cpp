@@ -53,7 +53,7 @@ double RequestModel::sigmaInUse() const
     const double s = request_.params.noise.sigma;
     if (s >= 0 || !modes_) return s;
     try {
-        return modes_->mode(request_.mode).sigma;
+        return core::modeOf(*modes_, request_).sigma;
     } catch (const core::InputError&) {
         return s;
     }
@@ -66,7 +66,7 @@ double RequestModel::thresholdInUse() const
     if (t >= 0) return t;
     if (!modes_) return 16.0;
     try {
-        const double m = modes_->mode(request_.mode).threshold;
+        const double m = core::modeOf(*modes_, request_).threshold;
         return m >= 0 ? m : 16.0;
     } catch (const core::InputError&) {
         return 16.0;

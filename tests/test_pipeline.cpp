@@ -9,6 +9,7 @@
 #include "sar/Blur.h"
 #include "sar/Gain.h"
 #include "sar/Noise.h"
+#include "sar/RequestValidation.h"
 #include "sar/SnapshotPipeline.h"
 #include "TestSupport.h"
 
@@ -92,6 +93,7 @@ private slots:
     void ridgeShadowsTheColumnsItsRaysCross();
     void tiltedPlaneIncidenceAndTlu();
     void farShoreEnhancement();
+    void radarModeValuesFromTheRequest();
     void blurChoiceAtThresholds();
     void rayleighNoiseLaw();
     void gainLutSpotValues();
@@ -251,6 +253,60 @@ void TestPipeline::tiltedPlaneIncidenceAndTlu()
         QVERIFY(std::abs(s.incidence->incidence.at<float>(128, 128) - ri * (0.1 + tlu)) < 1e-3);
         if (slopeSign > 0) QVERIFY(got > std::sin(el));
         else QVERIFY(got < std::sin(el));
+    }
+}
+
+void TestPipeline::radarModeValuesFromTheRequest()
+{
+    // A request's radarModes entry for its mode gives the same bytes as the same values given as
+    // params.noise; entries for other modes change nothing; the noise stage re-runs when the
+    // mode's values change; bad entries are refused naming the field.
+    const std::string dir = tempDir("pipeline_modes");
+    const auto scene = flatScene(dir, {});
+    SnapshotPipeline pipe(scene);
+    SnapshotRequest base = analyticRequest(kCentre, 10, 0.0, 10000, 1.3, 128);
+    base.mode = "search";
+    SnapshotRequest viaParams = base;
+    viaParams.params.noise.sigma = 21.5;
+    viaParams.params.noise.threshold = 3;
+    SnapshotRequest viaTable = base;
+    viaTable.radarModes["search"] = {21.5, 3};
+    viaTable.radarModes["map"] = {99, 1}; // another mode: no effect on this one
+    const Snapshot a = pipe.run(base);
+    const Snapshot p = pipe.run(viaParams);
+    const Snapshot t = pipe.run(viaTable);
+    QCOMPARE(t.sigma, 21.5);
+    // Only the mode's values change (params.noise the same): the noise stage must re-run.
+    SnapshotRequest viaTable2 = viaTable;
+    viaTable2.radarModes["search"].sigma = 30;
+    const Snapshot t2 = pipe.run(viaTable2);
+    for (const auto& x : t2.timings)
+        if (x.stage == "noise") QVERIFY(!x.cached);
+    QCOMPARE(t2.sigma, 30.0);
+    QCOMPARE(cv::countNonZero(p.image != t.image), 0);
+    QVERIFY(cv::countNonZero(a.image != t.image) > 0);
+    // The round trip, written only when set.
+    const SnapshotRequest back = requestFromJson(requestToJson(viaTable), "q.json");
+    QCOMPARE(back.radarModes.size(), std::size_t(2));
+    QCOMPARE(back.radarModes.at("search").sigma, 21.5);
+    QVERIFY(!requestToJson(base).contains("radarModes"));
+    // Refusals.
+    const RadarModeTable modes = RadarModeTable::loadDefault();
+    SnapshotRequest bad = base;
+    bad.radarModes["sniper"] = {5, -1};
+    bad.radarModes["search"] = {-2, 300};
+    const std::vector<std::string> problems = requestProblems(bad, &modes);
+    auto has = [&](const std::string& s) {
+        return std::any_of(problems.begin(), problems.end(), [&](const std::string& q) { return q.find(s) != std::string::npos; });
+    };
+    QVERIFY(has("radarModes.sniper: not a mode of the radar-mode table (known: map, noiseless, search, spotlight)"));
+    QVERIFY(has("radarModes.search.sigma: -2 is not allowed"));
+    QVERIFY(has("radarModes.search.threshold: 300 is not allowed"));
+    try {
+        requestFromJson(nlohmann::json::parse(R"({"radarModes": {"map": {"sigma": 4, "sigmma": 3}}})"), "q.json");
+        QFAIL("a misspelt key was taken");
+    } catch (const InputError& e) {
+        QVERIFY2(std::string(e.what()).find("q.json: radarModes.map.sigmma: unknown field") != std::string::npos, e.what());
     }
 }
 

@@ -30,6 +30,7 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include "sar/RequestValidation.h"
 
 #include <QCheckBox>
@@ -113,6 +114,7 @@ private slots:
     void abComparison();
     void sweepDialog();
     void irMaterials();
+    void modeTableRows();
     void cleanupTestCase() { w_.reset(); }
 
 private:
@@ -633,6 +635,47 @@ void TestWorkbenchGui::irMaterials()
     QVERIFY(editor->resetOverrides());
     QVERIFY(w_->model()->request().environment.thermal.empty());
     QVERIFY(!t->item(row, app::ThermalEditor::Albedo)->font().bold());
+}
+
+void TestWorkbenchGui::modeTableRows()
+{
+    w_->views()->setCurrentWidget(bench_);
+    core::SnapshotRequest start = w_->model()->request();
+    start.params.noise.sigma = -1; // the mode's values in use
+    start.params.noise.threshold = -1;
+    start.mode = "map";
+    QVERIFY(w_->model()->setRequest(start));
+    QTableWidget* t = bench_->modeTable();
+    int row = -1;
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, 0)->text() == "search") row = r;
+    QVERIFY(row >= 0);
+    // Another mode's row: the request's copy of the table, nothing else.
+    t->item(row, 1)->setText("33");
+    QVERIFY2(bench_->lastRefusal().isEmpty(), qPrintable(bench_->lastRefusal()));
+    const core::SnapshotRequest edited = w_->model()->request();
+    QCOMPARE(edited.radarModes.size(), std::size_t(1));
+    QCOMPARE(edited.radarModes.at("search").sigma, 33.0);
+    QCOMPARE(edited.mode, std::string("map"));
+    QVERIFY(core::paramsToJson(edited.params) == core::paramsToJson(start.params));
+    QVERIFY(t->item(row, 1)->font().bold());
+    // Refused in the validation's words; the request stays.
+    t->item(row, 1)->setText("-4");
+    QVERIFY2(bench_->lastRefusal().contains("radarModes.search.sigma: -4 is not allowed"), qPrintable(bench_->lastRefusal()));
+    QCOMPARE(w_->model()->request().radarModes.at("search").sigma, 33.0);
+    // Choosing the mode uses the request's value for it.
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, 0)->text() == "search") emit t->cellClicked(r, 0);
+    QCOMPARE(w_->model()->request().mode, std::string("search"));
+    QVERIFY(snapshotNow());
+    QCOMPARE(w_->currentSnapshot()->sigma, 33.0);
+    // Reset: the file's values again.
+    auto* reset = bench_->findChild<QPushButton*>("resetRadarModes");
+    QVERIFY(reset);
+    reset->click();
+    QVERIFY(w_->model()->request().radarModes.empty());
+    QVERIFY(snapshotNow());
+    QCOMPARE(w_->currentSnapshot()->sigma, core::RadarModeTable::loadDefault().mode("search").sigma);
 }
 
 QTEST_MAIN(TestWorkbenchGui)

@@ -425,7 +425,7 @@ QString WorkbenchPanel::presetLabel() const
     core::SnapshotParams q = r.params;
     if (const core::RadarModeTable* t = model_->modeTable()) {
         try {
-            q = core::resolveNoise(r.params, t->mode(r.mode));
+            q = core::resolveNoise(r.params, core::modeOf(*t, r));
         } catch (const std::exception&) {
         }
     }
@@ -597,8 +597,9 @@ QWidget* WorkbenchPanel::buildNoise()
 {
     auto* w = new QWidget;
     auto* v = new QVBoxLayout(w);
-    v->addWidget(note(tr("Rayleigh speckle by radar mode. Pick a mode by its row; the current mode's sigma and threshold can be "
-                         "edited (they become the request's own values: %1 and %2).")
+    v->addWidget(note(tr("Rayleigh speckle by radar mode. Pick a mode by its row. Every row's sigma and threshold can be edited: "
+                         "the current mode's become the request's own noise values (%1 and %2); another row's become the request's "
+                         "copy of the mode table (radarModes, bold), used when that mode is chosen and saved with the session.")
                           .arg(rangeTip("params.noise.sigma"), rangeTip("params.noise.threshold"))));
     modes_ = new QTableWidget(0, 4);
     modes_->setObjectName("modeTable");
@@ -620,7 +621,23 @@ QWidget* WorkbenchPanel::buildNoise()
         if (item->column() != 1 && item->column() != 2) return;
         SnapshotRequest c = model_->request();
         const double x = ui::KernelEditor::parseWeight(item->text());
-        (item->column() == 1 ? c.params.noise.sigma : c.params.noise.threshold) = x;
+        const std::string name = modes_->item(item->row(), 0)->text().toStdString();
+        if (name == c.mode) {
+            (item->column() == 1 ? c.params.noise.sigma : c.params.noise.threshold) = x;
+        } else {
+            // Another mode's row: the request's copy of the table (radarModes), used once that
+            // mode is chosen; back to the file's values, the entry goes.
+            core::RadarModeValues v;
+            const core::RadarModeTable* t = model_->modeTable();
+            if (!t || !t->modes().count(name)) return;
+            const core::RadarMode file = t->mode(name);
+            v.sigma = c.radarModes.count(name) ? c.radarModes[name].sigma : file.sigma;
+            v.threshold = c.radarModes.count(name) ? c.radarModes[name].threshold : file.threshold;
+            const double thr = item->column() == 2 && x == 16.0 && file.threshold < 0 ? -1.0 : x; // 16 shown for "the default"
+            (item->column() == 1 ? v.sigma : v.threshold) = item->column() == 1 ? x : thr;
+            if (v.sigma == file.sigma && v.threshold == file.threshold) c.radarModes.erase(name);
+            else c.radarModes[name] = v;
+        }
         commit(c);
     });
     auto* row = new QHBoxLayout;
@@ -633,6 +650,15 @@ QWidget* WorkbenchPanel::buildNoise()
         commit(c);
     });
     row->addWidget(modeValues_);
+    auto* tableValues = new QPushButton(tr("Reset the other modes"));
+    tableValues->setObjectName("resetRadarModes");
+    tableValues->setToolTip(tr("The other rows back to the radar-mode file's values (no radarModes in the request)"));
+    connect(tableValues, &QPushButton::clicked, this, [this] {
+        SnapshotRequest c = model_->request();
+        c.radarModes.clear();
+        commit(c);
+    });
+    row->addWidget(tableValues);
     row->addStretch(1);
     row->addWidget(new QLabel(tr("Seed")));
     seed_ = new QSpinBox;
@@ -807,8 +833,14 @@ void WorkbenchPanel::sync()
         QSignalBlocker b(modes_);
         modes_->setRowCount(0);
         std::vector<core::RadarMode> list;
-        if (const core::RadarModeTable* t = model_->modeTable())
-            for (const auto& [name, m] : t->modes()) list.push_back(m);
+        if (const core::RadarModeTable* t = model_->modeTable()) {
+            core::RadarModeTable withRequest = *t;
+            try {
+                withRequest = t->withValues(r.radarModes);
+            } catch (const std::exception&) { // a mode the table lacks: refused by the validation already
+            }
+            for (const auto& [name, m] : withRequest.modes()) list.push_back(m);
+        }
         if (std::none_of(list.begin(), list.end(), [&](const core::RadarMode& m) { return m.name == r.mode; }))
             list.push_back(core::RadarMode{r.mode, model_->sigmaInUse(), -1, tr("(not in the mode table)").toStdString()});
         for (const core::RadarMode& m : list) {
@@ -826,8 +858,16 @@ void WorkbenchPanel::sync()
             d->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
             for (QTableWidgetItem* it : {s, t}) {
                 it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                // Only the current mode's values are the request's to change.
-                it->setFlags(current ? Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable : Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+                // The current mode's values are the request's noise; the other rows, its copy of the table.
+                it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable);
+            }
+            if (!current && r.radarModes.count(m.name)) {
+                QFont bold = s->font();
+                bold.setBold(true);
+                s->setFont(bold);
+                t->setFont(bold);
+                s->setToolTip(tr("the request's value for this mode (radarModes)"));
+                t->setToolTip(s->toolTip());
             }
             if (current) {
                 QFont bold = name->font();

@@ -30,6 +30,22 @@ RadarModeTable RadarModeTable::load(const std::string& path)
     return t;
 }
 
+RadarModeTable RadarModeTable::withValues(const std::map<std::string, RadarModeValues>& values) const
+{
+    RadarModeTable t = *this;
+    for (const auto& [name, v] : values) {
+        auto it = t.modes_.find(name);
+        if (it == t.modes_.end()) {
+            std::string known;
+            for (const auto& [n, m] : modes_) known += (known.empty() ? "" : ", ") + n;
+            throw InputError(describe("request", "radarModes." + name, "not a mode of the radar-mode table (known: " + known + ")"));
+        }
+        it->second.sigma = v.sigma;
+        it->second.threshold = v.threshold;
+    }
+    return t;
+}
+
 const RadarMode& RadarModeTable::mode(const std::string& name) const
 {
     auto it = modes_.find(name);

@@ -13,6 +13,14 @@ struct RadarMode {
     std::string description;
 };
 
+/// A request's own sigma and threshold for one mode of the table (request JSON "radarModes":
+/// {"search": {"sigma": 12, "threshold": 20}}): the experimenter's edit of the table, carried
+/// by the request so that a session reproduces it. Same meaning as the file's fields.
+struct RadarModeValues {
+    double sigma = 0.0;      ///< grey levels, >= 0
+    double threshold = -1.0; ///< < 0: the global default
+};
+
 /// resources/radar_modes.json (or a given file).
 class RadarModeTable {
 public:
@@ -22,6 +30,9 @@ public:
     const RadarMode& mode(const std::string& name) const;
     const std::map<std::string, RadarMode>& modes() const { return modes_; }
     const std::string& defaultMode() const { return default_; }
+    /// A copy with `values` in place of the named modes' sigma and threshold; InputError naming
+    /// the mode (field radarModes.NAME) for one the table does not have.
+    RadarModeTable withValues(const std::map<std::string, RadarModeValues>& values) const;
 
 private:
     std::map<std::string, RadarMode> modes_;

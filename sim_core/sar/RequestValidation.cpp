@@ -197,10 +197,21 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     }
     if (modes) {
         try {
-            modes->mode(r.mode);
+            modeOf(*modes, r); // the mode exists, and every radarModes entry names one
         } catch (const InputError& e) {
             c.problems.push_back(e.what());
         }
+    }
+    // The table's values a request carries: as the file's (sigma >= 0, threshold < 0 for the
+    // default) within the noise fields' ranges.
+    const FieldRange& sr = fieldRange("params.noise.sigma");
+    const FieldRange& tr = fieldRange("params.noise.threshold");
+    for (const auto& [name, v] : r.radarModes) {
+        if (!(v.sigma >= sr.min && v.sigma <= sr.max))
+            c.fail("radarModes." + name + ".sigma", num(v.sigma) + " is not allowed: must be " + num(sr.min) + ".." + num(sr.max) + " " + sr.unit);
+        if (!(v.threshold < 0 || (v.threshold >= tr.min && v.threshold <= tr.max)) || std::isnan(v.threshold))
+            c.fail("radarModes." + name + ".threshold", num(v.threshold) + " is not allowed: must be " + num(tr.min) + ".." + num(tr.max) + " " +
+                                                             tr.unit + ", or -1 for the default");
     }
 
     c.value("params.planView.supersample", q.planView.supersample);

@@ -49,7 +49,7 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     Snapshot s;
     s.request = req;
     const Json params = paramsToJson(req.params);
-    const RadarMode& mode = modes_.mode(req.mode);
+    const RadarMode mode = modeOf(modes_, req);
 
     // Keys: each stage's own inputs plus the key of the stage before it.
     const Json whole = requestToJson(req);
@@ -61,7 +61,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     const std::string sKey = pKey + key(params["shadow"]);
     const std::string iKey = sKey + key(params["incidence"]) + key(params["brightening"]) + key(params["farShore"]);
     const std::string bKey = iKey + key(params["blur"]);
-    const std::string nKey = bKey + key(params["noise"]) + req.mode + std::to_string(req.seed);
+    // The mode's values too: a request's radarModes edit of its mode re-runs the noise.
+    const std::string nKey = bKey + key(params["noise"]) + req.mode + Json{mode.sigma, mode.threshold}.dump() + std::to_string(req.seed);
 
     auto stage = [&](const char* name, bool cached, auto&& work) {
         if (progress && !cached) progress->stage(name);

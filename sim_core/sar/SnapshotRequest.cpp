@@ -114,6 +114,11 @@ struct Reader {
 
 } // namespace
 
+RadarMode modeOf(const RadarModeTable& table, const SnapshotRequest& r)
+{
+    return r.radarModes.empty() ? table.mode(r.mode) : table.withValues(r.radarModes).mode(r.mode);
+}
+
 Json paramsToJson(const SnapshotParams& p)
 {
     Json j = Json::object();
@@ -144,6 +149,11 @@ Json requestToJson(const SnapshotRequest& r)
         {"correlation", correlationName(r.correlation)},
         {"polygons", r.polygons},
     };
+    if (!r.radarModes.empty()) {
+        Json m = Json::object();
+        for (const auto& [name, v] : r.radarModes) m[name] = {{"sigma", v.sigma}, {"threshold", v.threshold}};
+        j["radarModes"] = m;
+    }
     // Only when set, like the preset: requests without overrides keep the JSON they had.
     if (!r.environment.thermal.empty()) {
         Json t = Json::object();
@@ -219,6 +229,7 @@ const Json& requestSchema()
         r.preset = "preset";
         Json j = requestToJson(r);
         j["environment"]["thermal"] = Json::object(); // a map by material: parseThermalMaterial checks its keys
+        j["radarModes"] = Json::object();             // a map by mode: requestFromJson checks its keys
         return j;
     }();
     return schema;
@@ -307,6 +318,19 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
     }
     r.polygons = root.intOr("polygons", r.polygons); // its range is checked by validateRequest
     r.preset = root.strOr("preset", r.preset); // its length is checked by validateRequest
+    if (root.has("radarModes")) {
+        const JsonField modes = root["radarModes"];
+        r.radarModes.clear();
+        for (const std::string& name : modes.keys()) {
+            const JsonField m = modes[name];
+            for (const std::string& k : m.keys())
+                if (k != "sigma" && k != "threshold" && k != "comment") m[k].fail("unknown field; known here: sigma, threshold");
+            RadarModeValues v;
+            v.sigma = m["sigma"].num();
+            v.threshold = m.numOr("threshold", -1.0);
+            r.radarModes[name] = v; // ranges and mode names: validateRequest
+        }
+    }
     if (root.has("params")) {
         const JsonField params = root["params"];
         Reader rd{params, ""};

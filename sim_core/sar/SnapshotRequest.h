@@ -2,6 +2,7 @@
 // A snapshot request: scene, patch, ownship, radar mode, seed, fidelity and every effect
 // parameter. One JSON schema for `sarsnap-cli snapshot --params` and the GUI's session file.
 #include "patch/PatchGeometry.h"
+#include "sar/RadarModes.h"
 #include "sar/SnapshotParams.h"
 #include "scene/SceneRef.h"
 #include "sensors/Environment.h"
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,14 @@ struct SnapshotRequest {
     /// "preset": the name of the effect preset the parameters came from (study/EffectPreset.h);
     /// a label only (the parameters are all in "params"), written only when set.
     std::string preset;
+    /// "radarModes": the request's own values for modes of the radar-mode table (written only
+    /// when set). params.noise's sigma/threshold, when set, still win for the request's mode.
+    std::map<std::string, RadarModeValues> radarModes;
 };
+
+/// The request's radar mode from `table` with the request's radarModes values applied
+/// (InputError for an unknown mode).
+RadarMode modeOf(const RadarModeTable& table, const SnapshotRequest& r);
 
 /// The request as JSON (every parameter written out, so a saved session is complete).
 nlohmann::json requestToJson(const SnapshotRequest& r);
