@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <spawn.h>
 #include <fcntl.h>
@@ -167,8 +168,9 @@ std::string profileMarkdown(const std::vector<ProfiledCase>& cases)
     std::ostringstream o;
     for (const ProfiledCase& c : cases) {
         o << "### " << c.name << "\n\n| stage | samples | top entries (share of the stage's samples) |\n|---|---|---|\n";
+        std::set<std::string> done; // a stage marked in several runs: one line
         for (const StageClock::Mark& m : c.marks) {
-            if (m.stage.empty() || !c.topByStage.count(m.stage)) continue;
+            if (m.stage.empty() || !c.topByStage.count(m.stage) || !done.insert(m.stage).second) continue;
             const int total = c.samplesByStage.at(m.stage);
             o << "| " << m.stage << " | " << total << " | ";
             bool first = true;
