@@ -135,6 +135,72 @@ cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const Incidence
     });
 }
 
+cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const IncidenceParams& ip)
+{
+    const int rows = reflectivity.rows, cols = reflectivity.cols;
+    cv::Mat out(rows, cols, CV_32F);
+    const std::vector<double>& tlu = ip.tlu;
+    const double k1 = ip.k1, k2 = ip.k2;
+    // lookupTlu inlined, operation for operation (the same doubles): the entry and the step to
+    // the next, the index by truncation capped at the last interval (a NaN goes there too, as
+    // the size_t cast did), no call per pixel.
+    const int n = static_cast<int>(tlu.size());
+    std::vector<double> base(tlu), diff(tlu.size(), 0.0);
+    for (int a = 0; a + 1 < n; ++a) diff[static_cast<std::size_t>(a)] = tlu[static_cast<std::size_t>(a) + 1] - tlu[static_cast<std::size_t>(a)];
+    const double scale = n >= 2 ? static_cast<double>(n - 1) : 1.0;
+    const double last = n >= 2 ? static_cast<double>(n - 2) : 0.0;
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        for (int r = rr.start; r < rr.end; ++r) {
+            const float* __restrict ri = reflectivity.ptr<float>(r);
+            const float* __restrict dot = iDotN.ptr<float>(r);
+            float* __restrict o = out.ptr<float>(r);
+            if (n < 2) {
+                for (int c = 0; c < cols; ++c) {
+                    const double v = k2 * dot[c];
+                    const double t = n == 1 ? tlu[0] : std::clamp(v, 0.0, 1.0);
+                    o[c] = static_cast<float>(std::clamp(ri[c] * (k1 + t), 0.0, 255.0));
+                }
+                continue;
+            }
+            for (int c = 0; c < cols; ++c) {
+                const double x = std::clamp(k2 * dot[c], 0.0, 1.0) * scale;
+                const int a = x < last ? static_cast<int>(x) : static_cast<int>(last);
+                const double f = x - a;
+                const double t = base[static_cast<std::size_t>(a)] + f * diff[static_cast<std::size_t>(a)];
+                o[c] = static_cast<float>(std::clamp(static_cast<double>(ri[c]) * (k1 + t), 0.0, 255.0));
+            }
+        }
+    });
+    return out;
+}
+
+cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, const cv::Mat& shoreMask, const cv::Mat& smoothed,
+                       int brightShift, int shoreShift)
+{
+    const int rows = incidence.rows, cols = incidence.cols;
+    cv::Mat out(rows, cols, CV_32F);
+    const float brightGain = static_cast<float>(1 << brightShift), shoreGain = static_cast<float>(1 << shoreShift);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        for (int r = rr.start; r < rr.end; ++r) {
+            const float* __restrict ro = incidence.ptr<float>(r);
+            const std::uint8_t* __restrict bm = brightMask.ptr<std::uint8_t>(r);
+            const std::uint8_t* __restrict sm = shoreMask.ptr<std::uint8_t>(r);
+            const float* __restrict sh = smoothed.ptr<float>(r);
+            float* __restrict o = out.ptr<float>(r);
+            // Selects, not branches (vectorised); std::min(255, x) as before: 255 unless x < 255.
+            for (int c = 0; c < cols; ++c) {
+                float v = ro[c];
+                const float b = v * brightGain;
+                v = bm[c] ? (b < 255.0f ? b : 255.0f) : v;
+                const float s = v * shoreGain;
+                v = sm[c] ? (s < 255.0f ? s : 255.0f) : v;
+                o[c] = v * sh[c];
+            }
+        }
+    });
+    return out;
+}
+
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
                                const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp)
 {
@@ -146,21 +212,8 @@ IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const
     res.farShoreSkipped = !pv.anyWater || !fp.enabled;
     res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
     res.shoreMask = res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
-    res.incidence.create(N, N, CV_32F);
-    res.image.create(N, N, CV_32F);
-    const float brightGain = static_cast<float>(1 << bp.shift), shoreGain = static_cast<float>(1 << fp.shift);
-    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
-        for (int r = rows.start; r < rows.end; ++r)
-            for (int c = 0; c < N; ++c) {
-                const double ri = pv.reflectivity.at<float>(r, c);
-                const double ro = std::clamp(ri * (ip.k1 + lookupTlu(ip.tlu, ip.k2 * res.iDotN.at<float>(r, c))), 0.0, 255.0);
-                res.incidence.at<float>(r, c) = static_cast<float>(ro);
-                float v = static_cast<float>(ro);
-                if (res.brightMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * brightGain);
-                if (res.shoreMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * shoreGain);
-                res.image.at<float>(r, c) = v * shadows.smoothed.at<float>(r, c);
-            }
-    });
+    res.incidence = incidenceLayer(pv.reflectivity, iDotN, ip);
+    res.image = mergeIncidence(res.incidence, res.brightMask, res.shoreMask, shadows.smoothed, bp.shift, fp.shift);
     return res;
 }
 

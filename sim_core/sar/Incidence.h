@@ -38,6 +38,14 @@ cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const Incidence
 /// TLU lookup: linear between entries equally spaced over [0, 1]; inputs clamped to [0, 1].
 double lookupTlu(const std::vector<double>& tlu, double v);
 
+/// Ro = clamp(Ri (k1 + TLU(k2 I.N)), 0, 255) per pixel (CV_32F, 0..255) from the pre-shadow
+/// reflectivity and I.N: no shadow, brightening or far shore, so the pipeline caches it apart
+/// from them (a far-shore or brightening edit does not recompute it).
+cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const IncidenceParams& ip);
+/// The final merge: Ro times 2^brightShift where brightMask is set and 2^shoreShift where
+/// shoreMask is set (each product capped at 255), times the smoothed shadow mask (CV_32F).
+cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, const cv::Mat& shoreMask, const cv::Mat& smoothed,
+                       int brightShift, int shoreShift);
 /// Everything after I.N (computed by incidenceDot on elevation + height, and cached apart by the
 /// pipeline: it does not change with the TLU, brightening or far-shore parameters).
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,

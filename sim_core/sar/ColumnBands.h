@@ -1,0 +1,26 @@
+#pragma once
+// Column bands for the masks that walk along range (the rows) with a state per column (far
+// shore, brightening): cv::parallel_for_ over whole bands of columns rather than one job per
+// column, so each job reads rows through memory. The masks are integer logic, so their bytes do
+// not depend on the band width or the thread count.
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+
+namespace sarsnap::core {
+
+/// Calls work(c0, c1) for column bands [c0, c1) covering 0..cols, in parallel.
+template <typename Work>
+void forColumnBands(int cols, Work&& work)
+{
+    constexpr int kBand = 128; // a multiple of the vector width; 8 bands at 1024
+    const int bands = (cols + kBand - 1) / kBand;
+    cv::parallel_for_(
+        cv::Range(0, bands),
+        [&](const cv::Range& b) {
+            for (int i = b.start; i < b.end; ++i) work(i * kBand, std::min(cols, (i + 1) * kBand));
+        },
+        bands);
+}
+
+} // namespace sarsnap::core
