@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <functional>
 
 using namespace sarsnap::core;
 using namespace sarsnap::test;
@@ -98,6 +100,7 @@ private slots:
     void geoTiffPutsFeaturesOnTheGround();
     void deterministicAcrossThreads();
     void lateStageChangesReuseEarlierLayers();
+    void lateStageEditsGiveTheBytesOfAFreshRun();
     void skippedStagesSaySo();
 };
 
@@ -467,6 +470,74 @@ void TestPipeline::lateStageChangesReuseEarlierLayers()
     req.params.gain = {2.0, 30.0}; // display only: nothing re-runs
     const Snapshot d = pipe.run(req);
     for (const auto& t : d.timings) QVERIFY(t.cached);
+}
+
+void TestPipeline::lateStageEditsGiveTheBytesOfAFreshRun()
+{
+    // The workbench's edits on one pipeline (the stage cache: the far-shore and brightening
+    // masks, Ro, the noise field kept while other inputs change; 2 threads) against a fresh
+    // pipeline on one thread for the same request: every late layer byte for byte.
+    const auto scene = Scene::loadManifest(defaultSceneManifest());
+    SnapshotRequest req;
+    req.patch.center = scene->defaults().patchCenter;
+    req.patch.ownship = scene->defaults().ownship;
+    req.patch.scaleNmi = scene->defaults().scaleNmi; // the scene's own patch, with its lake
+    req.patch.grid = 384; // not a multiple of the mask bands (128) nor of the vector widths
+    req.seed = 11;
+    std::vector<std::pair<const char*, std::function<void(SnapshotRequest&)>>> edits = {
+        {"base", [](SnapshotRequest&) {}},
+        {"farShore.pixels", [](SnapshotRequest& r) { r.params.farShore.pixels += 3; }},
+        {"farShore.shift", [](SnapshotRequest& r) { r.params.farShore.shift = 2; }},
+        {"farShore.waterThreshold", [](SnapshotRequest& r) { r.params.farShore.waterThreshold = 60; }}, // dark land as water: transitions on the default scene
+        {"brightening.stepM", [](SnapshotRequest& r) { r.params.brightening.stepM = 1.5; }},
+        {"brightening.pixels", [](SnapshotRequest& r) { r.params.brightening.pixels += 2; }},
+        {"incidence.tlu", [](SnapshotRequest& r) { r.params.incidence.tlu[3] *= 0.5; }},
+        {"incidence.k1", [](SnapshotRequest& r) { r.params.incidence.k1 += 0.1; }},
+        {"incidence.k2", [](SnapshotRequest& r) { r.params.incidence.k2 *= 0.9; }},
+        {"blur small", [](SnapshotRequest& r) { r.params.blur.noneAboveDeg = 90; r.params.blur.narrowBelowDeg = 0; }},
+        {"blur large", [](SnapshotRequest& r) { r.params.blur.narrowBelowDeg = 90; }},
+        {"blur 9 x 15", [](SnapshotRequest& r) {
+             r.params.blur.largeRows = 9;
+             r.params.blur.largeCols = 15;
+             r.params.blur.largeKernel.assign(135, 0.0);
+             for (int i = 0; i < 135; ++i) r.params.blur.largeKernel[static_cast<std::size_t>(i)] = 1.0 + (i * 7919 % 13);
+         }},
+        {"noise.sigma", [](SnapshotRequest& r) { r.params.noise.sigma = 17; }},
+        {"noise.threshold", [](SnapshotRequest& r) { r.params.noise.threshold = 40; }},
+        {"seed", [](SnapshotRequest& r) { r.seed = 12; }},
+        {"sigma 0", [](SnapshotRequest& r) { r.params.noise.sigma = 0; }},
+        {"sigma back", [](SnapshotRequest& r) { r.params.noise.sigma = 9; }},
+    };
+    SnapshotPipeline cached(scene);
+    int shorePixels = 0, brightPixels = 0;
+    for (const auto& [name, edit] : edits) {
+        edit(req);
+        cv::setNumThreads(2);
+        const Snapshot a = cached.run(req);
+        cv::setNumThreads(1);
+        SnapshotPipeline fresh(scene);
+        const Snapshot b = fresh.run(req);
+        cv::setNumThreads(-1);
+        const std::vector<std::pair<const char*, std::pair<cv::Mat, cv::Mat>>> layers = {
+            {"image", {a.image, b.image}},
+            {"noisy", {a.noisy, b.noisy}},
+            {"prenoise", {a.prenoise, b.prenoise}},
+            {"incidence image", {a.incidence->image, b.incidence->image}},
+            {"Ro", {a.incidence->incidence, b.incidence->incidence}},
+            {"shore mask", {a.incidence->shoreMask, b.incidence->shoreMask}},
+            {"bright mask", {a.incidence->brightMask, b.incidence->brightMask}},
+        };
+        for (const auto& [layer, m] : layers) {
+            const QString what = QString("%1 after the edit %2").arg(layer, name);
+            QVERIFY2(m.first.size() == m.second.size() && m.first.type() == m.second.type(), qPrintable(what));
+            QVERIFY2(std::memcmp(m.first.data, m.second.data, m.first.total() * m.first.elemSize()) == 0, qPrintable(what + " differs"));
+        }
+        shorePixels = std::max(shorePixels, cv::countNonZero(a.incidence->shoreMask));
+        brightPixels = std::max(brightPixels, cv::countNonZero(a.incidence->brightMask));
+    }
+    // The masks were not empty (else their edits would prove nothing here).
+    QVERIFY(shorePixels > 0);
+    QVERIFY(brightPixels > 0);
 }
 
 void TestPipeline::skippedStagesSaySo()

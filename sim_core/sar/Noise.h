@@ -15,6 +15,12 @@ double rayleighNoise(std::uint64_t seed, int row, int col, double sigma);
 /// Adds noise to pixels at or above the threshold. Returns the noisy image (CV_32F, unclipped,
 /// before quantisation) so the noise law can be tested.
 cv::Mat applyNoise(const cv::Mat& image, std::uint64_t seed, double sigma, double threshold);
+/// The unit-scale Rayleigh field applyNoise draws: sqrt(max(0, -2 ln u)) per pixel (CV_32F,
+/// rows x cols), u from Philox on (seed, row, col). It depends on the seed and the size only, so
+/// the pipeline keeps it while sigma, threshold or an earlier stage change.
+cv::Mat rayleighUnitField(std::uint64_t seed, int rows, int cols);
+/// applyNoise on a field from rayleighUnitField(seed, image.rows, image.cols): the same bytes.
+cv::Mat applyNoise(const cv::Mat& image, const cv::Mat& unitField, double sigma, double threshold);
 
 /// 8-bit quantisation (round, clip 0..255).
 cv::Mat quantize(const cv::Mat& image);

@@ -36,6 +36,8 @@ struct SnapshotPipeline::Cache {
     std::shared_ptr<const ShadowResult> shadows;
     std::shared_ptr<const IncidenceResult> incidence;
     cv::Mat prenoise, noisy, image;
+    std::string fieldKey;
+    cv::Mat rayleighField; ///< the noise's unit Rayleigh field: seed and grid only (sar/Noise.h)
     BlurChoice blur = BlurChoice::None;
     double sigma = 0, threshold = 0;
 };
@@ -214,7 +216,15 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     stage("noise", nKey == c.noiseKey, [&](StageTiming& t) {
         c.sigma = req.params.noise.sigma >= 0 ? req.params.noise.sigma : mode.sigma;
         c.threshold = req.params.noise.threshold >= 0 ? req.params.noise.threshold : (mode.threshold >= 0 ? mode.threshold : 16.0);
-        c.noisy = applyNoise(c.prenoise, req.seed, c.sigma, c.threshold);
+        if (c.sigma != 0) {
+            const std::string fieldKey = std::to_string(req.seed) + "/" + std::to_string(c.prenoise.rows) + "x" + std::to_string(c.prenoise.cols);
+            if (fieldKey != c.fieldKey) {
+                c.rayleighField = rayleighUnitField(req.seed, c.prenoise.rows, c.prenoise.cols);
+                c.fieldKey = fieldKey;
+            }
+        }
+        c.noisy = c.sigma == 0 ? applyNoise(c.prenoise, req.seed, 0.0, c.threshold)
+                               : applyNoise(c.prenoise, c.rayleighField, c.sigma, c.threshold);
         c.image = quantize(c.noisy);
         t.skipped = c.sigma == 0;
         t.note = "mode " + req.mode + ", sigma " + std::to_string(c.sigma) + ", threshold " + std::to_string(c.threshold);
