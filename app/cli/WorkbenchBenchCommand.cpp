@@ -102,6 +102,11 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
              r.params.blur.largeKernel[0] *= 1.2;
              r.params.blur.noneAboveDeg = 90; // so that a kernel applies even broadside
          }},
+        {"blur (large kernel)", "params.blur.largeKernel",
+         [](SnapshotRequest& r) {
+             r.params.blur.largeKernel[0] *= 1.2;
+             r.params.blur.narrowBelowDeg = r.params.blur.noneAboveDeg = 90; // the large kernel (4 x 8 by default) at any squint
+         }},
         {"noise", "params.noise.sigma", [](SnapshotRequest& r) { r.params.noise.sigma = 11.0; }},
         {"shadow smoothing", "params.shadow.smoothKernel", [](SnapshotRequest& r) { r.params.shadow.smoothKernel[0] *= 1.5; }},
         {"fidelity (rays)", "params.shadow.rays", [](SnapshotRequest& r) { r.params.shadow.rays = r.params.shadow.rays == 0 ? 9 : r.params.shadow.rays + 1; }},
@@ -122,6 +127,7 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
         // the same with the kernels as they were): each run differs from the last in one edit.
         SnapshotRequest undone = base;
         if (std::string(e.panel) == "blur (kernel)") undone.params.blur.noneAboveDeg = 90;
+        if (std::string(e.panel) == "blur (large kernel)") undone.params.blur.narrowBelowDeg = undone.params.blur.noneAboveDeg = 90;
         pipe.run(undone); // untimed: the start of this panel's runs
         for (int k = 0; k < runs; ++k) {
             const Snapshot s = pipe.run(k % 2 == 0 ? edited : undone);
@@ -169,6 +175,7 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
                 SnapshotRequest edited = base, undone = base;
                 edits[i].edit(edited);
                 if (std::string(edits[i].panel) == "blur (kernel)") undone.params.blur.noneAboveDeg = 90;
+                if (std::string(edits[i].panel) == "blur (large kernel)") undone.params.blur.narrowBelowDeg = undone.params.blur.noneAboveDeg = 90;
                 pipe.run(undone);
                 const StageClock clock;
                 for (int k = 0; k < runs; ++k) {

@@ -4,6 +4,7 @@ target_sources(sarsnap_core PRIVATE
   Blur.h
   Brightening.cpp
   Brightening.h
+  Stripes.h
   FarShore.cpp
   FarShore.h
   Gain.cpp
@@ -27,4 +28,7 @@ target_sources(sarsnap_core PRIVATE
 )
 # Incidence's I.N rows vectorise only when sqrt need not set errno and selected-away divisions may
 # be evaluated (checked with -fopt-info-vec): neither flag changes an IEEE result.
-set_source_files_properties(Incidence.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The same for the row loops of Ro, the merge and the far-shore and brightening masks.
+# TARGET_DIRECTORY: source properties are per directory, and the target is made in sim_core/
+# (without it the flags were never applied).
+set_source_files_properties(Incidence.cpp FarShore.cpp Brightening.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -1,11 +1,44 @@
 #include "sar/FarShore.h"
 
-#include "sar/ColumnBands.h"
+#include "sar/Stripes.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace sarsnap::core {
+
+namespace {
+
+/// The walk in one column band, with the count per column in T (uint8 when `pixels` fits, so
+/// the loops run on 16 pixels per vector).
+template <typename T>
+void shoreBand(const cv::Mat& water, const cv::Mat& reflectivity, float wt, int pixels, int c0, int c1, cv::Mat& mask)
+{
+    const int N = water.rows, n = c1 - c0;
+    std::vector<T> pending(static_cast<std::size_t>(n), 0);
+    std::vector<std::uint8_t> wet(static_cast<std::size_t>(n));
+    T* __restrict left = pending.data();
+    std::uint8_t* __restrict isWater = wet.data();
+    const T full = static_cast<T>(pixels);
+    for (int r = N - 1; r >= 0; --r) {
+        // The report's test on the pre-shadow reflectivity (0..threshold is water), and the
+        // water flag: never the shadowed image, whose shadow edges would look like shores.
+        const std::uint8_t* __restrict w = water.ptr<std::uint8_t>(r) + c0;
+        const float* __restrict f = reflectivity.ptr<float>(r) + c0;
+        std::uint8_t* __restrict m = mask.ptr<std::uint8_t>(r) + c0;
+        for (int c = 0; c < n; ++c) isWater[c] = static_cast<std::uint8_t>((w[c] != 0) | (f[c] <= wt));
+        for (int c = 0; c < n; ++c) {
+            const T l = left[c];
+            const std::uint8_t iw = isWater[c];
+            m[c] = static_cast<std::uint8_t>((iw ^ 1) & (l > 0));
+            const T spent = l > 0 ? static_cast<T>(l - 1) : T(0);
+            left[c] = iw ? full : spent;
+        }
+    }
+}
+
+} // namespace
 
 cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const FarShoreParams& p)
 {
@@ -16,27 +49,13 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
     // enhance: water arms it, land spends it. The same pixels as walking each column from every
     // water-to-land transition, but row by row through memory. Columns in wide bands (one job
     // per band, not per column: a column alone walks the image with a stride of a whole row),
-    // the row loop without branches so the compiler vectorises it; the mask is exact integer
-    // logic, so the bytes do not depend on the bands or the thread count.
+    // the row loops without branches so the compiler vectorises them (-fopt-info-vec; see
+    // CMakeLists.txt); the mask is exact integer logic, so the bytes do not depend on the bands
+    // or the thread count.
     const float wt = static_cast<float>(p.waterThreshold) + 0.5f;
-    const int pixels = p.pixels;
     forColumnBands(N, [&](int c0, int c1) {
-        std::vector<int> pending(static_cast<std::size_t>(c1 - c0), 0);
-        int* __restrict left = pending.data();
-        const int n = c1 - c0;
-        for (int r = N - 1; r >= 0; --r) {
-            // The report's test on the pre-shadow reflectivity (0..threshold is water), and the
-            // water flag: never the shadowed image, whose shadow edges would look like shores.
-            const std::uint8_t* __restrict w = water.ptr<std::uint8_t>(r) + c0;
-            const float* __restrict f = reflectivity.ptr<float>(r) + c0;
-            std::uint8_t* __restrict m = mask.ptr<std::uint8_t>(r) + c0;
-            for (int c = 0; c < n; ++c) {
-                const int isWater = (w[c] != 0) | (f[c] <= wt);
-                const int l = left[c];
-                m[c] = static_cast<std::uint8_t>(!isWater & (l > 0));
-                left[c] = isWater ? pixels : std::max(0, l - 1);
-            }
-        }
+        if (p.pixels <= 255) shoreBand<std::uint8_t>(water, reflectivity, wt, p.pixels, c0, c1, mask);
+        else shoreBand<int>(water, reflectivity, wt, p.pixels, c0, c1, mask);
     });
     return mask;
 }

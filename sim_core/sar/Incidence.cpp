@@ -3,9 +3,11 @@
 #include "base/Error.h"
 #include "base/Horn.h"
 #include "base/Units.h"
+#include "sar/Stripes.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -95,7 +97,7 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
             if (earth.curved) rowDot(std::true_type{});
             else rowDot(std::false_type{});
         }
-    });
+    }, rowStripes(out.rows));
     return out;
 }
 
@@ -143,13 +145,24 @@ cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const 
     const double k1 = ip.k1, k2 = ip.k2;
     // lookupTlu inlined, operation for operation (the same doubles): the entry and the step to
     // the next, the index by truncation capped at the last interval (a NaN goes there too, as
-    // the size_t cast did), no call per pixel.
+    // the size_t cast did). Per row three loops: the index and fraction (vectorised), the table
+    // reads (a gather, scalar but without branches), Ro (vectorised); checked with
+    // -fopt-info-vec (CMakeLists.txt gives this file -fno-trapping-math, which lets the selects
+    // vectorise and changes no result).
     const int n = static_cast<int>(tlu.size());
     std::vector<double> base(tlu), diff(tlu.size(), 0.0);
     for (int a = 0; a + 1 < n; ++a) diff[static_cast<std::size_t>(a)] = tlu[static_cast<std::size_t>(a) + 1] - tlu[static_cast<std::size_t>(a)];
     const double scale = n >= 2 ? static_cast<double>(n - 1) : 1.0;
     const double last = n >= 2 ? static_cast<double>(n - 2) : 0.0;
     cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
+        std::vector<std::int32_t> index(static_cast<std::size_t>(cols));
+        std::vector<double> frac(static_cast<std::size_t>(cols)), tl(static_cast<std::size_t>(cols));
+        std::int32_t* __restrict ai = index.data();
+        double* __restrict f = frac.data();
+        double* __restrict t = tl.data();
+        const double* __restrict b = base.data();
+        const double* __restrict d = diff.data();
         for (int r = rr.start; r < rr.end; ++r) {
             const float* __restrict ri = reflectivity.ptr<float>(r);
             const float* __restrict dot = iDotN.ptr<float>(r);
@@ -157,20 +170,20 @@ cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const 
             if (n < 2) {
                 for (int c = 0; c < cols; ++c) {
                     const double v = k2 * dot[c];
-                    const double t = n == 1 ? tlu[0] : std::clamp(v, 0.0, 1.0);
-                    o[c] = static_cast<float>(std::clamp(ri[c] * (k1 + t), 0.0, 255.0));
+                    t[c] = n == 1 ? tlu[0] : std::clamp(v, 0.0, 1.0);
                 }
-                continue;
+            } else {
+                for (int c = 0; c < cols; ++c) {
+                    const double x = std::clamp(k2 * dot[c], 0.0, 1.0) * scale;
+                    const double a = x < last ? static_cast<double>(static_cast<std::int32_t>(x)) : last;
+                    ai[c] = static_cast<std::int32_t>(a);
+                    f[c] = x - a;
+                }
+                for (int c = 0; c < cols; ++c) t[c] = b[ai[c]] + f[c] * d[ai[c]];
             }
-            for (int c = 0; c < cols; ++c) {
-                const double x = std::clamp(k2 * dot[c], 0.0, 1.0) * scale;
-                const int a = x < last ? static_cast<int>(x) : static_cast<int>(last);
-                const double f = x - a;
-                const double t = base[static_cast<std::size_t>(a)] + f * diff[static_cast<std::size_t>(a)];
-                o[c] = static_cast<float>(std::clamp(static_cast<double>(ri[c]) * (k1 + t), 0.0, 255.0));
-            }
+            for (int c = 0; c < cols; ++c) o[c] = static_cast<float>(std::clamp(static_cast<double>(ri[c]) * (k1 + t[c]), 0.0, 255.0));
         }
-    });
+    }, rowStripes(out.rows));
     return out;
 }
 
@@ -181,23 +194,33 @@ cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, cons
     cv::Mat out(rows, cols, CV_32F);
     const float brightGain = static_cast<float>(1 << brightShift), shoreGain = static_cast<float>(1 << shoreShift);
     cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
+        // The masks widened to 32 bits first: selects on 8-bit masks beside 32-bit floats do not
+        // vectorise, on 32-bit ones they do.
+        std::vector<std::int32_t> wb(static_cast<std::size_t>(cols)), ws(static_cast<std::size_t>(cols));
+        std::int32_t* __restrict bmi = wb.data();
+        std::int32_t* __restrict smi = ws.data();
         for (int r = rr.start; r < rr.end; ++r) {
             const float* __restrict ro = incidence.ptr<float>(r);
             const std::uint8_t* __restrict bm = brightMask.ptr<std::uint8_t>(r);
             const std::uint8_t* __restrict sm = shoreMask.ptr<std::uint8_t>(r);
             const float* __restrict sh = smoothed.ptr<float>(r);
             float* __restrict o = out.ptr<float>(r);
-            // Selects, not branches (vectorised); std::min(255, x) as before: 255 unless x < 255.
+            for (int c = 0; c < cols; ++c) bmi[c] = bm[c];
+            for (int c = 0; c < cols; ++c) smi[c] = sm[c];
+            // Selects, not branches; std::min(255, x) as before: x if x < 255, else 255.
             for (int c = 0; c < cols; ++c) {
                 float v = ro[c];
                 const float b = v * brightGain;
-                v = bm[c] ? (b < 255.0f ? b : 255.0f) : v;
+                const float bc = b < 255.0f ? b : 255.0f;
+                v = bmi[c] ? bc : v;
                 const float s = v * shoreGain;
-                v = sm[c] ? (s < 255.0f ? s : 255.0f) : v;
+                const float sc = s < 255.0f ? s : 255.0f;
+                v = smi[c] ? sc : v;
                 o[c] = v * sh[c];
             }
         }
-    });
+    }, rowStripes(out.rows));
     return out;
 }
 

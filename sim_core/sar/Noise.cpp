@@ -2,6 +2,7 @@
 
 #include "base/Error.h"
 #include "base/Random.h"
+#include "sar/Stripes.h"
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -30,7 +31,7 @@ cv::Mat rayleighUnitField(std::uint64_t seed, int rows, int cols)
             cv::Mat out = field.row(r);
             cv::sqrt(l, out); // OpenCV's vectorised square root (std::sqrt's errno path would not vectorise)
         }
-    });
+    }, rowStripes(rows));
     return field;
 }
 
@@ -50,7 +51,7 @@ cv::Mat applyNoise(const cv::Mat& image, const cv::Mat& unitField, double sigma,
             float* __restrict o = out.ptr<float>(r);
             for (int c = 0; c < n; ++c) o[c] = in[c] + static_cast<float>(in[c] >= th) * (s * u[c]); // branch-free, vectorised
         }
-    });
+    }, rowStripes(image.rows));
     return out;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// Column bands for the masks that walk along range (the rows) with a state per column (far
+// How the row loops of the late stages are shared out. Row stripes: cv::parallel_for_ makes one
+// job per row unless told otherwise, and a job that allocates its row buffers then allocates
+// per row; a few dozen rows per job instead. Column bands for the masks that walk along range (the rows) with a state per column (far
 // shore, brightening): cv::parallel_for_ over whole bands of columns rather than one job per
 // column, so each job reads rows through memory. The masks are integer logic, so their bytes do
 // not depend on the band width or the thread count.
@@ -8,6 +10,10 @@
 #include <algorithm>
 
 namespace sarsnap::core {
+
+/// nstripes for cv::parallel_for_ over `rows` rows: about 64 rows per job. Each row's values do
+/// not depend on the stripes, so neither do the bytes.
+inline double rowStripes(int rows) { return std::max(1, rows / 64); }
 
 /// Calls work(c0, c1) for column bands [c0, c1) covering 0..cols, in parallel.
 template <typename Work>
