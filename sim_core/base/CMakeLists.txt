@@ -11,6 +11,8 @@ target_sources(sarsnap_core PRIVATE
   Kernel.cpp
   Kernel.h
   Knots.h
+  HugePageLayers.cpp
+  HugePageLayers.h
   Memory.cpp
   Memory.h
   Ownship.h

@@ -1,5 +1,7 @@
 #include "base/Memory.h"
 
+#include "base/HugePageLayers.h"
+
 #include <malloc.h>
 
 namespace sarsnap::core {
@@ -12,6 +14,8 @@ void retainLayerMemory()
     // take everything from the heap. A worker thread's arena that cannot hold such a block
     // retries in the main arena (glibc's arena_get_retry), so this is safe off the main thread.
     mallopt(M_MMAP_MAX, 0);
+    // Layers of 2 MB and more on their own huge-page mappings, pooled (base/HugePageLayers.h).
+    useHugePagesForLayers();
 }
 
 } // namespace sarsnap::core

@@ -8,7 +8,8 @@ namespace sarsnap::core {
 
 /// Takes every allocation from the heap (no mmap) and raises the trim threshold to 1 GB, so
 /// layers are recycled from the heap instead of being faulted in anew. The price: the process
-/// keeps up to a gigabyte it no longer uses until it exits.
+/// keeps up to a gigabyte it no longer uses until it exits. Also puts cv::Mat buffers of 2 MB
+/// and more on transparent huge pages (useHugePagesForLayers, base/HugePageLayers.h).
 void retainLayerMemory();
 
 } // namespace sarsnap::core
