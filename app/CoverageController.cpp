@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace sarsnap::app {
@@ -92,6 +93,23 @@ CoverageController::~CoverageController()
 
 void CoverageController::schedule()
 {
+    // The prediction reads the patch, the limits, the plan-view and shadow parameters: a
+    // workbench edit of a later stage (incidence, far shore, blur, noise, gain) changes none of
+    // them, and re-predicting would take the cores from the re-run it is waiting for.
+    SnapshotRequest seen = model_->request();
+    seen.params.incidence = {};
+    seen.params.brightening = {};
+    seen.params.farShore = {};
+    seen.params.blur = {};
+    seen.params.noise = {};
+    seen.params.gain = {};
+    seen.seed = 0;
+    seen.mode.clear();
+    seen.preset.clear();
+    const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(model_->scene().get())) + " " +
+                            std::to_string(panel_->mapView()->viewport().metresPerPixel()) + requestToJson(seen).dump();
+    if (key == predictionKey_ && model_->scene()) return;
+    predictionKey_ = key;
     if (watcher_.isRunning()) {
         pending_ = true;
         if (cancel_) cancel_->stop = true; // the newest request runs next

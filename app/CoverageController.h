@@ -78,6 +78,7 @@ private:
     bool pending_ = false;
     CoveragePrediction last_;
     std::string lastCoverageKey_, runningCoverageKey_;
+    std::string predictionKey_; ///< the request as the prediction sees it (no late-stage effects)
     int finishedJobs_ = 0;
 };
 

@@ -19,6 +19,8 @@
 #include "panels/ABComparePanel.h"
 #include "panels/HistoryModel.h"
 #include "panels/HistoryPanel.h"
+#include "panels/CorrelationPanel.h"
+#include "panels/SarPanel.h"
 #include "panels/SweepDialog.h"
 #include "LinkedViews.h"
 #include "study/EffectPreset.h"
@@ -27,6 +29,8 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include "base/HugePageLayers.h"
+#include "base/Memory.h"
 #include "sar/RequestValidation.h"
 
 #include <QCheckBox>
@@ -43,6 +47,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <QElapsedTimer>
+#include "SarView.h"
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -109,6 +116,7 @@ private slots:
     void presets();
     void abComparison();
     void sweepDialog();
+    void editToDisplayAt1024();
     void cleanupTestCase() { w_.reset(); }
 
 private:
@@ -142,6 +150,7 @@ bool TestWorkbenchGui::settle()
 
 void TestWorkbenchGui::initTestCase()
 {
+    core::retainLayerMemory(); // as main() does: the workstation's own allocator settings (base/Memory.h)
     w_ = windowWithDefaultScene();
     QVERIFY(w_);
     bench_ = w_->findChild<app::WorkbenchPanel*>();
@@ -548,4 +557,132 @@ void TestWorkbenchGui::sweepDialog()
 }
 
 QTEST_MAIN(TestWorkbenchGui)
+void TestWorkbenchGui::editToDisplayAt1024()
+{
+    // Issue 12: "every edit shows the result within one frame at 1024 x 1024". Figures printed,
+    // not asserted (the machine is shared): per panel, the median over alternating edits of the
+    // time from the edit to MainWindow::snapshotShown (its last receiver, so every panel's
+    // handler has run), of the pipeline's own total, the difference (the hand-over to the
+    // worker and back and the GUI thread's work on the result), and a synchronous repaint of
+    // the SAR view and the workbench preview. Asserted: each edit's result is shown, is of the
+    // edited request, and re-ran only the stages after the edit.
+    QVERIFY(settle());
+    core::SnapshotRequest r = w_->model()->request();
+    const int grid = r.patch.grid;
+    r.patch.grid = 1024;
+    QVERIFY(w_->model()->setRequest(r));
+    QVERIFY(snapshotNow());
+    QCOMPARE(w_->currentSnapshot()->image.rows, 1024);
+    struct Panel {
+        const char* name;
+        const char* firstStage;
+        std::function<void(int)> edit; ///< k-th edit, alternating between two values
+    };
+    auto spin = [this](const char* name) { return bench_->findChild<QSpinBox*>(name); };
+    auto dspin = [this](const char* name) { return bench_->findChild<QDoubleSpinBox*>(name); };
+    QVERIFY(spin("params.farShore.pixels") && dspin("params.brightening.stepM") && dspin("params.incidence.k1"));
+    const std::vector<Panel> panels = {
+        // Each edit a value not used before (an identical request would be the history's
+        // entry shown again, not a re-run).
+        {"far shore (pixels)", "incidence", [&](int k) { spin("params.farShore.pixels")->setValue(10 + k); }},
+        {"brightening (step)", "incidence", [&](int k) { dspin("params.brightening.stepM")->setValue(2.5 + 0.25 * k); }},
+        {"incidence (TLU)", "incidence", [&](int k) { bench_->tluEditor()->editValue(7, 0.3 + 0.01 * k); }},
+        {"incidence (k1)", "incidence", [&](int k) { dspin("params.incidence.k1")->setValue(0.1 + 0.01 * k); }},
+        {"blur (kernel)", "blur", [&](int k) {
+             bench_->smallKernel()->editWeight(0, 0, 0.2 + 0.01 * k);
+             bench_->largeKernel()->editWeight(0, 0, 0.02 + 0.001 * k);
+         }},
+        {"noise (sigma)", "noise", [&](int k) {
+             auto* item = bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1);
+             item->setText(QString::number(13 + k));
+         }},
+    };
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    const int runs = 7;
+    std::printf("edit to display at 1024 x 1024 (%d edits per panel, medians; ms):\n"
+                "| panel | edit to snapshotShown | edit handling (GUI thread) | pipeline | hand-over and GUI work | repaint (SAR view + preview) |\n"
+                "|---|---:|---:|---:|---:|---:|\n", runs);
+    for (const Panel& p : panels) {
+        std::vector<double> shownMs, pipeMs, paintMs, syncMs;
+        for (int k = 0; k < runs + 1; ++k) {
+            QElapsedTimer t;
+            double at = -1;
+            auto c = connect(w_.get(), &app::MainWindow::snapshotShown, this, [&] { at = t.nsecsElapsed() / 1e6; });
+            t.start();
+            p.edit(k);
+            const double editMs = t.nsecsElapsed() / 1e6; // the edit's own handling on the GUI thread
+            const bool ok = QTest::qWaitFor([&] { return at >= 0; }, test::kLoadMs);
+            disconnect(c);
+            QVERIFY2(ok && settle(), p.name);
+            const auto snap = w_->currentSnapshot();
+            QString ran;
+            for (const auto& st : snap->timings)
+                if (!st.cached) ran += QString::fromStdString(st.stage) + " ";
+            for (const auto& st : snap->timings)
+                if (st.stage == p.firstStage) QVERIFY2(!st.cached, qPrintable(QString("%1 ran %2").arg(p.name, ran)));
+                else if (st.stage == "planView" || st.stage == "shadows") QVERIFY2(st.cached, qPrintable(QString("%1 (edit %2) ran %3").arg(p.name).arg(k).arg(ran)));
+            QElapsedTimer paint;
+            paint.start();
+            w_->sarPanel()->sarView()->repaint();
+            bench_->preview()->repaint();
+            const double paintedMs = paint.nsecsElapsed() / 1e6;
+            if (qEnvironmentVariableIsSet("SARSNAP_TIMINGS")) {
+                QString st;
+                for (const auto& x : snap->timings)
+                    if (!x.cached) st += QString("%1 %2, ").arg(QString::fromStdString(x.stage)).arg(x.ms, 0, 'f', 1);
+                std::printf("  %s edit %d: shown at %.1f ms; %s\n", p.name, k, at, qPrintable(st));
+            }
+            if (k == 0) continue; // the first edit of a panel may meet a cold cache
+            shownMs.push_back(at);
+            syncMs.push_back(editMs);
+            pipeMs.push_back(snap->totalMs);
+            paintMs.push_back(paintedMs);
+        }
+        std::vector<double> gui;
+        for (std::size_t i = 0; i < shownMs.size(); ++i) gui.push_back(shownMs[i] - pipeMs[i]);
+        std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f |\n", p.name, median(shownMs), median(syncMs), median(pipeMs), median(gui),
+                    median(paintMs));
+    }
+    // The GUI thread's work on one result, receiver by receiver, on the shown 1024 snapshot
+    // (each called as MainWindow::onSnapshot and snapshotShown's receivers call it).
+    {
+        const auto snap = w_->currentSnapshot();
+        auto* corr = w_->findChild<app::CorrelationPanel*>();
+        QVERIFY(corr);
+        const std::vector<std::pair<const char*, std::function<void()>>> parts = {
+            {"history: add (thumbnail, keys, params hash)", [&] {
+                 auto copy = std::make_shared<core::Snapshot>(*snap);
+                 copy->request.seed += 1000; // a new entry, not the shown one again
+                 w_->historyPanel()->add(copy, QDateTime::currentDateTime());
+             }},
+            {"SAR panel: showSnapshot (gain, QImage, histogram)", [&] { w_->sarPanel()->showSnapshot(snap, QDateTime::currentDateTime(), "default"); }},
+            {"SAR / visual / IR panel: showSnapshot", [&] { corr->showSnapshot(snap); }},
+            {"workbench: showSnapshot (noise histogram, preview, params hash)", [&] { bench_->showSnapshot(snap); }},
+        };
+        std::printf("GUI thread per result at 1024 x 1024 (median of 5 calls; ms):\n| receiver | ms |\n|---|---:|\n");
+        for (const auto& [name, call] : parts) {
+            std::vector<double> ms;
+            for (int k = 0; k < 5; ++k) {
+                QElapsedTimer t;
+                t.start();
+                call();
+                ms.push_back(t.nsecsElapsed() / 1e6);
+            }
+            std::printf("| %s | %.1f |\n", name, median(ms));
+        }
+        w_->historyPanel()->select(snap->request);
+        const core::HugePageStats hp = core::hugePageStats();
+        std::printf("large layers (base/HugePageLayers.h): %zu mappings made, %zu reused from the pool, %zu MB pooled\n", hp.mapped,
+                    hp.reused, hp.pooledBytes >> 20);
+    }
+    std::fflush(stdout);
+    r = w_->model()->request();
+    r.patch.grid = grid;
+    QVERIFY(w_->model()->setRequest(r));
+    QVERIFY(snapshotNow());
+}
+
 #include "test_workbench_gui.moc"
