@@ -15,7 +15,7 @@ namespace sarsnap::core {
 /// advice does nothing and they are ordinary pages), and keep up to `poolBytes` of freed
 /// mappings for reuse. Smaller buffers as before. Idempotent; changes no value, only where
 /// the bytes live.
-void useHugePagesForLayers(std::size_t poolBytes = std::size_t(256) << 20);
+void useHugePagesForLayers(std::size_t poolBytes = std::size_t(128) << 20);
 
 /// Statistics of the large-buffer allocator (zero before useHugePagesForLayers).
 struct HugePageStats {
