@@ -15,5 +15,10 @@ cv::Mat farShoreMask(const cv::Mat& water, const cv::Mat& reflectivity, const Fa
 /// can be skipped): `anyWaterFlag` for the flag, the darkest pre-shadow reflectivity against
 /// the threshold for the report's test.
 bool farShoreSeesWater(bool anyWaterFlag, const cv::Mat& reflectivity, const FarShoreParams& p);
+/// The stage has nothing to do: switched off, no pixels, or nothing counts as water.
+inline bool farShoreSkips(bool anyWaterFlag, const cv::Mat& reflectivity, const FarShoreParams& p)
+{
+    return !p.enabled || p.pixels <= 0 || !farShoreSeesWater(anyWaterFlag, reflectivity, p);
+}
 
 } // namespace sarsnap::core

@@ -3,9 +3,11 @@
 #include "base/Error.h"
 #include "base/Horn.h"
 #include "base/Units.h"
+#include "sar/Stripes.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -95,7 +97,7 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
             if (earth.curved) rowDot(std::true_type{});
             else rowDot(std::false_type{});
         }
-    });
+    }, rowStripes(out.rows));
     return out;
 }
 
@@ -135,6 +137,93 @@ cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const Incidence
     });
 }
 
+cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const IncidenceParams& ip)
+{
+    const int rows = reflectivity.rows, cols = reflectivity.cols;
+    cv::Mat out(rows, cols, CV_32F);
+    const std::vector<double>& tlu = ip.tlu;
+    const double k1 = ip.k1, k2 = ip.k2;
+    // lookupTlu inlined, operation for operation (the same doubles): the entry and the step to
+    // the next, the index by truncation capped at the last interval (a NaN goes there too, as
+    // the size_t cast did). Per row three loops: the index and fraction (vectorised), the table
+    // reads (a gather, scalar but without branches), Ro (vectorised); checked with
+    // -fopt-info-vec (CMakeLists.txt gives this file -fno-trapping-math, which lets the selects
+    // vectorise and changes no result).
+    const int n = static_cast<int>(tlu.size());
+    std::vector<double> base(tlu), diff(tlu.size(), 0.0);
+    for (int a = 0; a + 1 < n; ++a) diff[static_cast<std::size_t>(a)] = tlu[static_cast<std::size_t>(a) + 1] - tlu[static_cast<std::size_t>(a)];
+    const double scale = n >= 2 ? static_cast<double>(n - 1) : 1.0;
+    const double last = n >= 2 ? static_cast<double>(n - 2) : 0.0;
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
+        std::vector<std::int32_t> index(static_cast<std::size_t>(cols));
+        std::vector<double> frac(static_cast<std::size_t>(cols)), tl(static_cast<std::size_t>(cols));
+        std::int32_t* __restrict ai = index.data();
+        double* __restrict f = frac.data();
+        double* __restrict t = tl.data();
+        const double* __restrict b = base.data();
+        const double* __restrict d = diff.data();
+        for (int r = rr.start; r < rr.end; ++r) {
+            const float* __restrict ri = reflectivity.ptr<float>(r);
+            const float* __restrict dot = iDotN.ptr<float>(r);
+            float* __restrict o = out.ptr<float>(r);
+            if (n < 2) {
+                for (int c = 0; c < cols; ++c) {
+                    const double v = k2 * dot[c];
+                    t[c] = n == 1 ? tlu[0] : std::clamp(v, 0.0, 1.0);
+                }
+            } else {
+                for (int c = 0; c < cols; ++c) {
+                    const double x = std::clamp(k2 * dot[c], 0.0, 1.0) * scale;
+                    const double a = x < last ? static_cast<double>(static_cast<std::int32_t>(x)) : last;
+                    ai[c] = static_cast<std::int32_t>(a);
+                    f[c] = x - a;
+                }
+                for (int c = 0; c < cols; ++c) t[c] = b[ai[c]] + f[c] * d[ai[c]];
+            }
+            for (int c = 0; c < cols; ++c) o[c] = static_cast<float>(std::clamp(static_cast<double>(ri[c]) * (k1 + t[c]), 0.0, 255.0));
+        }
+    }, rowStripes(out.rows));
+    return out;
+}
+
+cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, const cv::Mat& shoreMask, const cv::Mat& smoothed,
+                       int brightShift, int shoreShift)
+{
+    const int rows = incidence.rows, cols = incidence.cols;
+    cv::Mat out(rows, cols, CV_32F);
+    const float brightGain = static_cast<float>(1 << brightShift), shoreGain = static_cast<float>(1 << shoreShift);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+        const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
+        // The masks widened to 32 bits first: selects on 8-bit masks beside 32-bit floats do not
+        // vectorise, on 32-bit ones they do.
+        std::vector<std::int32_t> wb(static_cast<std::size_t>(cols)), ws(static_cast<std::size_t>(cols));
+        std::int32_t* __restrict bmi = wb.data();
+        std::int32_t* __restrict smi = ws.data();
+        for (int r = rr.start; r < rr.end; ++r) {
+            const float* __restrict ro = incidence.ptr<float>(r);
+            const std::uint8_t* __restrict bm = brightMask.ptr<std::uint8_t>(r);
+            const std::uint8_t* __restrict sm = shoreMask.ptr<std::uint8_t>(r);
+            const float* __restrict sh = smoothed.ptr<float>(r);
+            float* __restrict o = out.ptr<float>(r);
+            for (int c = 0; c < cols; ++c) bmi[c] = bm[c];
+            for (int c = 0; c < cols; ++c) smi[c] = sm[c];
+            // Selects, not branches; std::min(255, x) as before: x if x < 255, else 255.
+            for (int c = 0; c < cols; ++c) {
+                float v = ro[c];
+                const float b = v * brightGain;
+                const float bc = b < 255.0f ? b : 255.0f;
+                v = bmi[c] ? bc : v;
+                const float s = v * shoreGain;
+                const float sc = s < 255.0f ? s : 255.0f;
+                v = smi[c] ? sc : v;
+                o[c] = v * sh[c];
+            }
+        }
+    }, rowStripes(out.rows));
+    return out;
+}
+
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
                                const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp)
 {
@@ -143,24 +232,11 @@ IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const
     IncidenceResult res;
     res.iDotN = iDotN;
     res.brighteningSkipped = !pv.any3d || !bp.enabled;
-    res.farShoreSkipped = !fp.enabled || fp.pixels <= 0 || !farShoreSeesWater(pv.anyWater, pv.reflectivity, fp);
+    res.farShoreSkipped = farShoreSkips(pv.anyWater, pv.reflectivity, fp);
     res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
     res.shoreMask = res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
-    res.incidence.create(N, N, CV_32F);
-    res.image.create(N, N, CV_32F);
-    const float brightGain = static_cast<float>(1 << bp.shift), shoreGain = static_cast<float>(1 << fp.shift);
-    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
-        for (int r = rows.start; r < rows.end; ++r)
-            for (int c = 0; c < N; ++c) {
-                const double ri = pv.reflectivity.at<float>(r, c);
-                const double ro = std::clamp(ri * (ip.k1 + lookupTlu(ip.tlu, ip.k2 * res.iDotN.at<float>(r, c))), 0.0, 255.0);
-                res.incidence.at<float>(r, c) = static_cast<float>(ro);
-                float v = static_cast<float>(ro);
-                if (res.brightMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * brightGain);
-                if (res.shoreMask.at<std::uint8_t>(r, c)) v = std::min(255.0f, v * shoreGain);
-                res.image.at<float>(r, c) = v * shadows.smoothed.at<float>(r, c);
-            }
-    });
+    res.incidence = incidenceLayer(pv.reflectivity, iDotN, ip);
+    res.image = mergeIncidence(res.incidence, res.brightMask, res.shoreMask, shadows.smoothed, bp.shift, fp.shift);
     return res;
 }
 
