@@ -271,12 +271,6 @@
         <translation>aktuelle Anforderung</translation>
     </message>
     <message>
-        <location filename="../app/panels/ABComparePanel.cpp" line="158"/>
-        <location filename="../app/panels/ABComparePanel.cpp" line="164"/>
-        <source> (as edited)</source>
-        <translation> (bearbeitet)</translation>
-    </message>
-    <message>
         <location filename="../app/panels/ABComparePanel.cpp" line="176"/>
         <source>Running A and B…</source>
         <translation>A und B werden gerechnet…</translation>
@@ -507,32 +501,32 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::CoverageController</name>
     <message>
-        <location filename="../app/CoverageController.cpp" line="72"/>
+        <location filename="../app/CoverageController.cpp" line="73"/>
         <source>Coverage</source>
         <translation>Abdeckung</translation>
     </message>
     <message>
-        <location filename="../app/CoverageController.cpp" line="74"/>
+        <location filename="../app/CoverageController.cpp" line="75"/>
         <source>Shade the ground the radar cannot see from the ownship at its altitude (out to the range limit)</source>
         <translation>Gelände schattieren, das das Radar vom eigenen Flugzeug in dessen Flughöhe nicht sieht (bis zur Entfernungsgrenze)</translation>
     </message>
     <message>
-        <location filename="../app/CoverageController.cpp" line="77"/>
+        <location filename="../app/CoverageController.cpp" line="78"/>
         <source>Predicted before the snapshot, by the snapshot&apos;s own shadow stage on a 128 x 128 grid</source>
         <translation>Vor der Aufnahme vorhergesagt, mit der Schattenstufe der Aufnahme selbst auf einem 128 × 128-Raster</translation>
     </message>
     <message>
-        <location filename="../app/CoverageController.cpp" line="124"/>
+        <location filename="../app/CoverageController.cpp" line="142"/>
         <source>Predicting...</source>
         <translation>Vorhersage läuft...</translation>
     </message>
     <message>
-        <location filename="../app/CoverageController.cpp" line="166"/>
+        <location filename="../app/CoverageController.cpp" line="184"/>
         <source>No prediction: %1</source>
         <translation>Keine Vorhersage: %1</translation>
     </message>
     <message>
-        <location filename="../app/CoverageController.cpp" line="169"/>
+        <location filename="../app/CoverageController.cpp" line="187"/>
         <source>Predicted shadow %1 % of the patch; depression %2 / %3 / %4 deg (near / centre / far)</source>
         <translation>Vorhergesagter Schatten %1 % des Patches; Depressionswinkel %2 / %3 / %4 Grad (nah / Mitte / fern)</translation>
     </message>
@@ -1934,549 +1928,608 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
-    <name>sarsnap::app::WorkbenchPanel</name>
+    <name>sarsnap::app::ThermalEditor</name>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="51"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="89"/>
-        <source>report 1 × 4 (squint 15..60°)</source>
-        <translation>Bericht 1 × 4 (Schielwinkel 15..60°)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="90"/>
-        <source>report 4 × 8 (squint below 15°)</source>
-        <translation>Bericht 4 × 8 (Schielwinkel unter 15°)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="91"/>
-        <source>Gaussian 5 × 9 (σ 1 × 2 px)</source>
-        <translation>Gauß 5 × 9 (σ 1 × 2 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="92"/>
-        <source>Gaussian azimuth 1 × 7 (σ 1.5 px)</source>
-        <translation>Gauß in Azimut 1 × 7 (σ 1,5 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="93"/>
-        <source>sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)</source>
-        <translation>sinc-artig in Azimut 1 × 9 (Hann-Fenster, Hauptkeule 4 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="110"/>
-        <source>none (1 × 1)</source>
-        <translation>keiner (1 × 1)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="118"/>
-        <source>report 3 × 3 box</source>
-        <translation>Bericht 3 × 3 Mittelwert</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="119"/>
-        <source>Gaussian 5 × 5 (σ 1 px)</source>
-        <translation>Gauß 5 × 5 (σ 1 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="120"/>
-        <source>none (1 × 1: hard shadow edges)</source>
-        <translation>keiner (1 × 1: harte Schattenkanten)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="149"/>
-        <source>Presets</source>
-        <translation>Voreinstellungen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="151"/>
-        <source>Far shore</source>
-        <translation>Fernes Ufer</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="153"/>
-        <source>Brightening</source>
-        <translation>Aufhellung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="155"/>
-        <source>Blur</source>
-        <translation>Unschärfe</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="157"/>
-        <source>Incidence</source>
-        <translation>Einfall</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="159"/>
-        <source>Noise</source>
-        <translation>Rauschen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="161"/>
-        <source>Shadows, fidelity</source>
-        <translation>Schatten, Genauigkeit</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="163"/>
-        <source>IR materials</source>
-        <translation>IR-Materialien</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="170"/>
-        <source>Reset section</source>
-        <translation>Abschnitt zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="172"/>
-        <source>This section&apos;s parameters back to the base preset&apos;s values</source>
-        <translation>Die Parameter dieses Abschnitts auf die Werte der Basis-Voreinstellung zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="192"/>
-        <source>No snapshot yet: request one (F5); every edit here re-runs it.</source>
-        <translation>Noch kein Schnappschuss: einen anfordern (F5); jede Änderung hier rechnet ihn neu.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="243"/>
-        <source> px</source>
-        <translation> px</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="272"/>
-        <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
-        <translation>Eine Vorgabe ist ein benannter Satz der Effektabschnitte der Anforderung (Draufsicht, Schatten, Einfall, Aufhellung, fernes Ufer, Unschärfe, Rauschen) als JSON-Datei. Die eingebauten Vorgaben sind schreibgeschützt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="278"/>
-        <source>Apply</source>
-        <translation>Anwenden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="284"/>
-        <source>Load…</source>
-        <translation>Laden…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="286"/>
-        <source>Load preset</source>
-        <translation>Voreinstellung laden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="286"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="294"/>
-        <source>Preset JSON (*.json)</source>
-        <translation>Voreinstellung JSON (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
-        <source>Save as…</source>
-        <translation>Speichern unter…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="294"/>
-        <source>Save preset</source>
-        <translation>Voreinstellung speichern</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
-        <source>Preset name:</source>
-        <translation>Name der Voreinstellung:</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
-        <source>Reset all sections</source>
-        <translation>Alle Abschnitte zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="310"/>
-        <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
-        <translation>Der Name der Vorgabe und der Hash der wirksamen Parameter (Rauschen für den Modus aufgelöst) werden mit jeder Aufnahme (ihrer JSON-Zusammenfassung) gespeichert und in der Variantenliste des Verlaufs gezeigt; gleiche Hashes bedeuten gleiche Simulationsparameter. Eine mit Datei &gt; Sitzung speichern gesicherte Sitzung erzeugt mit sarsnap-cli snapshot --params DATEI dasselbe Bild Byte für Byte.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="314"/>
-        <source>Parameter sweep…</source>
-        <translation>Parameterstudie…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="333"/>
-        <source>%1 (built-in, read-only)</source>
-        <translation>%1 (eingebaut, schreibgeschützt)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="354"/>
-        <source>no preset named %1</source>
-        <translation>keine Voreinstellung namens %1</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="428"/>
-        <source>no preset (based on %1)</source>
-        <translation>keine Voreinstellung (auf Basis von %1)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="429"/>
-        <source>Preset: %1%2 · params %3</source>
-        <translation>Voreinstellung: %1%2 · Parameter %3</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="430"/>
-        <source> (edited)</source>
-        <translation> (bearbeitet)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="438"/>
-        <source>Enhance land behind water-to-land transitions</source>
-        <translation>Land hinter Wasser-Land-Übergängen verstärken</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="445"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="481"/>
-        <source>2^</source>
-        <translation>2^</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="448"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="484"/>
-        <source>Factor</source>
-        <translation>Faktor</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="449"/>
-        <source>Pixels behind the transition</source>
-        <translation>Pixel hinter dem Übergang</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="452"/>
-        <source>Water threshold (pre-shadow reflectivity)</source>
-        <translation>Wasserschwelle (Reflektivität vor Schatten)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="455"/>
-        <source>Mark the pixels it touched (cyan)</source>
-        <translation>Betroffene Pixel markieren (cyan)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="460"/>
-        <source>Water is where the plan view&apos;s water flag is set or the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
-        <translation>Wasser ist, wo das Wasserkennzeichen der Draufsicht gesetzt ist oder die Reflektivität vor dem Schatten höchstens die Schwelle ist (im Bericht 0..3); die Landpixel hinter einem Übergang, vom Radar weg, werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="470"/>
-        <source>Brighten beyond the leading edges of features</source>
-        <translation>Hinter den Vorderkanten von Objekten aufhellen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="473"/>
-        <source>Height step</source>
-        <translation>Höhenstufe</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="475"/>
-        <source>Pixels</source>
-        <translation>Pixel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="485"/>
-        <source>Mark the pixels it touched (magenta)</source>
-        <translation>Betroffene Pixel markieren (magenta)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="490"/>
-        <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
-        <translation>Ein Anstieg der Objekthöhe um mindestens die Stufe, vom Radar aus gesehen, ist eine Vorderkante (eine dem Radar zugewandte Wand); die Pixel dahinter werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="500"/>
-        <source>Large kernel below squint</source>
-        <translation>Großer Kern unter Schielwinkel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="503"/>
-        <source>No blur above squint</source>
-        <translation>Keine Unschärfe über Schielwinkel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="518"/>
-        <source>&lt;b&gt;Large kernel&lt;/b&gt; (squint below the first threshold; report 4 × 8)</source>
-        <translation>&lt;b&gt;Großer Kern&lt;/b&gt; (Schielwinkel unter der ersten Schwelle; Bericht 4 × 8)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="525"/>
-        <source>&lt;b&gt;Small kernel&lt;/b&gt; (squint between the thresholds; report 1 × 4)</source>
-        <translation>&lt;b&gt;Kleiner Kern&lt;/b&gt; (Schielwinkel zwischen den Schwellen; Bericht 1 × 4)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="556"/>
-        <source>k1 (ambient)</source>
-        <translation>k1 (Umgebung)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="558"/>
-        <source>k2 (multiplicative)</source>
-        <translation>k2 (multiplikativ)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="561"/>
-        <source>Collimated illumination (one direction for the patch, as gdaldem)</source>
-        <translation>Parallele Beleuchtung (eine Richtung für den Ausschnitt, wie gdaldem)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="565"/>
-        <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
-        <translation>Ro = Ri (k1 + TLU(k2 I.N)); I.N ist der Kosinus des Winkels zwischen Flächennormale und Richtung zur Antenne (auf ebenem Grund der Sinus des Streifwinkels).</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="583"/>
-        <source>Rayleigh speckle by radar mode. Pick a mode by its row; the current mode&apos;s sigma and threshold can be edited (they become the request&apos;s own values: %1 and %2).</source>
-        <translation>Rayleigh-Speckle nach Radarmodus. Einen Modus über seine Zeile wählen; Sigma und Schwelle des aktuellen Modus sind editierbar (sie werden zu eigenen Werten der Anforderung: %1 und %2).</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
-        <source>mode</source>
-        <translation>Modus</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
-        <source>sigma</source>
-        <translation>Sigma</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
-        <source>threshold</source>
-        <translation>Schwelle</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="588"/>
-        <source>description</source>
-        <translation>Beschreibung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="610"/>
-        <source>Use the mode&apos;s values</source>
-        <translation>Werte des Modus verwenden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="611"/>
-        <source>Sigma and threshold back to the radar mode&apos;s (-1 in the request)</source>
-        <translation>Sigma und Schwelle zurück auf die des Radarmodus (-1 in der Anforderung)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="620"/>
-        <source>Seed</source>
-        <translation>Startwert</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="632"/>
-        <source>Noise added (last snapshot) against the Rayleigh density</source>
-        <translation>Hinzugefügtes Rauschen (letzter Schnappschuss) gegen die Rayleigh-Dichte</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="648"/>
-        <source>A preset of the accuracy knobs below, as a starting point</source>
-        <translation>Eine Vorgabe der Genauigkeitsregler unten, als Ausgangspunkt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="655"/>
-        <source>Start from preset</source>
-        <translation>Ausgehend von Vorgabe</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="656"/>
-        <source>Intervening rays</source>
-        <translation>Strahlen über Zwischengelände</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="658"/>
-        <source>Intrapatch grid</source>
-        <translation>Raster im Ausschnitt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="663"/>
-        <source>parallel (the report&apos;s columns)</source>
-        <translation>parallel (die Spalten des Berichts)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="664"/>
-        <source>radial (rays from the radar)</source>
-        <translation>radial (Strahlen vom Radar)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="670"/>
-        <source>Sweep</source>
-        <translation>Abtastung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="671"/>
-        <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
-        <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="674"/>
-        <source>Earth curvature with refraction</source>
-        <translation>Erdkrümmung mit Refraktion</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="677"/>
-        <source>k-factor</source>
-        <translation>k-Faktor</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="679"/>
-        <source>Ray samples per DEM post</source>
-        <translation>Strahlproben je DEM-Stützpunkt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="682"/>
-        <source>Plan-view supersampling</source>
-        <translation>Überabtastung der Draufsicht</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="685"/>
-        <source>Material texture (SAR only)</source>
-        <translation>Materialtextur (nur SAR)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="689"/>
-        <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
-        <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="74"/>
         <source>material</source>
         <translation>Material</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="74"/>
         <source>albedo</source>
         <translation>Albedo</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="74"/>
         <source>emissivity</source>
         <translation>Emissionsgrad</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="74"/>
         <source>k W/(m K)</source>
         <translation>k W/(m K)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="74"/>
         <source>ρc MJ/(m³ K)</source>
         <translation>ρc MJ/(m³ K)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="75"/>
         <source>evaporative</source>
         <translation>Verdunstung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
-        <source>water</source>
-        <translation>Wasser</translation>
+        <location filename="../app/panels/ThermalEditor.cpp" line="75"/>
+        <source>water swing K</source>
+        <translation>Wasser-Schwankung K</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="730"/>
-        <source>yes (swing %1 K)</source>
-        <translation>ja (Schwankung %1 K)</translation>
+        <location filename="../app/panels/ThermalEditor.cpp" line="79"/>
+        <source>Reset to the file&apos;s values</source>
+        <translation>Auf die Werte der Datei zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="734"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="92"/>
         <source>The thermal table could not be read: %1</source>
-        <translation>Die Thermaltabelle konnte nicht gelesen werden: %1</translation>
+        <translation>Die Wärmetabelle konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="737"/>
-        <source>The IR sensor&apos;s thermal table per material (%1), shown read-only: it is not a request field yet, so an edit here could not be saved with a session or reproduced by sarsnap-cli. Edit the file and reopen the scene.</source>
-        <translation>Die Wärmetabelle des IR-Sensors je Material (%1), nur lesend gezeigt: sie ist noch kein Feld der Anforderung, eine Änderung hier ließe sich also weder mit einer Sitzung speichern noch mit sarsnap-cli nachvollziehen. Die Datei bearbeiten und die Szene neu öffnen.</translation>
+        <location filename="../app/panels/ThermalEditor.cpp" line="94"/>
+        <source>The IR sensor&apos;s thermal table per material (%1). An edit overrides that material in the request (environment.thermal), checked against the same ranges as the file: it is saved with the session and sarsnap-cli reproduces it. Bold cells are overridden. The preview shows the IR view of the last snapshot&apos;s patch at the request&apos;s time and weather (white hot, automatic level and gain); the Sensors tab shows it beside the SAR and visual views.</source>
+        <translation>Die Wärmetabelle des IR-Sensors je Material (%1). Eine Änderung überschreibt dieses Material in der Anforderung (environment.thermal) und wird mit denselben Bereichen wie die Datei geprüft: Sie wird mit der Sitzung gespeichert, und sarsnap-cli reproduziert sie. Fette Zellen sind überschrieben. Die Vorschau zeigt die IR-Ansicht des Gebiets der letzten Aufnahme zur Zeit und zum Wetter der Anforderung (weiß heiß, automatische Helligkeit und Verstärkung); der Reiter Sensoren zeigt sie neben der SAR- und der Sichtansicht.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="769"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="190"/>
+        <location filename="../app/panels/ThermalEditor.cpp" line="219"/>
+        <source>No IR preview: %1</source>
+        <translation>Keine IR-Vorschau: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ThermalEditor.cpp" line="194"/>
+        <source>Computing the IR view…</source>
+        <translation>IR-Ansicht wird berechnet…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/ThermalEditor.cpp" line="228"/>
+        <source>IR view in %1 ms: surface %2 to %3 K</source>
+        <translation>IR-Ansicht in %1 ms: Oberfläche %2 bis %3 K</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::WorkbenchPanel</name>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="53"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="91"/>
+        <source>report 1 × 4 (squint 15..60°)</source>
+        <translation>Bericht 1 × 4 (Schielwinkel 15..60°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="92"/>
+        <source>report 4 × 8 (squint below 15°)</source>
+        <translation>Bericht 4 × 8 (Schielwinkel unter 15°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="93"/>
+        <source>Gaussian 5 × 9 (σ 1 × 2 px)</source>
+        <translation>Gauß 5 × 9 (σ 1 × 2 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="94"/>
+        <source>Gaussian azimuth 1 × 7 (σ 1.5 px)</source>
+        <translation>Gauß in Azimut 1 × 7 (σ 1,5 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="95"/>
+        <source>sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)</source>
+        <translation>sinc-artig in Azimut 1 × 9 (Hann-Fenster, Hauptkeule 4 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="112"/>
+        <source>none (1 × 1)</source>
+        <translation>keiner (1 × 1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="120"/>
+        <source>report 3 × 3 box</source>
+        <translation>Bericht 3 × 3 Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="121"/>
+        <source>Gaussian 5 × 5 (σ 1 px)</source>
+        <translation>Gauß 5 × 5 (σ 1 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="122"/>
+        <source>none (1 × 1: hard shadow edges)</source>
+        <translation>keiner (1 × 1: harte Schattenkanten)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="151"/>
+        <source>Presets</source>
+        <translation>Voreinstellungen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="153"/>
+        <source>Far shore</source>
+        <translation>Fernes Ufer</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="155"/>
+        <source>Brightening</source>
+        <translation>Aufhellung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="157"/>
+        <source>Blur</source>
+        <translation>Unschärfe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="159"/>
+        <source>Incidence</source>
+        <translation>Einfall</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="161"/>
+        <source>Noise</source>
+        <translation>Rauschen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="163"/>
+        <source>Shadows, fidelity</source>
+        <translation>Schatten, Genauigkeit</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="165"/>
+        <source>IR materials</source>
+        <translation>IR-Materialien</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="173"/>
+        <source>Reset section</source>
+        <translation>Abschnitt zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="175"/>
+        <source>This section&apos;s parameters back to the base preset&apos;s values</source>
+        <translation>Die Parameter dieses Abschnitts auf die Werte der Basis-Voreinstellung zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="195"/>
+        <source>No snapshot yet: request one (F5); every edit here re-runs it.</source>
+        <translation>Noch kein Schnappschuss: einen anfordern (F5); jede Änderung hier rechnet ihn neu.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="246"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="275"/>
+        <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
+        <translation>Eine Vorgabe ist ein benannter Satz der Effektabschnitte der Anforderung (Draufsicht, Schatten, Einfall, Aufhellung, fernes Ufer, Unschärfe, Rauschen) als JSON-Datei. Die eingebauten Vorgaben sind schreibgeschützt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="281"/>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="287"/>
+        <source>Load…</source>
+        <translation>Laden…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
+        <source>Load preset</source>
+        <translation>Voreinstellung laden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
+        <source>Preset JSON (*.json)</source>
+        <translation>Voreinstellung JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="295"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
+        <source>Save preset</source>
+        <translation>Voreinstellung speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="295"/>
+        <source>Preset name:</source>
+        <translation>Name der Voreinstellung:</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="300"/>
+        <source>Reset all sections</source>
+        <translation>Alle Abschnitte zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="313"/>
+        <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
+        <translation>Der Name der Vorgabe und der Hash der wirksamen Parameter (Rauschen für den Modus aufgelöst) werden mit jeder Aufnahme (ihrer JSON-Zusammenfassung) gespeichert und in der Variantenliste des Verlaufs gezeigt; gleiche Hashes bedeuten gleiche Simulationsparameter. Eine mit Datei &gt; Sitzung speichern gesicherte Sitzung erzeugt mit sarsnap-cli snapshot --params DATEI dasselbe Bild Byte für Byte.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="317"/>
+        <source>Parameter sweep…</source>
+        <translation>Parameterstudie…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="336"/>
+        <source>%1 (built-in, read-only)</source>
+        <translation>%1 (eingebaut, schreibgeschützt)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="358"/>
+        <source>no preset named %1</source>
+        <translation>keine Voreinstellung namens %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="432"/>
+        <source>no preset (based on %1)</source>
+        <translation>keine Voreinstellung (auf Basis von %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="434"/>
+        <source>Preset: %1%2 · params %3</source>
+        <translation>Voreinstellung: %1%2 · Parameter %3</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="435"/>
+        <source> (edited)</source>
+        <translation> (bearbeitet)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="443"/>
+        <source>Enhance land behind water-to-land transitions</source>
+        <translation>Land hinter Wasser-Land-Übergängen verstärken</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="450"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="498"/>
+        <source>2^</source>
+        <translation>2^</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="453"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="501"/>
+        <source>Factor</source>
+        <translation>Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="454"/>
+        <source>Pixels behind the transition</source>
+        <translation>Pixel hinter dem Übergang</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="459"/>
+        <source>water flag or reflectivity test</source>
+        <translation>Wasser-Kennzeichen oder Reflektivitätstest</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="460"/>
+        <source>water flag only (features, sea rule)</source>
+        <translation>nur Wasser-Kennzeichen (Objekte, Meeresregel)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="461"/>
+        <source>pre-shadow reflectivity only (the report&apos;s test)</source>
+        <translation>nur Reflektivität vor dem Schatten (Test des Berichts)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="467"/>
+        <source>Water source</source>
+        <translation>Wasserquelle</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="468"/>
+        <source>Water threshold (pre-shadow reflectivity)</source>
+        <translation>Wasserschwelle (Reflektivität vor Schatten)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="471"/>
+        <source>Mark the pixels it touched (cyan)</source>
+        <translation>Betroffene Pixel markieren (cyan)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="476"/>
+        <source>Water is, by the source chosen, where the plan view&apos;s water flag is set (water features, the sea rule) and/or where the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3: dark land such as asphalt counts too); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
+        <translation>Wasser ist, je nach gewählter Quelle, wo das Wasser-Kennzeichen der Draufsicht gesetzt ist (Wasserobjekte, Meeresregel) und/oder wo die Reflektivität vor dem Schatten höchstens die Schwelle erreicht (die 0..3 des Berichts: auch dunkles Land wie Asphalt zählt); die Landpixel hinter einem Übergang, vom Radar weg, werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="600"/>
+        <source>Rayleigh speckle by radar mode. Pick a mode by its row. Every row&apos;s sigma and threshold can be edited: the current mode&apos;s become the request&apos;s own noise values (%1 and %2); another row&apos;s become the request&apos;s copy of the mode table (radarModes, bold), used when that mode is chosen and saved with the session.</source>
+        <translation>Rayleigh-Speckle je Radarmodus. Einen Modus über seine Zeile wählen. Sigma und Schwelle jeder Zeile sind änderbar: die des aktuellen Modus werden die eigenen Rauschwerte der Anforderung (%1 und %2); die einer anderen Zeile werden die Kopie der Modustabelle in der Anforderung (radarModes, fett), verwendet, sobald dieser Modus gewählt wird, und mit der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="487"/>
+        <source>Brighten beyond the leading edges of features</source>
+        <translation>Hinter den Vorderkanten von Objekten aufhellen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="490"/>
+        <source>Height step</source>
+        <translation>Höhenstufe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="492"/>
+        <source>Pixels</source>
+        <translation>Pixel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="502"/>
+        <source>Mark the pixels it touched (magenta)</source>
+        <translation>Betroffene Pixel markieren (magenta)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="507"/>
+        <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
+        <translation>Ein Anstieg der Objekthöhe um mindestens die Stufe, vom Radar aus gesehen, ist eine Vorderkante (eine dem Radar zugewandte Wand); die Pixel dahinter werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="517"/>
+        <source>Large kernel below squint</source>
+        <translation>Großer Kern unter Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="520"/>
+        <source>No blur above squint</source>
+        <translation>Keine Unschärfe über Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="535"/>
+        <source>&lt;b&gt;Large kernel&lt;/b&gt; (squint below the first threshold; report 4 × 8)</source>
+        <translation>&lt;b&gt;Großer Kern&lt;/b&gt; (Schielwinkel unter der ersten Schwelle; Bericht 4 × 8)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="542"/>
+        <source>&lt;b&gt;Small kernel&lt;/b&gt; (squint between the thresholds; report 1 × 4)</source>
+        <translation>&lt;b&gt;Kleiner Kern&lt;/b&gt; (Schielwinkel zwischen den Schwellen; Bericht 1 × 4)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="573"/>
+        <source>k1 (ambient)</source>
+        <translation>k1 (Umgebung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="575"/>
+        <source>k2 (multiplicative)</source>
+        <translation>k2 (multiplikativ)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="578"/>
+        <source>Collimated illumination (one direction for the patch, as gdaldem)</source>
+        <translation>Parallele Beleuchtung (eine Richtung für den Ausschnitt, wie gdaldem)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="582"/>
+        <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
+        <translation>Ro = Ri (k1 + TLU(k2 I.N)); I.N ist der Kosinus des Winkels zwischen Flächennormale und Richtung zur Antenne (auf ebenem Grund der Sinus des Streifwinkels).</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
+        <source>mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
+        <source>sigma</source>
+        <translation>Sigma</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
+        <source>threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
+        <source>description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="644"/>
+        <source>Use the mode&apos;s values</source>
+        <translation>Werte des Modus verwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="645"/>
+        <source>Sigma and threshold back to the radar mode&apos;s (-1 in the request)</source>
+        <translation>Sigma und Schwelle zurück auf die des Radarmodus (-1 in der Anforderung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="653"/>
+        <source>Reset the other modes</source>
+        <translation>Andere Modi zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="655"/>
+        <source>The other rows back to the radar-mode file&apos;s values (no radarModes in the request)</source>
+        <translation>Die anderen Zeilen zurück auf die Werte der Radarmodus-Datei (keine radarModes in der Anforderung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="663"/>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="675"/>
+        <source>Noise added (last snapshot) against the Rayleigh density</source>
+        <translation>Hinzugefügtes Rauschen (letzter Schnappschuss) gegen die Rayleigh-Dichte</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="691"/>
+        <source>A preset of the accuracy knobs below, as a starting point</source>
+        <translation>Eine Vorgabe der Genauigkeitsregler unten, als Ausgangspunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="698"/>
+        <source>Start from preset</source>
+        <translation>Ausgehend von Vorgabe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="699"/>
+        <source>Intervening rays</source>
+        <translation>Strahlen über Zwischengelände</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="701"/>
+        <source>Intrapatch grid</source>
+        <translation>Raster im Ausschnitt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="706"/>
+        <source>parallel (the report&apos;s columns)</source>
+        <translation>parallel (die Spalten des Berichts)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="707"/>
+        <source>radial (rays from the radar)</source>
+        <translation>radial (Strahlen vom Radar)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <source>Sweep</source>
+        <translation>Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
+        <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
+        <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="717"/>
+        <source>Earth curvature with refraction</source>
+        <translation>Erdkrümmung mit Refraktion</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="720"/>
+        <source>k-factor</source>
+        <translation>k-Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="722"/>
+        <source>Ray samples per DEM post</source>
+        <translation>Strahlproben je DEM-Stützpunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="725"/>
+        <source>Plan-view supersampling</source>
+        <translation>Überabtastung der Draufsicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="728"/>
+        <source>Material texture (SAR only)</source>
+        <translation>Materialtextur (nur SAR)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="732"/>
+        <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
+        <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="797"/>
         <source>Not applied (the last good image stays): %1</source>
         <translation>Nicht übernommen (das letzte gültige Bild bleibt): %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="803"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="845"/>
         <source>(not in the mode table)</source>
         <translation>(nicht in der Modustabelle)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="826"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="827"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="869"/>
+        <source>the request&apos;s value for this mode (radarModes)</source>
+        <translation>der Wert der Anforderung für diesen Modus (radarModes)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="876"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
         <source>the mode&apos;s value</source>
         <translation>der Wert des Modus</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="826"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="876"/>
         <source>the request&apos;s own value (the mode&apos;s is %1)</source>
         <translation>der eigene Wert der Anforderung (der des Modus ist %1)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="827"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
         <source>the request&apos;s own value</source>
         <translation>der eigene Wert der Anforderung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="848"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="849"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="898"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="899"/>
         <source>= × %1</source>
         <translation>= × %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="855"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="863"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="905"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="913"/>
         <source>large</source>
         <translation>groß</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="856"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="863"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="906"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="913"/>
         <source>small</source>
         <translation>klein</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="860"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="910"/>
         <source>At the current geometry (squint %1°) no blur applies.</source>
         <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt keine Unschärfe.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="861"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="911"/>
         <source>At the current geometry (squint %1°) the %2 kernel applies.</source>
         <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt der Kern „%2“.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="880"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="931"/>
         <source>%1 %2 ms</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="882"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="933"/>
         <source>Re-ran: %1. Reused: %2. Total %3 ms.</source>
         <translation>Neu berechnet: %1. Wiederverwendet: %2. Gesamt %3 ms.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="883"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="934"/>
         <source>nothing</source>
         <translation>nichts</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="886"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="937"/>
         <source>Preset %6 · params %7
 Mode %1, seed %2, %3 px, blur kernel %4, sigma %5</source>
         <translation>Voreinstellung %6 · Parameter %7
 Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="892"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="943"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="923"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="976"/>
+        <source>IR (white hot, automatic gain)</source>
+        <translation>IR (weiß heiß, automatische Verstärkung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="979"/>
         <source>current</source>
         <translation>aktuell</translation>
     </message>
