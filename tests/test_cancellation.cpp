@@ -20,23 +20,23 @@ using namespace sarsnap::core;
 namespace {
 
 /// Asks to stop as soon as the pipeline reports a percentage inside (from, to): that is, from
-/// inside the stage that owns that band, not at a stage boundary.
+/// inside the stage that owns that band, not at a stage boundary. With `atStart`, as soon as that
+/// stage is named instead: before its first row (the plan view's lattice, its allocations).
 class StopInside : public Progress {
 public:
-    StopInside(double from, double to) : from_(from), to_(to) {}
+    StopInside(double from, double to, const char* atStart = nullptr) : from_(from), to_(to), atStart_(atStart) {}
     void update(double percent) const override
     {
-        if (percent > from_ && percent < to_ && !stop_.exchange(true)) {
-            std::lock_guard lock(m_);
-            timer_.start();
-            at_ = percent;
-        }
+        if (!atStart_ && percent > from_ && percent < to_) stopNow(percent);
     }
     bool isCancelRequested() const override { return stop_; }
     void stage(const char* name) const override
     {
-        std::lock_guard lock(m_);
-        last_ = name;
+        {
+            std::lock_guard lock(m_);
+            last_ = name;
+        }
+        if (atStart_ && std::string(name) == atStart_) stopNow(from_);
     }
     qint64 msSinceStop() const
     {
@@ -51,7 +51,15 @@ public:
     }
 
 private:
+    void stopNow(double percent) const
+    {
+        if (stop_.exchange(true)) return;
+        std::lock_guard lock(m_);
+        timer_.start();
+        at_ = percent;
+    }
     double from_, to_;
+    const char* atStart_;
     mutable std::atomic<bool> stop_{false};
     mutable std::mutex m_;
     mutable QElapsedTimer timer_;
@@ -86,9 +94,13 @@ void TestCancellation::cancelInsideTheStage_data()
     QTest::addColumn<double>("from");
     QTest::addColumn<double>("to");
     QTest::addColumn<QString>("stage");
+    QTest::addColumn<bool>("atStart");
     // The pipeline's bands: plan view 5..30 %, shadows 30..60 %.
-    QTest::newRow("plan view") << 5.5 << 29.5 << "planView";
-    QTest::newRow("radial shadows") << 30.5 << 59.5 << "shadows";
+    QTest::newRow("plan view") << 5.5 << 29.5 << "planView" << false;
+    // Before the plan view's first row: its geodesic lattice and its 470 MB of per-pixel
+    // coordinates being zero-filled, which a stop used to wait for.
+    QTest::newRow("plan view start") << 5.0 << 5.0 << "planView" << true;
+    QTest::newRow("radial shadows") << 30.5 << 59.5 << "shadows" << false;
 }
 
 void TestCancellation::cancelInsideTheStage()
@@ -96,9 +108,11 @@ void TestCancellation::cancelInsideTheStage()
     QFETCH(double, from);
     QFETCH(double, to);
     QFETCH(QString, stage);
+    QFETCH(bool, atStart);
     const auto scene = Scene::load(SceneRef{"default", "", {}});
     SnapshotPipeline pipe(scene);
-    const StopInside stop(from, to);
+    const std::string stageName = stage.toStdString();
+    const StopInside stop(from, to, atStart ? stageName.c_str() : nullptr);
     bool cancelled = false;
     try {
         pipe.run(bigReference(*scene), &stop);

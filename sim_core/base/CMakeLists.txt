@@ -16,6 +16,7 @@ target_sources(sarsnap_core PRIVATE
   Ownship.h
   Progress.h
   Random.h
+  ReleaseOnUnwind.h
   Resources.cpp
   Resources.h
   Units.h

@@ -1,5 +1,7 @@
 #include "patch/PatchSampling.h"
 
+#include "base/ReleaseOnUnwind.h"
+
 #include <GeographicLib/Geocentric.hpp>
 
 #include <opencv2/core.hpp>
@@ -21,19 +23,23 @@ struct Node {
 };
 
 /// Exact nodes for a list of fractional pixel positions (in the n-grid): projections in
-/// parallel, then one batched DEM coordinate conversion.
+/// parallel, then one batched DEM coordinate conversion. With `band`: asks every 1024 nodes
+/// whether to stop (the lattice of a 4096 grid is 130,000 geodesic projections before the first
+/// row, which a cancel used to wait for) and throws Cancelled after the loop.
 std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::vector<std::pair<double, double>>& rc,
-                             double scale, const std::array<double, 3>& origin)
+                             double scale, const std::array<double, 3>& origin, ProgressBand* band = nullptr)
 {
     std::vector<LatLon> ll(rc.size());
     std::vector<Node> out(rc.size());
     cv::parallel_for_(cv::Range(0, static_cast<int>(rc.size())), [&](const cv::Range& r) {
         for (int i = r.start; i < r.end; ++i) {
+            if (band && ((i - r.start) & 1023) == 0 && !band->poll()) return;
             ll[i] = g.pixelToLatLon(rc[i].first * scale, rc[i].second * scale);
             const auto e = ecefOf(ll[i]);
             for (int k = 0; k < 3; ++k) out[i].ecef[k] = e[k] - origin[k];
         }
     });
+    if (band && band->stopped()) throw Cancelled();
     std::vector<double> col(rc.size()), row(rc.size());
     dem.toPostMany(ll.data(), ll.size(), col.data(), row.data());
     for (std::size_t i = 0; i < rc.size(); ++i) {
@@ -62,9 +68,20 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
     PixelCoordinates pc;
     pc.n = n;
     const std::size_t total = static_cast<std::size_t>(n) * n;
-    pc.demCol.resize(total);
-    pc.demRow.resize(total);
-    pc.ecef.resize(total);
+    // Grown 64 rows at a time with a cancel check between: zero-filling the 470 MB of a 4096 grid
+    // is also the first touch of its pages, about half a second here (seconds under the
+    // sanitizers), and a cancel waited for all of it. Reserved first, so nothing is moved.
+    pc.demCol.reserve(total);
+    pc.demRow.reserve(total);
+    pc.ecef.reserve(total);
+    const ReleaseOnUnwind release(pc); // a cancel frees it off this thread (base/ReleaseOnUnwind.h)
+    for (std::size_t done = 0; done < total;) {
+        if (band && !band->poll()) throw Cancelled();
+        done = std::min(total, done + static_cast<std::size_t>(n) * 64);
+        pc.demCol.resize(done);
+        pc.demRow.resize(done);
+        pc.ecef.resize(done);
+    }
     const double scale = static_cast<double>(g.grid()) / n; // fine pixel -> geometry pixel
     const auto origin = ecefOf(g.request().center);
     const int cells = (n + kLatticeStep - 1) / kLatticeStep;
@@ -74,12 +91,12 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
     std::vector<std::pair<double, double>> at;
     for (int a = 0; a <= cells; ++a)
         for (int b = 0; b <= cells; ++b) at.emplace_back(nodePos[a], nodePos[b]);
-    const std::vector<Node> nodes = exactNodes(g, dem, at, scale, origin);
+    const std::vector<Node> nodes = exactNodes(g, dem, at, scale, origin, band);
     // Each cell is checked at its centre against the exact value.
     at.clear();
     for (int a = 0; a < cells; ++a)
         for (int b = 0; b < cells; ++b) at.emplace_back((nodePos[a] + nodePos[a + 1]) / 2, (nodePos[b] + nodePos[b + 1]) / 2);
-    const std::vector<Node> centres = exactNodes(g, dem, at, scale, origin);
+    const std::vector<Node> centres = exactNodes(g, dem, at, scale, origin, band);
     int exact = 0;
     std::mutex m;
     cv::parallel_for_(cv::Range(0, cells), [&](const cv::Range& range) {

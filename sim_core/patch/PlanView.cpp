@@ -1,5 +1,6 @@
 #include "patch/PlanView.h"
 
+#include "base/ReleaseOnUnwind.h"
 #include "patch/FeatureRaster.h"
 #include "patch/PatchSampling.h"
 
@@ -281,7 +282,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const double scale = static_cast<double>(g.grid()) / n;
     const Dem& dem = demForPatch(scene, g);
     const MaterialTable& mats = scene.materials();
-    const PixelCoordinates pc = pixelCoordinates(g, dem, n, &band, source.latticeToleranceScale);
+    PixelCoordinates pc = pixelCoordinates(g, dem, n, &band, source.latticeToleranceScale);
 
     PlanView pv;
     pv.exactLatticeCells = pc.exactCells;
@@ -296,9 +297,11 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const int c0 = static_cast<int>(std::floor(std::max(cmin, -2.0))) - 1, r0 = static_cast<int>(std::floor(std::max(rmin, -2.0))) - 1;
     const int c1 = static_cast<int>(std::ceil(std::min(cmax, dem.width() + 1.0))) + 2;
     const int r1 = static_cast<int>(std::ceil(std::min(rmax, dem.height() + 1.0))) + 2;
-    const DemWindow win = readDemWindow(dem, c0, r0, std::max(1, c1 - c0), std::max(1, r1 - r0));
+    DemWindow win = readDemWindow(dem, c0, r0, std::max(1, c1 - c0), std::max(1, r1 - r0));
 
     cv::Mat elev(n, n, CV_32F), fallback(n, n, CV_8U), sea(n, n, CV_8U);
+    // A cancel frees these off this thread (base/ReleaseOnUnwind.h: the stop waited for it).
+    const ReleaseOnUnwind releaseFirst(pc, win, elev, fallback, sea, pv);
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
@@ -351,6 +354,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     // Per-pixel attributes: feature where drawn, else land cover, else the sea rule, else the
     // default material. Reflectivity with the world-anchored texture of the material.
     cv::Mat height(n, n, CV_32F), material(n, n, CV_16U), refl(n, n, CV_32F), water(n, n, CV_8U), index(n, n, CV_8U);
+    const ReleaseOnUnwind releaseSecond(height, material, refl, water, index, ids);
     const auto origin = ecefOf(g.request().center);
     const bool useLandCover = !scene.landCovers().empty();
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
@@ -423,6 +427,7 @@ PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanVie
     ProgressBand band(progress, fromPercent, toPercent, 2 * n * (ss > 1 ? 1 + ss : 1)); // two row passes per grid
     PlanView pv = buildAt(scene, g, params, g.grid(), band, source);
     if (ss > 1) {
+        const ReleaseOnUnwind releaseCoarse(pv); // a cancel in the fine pass: see base/ReleaseOnUnwind.h
         // Supersampling anti-aliases the reflectivity only: elevation, heights, materials and
         // the water flag stay point samples at the pixel centres, which is what the shadow sweep
         // and the normals must see (an averaged building edge is half a wall, not a better one).

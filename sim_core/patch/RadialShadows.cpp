@@ -1,5 +1,6 @@
 #include "patch/RadialShadows.h"
 
+#include "base/ReleaseOnUnwind.h"
 #include "base/Units.h"
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
@@ -116,6 +117,9 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     for (int k : rayOf) ++count[k + 1];
     std::partial_sum(count.begin(), count.end(), count.begin());
     std::vector<int> order(rayOf.size());
+    // A cancel frees the per-pixel arrays off this thread (base/ReleaseOnUnwind.h: the stop waited
+    // for them).
+    const ReleaseOnUnwind release(rayOf, distOf, order);
     if (inf) {
         // Rows and columns visited in the light's direction fill each ray's bin nearly sorted by
         // the light coordinate (out of order only between neighbours of one row or column), so
@@ -149,6 +153,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     RadialShadowResult res;
     res.rays = rays;
     res.mask.create(N, N, CV_8U);
+    const ReleaseOnUnwind releaseResult(res);
     if (maxDistanceM > 0) res.mask.setTo(0);
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);

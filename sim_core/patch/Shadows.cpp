@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "base/Kernel.h"
 #include "base/Knots.h"
+#include "base/ReleaseOnUnwind.h"
 #include "patch/OuterFeatures.h"
 #include "patch/PatchSampling.h"
 #include "patch/RadialShadows.h"
@@ -260,10 +261,12 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
         res.intrapatchTerrain = pv.elevation;
     }
     cv::Mat surface = res.intrapatchTerrain + pv.height;
+    const ReleaseOnUnwind release(surface, res); // a cancel frees them off this thread (base/ReleaseOnUnwind.h)
 
     if (p.sweep == SweepKind::Radial) {
         // What stands just outside the patch shades it too (patch/OuterFeatures.h).
-        const OuterFeatures outer = outerFeatureTops(scene, g, surface);
+        OuterFeatures outer = outerFeatureTops(scene, g, surface);
+        const ReleaseOnUnwind releaseOuter(outer);
         RadialOptions opt;
         opt.outer = &outer;
         const RadialShadowResult rad = radialShadows(scene, g, surface, p, progress, fromPercent, toPercent, opt);
