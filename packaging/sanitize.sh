@@ -53,7 +53,10 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
   # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
   # under TSan, so they are left to the ASan run.
-  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100
+  # The cancellation test at 1024 instead of 4096: at TSan's speed the 4096 reference's plan
+  # views (4096 and the 8192 supersampled pass, over 3 GB of layers and four times that in shadow
+  # memory) outlast Qt Test's five minutes a test function before any stop is asked.
+  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100 SARSNAP_CANCEL_GRID=1024
   # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
   # runs no code of ours before exec.

@@ -73,7 +73,9 @@ SnapshotRequest bigReference(const Scene& scene)
     r.patch.center = scene.defaults().patchCenter;
     r.patch.ownship = scene.defaults().ownship;
     r.patch.scaleNmi = 2.6;
-    r.patch.grid = 4096;
+    // SARSNAP_CANCEL_GRID: a smaller grid for ThreadSanitizer (packaging/sanitize.sh), at whose
+    // speed the 4096 reference (an 8192 supersampled pass included) outlasts Qt Test's watchdog.
+    r.patch.grid = qEnvironmentVariableIsSet("SARSNAP_CANCEL_GRID") ? qEnvironmentVariableIntValue("SARSNAP_CANCEL_GRID") : 4096;
     r.fidelity = Fidelity::Reference;
     applyFidelity(r.fidelity, r.params);
     return r;
