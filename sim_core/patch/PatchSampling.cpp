@@ -69,8 +69,8 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
     pc.n = n;
     const std::size_t total = static_cast<std::size_t>(n) * n;
     // Grown 64 rows at a time with a cancel check between: zero-filling the 470 MB of a 4096 grid
-    // is also the first touch of its pages, about half a second here (seconds under the
-    // sanitizers), and a cancel waited for all of it. Reserved first, so nothing is moved.
+    // is also the first touch of its pages (4 s here on a fresh heap with the cores loaded, 27 s
+    // under TSan), and a cancel waited for all of it. Reserved first, so nothing is moved.
     pc.demCol.reserve(total);
     pc.demRow.reserve(total);
     pc.ecef.reserve(total);
