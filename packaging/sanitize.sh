@@ -29,9 +29,10 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
   # Latency bounds in tests (cancellation within 100 ms) scale with the sanitizers' slowdown.
   export SARSNAP_TIME_SCALE=5
-  # The random-request soak: 2,000 a scene under ASan (10,000 in all take longer than Qt Test's
-  # five minutes a test function at the sanitizers' speed).
-  export SARSNAP_SOAK_REQUESTS=2000
+  # The random-request soak: 1,000 a scene under ASan (Qt Test's five-minute watchdog: 10,000 in
+  # all are far beyond it at ASan's speed, and 2,000 a scene took 235 s for the first scene alone
+  # with the two cores shared, so the second scene ran into the watchdog).
+  export SARSNAP_SOAK_REQUESTS=1000
   # The GUI soak: 200 cycles (1,000 at ASan's speed exceed CTest's ten minutes a test).
   export SARSNAP_SOAK_CYCLES=200
   run_suite "$top/build-asan"
