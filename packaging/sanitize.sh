@@ -29,9 +29,10 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
   # Latency bounds in tests (cancellation within 100 ms) scale with the sanitizers' slowdown.
   export SARSNAP_TIME_SCALE=5
-  # The random-request soak: 2,000 a scene under ASan (10,000 in all take longer than Qt Test's
-  # five minutes a test function at the sanitizers' speed).
-  export SARSNAP_SOAK_REQUESTS=2000
+  # The random-request soak: 1,000 a scene under ASan (Qt Test's five-minute watchdog: 10,000 in
+  # all are far beyond it at ASan's speed, and 2,000 a scene took 235 s for the first scene alone
+  # with the two cores shared, so the second scene ran into the watchdog).
+  export SARSNAP_SOAK_REQUESTS=1000
   # The GUI soak: 200 cycles (1,000 at ASan's speed exceed CTest's ten minutes a test).
   export SARSNAP_SOAK_CYCLES=200
   run_suite "$top/build-asan"
@@ -53,7 +54,10 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
   # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
   # under TSan, so they are left to the ASan run.
-  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100
+  # The cancellation test at 1024 instead of 4096: at TSan's speed the 4096 reference's plan
+  # views (4096 and the 8192 supersampled pass, over 3 GB of layers and four times that in shadow
+  # memory) outlast Qt Test's five minutes a test function before any stop is asked.
+  export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100 SARSNAP_CANCEL_GRID=1024
   # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
   # runs no code of ours before exec.
