@@ -28,7 +28,9 @@
 #include "study/ImageStats.h"
 #include <gdal_priv.h>
 
+#include <QEventLoop>
 #include <QFileInfo>
+#include <QTimer>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -741,11 +743,19 @@ void TestWorkbenchGui::editToDisplayAt1024()
         for (int k = 0; k < runs + 1; ++k) {
             QElapsedTimer t;
             double at = -1;
-            auto c = connect(w_.get(), &app::MainWindow::snapshotShown, this, [&] { at = t.nsecsElapsed() / 1e6; });
+            // A real event loop, as the window has: QTest::qWaitFor sleeps 10 ms between its
+            // polls, which added up to 10 ms per hop to these figures.
+            QEventLoop loop;
+            auto c = connect(w_.get(), &app::MainWindow::snapshotShown, this, [&] {
+                at = t.nsecsElapsed() / 1e6;
+                loop.quit();
+            });
+            QTimer::singleShot(test::kLoadMs, &loop, &QEventLoop::quit);
             t.start();
             p.edit(k);
             const double editMs = t.nsecsElapsed() / 1e6; // the edit's own handling on the GUI thread
-            const bool ok = QTest::qWaitFor([&] { return at >= 0; }, test::kLoadMs);
+            if (at < 0) loop.exec();
+            const bool ok = at >= 0;
             disconnect(c);
             QVERIFY2(ok && settle(), p.name);
             const auto snap = w_->currentSnapshot();
