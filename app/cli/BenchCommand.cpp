@@ -176,17 +176,10 @@ PeerTiming viewshedPeer(const std::string& demPath, const SnapshotRequest& req, 
         out.error = "cannot open " + demPath;
         return out;
     }
-    std::vector<std::string> args = {"-of", "MEM", "-t_srs", srs, "-r", "bilinear", "-te", std::to_string(x0), std::to_string(y0),
-                                     std::to_string(x0 + out.cols * out.cellM), std::to_string(y0 + out.rows * out.cellM), "-ts",
-                                     std::to_string(out.cols), std::to_string(out.rows), "-ot", "Float32", "-dstnodata", "None"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    GDALWarpAppOptions* wo = GDALWarpAppOptionsNew(argv.data(), nullptr);
-    GDALDatasetH srcH = GDALDataset::ToHandle(src.get());
-    int usage = 0;
-    GDALDatasetUniquePtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &srcH, wo, &usage)));
-    GDALWarpAppOptionsFree(wo);
+    GDALDatasetUniquePtr warped = warpToMemory(*src, {"-t_srs", srs, "-r", "bilinear", "-te", std::to_string(x0), std::to_string(y0),
+                                                      std::to_string(x0 + out.cols * out.cellM), std::to_string(y0 + out.rows * out.cellM),
+                                                      "-ts", std::to_string(out.cols), std::to_string(out.rows), "-ot", "Float32",
+                                                      "-dstnodata", "None"});
     out.warpMs = msSince(t0);
     if (!warped) {
         out.error = std::string("gdalwarp failed: ") + CPLGetLastErrorMsg();

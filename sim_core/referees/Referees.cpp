@@ -161,6 +161,21 @@ const std::vector<ViewshedCase>& standardViewshedCases()
     return cases;
 }
 
+GDALDatasetUniquePtr warpToMemory(GDALDataset& src, std::vector<std::string> args)
+{
+    args.insert(args.begin(), {"-of", "MEM"});
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    GDALWarpAppOptions* wo = GDALWarpAppOptionsNew(argv.data(), nullptr);
+    if (!wo) return nullptr;
+    GDALDatasetH srcH = GDALDataset::ToHandle(&src);
+    int usage = 0;
+    GDALDatasetUniquePtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &srcH, wo, &usage)));
+    GDALWarpAppOptionsFree(wo);
+    return warped;
+}
+
 ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request, Referee referee)
 {
     GDALAllRegister();
@@ -183,15 +198,7 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
     GDALDatasetUniquePtr src = voidFilledWindow(dem, cover);
     const double res = dem.postSpacingM();
     const std::string tsrs = aeqdOn(own), tr = std::to_string(res);
-    std::vector<std::string> args = {"-of", "MEM", "-t_srs", tsrs, "-r", "bilinear", "-tr", tr, tr};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    GDALWarpAppOptions* wo = GDALWarpAppOptionsNew(argv.data(), nullptr);
-    GDALDatasetH srcH = GDALDataset::ToHandle(src.get());
-    int usage = 0;
-    GDALDatasetUniquePtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &srcH, wo, &usage)));
-    GDALWarpAppOptionsFree(wo);
+    GDALDatasetUniquePtr warped = warpToMemory(*src, {"-t_srs", tsrs, "-r", "bilinear", "-tr", tr, tr});
     if (!warped) throw InputError(describe(demPath, "", std::string("gdalwarp failed: ") + CPLGetLastErrorMsg()));
     out.warpMs = msSince(t0);
     double wgt[6];

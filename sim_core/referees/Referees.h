@@ -4,6 +4,8 @@
 // tests (with stated tolerances) and by `sarsnap-cli validate`, which prints the figures.
 #include "sar/SnapshotRequest.h"
 
+#include <gdal_priv.h>
+
 #include <string>
 #include <vector>
 
@@ -20,6 +22,10 @@ struct ViewshedComparison {
     double viewshedMs = 0;    ///< GDALViewshedGenerate on the warped window
     double warpMs = 0;        ///< preparing its DEM (void-filled, warped to AEQD on the observer)
 };
+
+/// `gdalwarp -of MEM ARGS` of `src` through GDAL's library API (the referees' and the bench's
+/// rasters for gdal_viewshed); nullptr on failure, with CPLGetLastErrorMsg() saying why.
+GDALDatasetUniquePtr warpToMemory(GDALDataset& src, std::vector<std::string> args);
 
 /// Runs our shadow stage on a bare-DEM scene (no features) for `request` and GDAL's viewshed
 /// from the radar position on the same void-filled DEM, warped to an azimuthal equidistant CRS
