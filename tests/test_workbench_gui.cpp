@@ -619,6 +619,8 @@ void TestWorkbenchGui::irMaterials()
     QVERIFY(settle());
     QTRY_VERIFY_WITH_TIMEOUT(previews.count() >= 2, 60000);
     const cv::Mat k005 = editor->previewSurfaceK().clone();
+    QTest::qWait(100);
+    QVERIFY(w_->grab().save(screenshotDir() + "/ir_materials.png")); // for looking at
     QCOMPARE(k005.size(), k05.size());
     QVERIFY(cv::countNonZero(k005 > k05 + 0.5) > 0); // the default scene's town has asphalt
     QCOMPARE(cv::countNonZero(k005 < k05 - 1e-3), 0);  // and nothing got cooler
