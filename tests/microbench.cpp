@@ -3,6 +3,7 @@
 #include "scene/DefaultScene.h"
 #include "base/Memory.h"
 #include "patch/PlanView.h"
+#include "patch/RadialShadows.h"
 #include "patch/Shadows.h"
 #include "sar/Gain.h"
 #include "sar/Blur.h"
@@ -44,11 +45,36 @@ void BM_PlanView(benchmark::State& s)
     for (auto _ : s) benchmark::DoNotOptimize(buildPlanView(*f.scene, f.geometry, PlanViewParams{}));
 }
 
-void BM_ShadowsRadial(benchmark::State& s)
+void BM_ShadowsDefault(benchmark::State& s) // the default preset: radial rays in row order
 {
     auto& f = fixture();
     const ShadowParams p = paramsFor(Fidelity::Default).shadow;
     for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
+}
+
+void BM_ShadowsRadialBins(benchmark::State& s) // the same with the per-pixel ray bins
+{
+    auto& f = fixture();
+    ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    p.sweep = SweepKind::Radial;
+    for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
+}
+
+void BM_IntrapatchCanShadow(benchmark::State& s)
+{
+    auto& f = fixture();
+    const cv::Mat surface = f.plan.elevation + f.plan.height;
+    const double twoRe = f.geometry.twoEffectiveRadiusM(EarthModel{});
+    for (auto _ : s)
+        benchmark::DoNotOptimize(intrapatchCanShadow(f.geometry, surface, f.geometry.radarX(), f.geometry.radarY(), f.geometry.radarAltM(), twoRe));
+}
+
+void BM_InterveningOnly(benchmark::State& s) // the rays over the DEM, the patch judged against their horizon alone
+{
+    auto& f = fixture();
+    const cv::Mat flat(f.geometry.grid(), f.geometry.grid(), CV_32F, cv::Scalar(-1000));
+    const ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    for (auto _ : s) benchmark::DoNotOptimize(radialShadows(*f.scene, f.geometry, flat, p));
 }
 
 void BM_ShadowsReport1989(benchmark::State& s)
@@ -98,7 +124,10 @@ void BM_GainLut(benchmark::State& s)
 } // namespace
 
 BENCHMARK(BM_PlanView)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ShadowsRadial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsDefault)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsRadialBins)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IntrapatchCanShadow)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InterveningOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Incidence)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);

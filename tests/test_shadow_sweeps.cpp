@@ -1,19 +1,23 @@
 // The radial shadow engine's shortcuts against the full computation (issue 13): features just
 // outside the patch shading it (an analytic shadow length, and a patch twice the size that holds
 // the features inside as the oracle), the intrapatch sweep skipped only where it would change
-// nothing, intervening rays spaced to the DEM within 0.5 % of every ray traced, and the far-shore
-// pass against a direct walk of each column.
+// nothing, intervening rays spaced to the DEM within 0.5 % of every ray traced, the far-shore
+// pass against a direct walk of each column, and the row-order sweep (the default) against the
+// radial sweep's per-pixel ray bins it replaces.
 #include "PipelineFixtures.h"
 #include "TestSupport.h"
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/RadialShadows.h"
 #include "patch/Shadows.h"
+#include "patch/WavefrontSweep.h"
 #include "sar/FarShore.h"
+#include "scene/DefaultScene.h"
 #include "sar/SnapshotPipeline.h"
 
 #include <opencv2/imgproc.hpp>
 
+#include <QFileInfo>
 #include <QTest>
 
 #include <cmath>
@@ -76,6 +80,8 @@ private slots:
     void intrapatchSkipChangesNothing();
     void raysSpacedToTheDem();
     void farShoreMatchesAColumnWalk();
+    void rowOrderAgreesWithTheRayBins();
+    void rowOrderIsThreadIndependent();
 };
 
 void TestShadowSweeps::rowJustOutsideTheNearEdge()
@@ -239,6 +245,130 @@ void TestShadowSweeps::farShoreMatchesAColumnWalk()
         }
     QVERIFY(cv::countNonZero(expect) > 1000);
     QCOMPARE(cv::countNonZero(m != expect), 0);
+}
+
+namespace {
+
+struct SweepCase {
+    const char* name;
+    double rangeNmi, bearingDeg, altFt, scaleNmi;
+    int grid;
+};
+
+/// The row-order sweep against the radial sweep with its per-pixel ray bins on the same rays and
+/// surface: pixels that differ, and those of them more than a pixel from the bins' shadow edges;
+/// and each against the reference preset's sweep settings on that surface.
+struct SweepComparison {
+    double differPct = 0;       ///< rows against bins
+    int far = 0;                ///< of those, more than a pixel from the bins' shadow edges
+    int shadowPx = 0;           ///< bins
+    double rowsVsFinePct = 0, binsVsFinePct = 0; ///< each against the fine sweep (every ray, quarter-pixel steps)
+};
+
+SweepComparison compareSweeps(const Scene& scene, LatLon centre, const SweepCase& c)
+{
+    SnapshotRequest req = analyticRequest(centre, c.rangeNmi, c.bearingDeg, c.altFt, c.scaleNmi, c.grid);
+    const PatchGeometry g(req.patch);
+    if (!wavefrontApplies(g, g.radarX(), g.radarY())) qFatal("%s: the radar is not beyond the near edge", c.name);
+    const PlanView pv = buildPlanView(scene, g, req.params.planView);
+    const cv::Mat surface = pv.elevation + pv.height;
+    ShadowParams rows = paramsFor(Fidelity::Default).shadow, bins = rows;
+    if (rows.sweep != SweepKind::Wavefront) qFatal("the default preset no longer sweeps in row order");
+    bins.sweep = SweepKind::Radial;
+    OuterFeatures outer = outerFeatureTops(scene, g, surface);
+    RadialOptions opt;
+    opt.outer = &outer;
+    const RadialShadowResult a = radialShadows(scene, g, surface, rows, nullptr, 0, 100, opt);
+    const RadialShadowResult b = radialShadows(scene, g, surface, bins, nullptr, 0, 100, opt);
+    const cv::Mat differ = a.mask != b.mask;
+    const double N2 = static_cast<double>(g.grid()) * g.grid();
+    SweepComparison out;
+    out.differPct = 100.0 * cv::countNonZero(differ) / N2;
+    const cv::Mat farMask = differ & ~nearEdge(b.mask, 1);
+    out.far = cv::countNonZero(farMask);
+    if (qEnvironmentVariableIsSet("SARSNAP_DUMP_SWEEPS") && out.far > 0) {
+        std::vector<cv::Point> at;
+        cv::findNonZero(farMask, at);
+        const cv::Point q = at.front();
+        std::string text;
+        for (int r = std::max(0, q.y - 12); r < std::min(g.grid(), q.y + 12); ++r) {
+            for (int cc = std::max(0, q.x - 30); cc < std::min(g.grid(), q.x + 30); ++cc) {
+                const bool la = a.mask.at<std::uint8_t>(r, cc), lb = b.mask.at<std::uint8_t>(r, cc);
+                text += la && lb ? '.' : !la && !lb ? '#' : la ? 'w' : 'b';
+            }
+            text += '\n';
+        }
+        qInfo("first far pixel at row %d col %d (w: lit by rows only, b: lit by bins only):\n%s", q.y, q.x, text.c_str());
+    }
+    out.shadowPx = static_cast<int>(N2) - cv::countNonZero(b.mask);
+    const RadialShadowResult fine = radialShadows(scene, g, surface, paramsFor(Fidelity::Reference).shadow, nullptr, 0, 100, opt);
+    out.rowsVsFinePct = 100.0 * cv::countNonZero(a.mask != fine.mask) / N2;
+    out.binsVsFinePct = 100.0 * cv::countNonZero(b.mask != fine.mask) / N2;
+    return out;
+}
+
+} // namespace
+
+void TestShadowSweeps::rowOrderAgreesWithTheRayBins()
+{
+    // The same rays, the same horizon per ray, samples at the row lines and half-way instead of
+    // every half pixel of distance, each pixel judged on its ray at the row instead of at its
+    // distance: shadow edges move by a fraction of a pixel, and where the line of sight grazes a
+    // slope a pixel's tangent and its horizon are equal to within the sampling, so isolated pixels
+    // there flip either way. Bounds: at most 0.25 % of the pixels differ from the bins, at most 1
+    // in 10,000 more than a pixel from the bins' shadow edges, and against the fine sweep (every
+    // ray traced, quarter-pixel steps: the reference preset's settings) under the issue's 0.5 %
+    // and at most twice the bins' disagreement plus 0.02 % (measured: 1.4 to 1.7 times; moving
+    // the last sample before a pixel closer to it did not change that).
+    auto check = [](const char* name, const SweepComparison& r, int grid) {
+        qInfo("%s: %d shadow px (bins); %.4f %% of pixels differ, %d more than a pixel from a shadow edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
+              name, r.shadowPx, r.differPct, r.far, r.rowsVsFinePct, r.binsVsFinePct);
+        QVERIFY(r.shadowPx > 0);
+        QVERIFY2(r.differPct <= 0.25, qPrintable(QString::number(r.differPct)));
+        QVERIFY2(r.far <= static_cast<double>(grid) * grid / 10000, qPrintable(QString::number(r.far)));
+        QVERIFY2(r.rowsVsFinePct <= 0.5 && r.rowsVsFinePct <= 2 * r.binsVsFinePct + 0.02,
+                 qPrintable(QString("%1 vs %2").arg(r.rowsVsFinePct).arg(r.binsVsFinePct)));
+    };
+    const auto def = Scene::loadManifest(defaultSceneManifest());
+    const LatLon centre = def->defaults().patchCenter;
+    const SweepCase cases[] = {{"default scene 20 nmi 1.3 nmi 1024", 20, 60, 25000, 1.3, 1024},
+                               {"default scene 5 nmi 2.6 nmi 512 low", 5, 200, 3000, 2.6, 512},
+                               {"default scene 40 nmi 0.65 nmi 256", 40, 300, 40000, 0.65, 256}};
+    for (const SweepCase& c : cases) {
+        check(c.name, compareSweeps(*def, centre, c), c.grid);
+        if (QTest::currentTestFailed()) return;
+    }
+    SARSNAP_REQUIRE_DATA("monaco/monaco.osm.gz");
+    const std::string data = dataDir_.toStdString();
+    const auto monaco = Scene::fromFiles("/vsizip/" + data + "/monaco/N43E007.hgt.zip/N43E007.hgt", {data + "/monaco/monaco.osm.gz"});
+    for (const SweepCase& c : {SweepCase{"Monaco OSM 12 nmi 8000 ft 1.3 nmi 1024", 12, 0, 8000, 1.3, 1024},
+                               SweepCase{"Monaco OSM 3 nmi 1500 ft 0.65 nmi 512", 3, 30, 1500, 0.65, 512}}) {
+        const SweepComparison r = compareSweeps(*monaco, {43.737, 7.423}, c);
+        if (QTest::currentTestFailed()) return;
+        QVERIFY(r.shadowPx > 1000);
+        check(c.name, r, c.grid);
+        if (QTest::currentTestFailed()) return;
+    }
+}
+
+void TestShadowSweeps::rowOrderIsThreadIndependent()
+{
+    const auto def = Scene::loadManifest(defaultSceneManifest());
+    SnapshotRequest req = analyticRequest(def->defaults().patchCenter, 8, 120, 6000, 2.6, 1024);
+    const PatchGeometry g(req.patch);
+    const PlanView pv = buildPlanView(*def, g, req.params.planView);
+    const cv::Mat surface = pv.elevation + pv.height;
+    const ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    const int threads = cv::getNumThreads();
+    cv::setNumThreads(1);
+    const RadialShadowResult one = radialShadows(*def, g, surface, p);
+    cv::setNumThreads(4);
+    const RadialShadowResult four = radialShadows(*def, g, surface, p);
+    cv::setNumThreads(threads);
+    QVERIFY(g.grid() * g.grid() - cv::countNonZero(one.mask) > 1000);
+    QCOMPARE(cv::countNonZero(one.mask != four.mask), 0);
+    QCOMPARE(one.hiddenByIntervening, four.hiddenByIntervening);
+    QCOMPARE(one.intrapatchSamples, four.intrapatchSamples);
 }
 
 QTEST_GUILESS_MAIN(TestShadowSweeps)

@@ -223,8 +223,8 @@ void TestWorkbenchGui::eachEditorChangesOnlyItsField()
         {"params.shadow.smoothKernel", [this] { bench_->smoothKernel()->editWeight(1, 1, 0.3); }},
         {"params.planView.texture", toggle("params.planView.texture")},
         {"params.planView.texture", toggle("params.planView.texture")},
-        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(1 - bench_->sweepCombo()->currentIndex()); }},
-        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(1 - bench_->sweepCombo()->currentIndex()); }},
+        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(bench_->sweepCombo()->currentIndex() == 1 ? 2 : 1); }},
+        {"params.shadow.sweep", [this] { emit bench_->sweepCombo()->activated(bench_->sweepCombo()->currentIndex() == 1 ? 2 : 1); }},
         {"params.planView.supersample", spin("params.planView.supersample", 2)},
         {"params.planView.supersample", spin("params.planView.supersample", 1)},
     };

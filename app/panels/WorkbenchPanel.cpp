@@ -705,9 +705,10 @@ QWidget* WorkbenchPanel::buildShadow()
     sweep_->setObjectName("params.shadow.sweep");
     sweep_->addItem(tr("parallel (the report's columns)"), 0);
     sweep_->addItem(tr("radial (rays from the radar)"), 1);
+    sweep_->addItem(tr("radial in row order (fast, the default)"), 2);
     connect(sweep_, &QComboBox::activated, this, [this](int i) {
         SnapshotRequest c = model_->request();
-        c.params.shadow.sweep = i == 1 ? core::SweepKind::Radial : core::SweepKind::Parallel;
+        c.params.shadow.sweep = static_cast<core::SweepKind>(sweep_->itemData(i).toInt());
         commit(c);
     });
     f->addRow(tr("Sweep"), sweep_);
@@ -826,7 +827,7 @@ void WorkbenchPanel::sync()
         QSignalBlocker a(fidelity_), b(sweep_), c(seed_), d(waterSource_);
         waterSource_->setCurrentIndex(waterSource_->findData(static_cast<int>(r.params.farShore.waterSource)));
         fidelity_->setCurrentIndex(fidelity_->findData(static_cast<int>(r.fidelity)));
-        sweep_->setCurrentIndex(r.params.shadow.sweep == core::SweepKind::Radial ? 1 : 0);
+        sweep_->setCurrentIndex(sweep_->findData(static_cast<int>(r.params.shadow.sweep)));
         seed_->setValue(static_cast<int>(std::min<std::uint64_t>(r.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
     }
     {

@@ -15,8 +15,13 @@ target_sources(sarsnap_core PRIVATE
   PlanView.h
   RadialShadows.cpp
   RadialShadows.h
+  WavefrontSweep.cpp
+  WavefrontSweep.h
   Shadows.cpp
   Shadows.h
   TerrainMesh.cpp
   TerrainMesh.h
 )
+# sqrt inline as one instruction (no errno to set) in the sweeps' per-pixel loops: the IEEE result
+# is the same (see sim_core/sar/CMakeLists.txt for the same flags and why TARGET_DIRECTORY).
+set_source_files_properties(RadialShadows.cpp WavefrontSweep.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -1,5 +1,7 @@
 #include "patch/OuterFeatures.h"
 
+#include "patch/Shadows.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -172,6 +174,25 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     out.top = heights;
     out.margin = M;
     return out;
+}
+
+double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe,
+                    double ux, double uy, double t0, double stepM, double tangent)
+{
+    if (outer.empty()) return tangent;
+    const double pix = g.pixelSizeM(), cN = g.grid() / 2.0;
+    // Pixel coordinates along the ray are linear in the distance.
+    const double c0 = ox / pix + cN, r0 = cN - oy / pix, dc = ux / pix, dr = -uy / pix;
+    const int E = outer.top.cols, Mg = outer.margin;
+    const float* od = outer.top.ptr<float>(0);
+    for (double d = std::max(stepM, t0 - Mg * pix * 1.5); d < t0; d += stepM) {
+        const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg, ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg;
+        if (re < 0 || ce < 0 || re >= E || ce >= E) continue;
+        const float v = od[static_cast<std::size_t>(re) * E + ce];
+        if (v == OuterFeatures::kNone) continue;
+        tangent = std::min(tangent, depressionTangent(altM, v, d, twoRe));
+    }
+    return tangent;
 }
 
 } // namespace sarsnap::core

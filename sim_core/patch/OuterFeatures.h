@@ -31,4 +31,11 @@ struct OuterFeatures {
 /// has no 3-D features near the patch. `patchSurface` (CV_32F, N x N) gives the lowest surface.
 OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const cv::Mat& patchSurface);
 
+/// The minimum of `tangent` and the depression tangents of the feature tops a ray from the radar
+/// (patch frame (ox, oy), altitude altM; unit direction (ux, uy)) meets in the frame before it
+/// enters the patch at distance t0: nearest frame pixel at steps of stepM, from where the ray
+/// can first meet the frame.
+double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe,
+                    double ux, double uy, double t0, double stepM, double tangent);
+
 } // namespace sarsnap::core

@@ -8,8 +8,10 @@
 
 namespace sarsnap::core {
 
-/// How intrapatch sweeps run. Parallel: the report's columns; radial: along rays from the radar.
-enum class SweepKind { Parallel, Radial };
+/// How intrapatch sweeps run. Parallel: the report's columns; radial: along rays from the radar;
+/// wavefront: the same rays swept over the rows near to far, each pixel from its nearest pixel one
+/// row nearer (patch/WavefrontSweep.h; radial where the radar is not beyond the near edge).
+enum class SweepKind { Parallel, Radial, Wavefront };
 
 struct PlanViewParams {
     int supersample = 1;        ///< plan view computed at grid x supersample, then area-averaged

@@ -5,6 +5,7 @@
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/Shadows.h"
+#include "patch/WavefrontSweep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,11 +91,15 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     const double spacing = inf ? pix : below ? pix / (half - oy) : pix / dmax;
     const int rays = std::max(2, static_cast<int>(std::ceil((amax - amin) / spacing)) + 1);
     const double step = (amax - amin) / (rays - 1);
+    // The usual geometry takes the wavefront over the rows (patch/WavefrontSweep.h) where asked:
+    // the same rays over the intervening DEM, no per-pixel ray bins inside the patch.
+    const bool wave = below && maxDistanceM <= 0 && p.sweep == SweepKind::Wavefront && wavefrontApplies(g, ox, oy);
+    auto rayOfSlope = [&](double a) { return std::clamp(static_cast<int>(std::floor((a - amin) / step + 0.5)), 0, rays - 1); };
 
-    std::vector<int> rayOf(static_cast<std::size_t>(N) * N);
+    std::vector<int> rayOf(wave ? 0 : static_cast<std::size_t>(N) * N);
     std::vector<float> distOf(rayOf.size());
     std::vector<int> count(rays + 1, 0);
-    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rr) {
+    if (!wave) cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rr) {
         for (int r = rr.start; r < rr.end; ++r) {
             double x = 0, y = 0;
             g.pixelToXY(r + 0.5, 0.5, x, y);
@@ -108,8 +113,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                     distOf[i] = static_cast<float>(px * lx + y * ly - s0);
                     continue;
                 }
-                const double a = below ? dx / dy : std::atan2(dx, dy);
-                rayOf[i] = std::clamp(static_cast<int>(std::floor((a - amin) / step + 0.5)), 0, rays - 1);
+                rayOf[i] = rayOfSlope(below ? dx / dy : std::atan2(dx, dy));
                 distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
             }
         }
@@ -135,7 +139,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 order[fill[rayOf[i]]++] = i;
             }
         }
-    } else {
+    } else if (!wave) {
         std::vector<int> fill(count.begin(), count.end() - 1);
         for (int r = N - 1; r >= 0; --r) // near to far
             for (int c = 0; c < N; ++c) {
@@ -195,6 +199,10 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         double ux, uy, rox, roy, t1 = 0;
         rayDir(k, ux, uy, rox, roy);
         if (enterSquare(rox, roy, ux, uy, half, t0, t1)) return true;
+        if (wave) { // a corner ray: the near edge
+            t0 = (-half - oy) / uy;
+            return true;
+        }
         const int b = count[k], e = count[k + 1];
         if (b == e) return false;
         t0 = distOf[order[b]];
@@ -214,7 +222,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 if (!band.advance()) return;
                 const int k = which[j];
                 // Rays with no pixels of their own still matter when they carry neighbours' horizons.
-                if (stride == 1 && count[k] == count[k + 1]) continue;
+                if (stride == 1 && !wave && count[k] == count[k + 1]) continue; // row order: every ray has pixels
                 double t0 = 0;
                 if (!entry(k, t0)) continue;
                 double ux, uy, rox, roy;
@@ -281,6 +289,46 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     // own surface, so each pixel is judged against its ray's entry horizon alone.
     const bool selfShadow = inf || maxDistanceM > 0 || options.alwaysSweep || intrapatchCanShadow(g, surface, ox, oy, A, twoRe);
     res.intrapatchSkipped = !selfShadow;
+    // The intervening rays' totals.
+    auto tallyIntervening = [&] {
+        double off = 0, tot = 0;
+        for (int k = 0; k < rays; ++k) {
+            off += offLen[k];
+            tot += totLen[k];
+            res.skippedSamples += skipped[k];
+            res.samples += taken[k];
+        }
+        res.offDemFraction = tot > 0 ? off / tot : 0;
+    };
+    if (wave) {
+        // Each ray's entry horizon with the feature tops in the frame before the patch.
+        if (options.outer && !options.outer->empty())
+            for (int k = 0; k < rays; ++k) {
+                double ux, uy, rox, roy, t0 = 0;
+                rayDir(k, ux, uy, rox, roy);
+                if (!entry(k, t0)) continue;
+                const double before = entryTan[k];
+                entryTan[k] = outerHorizon(*options.outer, g, rox, roy, A, twoRe, ux, uy, t0, inStep, entryTan[k]);
+                if (entryTan[k] < before) ++res.raysShadedByOuter;
+            }
+        WavefrontInput in;
+        in.geometry = &g;
+        in.surface = &surface;
+        in.ox = ox;
+        in.oy = oy;
+        in.altM = A;
+        in.twoRe = twoRe;
+        in.selfShadow = selfShadow;
+        in.slope0 = amin;
+        in.slopeStep = step;
+        in.entryTangent = &entryTan;
+        const WavefrontResult w = wavefrontSweep(in, res.mask, band, rays);
+        checkCancel(progress);
+        res.intrapatchSamples = w.samples;
+        res.hiddenByIntervening = w.hidden;
+        tallyIntervening();
+        return res;
+    }
     const float* sdata = surface.ptr<float>(0);
     const std::size_t sstride = surface.step1();
     const double cN = N / 2.0;
@@ -312,19 +360,10 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
             // Pixel coordinates along the ray are linear in the distance.
             const double c0 = rox / pix + cN, r0 = cN - roy / pix, dc = ux / pix, dr = -uy / pix;
             if (outerTop) {
-                // Feature tops in the frame before the patch: nearest frame pixel, half-pixel steps,
-                // from where the ray enters the frame to where it enters the patch.
-                const int E = outerTop->cols, Mg = outer->margin;
-                const float* od = outerTop->ptr<float>(0);
-                const double from = std::max(inStep, t0 - Mg * pix * 1.5);
+                // Feature tops in the frame before the patch, from where the ray enters the frame
+                // to where it enters the patch.
                 const double before = eTan;
-                for (double d = from; d < t0; d += inStep) {
-                    const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg, ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg;
-                    if (re < 0 || ce < 0 || re >= E || ce >= E) continue;
-                    const float v = od[static_cast<std::size_t>(re) * E + ce];
-                    if (v == OuterFeatures::kNone) continue;
-                    eTan = std::min(eTan, depressionTangent(A, v, d, twoRe));
-                }
+                eTan = outerHorizon(*outer, g, rox, roy, A, twoRe, ux, uy, t0, inStep, eTan);
                 if (eTan < before) ++shadedByOuter[k];
             }
             // Through the patch: samples at half-pixel steps from dStart, their running minimum
@@ -374,17 +413,10 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         }
     });
     checkCancel(progress);
-    double off = 0, tot = 0;
-    for (int k = 0; k < rays; ++k) {
-        off += offLen[k];
-        tot += totLen[k];
-        res.hiddenByIntervening += hidden[k];
-        res.skippedSamples += skipped[k];
-        res.samples += taken[k];
-    }
+    tallyIntervening();
+    for (int n : hidden) res.hiddenByIntervening += n;
     for (long n : inSamples) res.intrapatchSamples += n;
     for (int n : shadedByOuter) res.raysShadedByOuter += n;
-    res.offDemFraction = tot > 0 ? off / tot : 0;
     return res;
 }
 
@@ -402,7 +434,7 @@ bool intrapatchCanShadow(const PatchGeometry& g, const cv::Mat& surface, double 
             g.pixelToXY(r + 1.0, 1.0, x, y); // the cell between pixel centres r, r + 1 and c, c + 1
             for (int c = 0; c + 1 < N; ++c) {
                 const double cx = x + c * pix - ox, cy = y - oy;
-                const double dist = std::hypot(cx, cy);
+                const double dist = std::sqrt(cx * cx + cy * cy); // hypot's care for overflow is not needed here, its cost is
                 const double ux = cx / dist, uy = cy / dist;
                 // Gradient bounds in the patch frame (x along columns, y against rows).
                 const double gx0 = (a[c + 1] - a[c]) / pix, gx1 = (b[c + 1] - b[c]) / pix;

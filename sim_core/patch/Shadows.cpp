@@ -263,7 +263,7 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     cv::Mat surface = res.intrapatchTerrain + pv.height;
     const ReleaseOnUnwind release(surface, res); // a cancel frees them off this thread (base/ReleaseOnUnwind.h)
 
-    if (p.sweep == SweepKind::Radial) {
+    if (p.sweep != SweepKind::Parallel) {
         // What stands just outside the patch shades it too (patch/OuterFeatures.h).
         OuterFeatures outer = outerFeatureTops(scene, g, surface);
         const ReleaseOnUnwind releaseOuter(outer);

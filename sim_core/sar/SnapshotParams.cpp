@@ -65,8 +65,8 @@ void applyFidelity(Fidelity f, SnapshotParams& p)
         s.rays = 33; s.intrapatchGrid = 64; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Parallel;
         s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
         break;
-    case Fidelity::Default: // radial sweeps on full-resolution intrapatch terrain, rays at post spacing
-        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Radial;
+    case Fidelity::Default: // radial rays visited in row order on full-resolution intrapatch terrain, rays at post spacing
+        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Wavefront;
         s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
         break;
     case Fidelity::Reference: // the exact path: radial sweeps, rays at half-post spacing, supersampled plan view

@@ -69,7 +69,10 @@ struct Writer {
     std::string g;
     void group(const char* name) { g = name; root[g] = Json::object(); }
     template <class T> void field(const char* name, const T& value) { root[g][name] = value; }
-    void field(const char* name, const SweepKind& s) { root[g][name] = s == SweepKind::Radial ? "radial" : "parallel"; }
+    void field(const char* name, const SweepKind& s)
+    {
+        root[g][name] = s == SweepKind::Radial ? "radial" : s == SweepKind::Wavefront ? "wavefront" : "parallel";
+    }
     void field(const char* name, const WaterSource& s) { root[g][name] = waterSourceName(s); }
 };
 
@@ -102,7 +105,8 @@ struct Reader {
         const std::string s = root[g][name].str();
         if (s == "parallel") v = SweepKind::Parallel;
         else if (s == "radial") v = SweepKind::Radial;
-        else root[g][name].fail("must be 'parallel' or 'radial', got '" + s + "'");
+        else if (s == "wavefront") v = SweepKind::Wavefront;
+        else root[g][name].fail("must be 'parallel', 'radial' or 'wavefront', got '" + s + "'");
     }
     void field(const char* name, WaterSource& v)
     {
