@@ -60,6 +60,17 @@ void BM_ShadowsRadialBins(benchmark::State& s) // the same with the per-pixel ra
     for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
 }
 
+void BM_SunShadows(benchmark::State& s) // the sun at 115 degrees, 20 up: arg 0 row order (the default), 1 ray bins
+{
+    auto& f = fixture();
+    const cv::Mat surface = f.plan.elevation + f.plan.height;
+    ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    p.kFactor = 1.0;
+    if (s.range(0) == 1) p.sweep = SweepKind::Radial;
+    const VisibilitySource sun = VisibilitySource::sunAt(f.geometry, 115, 20);
+    for (auto _ : s) benchmark::DoNotOptimize(visibilityMask(*f.scene, f.geometry, surface, sun, p));
+}
+
 void BM_IntrapatchCanShadow(benchmark::State& s)
 {
     auto& f = fixture();
@@ -126,6 +137,7 @@ void BM_GainLut(benchmark::State& s)
 BENCHMARK(BM_PlanView)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsDefault)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsRadialBins)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SunShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IntrapatchCanShadow)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InterveningOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);

@@ -82,6 +82,7 @@ private slots:
     void farShoreMatchesAColumnWalk();
     void rowOrderAgreesWithTheRayBins();
     void rowOrderIsThreadIndependent();
+    void sunRowOrderAgreesWithTheRayBins();
 };
 
 void TestShadowSweeps::rowJustOutsideTheNearEdge()
@@ -269,7 +270,7 @@ SweepComparison compareSweeps(const Scene& scene, LatLon centre, const SweepCase
 {
     SnapshotRequest req = analyticRequest(centre, c.rangeNmi, c.bearingDeg, c.altFt, c.scaleNmi, c.grid);
     const PatchGeometry g(req.patch);
-    if (!wavefrontApplies(g, g.radarX(), g.radarY())) qFatal("%s: the radar is not beyond the near edge", c.name);
+    if (!wavefrontApplies(g, false, g.radarY())) qFatal("%s: the radar is not beyond the near edge", c.name);
     const PlanView pv = buildPlanView(scene, g, req.params.planView);
     const cv::Mat surface = pv.elevation + pv.height;
     ShadowParams rows = paramsFor(Fidelity::Default).shadow, bins = rows;
@@ -369,6 +370,49 @@ void TestShadowSweeps::rowOrderIsThreadIndependent()
     QCOMPARE(cv::countNonZero(one.mask != four.mask), 0);
     QCOMPARE(one.hiddenByIntervening, four.hiddenByIntervening);
     QCOMPARE(one.intrapatchSamples, four.intrapatchSamples);
+}
+
+void TestShadowSweeps::sunRowOrderAgreesWithTheRayBins()
+{
+    // The same engine for the sun (sensors' sun shadows): parallel rays, swept in the light's
+    // direction over the rows, or over the transposed patch when the light runs closer to the
+    // rows. Azimuths all round (every case of direction and transposition), low and high sun;
+    // the bounds of the radar's case but 0.5 % against the bins (a low sun's long shadows; its
+    // half-degree disc blurs their ends by more), and the same mask on one thread as on all.
+    const auto def = Scene::loadManifest(defaultSceneManifest());
+    SnapshotRequest req = analyticRequest(def->defaults().patchCenter, 10, 45, 10000, 2.6, 512);
+    const PatchGeometry g(req.patch);
+    const PlanView pv = buildPlanView(*def, g, req.params.planView);
+    const cv::Mat surface = pv.elevation + pv.height;
+    ShadowParams rows = paramsFor(Fidelity::Default).shadow, bins = rows, fine = paramsFor(Fidelity::Reference).shadow;
+    rows.kFactor = bins.kFactor = fine.kFactor = 1.0;
+    bins.sweep = SweepKind::Radial;
+    const double N2 = static_cast<double>(g.grid()) * g.grid();
+    for (double elevation : {8.0, 35.0})
+        for (double azimuth : {20.0, 70.0, 115.0, 160.0, 205.0, 250.0, 295.0, 340.0}) {
+            const VisibilitySource sun = VisibilitySource::sunAt(g, azimuth, elevation);
+            const RadialShadowResult a = visibilityMask(*def, g, surface, sun, rows);
+            const RadialShadowResult b = visibilityMask(*def, g, surface, sun, bins);
+            const RadialShadowResult f = visibilityMask(*def, g, surface, sun, fine);
+            const cv::Mat differ = a.mask != b.mask;
+            const double pct = 100.0 * cv::countNonZero(differ) / N2;
+            const int far = cv::countNonZero(differ & ~nearEdge(b.mask, 1));
+            const double rowsFine = 100.0 * cv::countNonZero(a.mask != f.mask) / N2, binsFine = 100.0 * cv::countNonZero(b.mask != f.mask) / N2;
+            const int shadow = static_cast<int>(N2) - cv::countNonZero(b.mask);
+            qInfo("sun at %.0f deg, %.0f deg up: %d shadow px (bins); %.4f %% differ, %d more than a pixel from an edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
+                  azimuth, elevation, shadow, pct, far, rowsFine, binsFine);
+            QVERIFY(shadow > 100);
+            QVERIFY2(pct <= 0.5, qPrintable(QString::number(pct)));
+            QVERIFY2(far <= N2 / 10000, qPrintable(QString::number(far)));
+            QVERIFY2(rowsFine <= 0.5 && rowsFine <= 2 * binsFine + 0.02, qPrintable(QString("%1 vs %2").arg(rowsFine).arg(binsFine)));
+            if (azimuth == 115.0 && elevation == 8.0) {
+                const int threads = cv::getNumThreads();
+                cv::setNumThreads(1);
+                const RadialShadowResult one = visibilityMask(*def, g, surface, sun, rows);
+                cv::setNumThreads(threads);
+                QCOMPARE(cv::countNonZero(one.mask != a.mask), 0);
+            }
+        }
 }
 
 QTEST_GUILESS_MAIN(TestShadowSweeps)

@@ -93,7 +93,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     const double step = (amax - amin) / (rays - 1);
     // The usual geometry takes the wavefront over the rows (patch/WavefrontSweep.h) where asked:
     // the same rays over the intervening DEM, no per-pixel ray bins inside the patch.
-    const bool wave = below && maxDistanceM <= 0 && p.sweep == SweepKind::Wavefront && wavefrontApplies(g, ox, oy);
+    const bool wave = (inf || below) && maxDistanceM <= 0 && p.sweep == SweepKind::Wavefront && wavefrontApplies(g, inf, oy);
     auto rayOfSlope = [&](double a) { return std::clamp(static_cast<int>(std::floor((a - amin) / step + 0.5)), 0, rays - 1); };
 
     std::vector<int> rayOf(wave ? 0 : static_cast<std::size_t>(N) * N);
@@ -124,7 +124,9 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     // A cancel frees the per-pixel arrays off this thread (base/ReleaseOnUnwind.h: the stop waited
     // for them).
     const ReleaseOnUnwind release(rayOf, distOf, order);
-    if (inf) {
+    if (wave) {
+        // No bins.
+    } else if (inf) {
         // Rows and columns visited in the light's direction fill each ray's bin nearly sorted by
         // the light coordinate (out of order only between neighbours of one row or column), so
         // an insertion sort per bin below costs about one pass.
@@ -139,7 +141,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 order[fill[rayOf[i]]++] = i;
             }
         }
-    } else if (!wave) {
+    } else {
         std::vector<int> fill(count.begin(), count.end() - 1);
         for (int r = N - 1; r >= 0; --r) // near to far
             for (int c = 0; c < N; ++c) {
@@ -199,8 +201,11 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         double ux, uy, rox, roy, t1 = 0;
         rayDir(k, ux, uy, rox, roy);
         if (enterSquare(rox, roy, ux, uy, half, t0, t1)) return true;
-        if (wave) { // a corner ray: the near edge
-            t0 = (-half - oy) / uy;
+        if (wave) { // a corner ray: where the square's nearest corner is along it
+            t0 = 1e300;
+            for (double cx : {-half, half})
+                for (double cy : {-half, half}) t0 = std::min(t0, (cx - rox) * ux + (cy - roy) * uy);
+            t0 = std::max(t0, 0.0);
             return true;
         }
         const int b = count[k], e = count[k + 1];
@@ -302,7 +307,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     };
     if (wave) {
         // Each ray's entry horizon with the feature tops in the frame before the patch.
-        if (options.outer && !options.outer->empty())
+        if (!inf && options.outer && !options.outer->empty())
             for (int k = 0; k < rays; ++k) {
                 double ux, uy, rox, roy, t0 = 0;
                 rayDir(k, ux, uy, rox, roy);
@@ -314,13 +319,18 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         WavefrontInput in;
         in.geometry = &g;
         in.surface = &surface;
+        in.twoRe = twoRe;
+        in.selfShadow = selfShadow;
+        in.atInfinity = inf;
         in.ox = ox;
         in.oy = oy;
         in.altM = A;
-        in.twoRe = twoRe;
-        in.selfShadow = selfShadow;
-        in.slope0 = amin;
-        in.slopeStep = step;
+        in.lx = lx;
+        in.ly = ly;
+        in.tanElevation = src.tanElevation;
+        in.s0 = s0;
+        in.rayBase = amin;
+        in.rayStep = step;
         in.entryTangent = &entryTan;
         const WavefrontResult w = wavefrontSweep(in, res.mask, band, rays);
         checkCancel(progress);
