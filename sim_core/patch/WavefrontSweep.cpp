@@ -18,6 +18,16 @@ inline double alongRow(const float* row, int n, double u)
     return row[i] + f * (row[i + 1] - row[i]);
 }
 
+/// Half-way between two rows at column coordinate u: the mean of alongRow on each, the
+/// interpolation weights found once.
+inline double betweenRows(const float* a, const float* b, int n, double u)
+{
+    u = std::clamp(u, 0.0, n - 1.0);
+    const int i = std::min(static_cast<int>(u), n - 2);
+    const double f = u - i;
+    return 0.5 * ((a[i] + f * (a[i + 1] - a[i])) + (b[i] + f * (b[i + 1] - b[i])));
+}
+
 /// Rays from the radar: ray k crosses the line y at column uo + slope_k (y - oy), slope_k in
 /// columns per metre; its tangent is the depression tangent at distance (y - oy) L_k.
 struct PointRays {
@@ -136,7 +146,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double x0, doubl
                     crossing(ka, kb);
                     for (int k = ka; k < kb; ++k) {
                         const double u = f.u(k);
-                        const double t = f.tangent(k, u, 0.5 * (alongRow(prev, N, u) + alongRow(row, N, u)));
+                        const double t = f.tangent(k, u, betweenRows(prev, row, N, u));
                         const double before = k >= kaPrev && k < kbPrev ? std::min(H[k], T[k]) : H[k];
                         H[k] = std::min(before, t);
                     }
