@@ -4,7 +4,10 @@
 // of one pixel at the patch's far corner; each is traced through the intervening terrain on the
 // DEM at sub-post spacing (bilinear) and on through the patch's surface (terrain + features,
 // bilinear at half-pixel steps), keeping the running minimum depression tangent. Every pixel is
-// answered by its nearest ray at its own distance.
+// answered by its nearest ray at its own distance. With `shadow.sweep` "wavefront" (the default
+// preset) the same rays are visited in row order inside the patch where the geometry allows it
+// (patch/WavefrontSweep.h: the radar beyond the near edge, or the sun); "radial" (the reference)
+// bins every pixel to its ray.
 #include "base/Progress.h"
 #include "patch/PatchGeometry.h"
 #include "patch/PatchParams.h"
