@@ -21,5 +21,6 @@ target_sources(sarsnap_core PRIVATE
   ReleaseOnUnwind.h
   Resources.cpp
   Resources.h
+  UninitializedVector.h
   Units.h
 )

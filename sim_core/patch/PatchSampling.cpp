@@ -68,20 +68,14 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
     PixelCoordinates pc;
     pc.n = n;
     const std::size_t total = static_cast<std::size_t>(n) * n;
-    // Grown 64 rows at a time with a cancel check between: zero-filling the 470 MB of a 4096 grid
-    // is also the first touch of its pages (4 s here on a fresh heap with the cores loaded, 27 s
-    // under TSan), and a cancel waited for all of it. Reserved first, so nothing is moved.
-    pc.demCol.reserve(total);
-    pc.demRow.reserve(total);
-    pc.ecef.reserve(total);
+    // Not zero-filled (base/UninitializedVector.h): every element is written below, and the
+    // pages are first touched there, by the threads that fill them, with a cancel check per row
+    // of lattice cells (zero-filling the 470 MB of a 4096 grid here took 4 s on a fresh heap with
+    // the cores loaded, 27 s under TSan, and a cancel waited for it).
+    pc.demCol.resize(total);
+    pc.demRow.resize(total);
+    pc.ecef.resize(total);
     const ReleaseOnUnwind release(pc); // a cancel frees it off this thread (base/ReleaseOnUnwind.h)
-    for (std::size_t done = 0; done < total;) {
-        if (band && !band->poll()) throw Cancelled();
-        done = std::min(total, done + static_cast<std::size_t>(n) * 64);
-        pc.demCol.resize(done);
-        pc.demRow.resize(done);
-        pc.ecef.resize(done);
-    }
     const double scale = static_cast<double>(g.grid()) / n; // fine pixel -> geometry pixel
     const auto origin = ecefOf(g.request().center);
     const int cells = (n + kLatticeStep - 1) / kLatticeStep;
@@ -109,8 +103,9 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
                 const Node& n10 = nodes[static_cast<std::size_t>(a + 1) * (cells + 1) + b];
                 const Node& n11 = nodes[static_cast<std::size_t>(a + 1) * (cells + 1) + b + 1];
                 const double r0 = nodePos[a], r1 = nodePos[a + 1], c0 = nodePos[b], c1 = nodePos[b + 1];
-                auto interp = [&](double r, double c) {
-                    const double fy = r1 > r0 ? (r - r0) / (r1 - r0) : 0, fx = c1 > c0 ? (c - c0) / (c1 - c0) : 0;
+                auto fractionY = [&](double r) { return r1 > r0 ? (r - r0) / (r1 - r0) : 0; };
+                auto fractionX = [&](double c) { return c1 > c0 ? (c - c0) / (c1 - c0) : 0; };
+                auto interpAt = [&](double fy, double fx) {
                     const double w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
                     Node o{};
                     o.col = w00 * n00.col + w01 * n01.col + w10 * n10.col + w11 * n11.col;
@@ -121,21 +116,26 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
                 };
                 const double rm = (r0 + r1) / 2, cm = (c0 + c1) / 2;
                 const Node& e = centres[static_cast<std::size_t>(a) * cells + b];
-                const Node i = interp(rm, cm);
+                const Node i = interpAt(fractionY(rm), fractionX(cm));
                 const bool ok = std::abs(e.col - i.col) < tolPosts && std::abs(e.row - i.row) < tolPosts &&
                                 std::abs(e.ecef[0] - i.ecef[0]) + std::abs(e.ecef[1] - i.ecef[1]) +
                                         std::abs(e.ecef[2] - i.ecef[2]) < tolEcefM;
                 if (!ok) ++localExact;
                 const int ra = a * kLatticeStep, rb = std::min(n, ra + kLatticeStep);
                 const int ca = b * kLatticeStep, cb = std::min(n, ca + kLatticeStep);
-                for (int r = ra; r < rb; ++r)
+                // The fractions once per row and per column of the cell (the same values as per pixel).
+                double fxs[kLatticeStep];
+                for (int c = ca; c < cb; ++c) fxs[c - ca] = fractionX(c + 0.5);
+                for (int r = ra; r < rb; ++r) {
+                    const double fy = fractionY(r + 0.5);
                     for (int c = ca; c < cb; ++c) {
-                        const Node v = ok ? interp(r + 0.5, c + 0.5) : exactNode(g, dem, r + 0.5, c + 0.5, scale, origin);
+                        const Node v = ok ? interpAt(fy, fxs[c - ca]) : exactNode(g, dem, r + 0.5, c + 0.5, scale, origin);
                         const std::size_t idx = static_cast<std::size_t>(r) * n + c;
                         pc.demCol[idx] = v.col;
                         pc.demRow[idx] = v.row;
                         pc.ecef[idx] = {static_cast<float>(v.ecef[0]), static_cast<float>(v.ecef[1]), static_cast<float>(v.ecef[2])};
                     }
+                }
             }
         }
         std::lock_guard lock(m);

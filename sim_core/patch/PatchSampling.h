@@ -4,6 +4,7 @@
 // checked at its centre against the exact value; a cell where interpolation would be off by more
 // than the tolerance (near a pole, across a DEM's longitude seam) is computed exactly per pixel.
 #include "base/Progress.h"
+#include "base/UninitializedVector.h"
 #include "patch/PatchGeometry.h"
 #include "scene/Dem.h"
 
@@ -16,8 +17,8 @@ namespace sarsnap::core {
 /// centre of an n x n grid covering the patch (n = grid x supersample).
 struct PixelCoordinates {
     int n = 0;
-    std::vector<double> demCol, demRow; ///< post coordinates in the DEM (row-major n x n)
-    std::vector<std::array<float, 3>> ecef; ///< ECEF minus the patch centre's ECEF, metres
+    UninitializedVector<double> demCol, demRow; ///< post coordinates in the DEM (row-major n x n)
+    UninitializedVector<std::array<float, 3>> ecef; ///< ECEF minus the patch centre's ECEF, metres
     int exactCells = 0;                 ///< lattice cells computed exactly per pixel
 };
 

@@ -51,7 +51,7 @@ cv::Mat slopeFromPosts(const PixelCoordinates& pc, const DemWindow& win, double 
 {
     const int n = pc.n;
     if (n < 3) return {};
-    auto at = [&](const std::vector<double>& v, int r, int c) { return v[static_cast<std::size_t>(r) * n + c]; };
+    auto at = [&](const UninitializedVector<double>& v, int r, int c) { return v[static_cast<std::size_t>(r) * n + c]; };
     // Posts per pixel step along the pixel axes at the centre: smooth normals only where a post
     // cell spans several pixels (elsewhere Horn on the pixels already averages over a post).
     const int m = n / 2;
