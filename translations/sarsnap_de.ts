@@ -2398,138 +2398,143 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <translation>radial (Strahlen vom Radar)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="713"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="708"/>
+        <source>radial in row order (fast, the default)</source>
+        <translation>radial zeilenweise (schnell, Vorgabe)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
         <source>Sweep</source>
         <translation>Abtastung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="715"/>
         <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
         <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="717"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="718"/>
         <source>Earth curvature with refraction</source>
         <translation>Erdkrümmung mit Refraktion</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="720"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="721"/>
         <source>k-factor</source>
         <translation>k-Faktor</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="722"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="723"/>
         <source>Ray samples per DEM post</source>
         <translation>Strahlproben je DEM-Stützpunkt</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="725"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="726"/>
         <source>Plan-view supersampling</source>
         <translation>Überabtastung der Draufsicht</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="728"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="729"/>
         <source>Material texture (SAR only)</source>
         <translation>Materialtextur (nur SAR)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="732"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="733"/>
         <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
         <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="797"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="798"/>
         <source>Not applied (the last good image stays): %1</source>
         <translation>Nicht übernommen (das letzte gültige Bild bleibt): %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="845"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="846"/>
         <source>(not in the mode table)</source>
         <translation>(nicht in der Modustabelle)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="869"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="870"/>
         <source>the request&apos;s value for this mode (radarModes)</source>
         <translation>der Wert der Anforderung für diesen Modus (radarModes)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="876"/>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="878"/>
         <source>the mode&apos;s value</source>
         <translation>der Wert des Modus</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="876"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
         <source>the request&apos;s own value (the mode&apos;s is %1)</source>
         <translation>der eigene Wert der Anforderung (der des Modus ist %1)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="878"/>
         <source>the request&apos;s own value</source>
         <translation>der eigene Wert der Anforderung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="898"/>
         <location filename="../app/panels/WorkbenchPanel.cpp" line="899"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="900"/>
         <source>= × %1</source>
         <translation>= × %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="905"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="913"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="906"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="914"/>
         <source>large</source>
         <translation>groß</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="906"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="913"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="907"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="914"/>
         <source>small</source>
         <translation>klein</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="910"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="911"/>
         <source>At the current geometry (squint %1°) no blur applies.</source>
         <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt keine Unschärfe.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="911"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="912"/>
         <source>At the current geometry (squint %1°) the %2 kernel applies.</source>
         <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt der Kern „%2“.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="931"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="932"/>
         <source>%1 %2 ms</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="933"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="934"/>
         <source>Re-ran: %1. Reused: %2. Total %3 ms.</source>
         <translation>Neu berechnet: %1. Wiederverwendet: %2. Gesamt %3 ms.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="934"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="935"/>
         <source>nothing</source>
         <translation>nichts</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="937"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="938"/>
         <source>Preset %6 · params %7
 Mode %1, seed %2, %3 px, blur kernel %4, sigma %5</source>
         <translation>Voreinstellung %6 · Parameter %7
 Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="943"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="944"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="976"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="977"/>
         <source>IR (white hot, automatic gain)</source>
         <translation>IR (weiß heiß, automatische Verstärkung)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="979"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="980"/>
         <source>current</source>
         <translation>aktuell</translation>
     </message>
