@@ -45,6 +45,14 @@ void BM_PlanView(benchmark::State& s)
     for (auto _ : s) benchmark::DoNotOptimize(buildPlanView(*f.scene, f.geometry, PlanViewParams{}));
 }
 
+void BM_PlanViewNoTexture(benchmark::State& s) // what the world-anchored texture costs: BM_PlanView minus this
+{
+    auto& f = fixture();
+    PlanViewParams p;
+    p.texture = false;
+    for (auto _ : s) benchmark::DoNotOptimize(buildPlanView(*f.scene, f.geometry, p));
+}
+
 void BM_ShadowsDefault(benchmark::State& s) // the default preset: radial rays in row order
 {
     auto& f = fixture();
@@ -135,6 +143,7 @@ void BM_GainLut(benchmark::State& s)
 } // namespace
 
 BENCHMARK(BM_PlanView)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanViewNoTexture)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsDefault)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsRadialBins)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SunShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
