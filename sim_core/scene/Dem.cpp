@@ -571,22 +571,4 @@ DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int heigh
     return w;
 }
 
-double DemWindow::bilinear(double col, double row, bool& fallback) const
-{
-    const double c = col - col0, r = row - row0;
-    if (!(c >= 0 && r >= 0 && c <= width - 1 && r <= height - 1)) {
-        fallback = true;
-        const int ci = std::clamp(static_cast<int>(std::lround(c)), 0, width - 1);
-        const int ri = std::clamp(static_cast<int>(std::lround(r)), 0, height - 1);
-        return values[static_cast<std::size_t>(ri) * width + ci];
-    }
-    const ElevationSample s = bilinearPosts(c, r, width, height, [this](int ci, int ri, PostState& st) {
-        const std::size_t i = static_cast<std::size_t>(ri) * width + ci;
-        st = state[i];
-        return static_cast<double>(values[i]);
-    });
-    if (s.fallback) fallback = true;
-    return s.elevationM;
-}
-
 } // namespace sarsnap::core

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -170,6 +171,32 @@ struct DemWindow {
     /// fallback post or the point is off the raster.
     double bilinear(double col, double row, bool& fallback) const;
 };
+
+} // namespace sarsnap::core
+
+// Here, not at the top: Bilinear.h needs this header's ElevationSample and PostState.
+#include "scene/Bilinear.h"
+
+namespace sarsnap::core {
+
+// Inline: the plan view calls it for every pixel.
+inline double DemWindow::bilinear(double col, double row, bool& fallback) const
+{
+    const double c = col - col0, r = row - row0;
+    if (!(c >= 0 && r >= 0 && c <= width - 1 && r <= height - 1)) {
+        fallback = true;
+        const int ci = std::clamp(static_cast<int>(std::lround(c)), 0, width - 1);
+        const int ri = std::clamp(static_cast<int>(std::lround(r)), 0, height - 1);
+        return values[static_cast<std::size_t>(ri) * width + ci];
+    }
+    const ElevationSample s = bilinearPosts(c, r, width, height, [this](int ci, int ri, PostState& st) {
+        const std::size_t i = static_cast<std::size_t>(ri) * width + ci;
+        st = state[i];
+        return static_cast<double>(values[i]);
+    });
+    if (s.fallback) fallback = true;
+    return s.elevationM;
+}
 
 /// Reads posts [col0, col0 + width) x [row0, row0 + height) (clipped posts take the fallback).
 DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height);
