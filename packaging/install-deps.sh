@@ -6,7 +6,7 @@ set -euo pipefail
 
 # Build and run: Qt 6, VTK, GDAL, GeographicLib, OpenCV, a GL stack for Xvfb.
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
   libvtk9-dev libgdal-dev gdal-bin libgeographiclib-dev libopencv-dev
   nlohmann-json3-dev libgl-dev libxkbcommon-dev libgl1-mesa-dri

@@ -11,6 +11,9 @@ what="${1:-all}"
 "$here/install-deps.sh"
 sup="$here/sanitizers"
 jobs="$(nproc)"
+# ccache: a rebuild after a fix recompiles only what changed (the sanitizer flags are part of
+# ccache's key, so these objects never mix with the normal build's).
+launch=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 run_suite() { # build dir, ctest args...
   local dir="$1"; shift
@@ -20,9 +23,9 @@ run_suite() { # build dir, ctest args...
 if [ "$what" = asan ] || [ "$what" = all ]; then
   start=$(date +%s)
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
-  cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-  cmake --build "$top/build-asan" -j"$jobs" >/dev/null
+  cmake --build "$top/build-asan" -j"$jobs" >"$top/build-asan/build.log"
   built=$(date +%s)
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
   export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
@@ -43,9 +46,9 @@ fi
 if [ "$what" = tsan ] || [ "$what" = all ]; then
   start=$(date +%s)
   flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
-  cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore sarsnap-cli >/dev/null
+  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore sarsnap-cli >"$top/build-tsan/build.log"
   built=$(date +%s)
   # OpenCV's parallel_for_ runs on TBB, which is not instrumented: TSan cannot see its
   # happens-before edges and reports every loop body. Under TSan the loops run on the calling
