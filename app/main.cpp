@@ -1,7 +1,9 @@
 // sarsnap: the workstation. What it opens at start: see Startup.h; --lang de|en overrides the
 // system locale.
 #include "MainWindow.h"
+#include "base/Error.h"
 #include "base/Memory.h"
+#include "base/OpenCvThreads.h"
 #include "panels/RequestPanel.h"
 #include "Startup.h"
 #include "PerspectiveViewGl.h"
@@ -13,9 +15,17 @@
 #include <QSurfaceFormat>
 #include <QTranslator>
 
+#include <cstdio>
+
 int main(int argc, char** argv)
 {
     sarsnap::core::retainLayerMemory();
+    try {
+        sarsnap::core::applyOpenCvThreadsVariable(); // Debian's OpenCV ignores it (base/OpenCvThreads.h)
+    } catch (const sarsnap::core::InputError& e) {
+        std::fprintf(stderr, "sarsnap: %s\n", e.what());
+        return 2;
+    }
     // The out-the-window view's OpenGL format for every window, before the first (Qt composes a
     // QOpenGLWidget in its window's context, which must match the widget's).
     QSurfaceFormat::setDefaultFormat(sarsnap::ui::PerspectiveViewGl::surfaceFormat());

@@ -48,12 +48,15 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
   cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore sarsnap-cli >"$top/build-tsan/build.log"
+  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore test_support sarsnap-cli >"$top/build-tsan/build.log"
   built=$(date +%s)
   # OpenCV's parallel_for_ runs on TBB, which is not instrumented: TSan cannot see its
   # happens-before edges and reports every loop body. Under TSan the loops run on the calling
-  # thread (OPENCV_FOR_THREADS_NUM=1); our own threads (the snapshot worker against the GUI
-  # thread, cancellation and progress atomics, the scene loader) are what this run checks.
+  # thread (OPENCV_FOR_THREADS_NUM=1; Debian's OpenCV ignores the variable with TBB, so our
+  # programs and test executables apply it at start: base/OpenCvThreads.h, and test_support
+  # checks that they do); our own threads (the snapshot worker against the GUI thread,
+  # cancellation and progress atomics, the scene loader, loop bodies included) are what this
+  # run checks.
   # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
   # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
   # under TSan, so they are left to the ASan run.
@@ -65,6 +68,6 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
   # runs no code of ours before exec.
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:suppressions=$sup/tsan.supp"
-  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore)$'
+  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore|test_support)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi

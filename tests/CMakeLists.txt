@@ -13,7 +13,8 @@ target_link_libraries(sarsnap_test_support PUBLIC Qt6::Test GDAL::GDAL sarsnap_c
 
 function(sarsnap_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
+  # OpenCvThreadsAtStart: OPENCV_FOR_THREADS_NUM applied before main (base/OpenCvThreads.h).
+  add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/OpenCvThreadsAtStart.cpp)
   target_link_libraries(${name} PRIVATE sarsnap_test_support sarsnap_core ${T_LIBS})
   target_include_directories(${name} PRIVATE ${GeographicLib_INCLUDE_DIRS})
   add_test(NAME ${name} COMMAND ${name})

@@ -4,6 +4,7 @@
 
 #include "base/Error.h"
 #include "base/Memory.h"
+#include "base/OpenCvThreads.h"
 
 #include <cpl_error.h>
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv)
     const std::string cmd = args[0];
     args.erase(args.begin());
     try {
+        sarsnap::core::applyOpenCvThreadsVariable(); // Debian's OpenCV ignores it (base/OpenCvThreads.h)
         if (cmd == "scene") return sarsnap::cli::sceneCommand(args);
         if (cmd == "patch") return sarsnap::cli::patchCommand(args);
         if (cmd == "snapshot") return sarsnap::cli::snapshotCommand(args);

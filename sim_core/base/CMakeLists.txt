@@ -15,6 +15,8 @@ target_sources(sarsnap_core PRIVATE
   HugePageLayers.h
   Memory.cpp
   Memory.h
+  OpenCvThreads.cpp
+  OpenCvThreads.h
   Ownship.h
   Progress.h
   Random.h
