@@ -67,7 +67,14 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
   # runs no code of ours before exec.
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:suppressions=$sup/tsan.supp"
+  # ignore_noninstrumented_modules=1: Qt, Mesa and GDAL are not instrumented, so TSan sees only
+  # their calls to malloc/free/memcpy, never their atomics or futexes, and every hand-off between
+  # Qt's own pool threads (Qt 6.4 fills and scales large images on QThreadPool) looked like a
+  # race. Those reports matched the Qt suppressions, but each first cost TSan a search of every
+  # earlier racy address: the GUI soak's 100 cycles ran past Qt Test's five minutes with it,
+  # 94 s without. Nothing checkable is lost: a race inside an uninstrumented library could only
+  # be reported through those same interceptors, and its stack would match the suppressions.
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:ignore_noninstrumented_modules=1:print_suppressions=1:suppressions=$sup/tsan.supp"
   run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore|test_support)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi
