@@ -27,7 +27,16 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
   cmake --build "$top/build-asan" -j"$jobs" >"$top/build-asan/build.log"
   built=$(date +%s)
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
+  # Mesa's GL driver (swrast_dri.so, llvmpipe) is dlopen'd by libGLX_mesa and unloaded again
+  # before LeakSanitizer's check at exit, so its process-lifetime allocations (two of 56 bytes)
+  # come out as leaks from "<unknown module>" that no suppression can name (test_perspective and
+  # `sarsnap-cli render`). Preloading it keeps it mapped to the end, so the leaks are attributed
+  # to it and lsan.supp's swrast_dri.so entry applies; verify_asan_link_order=0 because the
+  # preload comes before the ASan runtime in the load order (ASan still interposes malloc: the
+  # driver defines none).
+  dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+  [ -e "$dri" ] && export LD_PRELOAD="$dri"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:verify_asan_link_order=0"
   export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
   # Latency bounds in tests (cancellation within 100 ms) scale with the sanitizers' slowdown.
@@ -40,7 +49,7 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   export SARSNAP_SOAK_CYCLES=200
   run_suite "$top/build-asan"
   echo "sanitize: ASan+UBSan suite clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
-  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS SARSNAP_SOAK_CYCLES
+  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS SARSNAP_SOAK_CYCLES LD_PRELOAD
 fi
 
 if [ "$what" = tsan ] || [ "$what" = all ]; then

@@ -133,6 +133,12 @@ PerspectiveViewGl::PerspectiveViewGl(OtwScene& scene, QWidget* parent) : QOpenGL
 
 PerspectiveViewGl::~PerspectiveViewGl()
 {
+    // QOpenGLWidget's destructor (after this one) destroys the context, whose aboutToBeDestroyed
+    // would still reach the lambda of initializeGL: Qt drops a connection with its context object
+    // only in ~QObject, later still, so the lambda ran on the destroyed PerspectiveViewGl
+    // (UBSan: member call on an object that is by then a QOpenGLWidget, test_perspective).
+    // This destructor releases VTK's GL objects itself.
+    disconnect(contextGone_);
     // GL objects go with Qt's context, which must be current while VTK lets them go.
     if (context()) makeCurrent();
     releaseGl();
