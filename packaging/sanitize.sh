@@ -11,6 +11,9 @@ what="${1:-all}"
 "$here/install-deps.sh"
 sup="$here/sanitizers"
 jobs="$(nproc)"
+# ccache: a rebuild after a fix recompiles only what changed (the sanitizer flags are part of
+# ccache's key, so these objects never mix with the normal build's).
+launch=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 run_suite() { # build dir, ctest args...
   local dir="$1"; shift
@@ -20,11 +23,20 @@ run_suite() { # build dir, ctest args...
 if [ "$what" = asan ] || [ "$what" = all ]; then
   start=$(date +%s)
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
-  cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S "$top" -B "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-  cmake --build "$top/build-asan" -j"$jobs" >/dev/null
+  cmake --build "$top/build-asan" -j"$jobs" >"$top/build-asan/build.log"
   built=$(date +%s)
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
+  # Mesa's GL driver (swrast_dri.so, llvmpipe) is dlopen'd by libGLX_mesa and unloaded again
+  # before LeakSanitizer's check at exit, so its process-lifetime allocations (two of 56 bytes)
+  # come out as leaks from "<unknown module>" that no suppression can name (test_perspective and
+  # `sarsnap-cli render`). Preloading it keeps it mapped to the end, so the leaks are attributed
+  # to it and lsan.supp's swrast_dri.so entry applies; verify_asan_link_order=0 because the
+  # preload comes before the ASan runtime in the load order (ASan still interposes malloc: the
+  # driver defines none).
+  dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+  [ -e "$dri" ] && export LD_PRELOAD="$dri"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:verify_asan_link_order=0"
   export LSAN_OPTIONS="suppressions=$sup/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$sup/ubsan.supp"
   # Latency bounds in tests (cancellation within 100 ms) scale with the sanitizers' slowdown.
@@ -37,20 +49,23 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   export SARSNAP_SOAK_CYCLES=200
   run_suite "$top/build-asan"
   echo "sanitize: ASan+UBSan suite clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
-  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS SARSNAP_SOAK_CYCLES
+  unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS SARSNAP_SOAK_REQUESTS SARSNAP_SOAK_CYCLES LD_PRELOAD
 fi
 
 if [ "$what" = tsan ] || [ "$what" = all ]; then
   start=$(date +%s)
   flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
-  cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore sarsnap-cli >/dev/null
+  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore test_support sarsnap-cli >"$top/build-tsan/build.log"
   built=$(date +%s)
   # OpenCV's parallel_for_ runs on TBB, which is not instrumented: TSan cannot see its
   # happens-before edges and reports every loop body. Under TSan the loops run on the calling
-  # thread (OPENCV_FOR_THREADS_NUM=1); our own threads (the snapshot worker against the GUI
-  # thread, cancellation and progress atomics, the scene loader) are what this run checks.
+  # thread (OPENCV_FOR_THREADS_NUM=1; Debian's OpenCV ignores the variable with TBB, so our
+  # programs and test executables apply it at start: base/OpenCvThreads.h, and test_support
+  # checks that they do); our own threads (the snapshot worker against the GUI thread,
+  # cancellation and progress atomics, the scene loader, loop bodies included) are what this
+  # run checks.
   # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
   # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
   # under TSan, so they are left to the ASan run.
@@ -61,7 +76,14 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
   # runs no code of ours before exec.
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:suppressions=$sup/tsan.supp"
-  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore)$'
+  # ignore_noninstrumented_modules=1: Qt, Mesa and GDAL are not instrumented, so TSan sees only
+  # their calls to malloc/free/memcpy, never their atomics or futexes, and every hand-off between
+  # Qt's own pool threads (Qt 6.4 fills and scales large images on QThreadPool) looked like a
+  # race. Those reports matched the Qt suppressions, but each first cost TSan a search of every
+  # earlier racy address: the GUI soak's 100 cycles ran past Qt Test's five minutes with it,
+  # 94 s without. Nothing checkable is lost: a race inside an uninstrumented library could only
+  # be reported through those same interceptors, and its stack would match the suppressions.
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:ignore_noninstrumented_modules=1:print_suppressions=1:suppressions=$sup/tsan.supp"
+  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore|test_support)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi
