@@ -98,10 +98,10 @@ struct ParallelRays {
     double y0 = 0, invPix = 1; ///< centre line of row 0; 1 / pix
 };
 
-/// The sweep over the rows of S (N x N, centre of pixel (0, 0) at x0, y0, rows running down by
-/// pix), from the last row up (towards +y) or from the first down.
+/// The sweep over the rows of S (N x N; row r's centre line at y0 - r pix), from the last row up
+/// (towards +y) or from the first down. The ray family knows where pixel (0, 0) is.
 template <typename Rays>
-WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double x0, double y0, double pix, bool upwards, bool selfShadow,
+WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, double pix, bool upwards, bool selfShadow,
                           const std::vector<double>& entry, cv::Mat& mask, ProgressBand& band, long units)
 {
     const int N = S.rows, rays = static_cast<int>(entry.size());
@@ -234,7 +234,7 @@ WavefrontResult wavefrontSweep(const WavefrontInput& in, cv::Mat& mask, Progress
         f.invStep = 1.0 / in.rayStep;
         f.x0 = x0;
         f.pix = pix;
-        return sweepRows(f, *in.surface, x0, y0, pix, true, in.selfShadow, entry, mask, band, units);
+        return sweepRows(f, *in.surface, y0, pix, true, in.selfShadow, entry, mask, band, units);
     }
     // The sun: rows in the light's direction, over the transposed patch when the light runs
     // closer to the rows than to the columns. Transposed, a point (x, y) is at (-y, -x) (the
@@ -256,10 +256,10 @@ WavefrontResult wavefrontSweep(const WavefrontInput& in, cv::Mat& mask, Progress
     f.y0 = y0;
     f.pix = pix;
     f.invPix = 1.0 / pix;
-    if (!transpose) return sweepRows(f, *in.surface, x0, y0, pix, f.ly > 0, in.selfShadow, entry, mask, band, units);
+    if (!transpose) return sweepRows(f, *in.surface, y0, pix, f.ly > 0, in.selfShadow, entry, mask, band, units);
     cv::Mat surfaceT, maskT;
     cv::transpose(*in.surface, surfaceT);
-    const WavefrontResult out = sweepRows(f, surfaceT, x0, y0, pix, f.ly > 0, in.selfShadow, entry, maskT, band, units);
+    const WavefrontResult out = sweepRows(f, surfaceT, y0, pix, f.ly > 0, in.selfShadow, entry, maskT, band, units);
     if (!band.stopped()) cv::transpose(maskT, mask);
     return out;
 }
