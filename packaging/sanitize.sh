@@ -57,7 +57,7 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
   cmake -S "$top" -B "$top/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launch[@]}" \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-  cmake --build "$top/build-tsan" -j"$jobs" --target test_cancellation test_requestmodel test_soak_gui test_session_restore test_support sarsnap-cli >"$top/build-tsan/build.log"
+  cmake --build "$top/build-tsan" -j"$jobs" --target test_pipeline test_cancellation test_requestmodel test_mainwindow test_soak_gui test_session_restore test_support sarsnap-cli >"$top/build-tsan/build.log"
   built=$(date +%s)
   # OpenCV's parallel_for_ runs on TBB, which is not instrumented: TSan cannot see its
   # happens-before edges and reports every loop body. Under TSan the loops run on the calling
@@ -66,9 +66,11 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # checks that they do); our own threads (the snapshot worker against the GUI thread,
   # cancellation and progress atomics, the scene loader, loop bodies included) are what this
   # run checks.
-  # The controller under load is the GUI soak (100 cycles of request, cancel, re-run and scene
-  # open against the GUI thread); test_pipeline and test_mainwindow each take over ten minutes
-  # under TSan, so they are left to the ASan run.
+  # The controller: test_mainwindow (snapshots off the GUI thread, cancel, a second request
+  # cancelling the first) and, under load, the GUI soak (100 cycles of request, cancel, re-run
+  # and scene open against the GUI thread). The pipeline: test_pipeline (its stage cache); its
+  # one-thread-against-two comparisons keep one thread here (tests/TestSupport.h,
+  # openCvLoopThreads: TBB would be back otherwise).
   # The cancellation test at 1024 instead of 4096: at TSan's speed the 4096 reference's plan
   # views (4096 and the 8192 supersampled pass, over 3 GB of layers and four times that in shadow
   # memory) outlast Qt Test's five minutes a test function before any stop is asked.
@@ -84,6 +86,6 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # 94 s without. Nothing checkable is lost: a race inside an uninstrumented library could only
   # be reported through those same interceptors, and its stack would match the suppressions.
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:ignore_noninstrumented_modules=1:print_suppressions=1:suppressions=$sup/tsan.supp"
-  run_suite "$top/build-tsan" -R '^(test_cancellation|test_requestmodel|test_soak_gui|test_session_restore|test_support)$'
+  run_suite "$top/build-tsan" -R '^(test_pipeline|test_cancellation|test_requestmodel|test_mainwindow|test_soak_gui|test_session_restore|test_support)$'
   echo "sanitize: TSan run clean (build $((built - start)) s, tests $(( $(date +%s) - built )) s)"
 fi

@@ -32,6 +32,12 @@ int runProcess(const QString& program, const QStringList& args, QString* log)
     return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
 }
 
+int openCvLoopThreads(int wanted)
+{
+    bool ok = false;
+    const int pinned = qEnvironmentVariableIntValue("OPENCV_FOR_THREADS_NUM", &ok);
+    return ok && pinned >= 1 ? pinned : wanted;
+}
 
 QString sharedDataDir()
 {

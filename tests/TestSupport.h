@@ -32,6 +32,13 @@ std::string writeTileMosaic(const std::string& dir, const std::function<float(in
 /// into `log`; returns its exit code, -1 when it does not start, -2 when it crashes.
 int runProcess(const QString& program, const QStringList& args, QString* log = nullptr);
 
+/// The thread count for the multi-threaded leg of a test that compares OpenCV loops on several
+/// threads with one: `wanted`, or the count OPENCV_FOR_THREADS_NUM asks for when it is set to
+/// 1 or more (base/OpenCvThreads.h). The ThreadSanitizer run sets 1: OpenCV's loops run on TBB,
+/// which is not instrumented, so TSan cannot see its hand-offs and would report every loop body
+/// as a race; a test that raised the count itself would bring them back.
+int openCvLoopThreads(int wanted);
+
 /// A fresh temporary folder under the build tree for one test.
 std::string tempDir(const std::string& name);
 

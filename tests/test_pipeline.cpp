@@ -487,15 +487,22 @@ void TestPipeline::deterministicAcrossThreads()
     req.patch.ownship = scene->defaults().ownship;
     req.patch.grid = 512;
     req.seed = 7;
+    const int many = openCvLoopThreads(2);
+    if (many == 1)
+        QSKIP("OPENCV_FOR_THREADS_NUM=1 keeps OpenCV's loops on one thread (the ThreadSanitizer run: TBB is not "
+              "instrumented); one thread against two is the normal and ASan builds' to compare");
     std::vector<cv::Mat> layers[2];
-    for (int t : {1, 2}) {
-        cv::setNumThreads(t);
+    const int threads = cv::getNumThreads();
+    for (int i : {0, 1}) {
+        cv::setNumThreads(i == 0 ? 1 : many);
         SnapshotPipeline pipe(scene);
         const Snapshot s = pipe.run(req);
-        layers[t - 1] = {s.image, s.noisy, s.prenoise, s.planView->elevation, s.planView->reflectivity, s.shadows->mask,
-                         s.incidence->iDotN};
+        layers[i] = {s.image, s.noisy, s.prenoise, s.planView->elevation, s.planView->reflectivity, s.shadows->mask,
+                     s.incidence->iDotN};
     }
-    cv::setNumThreads(-1);
+    // Back to the count the test found (not OpenCV's default: under TSan the later functions
+    // must stay on one thread too).
+    cv::setNumThreads(threads);
     for (std::size_t i = 0; i < layers[0].size(); ++i) {
         const cv::Mat& a = layers[0][i];
         const cv::Mat& b = layers[1][i];
@@ -566,14 +573,15 @@ void TestPipeline::lateStageEditsGiveTheBytesOfAFreshRun()
     };
     SnapshotPipeline cached(scene);
     int shorePixels = 0, brightPixels = 0;
+    const int threads = cv::getNumThreads();
     for (const auto& [name, edit] : edits) {
         edit(req);
-        cv::setNumThreads(2);
+        cv::setNumThreads(openCvLoopThreads(2)); // 1 in the ThreadSanitizer run (TestSupport.h)
         const Snapshot a = cached.run(req);
         cv::setNumThreads(1);
         SnapshotPipeline fresh(scene);
         const Snapshot b = fresh.run(req);
-        cv::setNumThreads(-1);
+        cv::setNumThreads(threads);
         const std::vector<std::pair<const char*, std::pair<cv::Mat, cv::Mat>>> layers = {
             {"image", {a.image, b.image}},
             {"noisy", {a.noisy, b.noisy}},

@@ -522,8 +522,13 @@ void TestWorkbenchGui::abComparison()
     ab->setView(app::ABComparePanel::View::SideBySide);
     QCOMPARE(ab->views()->mode(), ui::LinkedViews::Mode::SideBySide);
     QCOMPARE(ab->views()->count(), 3);
+    // The F shortcut needs the window active and the focus in the views. activateWindow() only
+    // asks the X server, and with ctest -j2 another GUI test's window on the same Xvfb may hold
+    // the focus for a while (the ASan suite once sent F to an inactive window here), so wait.
     ab->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(ab->window()));
     ab->views()->setFocus();
+    QTRY_VERIFY(ab->views()->hasFocus());
     QTest::keyClick(ab->views(), Qt::Key_F);
     QCOMPARE(ab->views()->mode(), ui::LinkedViews::Mode::Single);
     QCOMPARE(ab->flipped(), 0);
