@@ -10,6 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The hot loops are written for the compiler to vectorise; with the build machine's own
+# instruction set (AVX here: four doubles a vector instead of SSE2's two) the 1024 plan view,
+# incidence and noise run 17, 37 and 45 % faster (README, "What changed for speed").
+# -ffp-contract=off keeps the bytes: no fused multiply-add where the source has a multiply and
+# an add, so the outputs are the same on every x86-64 (tests/golden checks it). Turn it off for
+# a package meant for other machines (cpack below).
+option(SARSNAP_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
+add_compile_options(-ffp-contract=off)
+if(SARSNAP_NATIVE_ARCH)
+  add_compile_options(-march=native)
+endif()
+
 # GeographicLib ships a Find module, not a config file.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 

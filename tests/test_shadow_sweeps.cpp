@@ -287,25 +287,25 @@ SweepComparison compareSweeps(const Scene& scene, LatLon centre, const SweepCase
     out.differPct = 100.0 * cv::countNonZero(differ) / N2;
     const cv::Mat farMask = differ & ~nearEdge(b.mask, 1);
     out.far = cv::countNonZero(farMask);
-    if (qEnvironmentVariableIsSet("SARSNAP_DUMP_SWEEPS") && out.far > 0) {
-        std::vector<cv::Point> at;
-        cv::findNonZero(farMask, at);
-        const cv::Point q = at.front();
-        std::string text;
-        for (int r = std::max(0, q.y - 12); r < std::min(g.grid(), q.y + 12); ++r) {
-            for (int cc = std::max(0, q.x - 30); cc < std::min(g.grid(), q.x + 30); ++cc) {
-                const bool la = a.mask.at<std::uint8_t>(r, cc), lb = b.mask.at<std::uint8_t>(r, cc);
-                text += la && lb ? '.' : !la && !lb ? '#' : la ? 'w' : 'b';
-            }
-            text += '\n';
-        }
-        qInfo("first far pixel at row %d col %d (w: lit by rows only, b: lit by bins only):\n%s", q.y, q.x, text.c_str());
-    }
     out.shadowPx = static_cast<int>(N2) - cv::countNonZero(b.mask);
     const RadialShadowResult fine = radialShadows(scene, g, surface, paramsFor(Fidelity::Reference).shadow, nullptr, 0, 100, opt);
     out.rowsVsFinePct = 100.0 * cv::countNonZero(a.mask != fine.mask) / N2;
     out.binsVsFinePct = 100.0 * cv::countNonZero(b.mask != fine.mask) / N2;
     return out;
+}
+
+/// The row order's bounds against the bins and the fine sweep (rowOrderAgreesWithTheRayBins
+/// says why these): at most `maxDifferPct` of the pixels differ from the bins, at most 1 in
+/// 10,000 more than a pixel from the bins' shadow edges, and against the fine sweep under 0.5 %
+/// and at most twice the bins' disagreement plus 0.02 %.
+void checkSweepBounds(const QString& name, const SweepComparison& r, int grid, double maxDifferPct)
+{
+    qInfo("%s: %d shadow px (bins); %.4f %% of pixels differ, %d more than a pixel from a shadow edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
+          qPrintable(name), r.shadowPx, r.differPct, r.far, r.rowsVsFinePct, r.binsVsFinePct);
+    QVERIFY2(r.differPct <= maxDifferPct, qPrintable(name + ": " + QString::number(r.differPct)));
+    QVERIFY2(r.far <= static_cast<double>(grid) * grid / 10000, qPrintable(name + ": " + QString::number(r.far)));
+    QVERIFY2(r.rowsVsFinePct <= 0.5 && r.rowsVsFinePct <= 2 * r.binsVsFinePct + 0.02,
+             qPrintable(name + QString(": %1 vs %2").arg(r.rowsVsFinePct).arg(r.binsVsFinePct)));
 }
 
 } // namespace
@@ -322,13 +322,8 @@ void TestShadowSweeps::rowOrderAgreesWithTheRayBins()
     // and at most twice the bins' disagreement plus 0.02 % (measured: 1.4 to 1.7 times; moving
     // the last sample before a pixel closer to it did not change that).
     auto check = [](const char* name, const SweepComparison& r, int grid) {
-        qInfo("%s: %d shadow px (bins); %.4f %% of pixels differ, %d more than a pixel from a shadow edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
-              name, r.shadowPx, r.differPct, r.far, r.rowsVsFinePct, r.binsVsFinePct);
         QVERIFY(r.shadowPx > 0);
-        QVERIFY2(r.differPct <= 0.25, qPrintable(QString::number(r.differPct)));
-        QVERIFY2(r.far <= static_cast<double>(grid) * grid / 10000, qPrintable(QString::number(r.far)));
-        QVERIFY2(r.rowsVsFinePct <= 0.5 && r.rowsVsFinePct <= 2 * r.binsVsFinePct + 0.02,
-                 qPrintable(QString("%1 vs %2").arg(r.rowsVsFinePct).arg(r.binsVsFinePct)));
+        checkSweepBounds(name, r, grid, 0.25);
     };
     const auto def = Scene::loadManifest(defaultSceneManifest());
     const LatLon centre = def->defaults().patchCenter;
@@ -394,17 +389,16 @@ void TestShadowSweeps::sunRowOrderAgreesWithTheRayBins()
             const RadialShadowResult a = visibilityMask(*def, g, surface, sun, rows);
             const RadialShadowResult b = visibilityMask(*def, g, surface, sun, bins);
             const RadialShadowResult f = visibilityMask(*def, g, surface, sun, fine);
+            SweepComparison r;
             const cv::Mat differ = a.mask != b.mask;
-            const double pct = 100.0 * cv::countNonZero(differ) / N2;
-            const int far = cv::countNonZero(differ & ~nearEdge(b.mask, 1));
-            const double rowsFine = 100.0 * cv::countNonZero(a.mask != f.mask) / N2, binsFine = 100.0 * cv::countNonZero(b.mask != f.mask) / N2;
-            const int shadow = static_cast<int>(N2) - cv::countNonZero(b.mask);
-            qInfo("sun at %.0f deg, %.0f deg up: %d shadow px (bins); %.4f %% differ, %d more than a pixel from an edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
-                  azimuth, elevation, shadow, pct, far, rowsFine, binsFine);
-            QVERIFY(shadow > 100);
-            QVERIFY2(pct <= 0.5, qPrintable(QString::number(pct)));
-            QVERIFY2(far <= N2 / 10000, qPrintable(QString::number(far)));
-            QVERIFY2(rowsFine <= 0.5 && rowsFine <= 2 * binsFine + 0.02, qPrintable(QString("%1 vs %2").arg(rowsFine).arg(binsFine)));
+            r.differPct = 100.0 * cv::countNonZero(differ) / N2;
+            r.far = cv::countNonZero(differ & ~nearEdge(b.mask, 1));
+            r.rowsVsFinePct = 100.0 * cv::countNonZero(a.mask != f.mask) / N2;
+            r.binsVsFinePct = 100.0 * cv::countNonZero(b.mask != f.mask) / N2;
+            r.shadowPx = static_cast<int>(N2) - cv::countNonZero(b.mask);
+            QVERIFY(r.shadowPx > 100);
+            checkSweepBounds(QString("sun at %1 deg, %2 deg up").arg(azimuth).arg(elevation), r, g.grid(), 0.5);
+            if (QTest::currentTestFailed()) return;
             if (azimuth == 115.0 && elevation == 8.0) {
                 const int threads = cv::getNumThreads();
                 cv::setNumThreads(1);

@@ -22,6 +22,8 @@ target_sources(sarsnap_core PRIVATE
   TerrainMesh.cpp
   TerrainMesh.h
 )
-# sqrt inline as one instruction (no errno to set) in the sweeps' per-pixel loops: the IEEE result
-# is the same (see sim_core/sar/CMakeLists.txt for the same flags and why TARGET_DIRECTORY).
-set_source_files_properties(RadialShadows.cpp WavefrontSweep.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# sqrt inline as one instruction (no errno to set) in the sweeps' per-pixel loops, and floor
+# vectorised in the plan view's texture loop (GCC vectorises floor only without trapping math):
+# the IEEE results are the same (see sim_core/sar/CMakeLists.txt for the same flags and why
+# TARGET_DIRECTORY).
+set_source_files_properties(RadialShadows.cpp WavefrontSweep.cpp PlanView.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -49,6 +49,23 @@ std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::
     return out;
 }
 
+/// One row of a lattice cell's pixels, bilinear between its corner nodes: interpAt in
+/// pixelCoordinates operation for operation (the same values), in a loop the compiler
+/// vectorises (restrict parameters: the outputs do not overlap).
+void interpolateRow(int count, const double* __restrict fxs, double fy, const Node& n00, const Node& n01, const Node& n10, const Node& n11,
+                    double* __restrict col, double* __restrict row, std::array<float, 3>* __restrict ecef)
+{
+    const Node a = n00, b = n01, c = n10, d = n11; // locals: the stores cannot alias them
+    for (int k = 0; k < count; ++k) {
+        const double fx = fxs[k];
+        const double w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
+        col[k] = w00 * a.col + w01 * b.col + w10 * c.col + w11 * d.col;
+        row[k] = w00 * a.row + w01 * b.row + w10 * c.row + w11 * d.row;
+        for (int e = 0; e < 3; ++e)
+            ecef[k][e] = static_cast<float>(w00 * a.ecef[e] + w01 * b.ecef[e] + w10 * c.ecef[e] + w11 * d.ecef[e]);
+    }
+}
+
 Node exactNode(const PatchGeometry& g, const Dem& dem, double row, double col, double scale, const std::array<double, 3>& origin)
 {
     return exactNodes(g, dem, {{row, col}}, scale, origin).front();
@@ -128,8 +145,13 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
                 for (int c = ca; c < cb; ++c) fxs[c - ca] = fractionX(c + 0.5);
                 for (int r = ra; r < rb; ++r) {
                     const double fy = fractionY(r + 0.5);
+                    const std::size_t row0 = static_cast<std::size_t>(r) * n + ca;
+                    if (ok) {
+                        interpolateRow(cb - ca, fxs, fy, n00, n01, n10, n11, &pc.demCol[row0], &pc.demRow[row0], &pc.ecef[row0]);
+                        continue;
+                    }
                     for (int c = ca; c < cb; ++c) {
-                        const Node v = ok ? interpAt(fy, fxs[c - ca]) : exactNode(g, dem, r + 0.5, c + 0.5, scale, origin);
+                        const Node v = exactNode(g, dem, r + 0.5, c + 0.5, scale, origin);
                         const std::size_t idx = static_cast<std::size_t>(r) * n + c;
                         pc.demCol[idx] = v.col;
                         pc.demRow[idx] = v.row;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -42,65 +43,130 @@ bool mayIntersect(const Feature& f, const std::array<double, 4>& patchBox, doubl
     return !(e < patchBox[0] || w > patchBox[2]);
 }
 
-/// The terrain gradient per pixel in the patch frame from gradients at the posts (see
-/// PlanView::terrainSlope), or an empty matrix where the pixels are not finer than the posts.
-/// Post gradients are central differences in post units (one-sided at the window's edge);
-/// the chain rule through the pixel -> post mapping (its Jacobian by central differences of the
-/// pixel coordinates, which the lattice makes locally affine) turns them into rise per metre.
-cv::Mat slopeFromPosts(const PixelCoordinates& pc, const DemWindow& win, double pixM)
-{
-    const int n = pc.n;
-    if (n < 3) return {};
-    auto at = [&](const UninitializedVector<double>& v, int r, int c) { return v[static_cast<std::size_t>(r) * n + c]; };
-    // Posts per pixel step along the pixel axes at the centre: smooth normals only where a post
-    // cell spans several pixels (elsewhere Horn on the pixels already averages over a post).
-    const int m = n / 2;
-    const double pcC = std::hypot(at(pc.demCol, m, m + 1) - at(pc.demCol, m, m - 1), at(pc.demRow, m, m + 1) - at(pc.demRow, m, m - 1)) / 2;
-    const double pcR = std::hypot(at(pc.demCol, m + 1, m) - at(pc.demCol, m - 1, m), at(pc.demRow, m + 1, m) - at(pc.demRow, m - 1, m)) / 2;
-    if (!(pcC < 1 && pcR < 1)) return {};
+/// Gradients at the posts of a DEM window in post units: central differences (one-sided at the
+/// window's edge), the tangents of a Catmull-Rom patch.
+struct PostGradients {
+    std::vector<float> dzdc, dzdr;
+};
 
+PostGradients postGradients(const DemWindow& win)
+{
     const int W = win.width, H = win.height;
-    std::vector<float> gc(static_cast<std::size_t>(W) * H), gr(gc.size());
+    PostGradients g;
+    g.dzdc.resize(static_cast<std::size_t>(W) * H);
+    g.dzdr.resize(g.dzdc.size());
+    const float* v = win.values.data();
     for (int r = 0; r < H; ++r)
         for (int c = 0; c < W; ++c) {
             const int cl = std::max(c - 1, 0), cr = std::min(c + 1, W - 1), ru = std::max(r - 1, 0), rd = std::min(r + 1, H - 1);
-            const float* v = win.values.data();
-            gc[static_cast<std::size_t>(r) * W + c] = cr > cl ? (v[r * W + cr] - v[r * W + cl]) / static_cast<float>(cr - cl) : 0.0f;
-            gr[static_cast<std::size_t>(r) * W + c] = rd > ru ? (v[rd * W + c] - v[ru * W + c]) / static_cast<float>(rd - ru) : 0.0f;
+            g.dzdc[static_cast<std::size_t>(r) * W + c] = cr > cl ? (v[r * W + cr] - v[r * W + cl]) / static_cast<float>(cr - cl) : 0.0f;
+            g.dzdr[static_cast<std::size_t>(r) * W + c] = rd > ru ? (v[rd * W + c] - v[ru * W + c]) / static_cast<float>(rd - ru) : 0.0f;
         }
-    cv::Mat out(n, n, CV_32FC2);
-    const double inv2pix = 1.0 / (2 * pixM);
-    cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
-        for (int r = rows.start; r < rows.end; ++r) {
-            auto* o = out.ptr<cv::Vec2f>(r);
-            const int ru = std::max(r - 1, 0), rd = std::min(r + 1, n - 1);
-            const double yScale = inv2pix * 2 / (rd - ru);
-            for (int c = 0; c < n; ++c) {
-                const double col = at(pc.demCol, r, c) - win.col0, row = at(pc.demRow, r, c) - win.row0;
-                if (!(col >= 0 && row >= 0 && col <= W - 1 && row <= H - 1)) { o[c] = {0, 0}; continue; } // off the DEM: flat fallback
-                const int c0 = std::min(static_cast<int>(col), std::max(0, W - 2)), r0 = std::min(static_cast<int>(row), std::max(0, H - 2));
-                const int c1 = std::min(c0 + 1, W - 1), r1 = std::min(r0 + 1, H - 1);
-                const double fx = col - c0, fy = row - r0;
-                const std::size_t i00 = static_cast<std::size_t>(r0) * W + c0, i10 = static_cast<std::size_t>(r0) * W + c1;
-                const std::size_t i01 = static_cast<std::size_t>(r1) * W + c0, i11 = static_cast<std::size_t>(r1) * W + c1;
-                const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-                const double dzdc = w00 * gc[i00] + w10 * gc[i10] + w01 * gc[i01] + w11 * gc[i11];
-                const double dzdr = w00 * gr[i00] + w10 * gr[i10] + w01 * gr[i01] + w11 * gr[i11];
-                // Jacobian of (post col, post row) per metre along x (columns) and y (up the rows).
-                const int cl = std::max(c - 1, 0), cr = std::min(c + 1, n - 1);
-                const double xScale = inv2pix * 2 / (cr - cl);
-                const double dcdx = (at(pc.demCol, r, cr) - at(pc.demCol, r, cl)) * xScale;
-                const double drdx = (at(pc.demRow, r, cr) - at(pc.demRow, r, cl)) * xScale;
-                const double dcdy = (at(pc.demCol, ru, c) - at(pc.demCol, rd, c)) * yScale;
-                const double drdy = (at(pc.demRow, ru, c) - at(pc.demRow, rd, c)) * yScale;
-                const double sx = dzdc * dcdx + dzdr * drdx, sy = dzdc * dcdy + dzdr * drdy;
-                // A neighbour the DEM's CRS cannot place (non-finite post coordinates): flat.
-                o[c] = std::isfinite(sx) && std::isfinite(sy) ? cv::Vec2f(static_cast<float>(sx), static_cast<float>(sy)) : cv::Vec2f(0, 0);
+    return g;
+}
+
+/// Whether the plan view carries PlanView::terrainSlope: only where a post cell spans several
+/// pixels along both pixel axes at the patch centre (elsewhere Horn on the pixels already
+/// averages over a post).
+bool pixelsFinerThanPosts(const PixelCoordinates& pc)
+{
+    const int n = pc.n;
+    if (n < 3) return false;
+    auto at = [&](const UninitializedVector<double>& v, int r, int c) { return v[static_cast<std::size_t>(r) * n + c]; };
+    const int m = n / 2;
+    const double pcC = std::hypot(at(pc.demCol, m, m + 1) - at(pc.demCol, m, m - 1), at(pc.demRow, m, m + 1) - at(pc.demRow, m, m - 1)) / 2;
+    const double pcR = std::hypot(at(pc.demCol, m + 1, m) - at(pc.demCol, m - 1, m), at(pc.demRow, m + 1, m) - at(pc.demRow, m - 1, m)) / 2;
+    return pcC < 1 && pcR < 1;
+}
+
+/// The plan view's terrain for one row of pixels, in loops without calls or branches that the
+/// compiler vectorises (gathers of the four posts; checked with -fopt-info-vec): the bilinear
+/// elevation inside the DEM window and, with the smooth normals, the post gradients bilinear to
+/// the pixel, then the chain rule through the pixel -> post mapping. Operation for operation the
+/// per-pixel code it replaced (DemWindow::bilinear's weights, PlanView::terrainSlope's rule): the
+/// same values. Pixels outside the window are computed at post (0, 0) and flagged (inWindow 0):
+/// their elevation is the caller's and their slope flat.
+struct TerrainRow {
+    std::vector<double> elevationM, dzdc, dzdr;
+    std::vector<std::uint8_t> inWindow;
+    explicit TerrainRow(int n) : elevationM(n), dzdc(n), dzdr(n), inWindow(n), n_(n) {}
+
+    template <bool kSlope>
+    void bilinear(const double* col, const double* row, const DemWindow& win, const PostGradients* grads)
+    {
+        bilinearRow<kSlope>(n_, col, row, win.values.data(), kSlope ? grads->dzdc.data() : nullptr, kSlope ? grads->dzdr.data() : nullptr,
+                            win.width, win.height, win.col0, win.row0, elevationM.data(), dzdc.data(), dzdr.data(), inWindow.data());
+    }
+
+    // The pointers as restrict parameters: GCC vectorises the gathers only when it can see that
+    // they do not alias the stores, which it takes from parameters, not from restrict locals.
+    template <bool kSlope>
+    static void bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v,
+                            const float* __restrict gc, const float* __restrict gr, int W, int H, double col0, double row0,
+                            double* __restrict e, double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in)
+    {
+        const int Wm2 = std::max(0, W - 2), Hm2 = std::max(0, H - 2);
+        const double wMax = W - 1, hMax = H - 1;
+        for (int c = 0; c < n; ++c) {
+            const double wc = col[c] - col0, wr = row[c] - row0;
+            const bool inside = wc >= 0 && wr >= 0 && wc <= wMax && wr <= hMax;
+            const double x = inside ? wc : 0, y = inside ? wr : 0;
+            const int c0 = std::min(static_cast<int>(x), Wm2), r0 = std::min(static_cast<int>(y), Hm2);
+            const int c1 = std::min(c0 + 1, W - 1), r1 = std::min(r0 + 1, H - 1);
+            const double fx = x - c0, fy = y - r0;
+            const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+            const int i00 = r0 * W + c0, i10 = r0 * W + c1, i01 = r1 * W + c0, i11 = r1 * W + c1;
+            e[c] = w00 * static_cast<double>(v[i00]) + w10 * static_cast<double>(v[i10]) + w01 * static_cast<double>(v[i01]) +
+                   w11 * static_cast<double>(v[i11]);
+            in[c] = inside ? 1 : 0;
+            if constexpr (kSlope) {
+                sc[c] = w00 * gc[i00] + w10 * gc[i10] + w01 * gc[i01] + w11 * gc[i11];
+                sr[c] = w00 * gr[i00] + w10 * gr[i10] + w01 * gr[i01] + w11 * gr[i11];
             }
         }
-    });
-    return out;
-}
+    }
+
+    /// The slope of row r (rows ru, rd its neighbours, clamped) from bilinear()'s gradients:
+    /// the Jacobian of (post col, post row) per metre along x (columns) and y (up the rows) by
+    /// central differences of the pixel coordinates (one-sided at the edges), which the lattice
+    /// makes locally affine. A neighbour the DEM's CRS cannot place (non-finite): flat.
+    void slope(const PixelCoordinates& pc, int r, int ru, int rd, double inv2pix, cv::Vec2f* out) const
+    {
+        const int n = n_;
+        const std::size_t o = static_cast<std::size_t>(r) * n, ou = static_cast<std::size_t>(ru) * n, od = static_cast<std::size_t>(rd) * n;
+        const double* __restrict colM = &pc.demCol[o];
+        const double* __restrict rowM = &pc.demRow[o];
+        const double* __restrict colU = &pc.demCol[ou];
+        const double* __restrict rowU = &pc.demRow[ou];
+        const double* __restrict colD = &pc.demCol[od];
+        const double* __restrict rowD = &pc.demRow[od];
+        const double* __restrict sc = dzdc.data();
+        const double* __restrict sr = dzdr.data();
+        const std::uint8_t* __restrict in = inWindow.data();
+        float* __restrict s = reinterpret_cast<float*>(out);
+        const double yScale = inv2pix * 2 / (rd - ru);
+        auto at = [&](int c, int cl, int cr) {
+            const double xScale = inv2pix * 2 / (cr - cl);
+            const double dcdx = (colM[cr] - colM[cl]) * xScale, drdx = (rowM[cr] - rowM[cl]) * xScale;
+            const double dcdy = (colU[c] - colD[c]) * yScale, drdy = (rowU[c] - rowD[c]) * yScale;
+            const double sx = sc[c] * dcdx + sr[c] * drdx, sy = sc[c] * dcdy + sr[c] * drdy;
+            // |v| <= max is isfinite (false for NaN), in a form that vectorises.
+            const bool ok = in[c] && std::abs(sx) <= std::numeric_limits<double>::max() && std::abs(sy) <= std::numeric_limits<double>::max();
+            s[2 * c] = ok ? static_cast<float>(sx) : 0.0f;
+            s[2 * c + 1] = ok ? static_cast<float>(sy) : 0.0f;
+        };
+        if (n < 2) { // one column: no neighbours along the row
+            at(0, 0, 0);
+            return;
+        }
+        at(0, 0, 1);
+        for (int c = 1; c < n - 1; ++c) at(c, c - 1, c + 1);
+        at(n - 1, n - 2, n - 1);
+    }
+
+private:
+    int n_;
+};
 
 } // namespace
 
@@ -115,12 +181,12 @@ struct TextureCell {
     double v[2][2][2]{};
 };
 
-double textureNoiseCached(double x, double y, double z, double wavelengthM, TextureCell& cell)
+inline double smoothStep(double t) { return t * t * (3 - 2 * t); }
+
+/// The noise from a point's lattice cell (floors of the coordinates in wavelengths) and its
+/// smoothed fractions in the cell, through the cache.
+inline double textureFromCell(double fx0, double fy0, double fz0, double fx, double fy, double fz, double wavelengthM, TextureCell& cell)
 {
-    x /= wavelengthM;
-    y /= wavelengthM;
-    z /= wavelengthM;
-    const double fx0 = std::floor(x), fy0 = std::floor(y), fz0 = std::floor(z);
     const auto ix = static_cast<std::int64_t>(fx0), iy = static_cast<std::int64_t>(fy0), iz = static_cast<std::int64_t>(fz0);
     if (ix != cell.ix || iy != cell.iy || iz != cell.iz || wavelengthM != cell.wavelengthM) {
         for (int a = 0; a < 2; ++a)
@@ -131,14 +197,60 @@ double textureNoiseCached(double x, double y, double z, double wavelengthM, Text
         cell.iz = iz;
         cell.wavelengthM = wavelengthM;
     }
-    auto s = [](double t) { return t * t * (3 - 2 * t); };
-    const double fx = s(x - fx0), fy = s(y - fy0), fz = s(z - fz0);
     const auto& v = cell.v;
     auto lerp = [](double p, double q, double t) { return p + (q - p) * t; };
     const double x00 = lerp(v[0][0][0], v[1][0][0], fx), x10 = lerp(v[0][1][0], v[1][1][0], fx);
     const double x01 = lerp(v[0][0][1], v[1][0][1], fx), x11 = lerp(v[0][1][1], v[1][1][1], fx);
     return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
 }
+
+double textureNoiseCached(double x, double y, double z, double wavelengthM, TextureCell& cell)
+{
+    x /= wavelengthM;
+    y /= wavelengthM;
+    z /= wavelengthM;
+    const double fx0 = std::floor(x), fy0 = std::floor(y), fz0 = std::floor(z);
+    return textureFromCell(fx0, fy0, fz0, smoothStep(x - fx0), smoothStep(y - fy0), smoothStep(z - fz0), wavelengthM, cell);
+}
+
+/// The texture of one row of pixels in two steps: every pixel's lattice cell and smoothed
+/// fractions in a loop without calls or branches, which the compiler vectorises (three
+/// divisions and three floors a pixel, four at a time with AVX), then the lattice values through
+/// the cell cache and the interpolation. Operation for operation textureNoiseCached: the same
+/// values. Fill x, y, z (ECEF, metres) and wavelengthM for the row's pixels, then lattice(n).
+struct TextureRow {
+    std::vector<double> x, y, z, wavelengthM, fx0, fy0, fz0, fx, fy, fz;
+    explicit TextureRow(int n)
+        : x(n), y(n), z(n), wavelengthM(n, 1.0), fx0(n), fy0(n), fz0(n), fx(n), fy(n), fz(n) {}
+    void lattice(int n)
+    {
+        // Restrict pointers: the vectors' buffers do not overlap, which the compiler cannot see.
+        const double* __restrict px = x.data();
+        const double* __restrict py = y.data();
+        const double* __restrict pz = z.data();
+        const double* __restrict w = wavelengthM.data();
+        double* __restrict ox0 = fx0.data();
+        double* __restrict oy0 = fy0.data();
+        double* __restrict oz0 = fz0.data();
+        double* __restrict ox = fx.data();
+        double* __restrict oy = fy.data();
+        double* __restrict oz = fz.data();
+        for (int c = 0; c < n; ++c) {
+            const double xs = px[c] / w[c], ys = py[c] / w[c], zs = pz[c] / w[c];
+            const double a = std::floor(xs), b = std::floor(ys), d = std::floor(zs);
+            ox0[c] = a;
+            oy0[c] = b;
+            oz0[c] = d;
+            ox[c] = smoothStep(xs - a);
+            oy[c] = smoothStep(ys - b);
+            oz[c] = smoothStep(zs - d);
+        }
+    }
+    double noise(int c, TextureCell& cell) const
+    {
+        return textureFromCell(fx0[c], fy0[c], fz0[c], fx[c], fy[c], fz[c], wavelengthM[c], cell);
+    }
+};
 
 } // namespace
 
@@ -288,11 +400,22 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     pv.exactLatticeCells = pc.exactCells;
 
     // Terrain: a dense window of posts covering the patch, then bilinear per pixel.
+    // The extent of the post coordinates, over the rows in parallel (a serial pass over the
+    // 16 MB of a 1024 grid's coordinates held the other core idle for a millisecond or two).
     double cmin = 1e300, cmax = -1e300, rmin = 1e300, rmax = -1e300;
-    for (std::size_t i = 0; i < pc.demCol.size(); ++i) {
-        if (!std::isfinite(pc.demCol[i]) || !std::isfinite(pc.demRow[i])) continue;
-        cmin = std::min(cmin, pc.demCol[i]); cmax = std::max(cmax, pc.demCol[i]);
-        rmin = std::min(rmin, pc.demRow[i]); rmax = std::max(rmax, pc.demRow[i]);
+    {
+        std::mutex m;
+        cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
+            double lc0 = 1e300, lc1 = -1e300, lr0 = 1e300, lr1 = -1e300;
+            const std::size_t end = static_cast<std::size_t>(rows.end) * n;
+            for (std::size_t i = static_cast<std::size_t>(rows.start) * n; i < end; ++i) {
+                if (!std::isfinite(pc.demCol[i]) || !std::isfinite(pc.demRow[i])) continue;
+                lc0 = std::min(lc0, pc.demCol[i]); lc1 = std::max(lc1, pc.demCol[i]);
+                lr0 = std::min(lr0, pc.demRow[i]); lr1 = std::max(lr1, pc.demRow[i]);
+            }
+            std::lock_guard lock(m);
+            cmin = std::min(cmin, lc0); cmax = std::max(cmax, lc1); rmin = std::min(rmin, lr0); rmax = std::max(rmax, lr1);
+        });
     }
     const int c0 = static_cast<int>(std::floor(std::max(cmin, -2.0))) - 1, r0 = static_cast<int>(std::floor(std::max(rmin, -2.0))) - 1;
     const int c1 = static_cast<int>(std::ceil(std::min(cmax, dem.width() + 1.0))) + 2;
@@ -300,41 +423,65 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     DemWindow win = readDemWindow(dem, c0, r0, std::max(1, c1 - c0), std::max(1, r1 - r0));
 
     cv::Mat elev(n, n, CV_32F), fallback(n, n, CV_8U), sea(n, n, CV_8U);
+    // The terrain's slope comes with the elevation, in the same pass (see PlanView::terrainSlope):
+    // both are bilinear over the same four posts with the same weights.
+    const bool withSlope = params.smoothNormals && n == g.grid() && !source.mesh && pixelsFinerThanPosts(pc);
+    const PostGradients grads = withSlope ? postGradients(win) : PostGradients{};
+    if (withSlope) pv.terrainSlope.create(n, n, CV_32FC2);
     // A cancel frees these off this thread (base/ReleaseOnUnwind.h: the stop waited for it).
     const ReleaseOnUnwind releaseFirst(pc, win, elev, fallback, sea, pv);
+    const double inv2pix = 1.0 / (2 * g.pixelSizeM() * scale);
+    const bool seaRule = scene.terrainOptions().seaRule;
+    const double demW = dem.width(), demH = dem.height(), fallbackM = dem.voidPolicy().fallbackElevationM;
+    const bool anyFallbackPost = std::find(win.state.begin(), win.state.end(), PostState::Fallback) != win.state.end();
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
+        TerrainRow terrain(n);
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
+            const double* colRow = &pc.demCol[static_cast<std::size_t>(r) * n];
+            const double* rowRow = &pc.demRow[static_cast<std::size_t>(r) * n];
+            if (withSlope) terrain.bilinear<true>(colRow, rowRow, win, &grads);
+            else terrain.bilinear<false>(colRow, rowRow, win, nullptr);
+            float* elevRow = elev.ptr<float>(r);
+            std::uint8_t* fbRow = fallback.ptr<std::uint8_t>(r);
+            std::uint8_t* seaRow = sea.ptr<std::uint8_t>(r);
             for (int c = 0; c < n; ++c) {
-                const std::size_t i = static_cast<std::size_t>(r) * n + c;
-                const double col = pc.demCol[i], row = pc.demRow[i];
+                const double col = colRow[c], row = rowRow[c];
                 bool fb = false;
-                const bool off = !(col >= -0.5 && row >= -0.5 && col <= dem.width() - 0.5 && row <= dem.height() - 0.5);
-                double h = off ? dem.voidPolicy().fallbackElevationM : win.bilinear(col, row, fb);
+                const bool off = !(col >= -0.5 && row >= -0.5 && col <= demW - 0.5 && row <= demH - 0.5);
+                double h = fallbackM;
                 if (off) fb = true;
+                else if (!terrain.inWindow[c]) h = win.bilinear(col, row, fb); // not reached: the window covers the patch
+                else {
+                    h = terrain.elevationM[c];
+                    if (anyFallbackPost) win.bilinear(col, row, fb); // the same posts and weights: only its flag
+                }
                 if (source.mesh) {
                     // Correlated mode: the visual database's polygonal surface at the pixel centre.
                     double x = 0, y = 0;
                     g.pixelToXY((r + 0.5) * scale, (c + 0.5) * scale, x, y);
                     h = source.mesh->elevationAt(x, y);
                 }
-                elev.at<float>(r, c) = static_cast<float>(h);
-                fallback.at<std::uint8_t>(r, c) = fb ? 1 : 0;
+                elevRow[c] = static_cast<float>(h);
+                fbRow[c] = fb ? 1 : 0;
                 // The sea rule: a pixel is sea where one of its four posts is sea and the bilinear
                 // terrain is at sea level, so the coast follows the interpolated 0 m contour
                 // instead of the posts' staircase.
                 bool isSea = false;
-                if (scene.terrainOptions().seaRule && !off && h <= kSeaLevelM) {
+                if (seaRule && !off && h <= kSeaLevelM) {
                     const double fc = std::floor(col), fr = std::floor(row);
                     isSea = dem.isSeaAtPost(fc, fr) || dem.isSeaAtPost(fc + 1, fr) || dem.isSeaAtPost(fc, fr + 1) ||
                             dem.isSeaAtPost(fc + 1, fr + 1);
                 }
-                sea.at<std::uint8_t>(r, c) = isSea ? 1 : 0;
+                seaRow[c] = isSea ? 1 : 0;
+            }
+            if (withSlope) {
+                const int ru = std::max(r - 1, 0), rd = std::min(r + 1, n - 1);
+                terrain.slope(pc, r, ru, rd, inv2pix, pv.terrainSlope.ptr<cv::Vec2f>(r));
             }
         }
     });
     stopIfCancelled();
-    if (params.smoothNormals && n == g.grid() && !source.mesh) pv.terrainSlope = slopeFromPosts(pc, win, g.pixelSizeM() * scale);
 
     // Features: drawn once per pixel grid (FeatureRasterCache).
     cv::Mat ids;
@@ -357,39 +504,73 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const ReleaseOnUnwind releaseSecond(height, material, refl, water, index, ids);
     const auto origin = ecefOf(g.request().center);
     const bool useLandCover = !scene.landCovers().empty();
+    // What the loop needs of each material, in one flat table (the same values as the
+    // MaterialTable lookups, without their bounds checks per pixel).
+    struct MaterialLook {
+        double reflectivity8, textureAmplitude, textureWavelengthM;
+        std::uint8_t reflIndex, water;
+        bool textured;
+    };
+    std::vector<MaterialLook> looks;
+    for (const Material& m : mats.materials())
+        looks.push_back({static_cast<double>(mats.reflectivity8(m.reflectivityIndex)), m.textureAmplitude, m.textureWavelengthM,
+                         static_cast<std::uint8_t>(m.reflectivityIndex), static_cast<std::uint8_t>(m.water ? 1 : 0),
+                         params.texture && m.textureAmplitude > 0});
+    const std::vector<Feature>& features = scene.features();
+    const int defaultMat = mats.defaultMaterial(), seaMat = mats.seaMaterial();
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
         TextureCell cell;
+        TextureRow texture(n);
+        std::vector<double> value(n, 0.0), amplitude(n, 0.0);
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
+            const int* idRow = ids.ptr<int>(r);
+            const std::uint8_t* seaRow = sea.ptr<std::uint8_t>(r);
+            float* heightRow = height.ptr<float>(r);
+            std::uint16_t* matRow = material.ptr<std::uint16_t>(r);
+            std::uint8_t* indexRow = index.ptr<std::uint8_t>(r);
+            float* reflRow = refl.ptr<float>(r);
+            std::uint8_t* waterRow = water.ptr<std::uint8_t>(r);
+            const std::array<float, 3>* ecefRow = &pc.ecef[static_cast<std::size_t>(r) * n];
+            bool anyTexture = false;
             for (int c = 0; c < n; ++c) {
-                const int id = ids.at<int>(r, c);
-                int mat = mats.defaultMaterial();
+                const int id = idRow[c];
+                int mat = defaultMat;
                 double h = 0.0;
                 if (id > 0) {
-                    const Feature& f = scene.features()[id - 1];
+                    const Feature& f = features[static_cast<std::size_t>(id) - 1];
                     mat = f.material;
                     h = f.heightM;
                 } else {
                     bool set = false;
                     if (useLandCover) {
-                        const LandCover::Cell cell = scene.landCover(g.pixelToLatLon((r + 0.5) * scale, (c + 0.5) * scale));
-                        if (cell.material >= 0) { mat = cell.material; h = cell.heightM; set = true; }
+                        const LandCover::Cell lc = scene.landCover(g.pixelToLatLon((r + 0.5) * scale, (c + 0.5) * scale));
+                        if (lc.material >= 0) { mat = lc.material; h = lc.heightM; set = true; }
                     }
-                    if (!set && sea.at<std::uint8_t>(r, c)) mat = mats.seaMaterial();
+                    if (!set && seaRow[c]) mat = seaMat;
                 }
-                const Material& m = mats.material(mat);
-                const std::size_t i = static_cast<std::size_t>(r) * n + c;
-                double value = mats.reflectivity8(m.reflectivityIndex);
-                if (params.texture && m.textureAmplitude > 0) {
-                    const auto& e = pc.ecef[i];
-                    value *= 1.0 + m.textureAmplitude * textureNoiseCached(origin[0] + e[0], origin[1] + e[1], origin[2] + e[2],
-                                                                           m.textureWavelengthM, cell);
+                const MaterialLook& m = looks.at(static_cast<std::size_t>(mat));
+                value[c] = m.reflectivity8;
+                amplitude[c] = m.textured ? m.textureAmplitude : 0.0;
+                if (m.textured) {
+                    const auto& e = ecefRow[c];
+                    texture.x[c] = origin[0] + e[0];
+                    texture.y[c] = origin[1] + e[1];
+                    texture.z[c] = origin[2] + e[2];
+                    texture.wavelengthM[c] = m.textureWavelengthM;
+                    anyTexture = true;
                 }
-                height.at<float>(r, c) = static_cast<float>(h);
-                material.at<std::uint16_t>(r, c) = static_cast<std::uint16_t>(mat);
-                index.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(m.reflectivityIndex);
-                refl.at<float>(r, c) = static_cast<float>(std::clamp(value, 0.0, 255.0));
-                water.at<std::uint8_t>(r, c) = m.water || (id == 0 && sea.at<std::uint8_t>(r, c)) ? 1 : 0;
+                heightRow[c] = static_cast<float>(h);
+                matRow[c] = static_cast<std::uint16_t>(mat);
+                indexRow[c] = m.reflIndex;
+                waterRow[c] = m.water || (id == 0 && seaRow[c]) ? 1 : 0;
+            }
+            // Untextured pixels keep the previous row's inputs (or the initial 1 m): computed, unused.
+            if (anyTexture) texture.lattice(n);
+            for (int c = 0; c < n; ++c) {
+                double v = value[c];
+                if (amplitude[c] > 0) v *= 1.0 + amplitude[c] * texture.noise(c, cell);
+                reflRow[c] = static_cast<float>(std::clamp(v, 0.0, 255.0));
             }
         }
     });

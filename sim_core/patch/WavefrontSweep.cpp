@@ -42,10 +42,10 @@ struct PointRays {
     }
     double u(int k) const { return uo + slope[k] * dy; }
     double tangent(int k, double /*u*/, double h) const { return (A - h) * invDy * invLength[k] + curve * length[k]; }
-    /// A pixel's tangent: its ray's on the row line (the pixel's own point on the ray to within
-    /// its lateral offset times the ray's slope, a few hundredths of a pixel).
+    /// A pixel is judged by its ray's tangent on the row line (the pixel's own point on the ray
+    /// to within its lateral offset times the ray's slope, a few hundredths of a pixel): there
+    /// is no pixelTangent, unlike ParallelRays.
     static constexpr bool kRowLineJudges = true;
-    double pixelTangent(int, int, int, const cv::Mat&) const { return 0; }
     /// The ray of column c on this line is the nearest of kAt0 + c kPerColumn.
     void pixelRays(double& kAt0, double& kPerColumn) const
     {
@@ -182,7 +182,9 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                     const int kc = rayOfColumn(c);
                     if (kc < k0 || kc >= k1) continue;
                     const int k = std::clamp(kc, ka, kb - 1);
-                    const double t = Rays::kRowLineJudges ? T[k] : f.pixelTangent(k, r, c, S);
+                    double t = 0;
+                    if constexpr (Rays::kRowLineJudges) t = T[k];
+                    else t = f.pixelTangent(k, r, c, S);
                     const bool lit = t <= H[k] + 1e-12;
                     m[c] = lit ? 1 : 0;
                     if (!lit && t > entry[k]) ++myHidden;
