@@ -11,11 +11,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # The hot loops are written for the compiler to vectorise; with the build machine's own
-# instruction set (AVX here: four doubles a vector instead of SSE2's two) the 1024 plan view,
-# incidence and noise run 17, 37 and 45 % faster (README, "What changed for speed").
-# -ffp-contract=off keeps the bytes: no fused multiply-add where the source has a multiply and
-# an add, so the outputs are the same on every x86-64 (tests/golden checks it). Turn it off for
-# a package meant for other machines (cpack below).
+# instruction set (AVX-512 here: eight doubles a vector instead of SSE2's two, and gathers) the
+# 1024 incidence and noise stages take about half the CPU time (README, "What changed for
+# speed"). -ffp-contract=off keeps the bytes: no fused multiply-add where the source has a
+# multiply and an add, so the outputs are the same whatever the instruction set (tests/golden
+# passes on both builds). Turn it off for a package meant for other machines (cpack below) and
+# for valgrind, which cannot decode AVX-512.
 option(SARSNAP_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
 add_compile_options(-ffp-contract=off)
 if(SARSNAP_NATIVE_ARCH)
