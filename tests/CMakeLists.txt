@@ -47,7 +47,9 @@ sarsnap_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBS sarsnap_app ${
 # registered with CTest (timings are printed, not asserted).
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(sarsnap_microbench microbench.cpp)
+  # OpenCvThreadsAtStart: OPENCV_FOR_THREADS_NUM=1 gives true one-thread figures (Debian's
+  # OpenCV with TBB ignores the variable by itself).
+  add_executable(sarsnap_microbench microbench.cpp OpenCvThreadsAtStart.cpp)
   target_link_libraries(sarsnap_microbench PRIVATE sarsnap_core benchmark::benchmark)
 endif()
 
