@@ -4,7 +4,9 @@
 
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <mutex>
 
 namespace sarsnap::app {
 
@@ -69,13 +71,13 @@ QString SnapshotController::stageName(int percent)
     return tr("done");
 }
 
-SnapshotController::Estimate SnapshotController::estimate(const core::SnapshotRequest& r)
+SnapshotController::Estimate SnapshotController::benchEstimate(const core::SnapshotRequest& r)
 {
-    // README "Speed against error", default scene at 20 nmi: total ms and bytes per pixel at
-    // grids 256, 1024 and 4096 for report1989, fast, default, reference.
+    // README "Speed against error", the latest figures: default scene at 20 nmi, total ms and
+    // bytes per pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference.
     static const double grids[3] = {256, 1024, 4096};
-    static const double ms[4][3] = {{6.8, 57.3, 924.5}, {8.9, 65.3, 1011.5}, {11.5, 96.2, 1408.8}, {25.6, 238.7, 10053.7}};
-    static const double bpp[4][3] = {{57, 55, 55}, {57, 55, 55}, {57, 51, 51}, {235, 223, 223}};
+    static const double ms[4][3] = {{3.8, 34.8, 536.9}, {6.3, 43.2, 561.0}, {10.0, 46.7, 546.5}, {20.7, 166.9, 5735.5}};
+    static const double bpp[4][3] = {{63, 72, 90}, {63, 34, 88}, {59, 34, 84}, {135, 158, 233}};
     const int f = static_cast<int>(r.fidelity);
     const double n = std::max(1, r.patch.grid);
     // Linear in log(ms) over log(grid), extrapolated from the nearest pair.
@@ -85,6 +87,66 @@ SnapshotController::Estimate SnapshotController::estimate(const core::SnapshotRe
     e.ms = std::exp(std::log(ms[f][i]) + t * (std::log(ms[f][i + 1]) - std::log(ms[f][i])));
     e.bytes = n * n * (bpp[f][i] + std::clamp(t, 0.0, 1.0) * (bpp[f][i + 1] - bpp[f][i]));
     return e;
+}
+
+namespace {
+
+/// This workstation against the bench: per preset, the geometric running mean of measured full
+/// runs over the bench's estimate for them (1 before any). Process-wide: it describes the
+/// machine, not one window.
+struct Calibration {
+    std::mutex m;
+    std::array<double, 4> logFactor{};
+    std::array<int, 4> runs{};
+};
+
+Calibration& calibration()
+{
+    static Calibration c;
+    return c;
+}
+
+} // namespace
+
+SnapshotController::Estimate SnapshotController::estimate(const core::SnapshotRequest& r)
+{
+    Estimate e = benchEstimate(r);
+    e.ms *= calibrationFactor(r.fidelity);
+    return e;
+}
+
+double SnapshotController::calibrationFactor(core::Fidelity fidelity)
+{
+    Calibration& c = calibration();
+    std::lock_guard lock(c.m);
+    return std::exp(c.logFactor[static_cast<std::size_t>(fidelity)]);
+}
+
+void SnapshotController::recordRun(const core::Snapshot& s)
+{
+    // Only a run that built its plan view counts: a late-stage re-run (gain, noise, blur) reuses
+    // the early stages and says nothing about what a new snapshot costs.
+    const bool full = std::any_of(s.timings.begin(), s.timings.end(), [](const core::StageTiming& t) {
+        return t.stage == "planView" && !t.cached;
+    });
+    const double bench = benchEstimate(s.request).ms;
+    if (!full || !(s.totalMs > 0) || !(bench > 0)) return;
+    Calibration& c = calibration();
+    std::lock_guard lock(c.m);
+    const auto f = static_cast<std::size_t>(s.request.fidelity);
+    // The first run sets it; later ones move it a quarter of the way (a machine whose load
+    // changes is followed within a few snapshots, one slow run does not swing it).
+    const double x = std::log(s.totalMs / bench);
+    c.logFactor[f] = c.runs[f] == 0 ? x : c.logFactor[f] + 0.25 * (x - c.logFactor[f]);
+    ++c.runs[f];
+}
+
+void SnapshotController::resetCalibration()
+{
+    Calibration& c = calibration();
+    std::lock_guard lock(c.m);
+    c.logFactor = {};
+    c.runs = {};
 }
 
 void SnapshotController::start(const core::SnapshotRequest& request)
@@ -113,6 +175,7 @@ void SnapshotController::onDone()
 {
     const Result r = watcher_.result();
     running_ = false;
+    if (r.snapshot) recordRun(*r.snapshot); // whether shown or not, it measured this workstation
     if (runGeneration_ != sceneGeneration_) {
         // A run on a scene that has since been replaced: its result belongs to nothing shown.
         emit cancelled();

@@ -6,7 +6,8 @@
 // being run is named from the percentages the pipeline reports (geometry below 5, the plan view
 // 5..30 and the shadows 30..60 per row and per ray, incidence to 80, blur and noise to 100);
 // heavy requests are estimated
-// before they start from the bench figures in the README.
+// before they start from the bench figures in the README, scaled by what this workstation's own
+// full runs took (estimate, recordRun).
 #include "BackgroundJobs.h"
 #include "sar/SnapshotPipeline.h"
 
@@ -49,13 +50,22 @@ public:
     /// The stage running at `percent` ("plan view", "shadows", ...), translated.
     static QString stageName(int percent);
 
-    /// What a request costs on this workstation, from the README's bench (default scene, 20 nmi,
-    /// two cores, commit 0edd40e), interpolated in grid size: milliseconds and bytes of layers.
+    /// What a request costs: milliseconds and bytes of layers.
     struct Estimate {
         double ms = 0;
         double bytes = 0;
     };
+    /// From the README's bench (default scene, 20 nmi, two cores), interpolated in grid size.
+    static Estimate benchEstimate(const core::SnapshotRequest& request);
+    /// On this workstation: the bench's time scaled by calibrationFactor for the request's
+    /// preset, learned from the snapshots this process has run (recordRun); bytes as the bench.
     static Estimate estimate(const core::SnapshotRequest& request);
+    /// Measured over the bench for full runs of a preset (1 before any run of it).
+    static double calibrationFactor(core::Fidelity fidelity);
+    /// Takes a finished snapshot's total time into the calibration (full runs only: a run that
+    /// reused its plan view is a late-stage re-run). Called by the controller for every result.
+    static void recordRun(const core::Snapshot& snapshot);
+    static void resetCalibration(); ///< for tests
 
 signals:
     void started();

@@ -251,10 +251,12 @@ void TestMainWindow::cancelShowsAtOnceAndProgressNamesTheStage()
     QVERIFY(w);
     QVERIFY(snapshot(*w));
     const auto first = w->currentSnapshot();
-    // A slow request: 4096 with the reference preset (about 10 s on this machine).
+    // A slow request: 4096 with the reference preset (about 6 s on this machine), estimated in
+    // seconds and flagged as heavy (over 3 s) before it starts.
     w->requestPanel()->gridCombo()->setCurrentIndex(w->requestPanel()->gridCombo()->findData(4096));
     w->requestPanel()->fidelityCombo()->setCurrentIndex(w->requestPanel()->fidelityCombo()->findData("reference"));
-    QVERIFY2(w->requestPanel()->estimateLabel()->text().contains("10"), qPrintable(w->requestPanel()->estimateLabel()->text()));
+    const QLabel* estimate = w->requestPanel()->estimateLabel();
+    QVERIFY2(estimate->text().contains(" s, ") && estimate->styleSheet().contains("bold"), qPrintable(estimate->text()));
     QSignalSpy cancelled(w->controller(), &app::SnapshotController::cancelled);
     QTest::mouseClick(w->requestPanel()->requestButton(), Qt::LeftButton);
     QTRY_VERIFY(w->controller()->busy());

@@ -9,6 +9,7 @@
 #include "panels/HistoryModel.h"
 #include "RequestModel.h"
 #include "sar/RadarModes.h"
+#include "sar/SnapshotPipeline.h"
 #include "scene/Scene.h"
 #include "BackgroundJobs.h"
 #include "scene/DefaultScene.h"
@@ -16,6 +17,8 @@
 #include "TestSupport.h"
 
 #include <GeographicLib/Geodesic.hpp>
+
+#include <algorithm>
 
 #include <QPainter>
 #include <QSignalSpy>
@@ -261,15 +264,44 @@ void TestRequestModel::estimateFromBench()
     core::SnapshotRequest r = equatorRequest();
     r.patch.grid = 4096;
     r.fidelity = core::Fidelity::Reference;
-    const auto e = app::SnapshotController::estimate(r);
-    QVERIFY(std::abs(e.ms - 10053.7) < 1); // README bench, default scene, 20 nmi
-    QVERIFY(std::abs(e.bytes - 4096.0 * 4096 * 223) < 1);
+    const auto e = app::SnapshotController::benchEstimate(r);
+    QVERIFY(std::abs(e.ms - 5735.5) < 1); // README bench, default scene, 20 nmi
+    QVERIFY(std::abs(e.bytes - 4096.0 * 4096 * 233) < 1);
     r.patch.grid = 256;
     r.fidelity = core::Fidelity::Default;
-    QVERIFY(std::abs(app::SnapshotController::estimate(r).ms - 11.5) < 0.01);
+    QVERIFY(std::abs(app::SnapshotController::benchEstimate(r).ms - 10.0) < 0.01);
     r.patch.grid = 512; // between the bench's grids
-    const double ms = app::SnapshotController::estimate(r).ms;
-    QVERIFY(ms > 11.5 && ms < 96.2);
+    const double ms = app::SnapshotController::benchEstimate(r).ms;
+    QVERIFY(ms > 10.0 && ms < 46.7);
+
+    // Calibrated by this workstation's full runs: a real snapshot at 512 sets the factor to its
+    // own time over the bench's; a late-stage re-run (the plan view reused) leaves it; the other
+    // presets stay at the bench.
+    app::SnapshotController::resetCalibration();
+    QCOMPARE(app::SnapshotController::estimate(r).ms, ms);
+    auto scene = core::Scene::loadManifest(core::defaultSceneManifest());
+    core::SnapshotPipeline pipe(scene);
+    r.patch.center = scene->defaults().patchCenter;
+    r.patch.ownship = scene->defaults().ownship;
+    const core::Snapshot full = pipe.run(r);
+    app::SnapshotController::recordRun(full);
+    const double factor = full.totalMs / ms;
+    QVERIFY2(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - factor) < 1e-9 * factor,
+             qPrintable(QString::number(app::SnapshotController::calibrationFactor(core::Fidelity::Default))));
+    QVERIFY(std::abs(app::SnapshotController::estimate(r).ms - full.totalMs) < 1e-6 * full.totalMs);
+    QCOMPARE(app::SnapshotController::calibrationFactor(core::Fidelity::Reference), 1.0);
+    core::SnapshotRequest gain = r;
+    gain.params.noise.sigma = 20; // a late-stage change: the plan view is reused
+    const core::Snapshot rerun = pipe.run(gain);
+    QVERIFY(std::any_of(rerun.timings.begin(), rerun.timings.end(), [](const core::StageTiming& t) { return t.stage == "planView" && t.cached; }));
+    app::SnapshotController::recordRun(rerun);
+    QVERIFY(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - factor) < 1e-9 * factor);
+    // A second full run moves the factor a quarter of the way, in logarithms.
+    core::Snapshot slow = full;
+    slow.totalMs = full.totalMs * 16;
+    app::SnapshotController::recordRun(slow);
+    QVERIFY(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - 2 * factor) < 1e-9 * factor);
+    app::SnapshotController::resetCalibration();
     QCOMPARE(app::SnapshotController::stageName(5), QString("plan view"));
     QCOMPARE(app::SnapshotController::stageName(45), QString("shadows"));
 }

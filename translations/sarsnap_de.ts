@@ -115,22 +115,22 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/main.cpp" line="27"/>
+        <location filename="../app/main.cpp" line="37"/>
         <source>SAR snapshot simulation workstation</source>
         <translation>Arbeitsplatz zur Simulation von SAR-Aufnahmen</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="30"/>
+        <location filename="../app/main.cpp" line="40"/>
         <source>User interface language (de, en).</source>
         <translation>Sprache der Bedienoberfläche (de, en).</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="31"/>
+        <location filename="../app/main.cpp" line="41"/>
         <source>Open the embedded default scene, not the last session.</source>
         <translation>Die eingebaute Standardszene öffnen, nicht die letzte Sitzung.</translation>
     </message>
     <message>
-        <location filename="../app/main.cpp" line="34"/>
+        <location filename="../app/main.cpp" line="44"/>
         <source>Scene manifest to open</source>
         <translation>Zu öffnendes Szenenmanifest</translation>
     </message>
@@ -1632,9 +1632,9 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <translation>Schätzung auf diesem Arbeitsplatz: etwa %1, %2 an Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/panels/RequestPanel.cpp" line="299"/>
-        <source>From the README&apos;s bench (default scene, 20 nmi, two cores); a heavy request can be cancelled (Esc)</source>
-        <translation>Aus den Messungen im README (Standardszene, 20 NM, zwei Kerne); eine schwere Anforderung lässt sich abbrechen (Esc)</translation>
+        <location filename="../app/panels/RequestPanel.cpp" line="301"/>
+        <source>From the README&apos;s bench (default scene, 20 nmi, two cores), times %1 as measured by this workstation&apos;s own snapshots at this preset; a heavy request can be cancelled (Esc)</source>
+        <translation>Aus dem Benchmark des README (Standardszene, 20 nmi, zwei Kerne), mal %1 nach den eigenen Aufnahmen dieses Arbeitsplatzes mit dieser Voreinstellung; eine aufwendige Anfrage lässt sich abbrechen (Esc)</translation>
     </message>
 </context>
 <context>
@@ -1809,37 +1809,37 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::SnapshotController</name>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="42"/>
+        <location filename="../app/SnapshotController.cpp" line="44"/>
         <source>No scene is loaded.</source>
         <translation>Keine Szene geladen.</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="64"/>
+        <location filename="../app/SnapshotController.cpp" line="66"/>
         <source>geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="65"/>
+        <location filename="../app/SnapshotController.cpp" line="67"/>
         <source>plan view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="66"/>
+        <location filename="../app/SnapshotController.cpp" line="68"/>
         <source>shadows</source>
         <translation>Schatten</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="67"/>
+        <location filename="../app/SnapshotController.cpp" line="69"/>
         <source>incidence</source>
         <translation>Einfall</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="68"/>
+        <location filename="../app/SnapshotController.cpp" line="70"/>
         <source>blur and noise</source>
         <translation>Unschärfe und Rauschen</translation>
     </message>
     <message>
-        <location filename="../app/SnapshotController.cpp" line="69"/>
+        <location filename="../app/SnapshotController.cpp" line="71"/>
         <source>done</source>
         <translation>fertig</translation>
     </message>

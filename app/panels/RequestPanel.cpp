@@ -296,7 +296,11 @@ void RequestPanel::sync()
     const QString mem = tr("%1 MB").arg(Labels::num(e.bytes / 1e6, 0));
     estimate_->setText(tr("Estimate on this workstation: about %1, %2 of layers").arg(time, mem));
     estimate_->setStyleSheet(e.ms > 3000 ? "color: #b06000; font-weight: bold;" : "");
-    estimate_->setToolTip(tr("From the README's bench (default scene, 20 nmi, two cores); a heavy request can be cancelled (Esc)"));
+    const double factor = SnapshotController::calibrationFactor(r.fidelity);
+    estimate_->setToolTip(
+        tr("From the README's bench (default scene, 20 nmi, two cores), times %1 as measured by this workstation's own snapshots "
+           "at this preset; a heavy request can be cancelled (Esc)")
+            .arg(Labels::num(factor, 2)));
 }
 
 void RequestPanel::addBesideRequest(QWidget* w)
