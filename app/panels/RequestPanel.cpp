@@ -232,6 +232,7 @@ void RequestPanel::setRunning(bool running)
     if (!running) {
         progress_->setValue(0);
         progress_->setFormat(tr("idle"));
+        refreshEstimate(); // the run just measured may have moved the calibration
     }
 }
 
@@ -291,6 +292,12 @@ void RequestPanel::sync()
     coords_->setText(tr("Ownship %1, %2 · %3 · heading %4")
                          .arg(Labels::num(p.ownship.position.latDeg, 5), Labels::num(p.ownship.position.lonDeg, 5),
                               Labels::feet(p.ownship.altFt), Labels::degrees(p.ownship.headingDeg)));
+    refreshEstimate();
+}
+
+void RequestPanel::refreshEstimate()
+{
+    const core::SnapshotRequest& r = model_->request();
     const auto e = SnapshotController::estimate(r);
     const QString time = e.ms < 1000 ? tr("%1 ms").arg(Labels::num(e.ms, 0)) : tr("%1 s").arg(Labels::num(e.ms / 1000, 1));
     const QString mem = tr("%1 MB").arg(Labels::num(e.bytes / 1e6, 0));

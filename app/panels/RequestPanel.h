@@ -70,6 +70,8 @@ signals:
 
 private:
     void sync(); ///< model -> controls, without feedback
+    /// The estimate line from the request and this workstation's calibration (SnapshotController).
+    void refreshEstimate();
     RequestModel* model_;
     ui::MapView* map_ = nullptr;
     QDoubleSpinBox *latSpin_ = nullptr, *lonSpin_ = nullptr, *rangeSpin_ = nullptr, *bearingSpin_ = nullptr;
