@@ -155,8 +155,8 @@ struct TerrainRow {
             s[2 * c] = ok ? static_cast<float>(sx) : 0.0f;
             s[2 * c + 1] = ok ? static_cast<float>(sy) : 0.0f;
         };
-        if (n < 2) { // one column: no neighbours along the row
-            at(0, 0, 0);
+        if (n < 2) { // one column (never with smooth normals, which need three): flat
+            s[0] = s[1] = 0.0f;
             return;
         }
         at(0, 0, 1);
@@ -215,7 +215,7 @@ double textureNoiseCached(double x, double y, double z, double wavelengthM, Text
 
 /// The texture of one row of pixels in two steps: every pixel's lattice cell and smoothed
 /// fractions in a loop without calls or branches, which the compiler vectorises (three
-/// divisions and three floors a pixel, four at a time with AVX), then the lattice values through
+/// divisions and three floors a pixel, eight at a time with AVX-512), then the lattice values through
 /// the cell cache and the interpolation. Operation for operation textureNoiseCached: the same
 /// values. Fill x, y, z (ECEF, metres) and wavelengthM for the row's pixels, then lattice(n).
 struct TextureRow {
@@ -400,8 +400,8 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     pv.exactLatticeCells = pc.exactCells;
 
     // Terrain: a dense window of posts covering the patch, then bilinear per pixel.
-    // The extent of the post coordinates, over the rows in parallel (a serial pass over the
-    // 16 MB of a 1024 grid's coordinates held the other core idle for a millisecond or two).
+    // The extent of the post coordinates, over the rows in parallel (not a serial pass over the
+    // 16 MB of a 1024 grid's coordinates while the other core waits).
     double cmin = 1e300, cmax = -1e300, rmin = 1e300, rmax = -1e300;
     {
         std::mutex m;
