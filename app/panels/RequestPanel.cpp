@@ -232,6 +232,7 @@ void RequestPanel::setRunning(bool running)
     if (!running) {
         progress_->setValue(0);
         progress_->setFormat(tr("idle"));
+        refreshEstimate(); // the run just measured may have moved the calibration
     }
 }
 
@@ -291,12 +292,22 @@ void RequestPanel::sync()
     coords_->setText(tr("Ownship %1, %2 · %3 · heading %4")
                          .arg(Labels::num(p.ownship.position.latDeg, 5), Labels::num(p.ownship.position.lonDeg, 5),
                               Labels::feet(p.ownship.altFt), Labels::degrees(p.ownship.headingDeg)));
+    refreshEstimate();
+}
+
+void RequestPanel::refreshEstimate()
+{
+    const core::SnapshotRequest& r = model_->request();
     const auto e = SnapshotController::estimate(r);
     const QString time = e.ms < 1000 ? tr("%1 ms").arg(Labels::num(e.ms, 0)) : tr("%1 s").arg(Labels::num(e.ms / 1000, 1));
     const QString mem = tr("%1 MB").arg(Labels::num(e.bytes / 1e6, 0));
     estimate_->setText(tr("Estimate on this workstation: about %1, %2 of layers").arg(time, mem));
     estimate_->setStyleSheet(e.ms > 3000 ? "color: #b06000; font-weight: bold;" : "");
-    estimate_->setToolTip(tr("From the README's bench (default scene, 20 nmi, two cores); a heavy request can be cancelled (Esc)"));
+    const double factor = SnapshotController::calibrationFactor(r.fidelity);
+    estimate_->setToolTip(
+        tr("From the README's bench (default scene, 20 nmi, two cores), times %1 as measured by this workstation's own snapshots "
+           "at this preset; a heavy request can be cancelled (Esc)")
+            .arg(Labels::num(factor, 2)));
 }
 
 void RequestPanel::addBesideRequest(QWidget* w)
