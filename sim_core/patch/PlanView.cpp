@@ -1,5 +1,6 @@
 #include "patch/PlanView.h"
 
+#include "base/Error.h"
 #include "base/ReleaseOnUnwind.h"
 #include "patch/FeatureRaster.h"
 #include "patch/PatchSampling.h"
@@ -22,8 +23,8 @@ namespace {
 constexpr double kSeaLevelM = 0.5;
 
 /// Value in [-1, 1] at an integer lattice point: one multiply-xorshift hash (the texture needs
-/// decorrelation, not cryptographic quality, and this runs 8 times per pixel).
-double latticeValue(std::int64_t x, std::int64_t y, std::int64_t z)
+/// decorrelation, not cryptographic quality, and this runs 8 times per pixel, vectorised).
+inline double latticeValue(std::int64_t x, std::int64_t y, std::int64_t z)
 {
     std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full ^
                       static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull;
@@ -88,8 +89,8 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
 /// their elevation is the caller's and their slope flat.
 struct TerrainRow {
     std::vector<double> elevationM, dzdc, dzdr;
-    std::vector<std::uint8_t> inWindow;
-    explicit TerrainRow(int n) : elevationM(n), dzdc(n), dzdr(n), inWindow(n), n_(n) {}
+    std::vector<std::uint8_t> inWindow, fix;
+    explicit TerrainRow(int n) : elevationM(n), dzdc(n), dzdr(n), inWindow(n), fix(n), n_(n) {}
 
     template <bool kSlope>
     void bilinear(const double* col, const double* row, const DemWindow& win, const PostGradients* grads)
@@ -124,6 +125,36 @@ struct TerrainRow {
                 sr[c] = w00 * gr[i00] + w10 * gr[i10] + w01 * gr[i01] + w11 * gr[i11];
             }
         }
+    }
+
+    /// A row's elevation, fallback and sea flags where the pixel is off the DEM (the fallback
+    /// elevation, flagged) or is the common case (on the DEM, inside the window, none of the
+    /// rules below apply: the bilinear elevation, not fallback, not sea). fix[c] marks the pixels
+    /// the caller must finish: every pixel when `all` (a mesh surface), outside the window, any
+    /// pixel on the DEM when `allOnDem` (fallback posts in the window), and pixels at sea level
+    /// under the sea rule.
+    /// Returns whether any is marked. The same values as the per-pixel rules, in a loop without
+    /// branches that the compiler vectorises.
+    static bool commonPixels(int n, const double* __restrict col, const double* __restrict row, const double* __restrict e,
+                             const std::uint8_t* __restrict in, double demW, double demH, double fallbackM, bool all, bool allOnDem,
+                             bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb, std::uint8_t* __restrict sea,
+                             std::uint8_t* __restrict fix)
+    {
+        // Bitwise & and |, not && and ||: short-circuits would make loads and stores conditional
+        // and keep the loop scalar.
+        int marked = 0;
+        for (int c = 0; c < n; ++c) {
+            const double x = col[c], y = row[c], h = e[c];
+            const bool inside = in[c] != 0;
+            const bool off = !((x >= -0.5) & (y >= -0.5) & (x <= demW - 0.5) & (y <= demH - 0.5));
+            const bool f = all | ((!off) & ((!inside) | allOnDem | (seaRule & (h <= kSeaLevelM))));
+            elev[c] = static_cast<float>(off ? fallbackM : h);
+            fb[c] = off ? 1 : 0;
+            sea[c] = 0;
+            fix[c] = f ? 1 : 0;
+            marked |= f ? 1 : 0;
+        }
+        return marked > 0;
     }
 
     /// The slope of row r (rows ru, rd its neighbours, clamped) from bilinear()'s gradients:
@@ -172,83 +203,41 @@ private:
 
 namespace {
 
-/// The eight lattice values around the last cell looked up: neighbouring pixels mostly share a
-/// cell (a 10 m wavelength spans four 2.4 m pixels), so a row loop hashes once per cell instead
-/// of eight times per pixel. Same arithmetic, same values: a cache, not an approximation.
-struct TextureCell {
-    std::int64_t ix = 0, iy = 0, iz = 0;
-    double wavelengthM = -1;
-    double v[2][2][2]{};
-};
-
 inline double smoothStep(double t) { return t * t * (3 - 2 * t); }
 
-/// The noise from a point's lattice cell (floors of the coordinates in wavelengths) and its
-/// smoothed fractions in the cell, through the cache.
-inline double textureFromCell(double fx0, double fy0, double fz0, double fx, double fy, double fz, double wavelengthM, TextureCell& cell)
+/// The noise at a point from its lattice cell (the floors of its coordinates in wavelengths) and
+/// its smoothed fractions in the cell: the eight corner values, trilinear.
+inline double textureFromCell(std::int64_t ix, std::int64_t iy, std::int64_t iz, double fx, double fy, double fz)
 {
-    const auto ix = static_cast<std::int64_t>(fx0), iy = static_cast<std::int64_t>(fy0), iz = static_cast<std::int64_t>(fz0);
-    if (ix != cell.ix || iy != cell.iy || iz != cell.iz || wavelengthM != cell.wavelengthM) {
-        for (int a = 0; a < 2; ++a)
-            for (int b = 0; b < 2; ++b)
-                for (int c = 0; c < 2; ++c) cell.v[a][b][c] = latticeValue(ix + a, iy + b, iz + c);
-        cell.ix = ix;
-        cell.iy = iy;
-        cell.iz = iz;
-        cell.wavelengthM = wavelengthM;
-    }
-    const auto& v = cell.v;
     auto lerp = [](double p, double q, double t) { return p + (q - p) * t; };
-    const double x00 = lerp(v[0][0][0], v[1][0][0], fx), x10 = lerp(v[0][1][0], v[1][1][0], fx);
-    const double x01 = lerp(v[0][0][1], v[1][0][1], fx), x11 = lerp(v[0][1][1], v[1][1][1], fx);
+    const double x00 = lerp(latticeValue(ix, iy, iz), latticeValue(ix + 1, iy, iz), fx);
+    const double x10 = lerp(latticeValue(ix, iy + 1, iz), latticeValue(ix + 1, iy + 1, iz), fx);
+    const double x01 = lerp(latticeValue(ix, iy, iz + 1), latticeValue(ix + 1, iy, iz + 1), fx);
+    const double x11 = lerp(latticeValue(ix, iy + 1, iz + 1), latticeValue(ix + 1, iy + 1, iz + 1), fx);
     return lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz);
 }
 
-double textureNoiseCached(double x, double y, double z, double wavelengthM, TextureCell& cell)
-{
-    x /= wavelengthM;
-    y /= wavelengthM;
-    z /= wavelengthM;
-    const double fx0 = std::floor(x), fy0 = std::floor(y), fz0 = std::floor(z);
-    return textureFromCell(fx0, fy0, fz0, smoothStep(x - fx0), smoothStep(y - fy0), smoothStep(z - fz0), wavelengthM, cell);
-}
-
-/// The texture of one row of pixels in two steps: every pixel's lattice cell and smoothed
-/// fractions in a loop without calls or branches, which the compiler vectorises (three
-/// divisions and three floors a pixel, eight at a time with AVX-512), then the lattice values through
-/// the cell cache and the interpolation. Operation for operation textureNoiseCached: the same
-/// values. Fill x, y, z (ECEF, metres) and wavelengthM for the row's pixels, then lattice(n).
+/// The texture of one row of pixels in one loop without calls or branches, which the compiler
+/// vectorises (checked with -fopt-info-vec: eight pixels at a time with AVX-512, the eight corner
+/// hashes included). Operation for operation textureNoise: the same values. Fill x, y, z (ECEF,
+/// metres) and wavelengthM for the row's pixels, then row(n): noise[c] for every pixel (pixels
+/// not filled keep an earlier row's inputs or the initial ones: computed, unused).
 struct TextureRow {
-    std::vector<double> x, y, z, wavelengthM, fx0, fy0, fz0, fx, fy, fz;
-    explicit TextureRow(int n)
-        : x(n), y(n), z(n), wavelengthM(n, 1.0), fx0(n), fy0(n), fz0(n), fx(n), fy(n), fz(n) {}
-    void lattice(int n)
+    std::vector<double> x, y, z, wavelengthM, noise;
+    explicit TextureRow(int n) : x(n), y(n), z(n), wavelengthM(n, 1.0), noise(n) {}
+    void row(int n) { noiseRow(n, x.data(), y.data(), z.data(), wavelengthM.data(), noise.data()); }
+
+private:
+    // Restrict parameters: the buffers do not overlap, which GCC takes from parameters only.
+    static void noiseRow(int n, const double* __restrict px, const double* __restrict py, const double* __restrict pz,
+                         const double* __restrict w, double* __restrict out)
     {
-        // Restrict pointers: the vectors' buffers do not overlap, which the compiler cannot see.
-        const double* __restrict px = x.data();
-        const double* __restrict py = y.data();
-        const double* __restrict pz = z.data();
-        const double* __restrict w = wavelengthM.data();
-        double* __restrict ox0 = fx0.data();
-        double* __restrict oy0 = fy0.data();
-        double* __restrict oz0 = fz0.data();
-        double* __restrict ox = fx.data();
-        double* __restrict oy = fy.data();
-        double* __restrict oz = fz.data();
         for (int c = 0; c < n; ++c) {
             const double xs = px[c] / w[c], ys = py[c] / w[c], zs = pz[c] / w[c];
             const double a = std::floor(xs), b = std::floor(ys), d = std::floor(zs);
-            ox0[c] = a;
-            oy0[c] = b;
-            oz0[c] = d;
-            ox[c] = smoothStep(xs - a);
-            oy[c] = smoothStep(ys - b);
-            oz[c] = smoothStep(zs - d);
+            out[c] = textureFromCell(static_cast<std::int64_t>(a), static_cast<std::int64_t>(b), static_cast<std::int64_t>(d),
+                                     smoothStep(xs - a), smoothStep(ys - b), smoothStep(zs - d));
         }
-    }
-    double noise(int c, TextureCell& cell) const
-    {
-        return textureFromCell(fx0[c], fy0[c], fz0[c], fx[c], fy[c], fz[c], wavelengthM[c], cell);
     }
 };
 
@@ -256,8 +245,12 @@ struct TextureRow {
 
 double textureNoise(double x, double y, double z, double wavelengthM)
 {
-    TextureCell cell;
-    return textureNoiseCached(x, y, z, wavelengthM, cell);
+    x /= wavelengthM;
+    y /= wavelengthM;
+    z /= wavelengthM;
+    const double fx0 = std::floor(x), fy0 = std::floor(y), fz0 = std::floor(z);
+    return textureFromCell(static_cast<std::int64_t>(fx0), static_cast<std::int64_t>(fy0), static_cast<std::int64_t>(fz0),
+                           smoothStep(x - fx0), smoothStep(y - fy0), smoothStep(z - fz0));
 }
 
 const Dem& demForPatch(const Scene& scene, const PatchGeometry& g)
@@ -385,6 +378,105 @@ FeatureRasterCache& featureRasterCache()
     return cache;
 }
 
+/// What the attribute loop needs of each material, one array a field (the same values as the
+/// MaterialTable lookups), so the loop gathers them by material index.
+struct MaterialLooks {
+    std::vector<double> reflectivity8, amplitude, wavelengthM; // amplitude 0: untextured
+    std::vector<int> reflIndex, water; // int, not bytes: gathered (AVX-512 has no byte gather)
+    MaterialLooks(const MaterialTable& mats, bool texture)
+    {
+        for (const Material& m : mats.materials()) {
+            const bool textured = texture && m.textureAmplitude > 0;
+            reflectivity8.push_back(static_cast<double>(mats.reflectivity8(m.reflectivityIndex)));
+            amplitude.push_back(textured ? m.textureAmplitude : 0.0);
+            wavelengthM.push_back(textured ? m.textureWavelengthM : 1.0);
+            reflIndex.push_back(static_cast<std::uint8_t>(m.reflectivityIndex)); // as the layer stores it
+            water.push_back(m.water ? 1 : 0);
+        }
+    }
+    int checked(int material) const
+    {
+        if (material < 0 || static_cast<std::size_t>(material) >= reflIndex.size())
+            throw InputError("material index " + std::to_string(material) + " is not in the scene's material table (" +
+                             std::to_string(reflIndex.size()) + " materials)");
+        return material;
+    }
+};
+
+/// One row's per-pixel attributes in loops without branches that the compiler vectorises
+/// (gathers by feature id and by material index).
+struct AttributeRow {
+    std::vector<int> material;
+    std::vector<double> heightM, value, amplitude;
+    explicit AttributeRow(int n) : material(n), heightM(n), value(n), amplitude(n) {}
+
+    /// Material and height: the feature's where one is drawn (id > 0), else the sea material
+    /// where the sea rule holds, else the default material at height 0.
+    // Not inlined: inlined into the row loop, GCC turns the gathers into masked ones it cannot
+    // vectorise (GCC 12).
+    [[gnu::noinline]] static void materials(int n, const int* __restrict ids, const std::uint8_t* __restrict sea, const int* __restrict featureMat,
+                          const double* __restrict featureH, int defaultMat, int seaMat, int* __restrict mat, double* __restrict h)
+    {
+        for (int c = 0; c < n; ++c) {
+            const int id = ids[c];
+            const int fm = featureMat[id];
+            const double fh = featureH[id];
+            const int bare = sea[c] ? seaMat : defaultMat;
+            mat[c] = id > 0 ? fm : bare;
+            h[c] = id > 0 ? fh : 0.0;
+        }
+    }
+
+    /// The layers of the row from its materials and heights, and the texture's inputs (ECEF of
+    /// every pixel, the material's wavelength). Returns whether any pixel is textured.
+    bool looksOf(int n, const MaterialLooks& looks, const int* ids, const std::uint8_t* sea, const float* ecef,
+                 const std::array<double, 3>& origin, float* height, std::uint16_t* matOut, std::uint8_t* index, std::uint8_t* water,
+                 TextureRow& texture)
+    {
+        narrowRow(n, material.data(), ids, sea, looks.reflIndex.data(), looks.water.data(), matOut, index, water);
+        return wideRow(n, material.data(), heightM.data(), ecef, origin[0], origin[1], origin[2], looks.reflectivity8.data(),
+                       looks.amplitude.data(), looks.wavelengthM.data(), height, value.data(), amplitude.data(), texture.x.data(),
+                       texture.y.data(), texture.z.data(), texture.wavelengthM.data());
+    }
+
+private:
+    // Two loops, by the width of what they gather: in one loop, bytes set the vector length and
+    // GCC 12 finds no gather of doubles that long. Not inlined: see materials().
+    [[gnu::noinline]] static bool wideRow(int n, const int* __restrict mat, const double* __restrict h, const float* __restrict ecef,
+                                          double ox, double oy, double oz, const double* __restrict lRefl, const double* __restrict lAmp,
+                                          const double* __restrict lWl, float* __restrict height, double* __restrict value,
+                                          double* __restrict amplitude, double* __restrict tx, double* __restrict ty,
+                                          double* __restrict tz, double* __restrict tw)
+    {
+        int textured = 0;
+        for (int c = 0; c < n; ++c) {
+            const int m = mat[c];
+            const double amp = lAmp[m];
+            value[c] = lRefl[m];
+            amplitude[c] = amp;
+            tx[c] = ox + ecef[3 * c];
+            ty[c] = oy + ecef[3 * c + 1];
+            tz[c] = oz + ecef[3 * c + 2];
+            tw[c] = lWl[m];
+            textured |= amp > 0 ? 1 : 0;
+            height[c] = static_cast<float>(h[c]);
+        }
+        return textured != 0;
+    }
+    [[gnu::noinline]] static void narrowRow(int n, const int* __restrict mat, const int* __restrict ids, const std::uint8_t* __restrict sea,
+                                            const int* __restrict lIndex, const int* __restrict lWater, std::uint16_t* __restrict matOut,
+                                            std::uint8_t* __restrict index, std::uint8_t* __restrict water)
+    {
+        for (int c = 0; c < n; ++c) {
+            const int m = mat[c];
+            const int w = lWater[m], ix = lIndex[m];
+            matOut[c] = static_cast<std::uint16_t>(m);
+            index[c] = static_cast<std::uint8_t>(ix);
+            water[c] = (w | ((ids[c] == 0) & (sea[c] != 0))) ? 1 : 0;
+        }
+    }
+};
+
 /// The plan view sampled at the centres of an n x n grid over the patch.
 PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, int n, ProgressBand& band,
                  const PlanViewSource& source)
@@ -445,7 +537,14 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
             float* elevRow = elev.ptr<float>(r);
             std::uint8_t* fbRow = fallback.ptr<std::uint8_t>(r);
             std::uint8_t* seaRow = sea.ptr<std::uint8_t>(r);
-            for (int c = 0; c < n; ++c) {
+            // The common pixel (on the DEM, inside the window, no fallback post in the window, not
+            // at sea level) in a loop the compiler vectorises; the rest are marked for the loop
+            // after it, which applies every rule.
+            const bool anyFix = TerrainRow::commonPixels(n, colRow, rowRow, terrain.elevationM.data(), terrain.inWindow.data(),
+                                                         demW, demH, fallbackM, source.mesh != nullptr, anyFallbackPost, seaRule, elevRow,
+                                                         fbRow, seaRow, terrain.fix.data());
+            for (int c = 0; anyFix && c < n; ++c) {
+                if (!terrain.fix[c]) continue;
                 const double col = colRow[c], row = rowRow[c];
                 bool fb = false;
                 const bool off = !(col >= -0.5 && row >= -0.5 && col <= demW - 0.5 && row <= demH - 0.5);
@@ -504,72 +603,46 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const ReleaseOnUnwind releaseSecond(height, material, refl, water, index, ids);
     const auto origin = ecefOf(g.request().center);
     const bool useLandCover = !scene.landCovers().empty();
-    // What the loop needs of each material, in one flat table (the same values as the
-    // MaterialTable lookups, without their bounds checks per pixel).
-    struct MaterialLook {
-        double reflectivity8, textureAmplitude, textureWavelengthM;
-        std::uint8_t reflIndex, water;
-        bool textured;
-    };
-    std::vector<MaterialLook> looks;
-    for (const Material& m : mats.materials())
-        looks.push_back({static_cast<double>(mats.reflectivity8(m.reflectivityIndex)), m.textureAmplitude, m.textureWavelengthM,
-                         static_cast<std::uint8_t>(m.reflectivityIndex), static_cast<std::uint8_t>(m.water ? 1 : 0),
-                         params.texture && m.textureAmplitude > 0});
+    const MaterialLooks looks(mats, params.texture);
+    // Each feature's material and height by its id in the feature layer (id 0: none drawn), so
+    // the row loop gathers them without a branch. A material outside the table is refused here
+    // (the scene loader checks them; this keeps the gathers in bounds whatever it let through).
     const std::vector<Feature>& features = scene.features();
-    const int defaultMat = mats.defaultMaterial(), seaMat = mats.seaMaterial();
+    std::vector<int> featureMaterial(features.size() + 1, 0);
+    std::vector<double> featureHeight(features.size() + 1, 0.0);
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        featureMaterial[i + 1] = looks.checked(features[i].material);
+        featureHeight[i + 1] = features[i].heightM;
+    }
+    const int defaultMat = looks.checked(mats.defaultMaterial()), seaMat = looks.checked(mats.seaMaterial());
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
-        TextureCell cell;
         TextureRow texture(n);
-        std::vector<double> value(n, 0.0), amplitude(n, 0.0);
+        AttributeRow attributes(n);
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
             const int* idRow = ids.ptr<int>(r);
             const std::uint8_t* seaRow = sea.ptr<std::uint8_t>(r);
-            float* heightRow = height.ptr<float>(r);
-            std::uint16_t* matRow = material.ptr<std::uint16_t>(r);
-            std::uint8_t* indexRow = index.ptr<std::uint8_t>(r);
-            float* reflRow = refl.ptr<float>(r);
-            std::uint8_t* waterRow = water.ptr<std::uint8_t>(r);
-            const std::array<float, 3>* ecefRow = &pc.ecef[static_cast<std::size_t>(r) * n];
-            bool anyTexture = false;
-            for (int c = 0; c < n; ++c) {
-                const int id = idRow[c];
-                int mat = defaultMat;
-                double h = 0.0;
-                if (id > 0) {
-                    const Feature& f = features[static_cast<std::size_t>(id) - 1];
-                    mat = f.material;
-                    h = f.heightM;
-                } else {
-                    bool set = false;
-                    if (useLandCover) {
-                        const LandCover::Cell lc = scene.landCover(g.pixelToLatLon((r + 0.5) * scale, (c + 0.5) * scale));
-                        if (lc.material >= 0) { mat = lc.material; h = lc.heightM; set = true; }
+            // Feature where drawn, else the sea rule, else the default material; then, with land
+            // cover, its cells where no feature is drawn.
+            AttributeRow::materials(n, idRow, seaRow, featureMaterial.data(), featureHeight.data(), defaultMat, seaMat,
+                                    attributes.material.data(), attributes.heightM.data());
+            if (useLandCover)
+                for (int c = 0; c < n; ++c) {
+                    if (idRow[c] > 0) continue;
+                    const LandCover::Cell lc = scene.landCover(g.pixelToLatLon((r + 0.5) * scale, (c + 0.5) * scale));
+                    if (lc.material >= 0) {
+                        attributes.material[c] = looks.checked(lc.material);
+                        attributes.heightM[c] = lc.heightM;
                     }
-                    if (!set && seaRow[c]) mat = seaMat;
                 }
-                const MaterialLook& m = looks.at(static_cast<std::size_t>(mat));
-                value[c] = m.reflectivity8;
-                amplitude[c] = m.textured ? m.textureAmplitude : 0.0;
-                if (m.textured) {
-                    const auto& e = ecefRow[c];
-                    texture.x[c] = origin[0] + e[0];
-                    texture.y[c] = origin[1] + e[1];
-                    texture.z[c] = origin[2] + e[2];
-                    texture.wavelengthM[c] = m.textureWavelengthM;
-                    anyTexture = true;
-                }
-                heightRow[c] = static_cast<float>(h);
-                matRow[c] = static_cast<std::uint16_t>(mat);
-                indexRow[c] = m.reflIndex;
-                waterRow[c] = m.water || (id == 0 && seaRow[c]) ? 1 : 0;
-            }
-            // Untextured pixels keep the previous row's inputs (or the initial 1 m): computed, unused.
-            if (anyTexture) texture.lattice(n);
+            const bool anyTexture = attributes.looksOf(n, looks, idRow, seaRow, pc.ecef[static_cast<std::size_t>(r) * n].data(), origin,
+                                                       height.ptr<float>(r), material.ptr<std::uint16_t>(r), index.ptr<std::uint8_t>(r),
+                                                       water.ptr<std::uint8_t>(r), texture);
+            if (anyTexture) texture.row(n);
+            float* reflRow = refl.ptr<float>(r);
             for (int c = 0; c < n; ++c) {
-                double v = value[c];
-                if (amplitude[c] > 0) v *= 1.0 + amplitude[c] * texture.noise(c, cell);
+                double v = attributes.value[c];
+                if (attributes.amplitude[c] > 0) v *= 1.0 + attributes.amplitude[c] * texture.noise[c];
                 reflRow[c] = static_cast<float>(std::clamp(v, 0.0, 255.0));
             }
         }
