@@ -98,6 +98,27 @@ struct ParallelRays {
     double y0 = 0, invPix = 1; ///< centre line of row 0; 1 / pix
 };
 
+/// The mask of columns lo..hi - 1 of a row judged on the row line: column c by the tangent T of
+/// its nearest ray (rayOfColumn in sweepRows, clamped to the rays crossing the line, ka..kb)
+/// against that ray's horizon H. Returns how many are hidden by something beyond the patch's
+/// entry (tangent above entry E). A function of its own with restrict parameters and no branch:
+/// GCC vectorises it (a uint8 store could alias the doubles otherwise).
+[[gnu::noinline]] int judgeRow(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
+                               const double* __restrict H, const double* __restrict E, std::uint8_t* __restrict m)
+{
+    int hidden = 0;
+    for (int c = lo; c < hi; ++c) {
+        int k = static_cast<int>(kAt0 + c * kPerColumn + 0.5);
+        k = k < 0 ? 0 : k > kLast ? kLast : k;
+        k = k < ka ? ka : k > kb ? kb : k;
+        const double t = T[k];
+        const bool lit = t <= H[k] + 1e-12;
+        m[c] = lit ? 1 : 0;
+        hidden += (!lit & (t > E[k])) ? 1 : 0;
+    }
+    return hidden;
+}
+
 /// The sweep over the rows of S (N x N; row r's centre line at y0 - r pix), from the last row up
 /// (towards +y) or from the first down. The ray family knows where pixel (0, 0) is.
 template <typename Rays>
@@ -177,18 +198,22 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                 if (k1 == rays) (kPerColumn > 0 ? hi : lo) = kPerColumn > 0 ? N : 0;
                 lo = std::clamp(lo, 0, N);
                 hi = std::clamp(hi, 0, N);
+                // rayOfColumn is monotonic in c, so the columns of this band are one interval:
+                // trim the ends, and the loop has no branch (the compiler vectorises it).
+                auto outside = [&](int c) { const int kc = rayOfColumn(c); return kc < k0 || kc >= k1; };
+                while (lo < hi && outside(lo)) ++lo;
+                while (hi > lo && outside(hi - 1)) --hi;
                 std::uint8_t* m = mask.ptr<std::uint8_t>(r);
-                for (int c = lo; c < hi; ++c) {
-                    const int kc = rayOfColumn(c);
-                    if (kc < k0 || kc >= k1) continue;
-                    const int k = std::clamp(kc, ka, kb - 1);
-                    double t = 0;
-                    if constexpr (Rays::kRowLineJudges) t = T[k];
-                    else t = f.pixelTangent(k, r, c, S);
-                    const bool lit = t <= H[k] + 1e-12;
-                    m[c] = lit ? 1 : 0;
-                    if (!lit && t > entry[k]) ++myHidden;
-                }
+                if constexpr (Rays::kRowLineJudges)
+                    myHidden += judgeRow(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb - 1, T, H, entry.data(), m);
+                else
+                    for (int c = lo; c < hi; ++c) {
+                        const int k = std::clamp(rayOfColumn(c), ka, kb - 1);
+                        const double t = f.pixelTangent(k, r, c, S);
+                        const bool lit = t <= H[k] + 1e-12;
+                        m[c] = lit ? 1 : 0;
+                        if (!lit && t > entry[k]) ++myHidden;
+                    }
             }
             hidden += myHidden;
             samples += mySamples;
