@@ -526,24 +526,25 @@ namespace sarsnap::core {
 
 DemSampler::DemSampler(const Dem& dem) : dem_(dem) {}
 
+const DemBlockData* DemSampler::blockOf(int bx, int by)
+{
+    for (const auto& [x, y, blk] : recent_)
+        if (blk && x == bx && y == by) return blk.get();
+    std::shared_ptr<const DemBlockData> blk;
+    {
+        std::lock_guard lock(dem_.impl_->mutex);
+        blk = dem_.impl_->acquire(bx, by);
+    }
+    recent_[next_] = {bx, by, blk};
+    next_ = (next_ + 1) % recent_.size();
+    return blk.get();
+}
+
 float DemSampler::post(int col, int row, PostState& state)
 {
     col = std::clamp(col, 0, dem_.width() - 1);
     row = std::clamp(row, 0, dem_.height() - 1);
-    const int bx = col / kBlockPosts, by = row / kBlockPosts;
-    const DemBlockData* b = nullptr;
-    for (const auto& [x, y, blk] : recent_)
-        if (blk && x == bx && y == by) { b = blk.get(); break; }
-    if (!b) {
-        std::shared_ptr<const DemBlockData> blk;
-        {
-            std::lock_guard lock(dem_.impl_->mutex);
-            blk = dem_.impl_->acquire(bx, by);
-        }
-        recent_[next_] = {bx, by, blk};
-        next_ = (next_ + 1) % recent_.size();
-        b = blk.get();
-    }
+    const DemBlockData* b = blockOf(col / kBlockPosts, row / kBlockPosts);
     const std::size_t i = static_cast<std::size_t>(row - b->y0) * b->w + (col - b->x0);
     state = b->state[i];
     return b->values[i];
@@ -555,7 +556,19 @@ ElevationSample DemSampler::at(double col, double row)
         return {dem_.voidPolicy().fallbackElevationM, false, true};
     // The same rule as Dem::sampleMany: clamped to the edge posts within half a post of the edge.
     const double c = std::clamp(col, 0.0, dem_.width() - 1.0), r = std::clamp(row, 0.0, dem_.height() - 1.0);
-    return bilinearPosts(c, r, dem_.width(), dem_.height(), [this](int ci, int ri, PostState& st) { return post(ci, ri, st); });
+    const int W = dem_.width(), H = dem_.height();
+    // Mostly the cell's four posts lie in one block: find it once, not once a post (the same
+    // posts bilinearPosts asks for; a cell across a block edge goes through post()).
+    const int c0 = std::min(static_cast<int>(c), std::max(0, W - 2)), r0 = std::min(static_cast<int>(r), std::max(0, H - 2));
+    const DemBlockData* b = blockOf(c0 / kBlockPosts, r0 / kBlockPosts);
+    const int c1 = std::min(c0 + 1, W - 1), r1 = std::min(r0 + 1, H - 1);
+    if (c1 < b->x0 + b->w && r1 < b->y0 + b->h)
+        return bilinearPosts(c, r, W, H, [b](int ci, int ri, PostState& st) {
+            const std::size_t i = static_cast<std::size_t>(ri - b->y0) * b->w + (ci - b->x0);
+            st = b->state[i];
+            return b->values[i];
+        });
+    return bilinearPosts(c, r, W, H, [this](int ci, int ri, PostState& st) { return post(ci, ri, st); });
 }
 
 DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height)

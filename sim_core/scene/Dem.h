@@ -139,6 +139,7 @@ public:
 
 private:
     float post(int col, int row, PostState& state);
+    const DemBlockData* blockOf(int bx, int by); ///< block (bx, by), from recent_ or fetched into it
     const Dem& dem_;
     struct Recent {
         int bx = -1, by = -1;
