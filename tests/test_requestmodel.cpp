@@ -20,6 +20,7 @@
 
 #include <algorithm>
 
+#include <QFile>
 #include <QPainter>
 #include <QSignalSpy>
 #include <QTest>
@@ -67,6 +68,7 @@ private slots:
     void sceneRefJsonKeepsFeatures();
     void sessionSuffix();
     void estimateFromBench();
+    void estimateTableIsTheBench();
     void newestRequestWinsInTheResultGap();
     void labelsReadable();
     void mapPainterPaintsWithoutAWidget();
@@ -389,4 +391,39 @@ void TestRequestModel::mapPainterPaintsWithoutAWidget()
 }
 
 QTEST_MAIN(TestRequestModel)
+void TestRequestModel::estimateTableIsTheBench()
+{
+    // SnapshotController's table is a copy of the bench's figures (the installed GUI has no bench
+    // files): it must be the latest bench, so re-running the bench without updating it fails here.
+    const QString dir = qEnvironmentVariable("SARSNAP_RESOURCES") + "/readme/";
+    const char* presets[4] = {"report1989", "fast", "default", "reference"};
+    const core::Fidelity fid[4] = {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference};
+    int checked = 0;
+    for (const QString& name : {QString("bench_rows.csv"), QString("bench_4096_rows.csv")}) {
+        QFile f(dir + name);
+        QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+        const QStringList head = QString::fromUtf8(f.readLine()).trimmed().split(',');
+        const int iScene = head.indexOf("scene"), iPreset = head.indexOf("preset"), iGrid = head.indexOf("grid");
+        const int iRange = head.indexOf("range_nmi"), iMs = head.indexOf("total_ms"), iBpp = head.indexOf("bytes_per_pixel");
+        QVERIFY(iScene >= 0 && iPreset >= 0 && iGrid >= 0 && iRange >= 0 && iMs >= 0 && iBpp >= 0);
+        while (!f.atEnd()) {
+            const QStringList v = QString::fromUtf8(f.readLine()).trimmed().split(',');
+            if (v.size() < head.size() || v[iScene] != "default" || v[iRange] != "20") continue;
+            const int k = static_cast<int>(std::find(std::begin(presets), std::end(presets), v[iPreset].toStdString()) - std::begin(presets));
+            if (k == 4) continue;
+            core::SnapshotRequest r = equatorRequest();
+            r.patch.grid = v[iGrid].toInt();
+            r.fidelity = fid[k];
+            const auto e = app::SnapshotController::benchEstimate(r);
+            const double ms = v[iMs].toDouble(), bpp = v[iBpp].toDouble();
+            // The table keeps a tenth of a millisecond and whole bytes.
+            QVERIFY2(std::abs(e.ms - ms) <= 0.051, qPrintable(QString("%1 %2 %3: table %4 ms, bench %5 ms").arg(name, v[iPreset], v[iGrid]).arg(e.ms).arg(ms)));
+            QVERIFY2(std::abs(e.bytes / (double(r.patch.grid) * r.patch.grid) - bpp) <= 0.51,
+                     qPrintable(QString("%1 %2 %3: table %4 B/px, bench %5").arg(name, v[iPreset], v[iGrid]).arg(e.bytes / (double(r.patch.grid) * r.patch.grid)).arg(bpp)));
+            ++checked;
+        }
+    }
+    QCOMPARE(checked, 12); // four presets at 256, 1024 and 4096
+}
+
 #include "test_requestmodel.moc"

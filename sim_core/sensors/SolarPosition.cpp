@@ -81,7 +81,7 @@ std::string formatIsoUtc(UtcTime t)
     int y = 0;
     unsigned m = 0, d = 0;
     civilFromDays(days, y, m, d);
-    char buf[40];
+    char buf[64]; // the longest the format can give (59 with any int and long long), so never truncated
     std::snprintf(buf, sizeof buf, "%04d-%02u-%02uT%02lld:%02lld:%02lldZ", y, m, d, rest / 3600, (rest / 60) % 60, rest % 60);
     return buf;
 }
