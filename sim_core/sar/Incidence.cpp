@@ -25,10 +25,11 @@ double lookupTlu(const std::vector<double>& tlu, double v)
 
 namespace {
 
-/// I.N per pixel with the gradient per pixel from grad(r, c), a callable returning Gradient.
+/// I.N per pixel with the gradients of row r from gradRow(r, dzdx, dzdy), a callable filling
+/// two arrays of doubles a column each.
 template <typename GradFn>
 cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth,
-                         GradFn&& gradAt)
+                         GradFn&& gradRow)
 {
     const int N = surface.rows;
     const double pix = g.sideM() / N;
@@ -50,11 +51,7 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
         for (int r = rows.start; r < rows.end; ++r) {
             const float* mid = surface.ptr<float>(r);
             float* o = out.ptr<float>(r);
-            for (int c = 0; c < N; ++c) {
-                const Gradient grad = gradAt(r, c);
-                gx[c] = grad.dzdx;
-                gy[c] = grad.dzdy;
-            }
+            gradRow(r, gx.data(), gy.data());
             double x = 0, y = 0;
             g.pixelToXY(r + 0.5, 0.5, x, y);
             const double hy = rY - y, hy2 = hy * hy;
@@ -101,14 +98,27 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
     return out;
 }
 
-/// Horn's gradient of `m` at (r, c), edge rows and columns clamped (as gdaldem does).
-inline Gradient hornAt(const cv::Mat& m, int r, int c, double inv8)
+/// Horn's gradient along a row of W columns, given the rows above and below it, edge columns
+/// clamped (as gdaldem does): hornGradient per column, the interior in a loop without clamps
+/// that the compiler vectorises (restrict parameters: the outputs alias nothing).
+void hornRowKernel(int W, const float* __restrict up, const float* __restrict mid, const float* __restrict dn, double inv8,
+                   double* __restrict gx, double* __restrict gy)
+{
+    auto at = [&](int cl, int c, int cr) {
+        const Gradient g = hornGradient(up, mid, dn, cl, c, cr, inv8, inv8);
+        gx[c] = g.dzdx;
+        gy[c] = g.dzdy;
+    };
+    at(0, 0, std::min(1, W - 1));
+    for (int c = 1; c < W - 1; ++c) at(c - 1, c, c + 1);
+    if (W > 1) at(W - 2, W - 1, W - 1);
+}
+
+/// Horn's gradient of row r of `m`, edge rows clamped.
+void hornRow(const cv::Mat& m, int r, double inv8, double* gx, double* gy)
 {
     const int N = m.rows;
-    const float* up = m.ptr<float>(std::max(r - 1, 0));
-    const float* mid = m.ptr<float>(r);
-    const float* dn = m.ptr<float>(std::min(r + 1, N - 1));
-    return hornGradient(up, mid, dn, std::max(c - 1, 0), c, std::min(c + 1, m.cols - 1), inv8, inv8);
+    hornRowKernel(m.cols, m.ptr<float>(std::max(r - 1, 0)), m.ptr<float>(r), m.ptr<float>(std::min(r + 1, N - 1)), inv8, gx, gy);
 }
 
 } // namespace
@@ -116,7 +126,7 @@ inline Gradient hornAt(const cv::Mat& m, int r, int c, double inv8)
 cv::Mat incidenceDot(const PatchGeometry& g, const cv::Mat& surface, const IncidenceParams& p, const EarthModel& earth)
 {
     const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
-    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) { return hornAt(surface, r, c, inv8); });
+    return incidenceDotWith(g, surface, p, earth, [&](int r, double* gx, double* gy) { hornRow(surface, r, inv8, gx, gy); });
 }
 
 cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const IncidenceParams& p, const EarthModel& earth)
@@ -125,15 +135,24 @@ cv::Mat incidenceDot(const PatchGeometry& g, const PlanView& pv, const Incidence
     if (pv.terrainSlope.empty()) return incidenceDot(g, surface, p, earth);
     const double inv8 = 1.0 / (8 * (g.sideM() / surface.rows));
     const cv::Mat& s = pv.terrainSlope;
-    if (!pv.any3d)
-        return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
-            const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
-            return Gradient{v[0], v[1]};
-        });
-    return incidenceDotWith(g, surface, p, earth, [&](int r, int c) {
-        const cv::Vec2f v = s.at<cv::Vec2f>(r, c);
-        const Gradient f = hornAt(pv.height, r, c, inv8);
-        return Gradient{v[0] + f.dzdx, v[1] + f.dzdy};
+    const bool features = pv.any3d;
+    // The terrain's smooth slope, plus Horn on the feature heights where there are any (the sum
+    // in the same order as before: the slope's float, then the features' gradient).
+    return incidenceDotWith(g, surface, p, earth, [&](int r, double* gx, double* gy) {
+        const int W = s.cols;
+        const float* v = s.ptr<float>(r); // (dzdx, dzdy) pairs
+        if (!features) {
+            for (int c = 0; c < W; ++c) {
+                gx[c] = v[2 * c];
+                gy[c] = v[2 * c + 1];
+            }
+            return;
+        }
+        hornRow(pv.height, r, inv8, gx, gy);
+        for (int c = 0; c < W; ++c) {
+            gx[c] = v[2 * c] + gx[c];
+            gy[c] = v[2 * c + 1] + gy[c];
+        }
     });
 }
 
