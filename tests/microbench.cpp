@@ -2,6 +2,7 @@
 // scene (a separate target, not part of ctest): build/tests/sarsnap_microbench.
 #include "scene/DefaultScene.h"
 #include "base/Memory.h"
+#include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/RadialShadows.h"
 #include "patch/Shadows.h"
@@ -103,6 +104,13 @@ void BM_ShadowsReport1989(benchmark::State& s)
     for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, f.geometry, f.plan, p));
 }
 
+void BM_OuterFeatures(benchmark::State& s) // the features just outside the patch, for its shadows
+{
+    auto& f = fixture();
+    const cv::Mat surface = f.plan.elevation + f.plan.height;
+    for (auto _ : s) benchmark::DoNotOptimize(outerFeatureTops(*f.scene, f.geometry, surface));
+}
+
 void BM_Incidence(benchmark::State& s)
 {
     auto& f = fixture();
@@ -150,6 +158,7 @@ BENCHMARK(BM_SunShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IntrapatchCanShadow)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InterveningOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OuterFeatures)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Incidence)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FarShore)->Unit(benchmark::kMillisecond);

@@ -14,35 +14,65 @@ struct Pt {
     double r, c; ///< extended-grid pixel coordinates (centres at +0.5)
 };
 
-/// Even-odd scanline fill of pixel centres inside the rings, frame pixels only, keeping the
-/// highest top where footprints overlap.
-void fillRings(const std::vector<std::vector<Pt>>& rings, float top, int N, int M, cv::Mat& out, long& pixels, bool& any)
+/// The frame rows r0..r1 and columns c0..c1 (clipped to the E x E frame) whose pixel centres the
+/// rings can cover; false when they cover none of the frame outside the patch (no vertex, all
+/// off the frame, or wholly inside the patch, whose own surface has them).
+bool ringBounds(const std::vector<std::vector<Pt>>& rings, int N, int M, int& r0, int& r1, int& c0, int& c1)
 {
     const int E = N + 2 * M;
-    double rmin = 1e300, rmax = -1e300;
+    double rmin = 1e300, rmax = -1e300, cmin = 1e300, cmax = -1e300;
     for (const auto& ring : rings)
         for (const Pt& p : ring) {
             rmin = std::min(rmin, p.r);
             rmax = std::max(rmax, p.r);
+            cmin = std::min(cmin, p.c);
+            cmax = std::max(cmax, p.c);
         }
-    const int r0 = std::max(0, static_cast<int>(std::floor(rmin - 0.5))), r1 = std::min(E - 1, static_cast<int>(std::ceil(rmax + 0.5)));
-    std::vector<double> xs;
-    for (int r = r0; r <= r1; ++r) {
-        const double y = r + 0.5;
-        xs.clear();
-        for (const auto& ring : rings)
-            for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-                const Pt& a = ring[i];
-                const Pt& b = ring[(i + 1) % n];
+    if (!(rmin <= rmax) || !(cmin <= cmax)) return false; // no vertex (or none finite)
+    // Beyond the frame by more than it spans: off it (and the casts below stay in range).
+    if (rmax < -1 || cmax < -1 || rmin > E + 1 || cmin > E + 1) return false;
+    r0 = std::max(0, static_cast<int>(std::floor(rmin - 0.5)));
+    r1 = std::min(E - 1, static_cast<int>(std::ceil(std::min(rmax, E + 1.0) + 0.5)));
+    c0 = std::max(0, static_cast<int>(std::floor(cmin - 0.5)));
+    c1 = std::min(E - 1, static_cast<int>(std::ceil(std::min(cmax, E + 1.0) + 0.5)));
+    if (r0 > r1 || c0 > c1) return false;
+    return !(r0 >= M && r1 < M + N && c0 >= M && c1 < M + N);
+}
+
+/// Even-odd scanline fill of pixel centres inside the rings, frame pixels only, keeping the
+/// highest top where footprints overlap, into `out`, the window of the frame whose pixel (0, 0)
+/// is frame pixel (wr0, wc0) and which holds the rings' ringBounds. Each edge adds its crossings
+/// to the rows it spans (an edge table), so a large footprint costs its edges plus its
+/// crossings, not its edges on every row.
+void fillRings(const std::vector<std::vector<Pt>>& rings, float top, int N, int M, int wr0, int wc0, cv::Mat& out, long& pixels,
+               bool& any)
+{
+    int r0 = 0, r1 = -1, cb0 = 0, cb1 = -1;
+    if (!ringBounds(rings, N, M, r0, r1, cb0, cb1)) return;
+    std::vector<std::vector<double>> xs(static_cast<std::size_t>(r1 - r0 + 1));
+    for (const auto& ring : rings)
+        for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+            const Pt& a = ring[i];
+            const Pt& b = ring[(i + 1) % n];
+            // Rows whose centre line y = r + 0.5 the edge crosses: (a.r <= y) != (b.r <= y).
+            const double lo = std::min(a.r, b.r), hi = std::max(a.r, b.r);
+            if (!(lo <= hi) || hi < r0 - 1.0 || lo > r1 + 1.0) continue; // NaN, or no row of the frame
+            const int ra = std::max(r0, static_cast<int>(std::floor(lo - 0.5)) - 1), rb = std::min(r1, static_cast<int>(std::ceil(hi - 0.5)) + 1);
+            for (int r = ra; r <= rb; ++r) {
+                const double y = r + 0.5;
                 if ((a.r <= y) == (b.r <= y)) continue;
-                xs.push_back(a.c + (y - a.r) / (b.r - a.r) * (b.c - a.c));
+                xs[static_cast<std::size_t>(r - r0)].push_back(a.c + (y - a.r) / (b.r - a.r) * (b.c - a.c));
             }
-        std::sort(xs.begin(), xs.end());
-        float* row = out.ptr<float>(r);
+        }
+    for (int r = r0; r <= r1; ++r) {
+        std::vector<double>& x = xs[static_cast<std::size_t>(r - r0)];
+        std::sort(x.begin(), x.end());
+        float* row = out.ptr<float>(r - wr0) - wc0; // indexed by frame column
         const bool innerRow = r >= M && r < M + N;
-        for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
-            // Pixel centres c + 0.5 within [xs[k], xs[k + 1]).
-            const int c0 = std::max(0, static_cast<int>(std::ceil(xs[k] - 0.5))), c1 = std::min(E - 1, static_cast<int>(std::ceil(xs[k + 1] - 0.5)) - 1);
+        for (std::size_t k = 0; k + 1 < x.size(); k += 2) {
+            // Pixel centres c + 0.5 within [x[k], x[k + 1]), inside the rings' column bounds.
+            const int c0 = std::max(cb0, static_cast<int>(std::ceil(std::max(x[k], cb0 - 1.0) - 0.5)));
+            const int c1 = std::min(cb1, static_cast<int>(std::ceil(std::min(x[k + 1], cb1 + 1.0) - 0.5)) - 1);
             for (int c = c0; c <= c1; ++c) {
                 if (innerRow && c >= M && c < M + N) continue; // the patch's own surface has it
                 if (row[c] == OuterFeatures::kNone) ++pixels;
@@ -110,11 +140,17 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
         near.push_back(&f);
     }
     if (near.empty()) return out;
-    cv::Mat heights(E, E, CV_32F, cv::Scalar(OuterFeatures::kNone));
-    std::vector<std::vector<Pt>> rings;
+    // The footprints in frame pixels first, then one window of the frame around those that
+    // reach it (the whole frame is up to twice the patch a side: 16 MB to fill at 1024).
+    struct Shape {
+        std::vector<std::vector<Pt>> rings;
+        float top;
+    };
+    std::vector<Shape> shapes;
+    int wr0 = E, wr1 = -1, wc0 = E, wc1 = -1;
     for (const Feature* fp : near) {
         const Feature& f = *fp;
-        rings.clear();
+        std::vector<std::vector<Pt>> rings;
         // One exact projection per feature (its first vertex), the rest by the patch's local
         // linear map from there: footprints are small, the map's rotation across the frame
         // (meridian convergence, under 1e-3 rad) moves a vertex 200 m away by under 0.2 m.
@@ -134,7 +170,6 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
         } else if (f.kind == GeometryKind::Line) {
             // Each segment as a rectangle of the line's width (at least one pixel).
             const double w = std::max(f.widthM, pix) / 2 / pix;
-            if (f.rings.empty()) continue;
             const auto& line = f.rings.front();
             for (std::size_t i = 0; i + 1 < line.size(); ++i) {
                 const Pt a = toPt(line[i]), b = toPt(line[i + 1]);
@@ -144,27 +179,37 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
                 rings.push_back({{a.r + nr, a.c + nc}, {b.r + nr, b.c + nc}, {b.r - nr, b.c - nc}, {a.r - nr, a.c - nc}});
             }
         } else {
-            if (f.rings.empty() || f.rings.front().empty()) continue;
             const Pt p = toPt(f.rings.front().front());
             const double rad = std::max(f.widthM, pix) / 2 / pix;
             rings.emplace_back();
             for (int k = 0; k < 16; ++k) rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
         }
+        int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
+        if (!ringBounds(rings, N, M, r0, r1, c0, c1)) continue;
+        wr0 = std::min(wr0, r0);
+        wr1 = std::max(wr1, r1);
+        wc0 = std::min(wc0, c0);
+        wc1 = std::max(wc1, c1);
+        shapes.push_back({std::move(rings), static_cast<float>(f.heightM)});
+    }
+    if (shapes.empty()) return out;
+    cv::Mat heights(wr1 - wr0 + 1, wc1 - wc0 + 1, CV_32F, cv::Scalar(OuterFeatures::kNone));
+    for (const Shape& sh : shapes) {
         bool any = false;
         const long before = out.pixels;
-        fillRings(rings, static_cast<float>(f.heightM), N, M, heights, out.pixels, any);
+        fillRings(sh.rings, sh.top, N, M, wr0, wc0, heights, out.pixels, any);
         if (any && out.pixels > before) ++out.features;
     }
     if (out.pixels == 0) return out;
     // Terrain + height at the covered pixels, the DEM sampled in one batch.
     std::vector<LatLon> pts;
     std::vector<int> at;
-    for (int r = 0; r < E; ++r) {
+    for (int r = 0; r < heights.rows; ++r) {
         const float* h = heights.ptr<float>(r);
-        for (int c = 0; c < E; ++c)
+        for (int c = 0; c < heights.cols; ++c)
             if (h[c] != OuterFeatures::kNone) {
-                pts.push_back(latLonOf(r - M + 0.5, c - M + 0.5));
-                at.push_back(r * E + c);
+                pts.push_back(latLonOf(wr0 + r - M + 0.5, wc0 + c - M + 0.5));
+                at.push_back(r * heights.cols + c);
             }
     }
     std::vector<ElevationSample> el(pts.size());
@@ -172,6 +217,8 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     float* hd = heights.ptr<float>(0);
     for (std::size_t i = 0; i < at.size(); ++i) hd[at[i]] = static_cast<float>(el[i].elevationM + hd[at[i]]);
     out.top = heights;
+    out.topRow0 = wr0;
+    out.topCol0 = wc0;
     out.margin = M;
     return out;
 }
@@ -183,12 +230,14 @@ double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double o
     const double pix = g.pixelSizeM(), cN = g.grid() / 2.0;
     // Pixel coordinates along the ray are linear in the distance.
     const double c0 = ox / pix + cN, r0 = cN - oy / pix, dc = ux / pix, dr = -uy / pix;
-    const int E = outer.top.cols, Mg = outer.margin;
+    const int H = outer.top.rows, W = outer.top.cols, Mg = outer.margin;
     const float* od = outer.top.ptr<float>(0);
     for (double d = std::max(stepM, t0 - Mg * pix * 1.5); d < t0; d += stepM) {
-        const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg, ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg;
-        if (re < 0 || ce < 0 || re >= E || ce >= E) continue;
-        const float v = od[static_cast<std::size_t>(re) * E + ce];
+        // Frame pixel, then its place in the stored window.
+        const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg - outer.topRow0;
+        const int ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg - outer.topCol0;
+        if (re < 0 || ce < 0 || re >= H || ce >= W) continue;
+        const float v = od[static_cast<std::size_t>(re) * W + ce];
         if (v == OuterFeatures::kNone) continue;
         tangent = std::min(tangent, depressionTangent(altM, v, d, twoRe));
     }

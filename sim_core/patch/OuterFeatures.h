@@ -14,10 +14,13 @@
 namespace sarsnap::core {
 
 struct OuterFeatures {
-    /// CV_32F, (N + 2 margin)^2, the patch's pixel grid extended by `margin` pixels on every side:
-    /// terrain + feature height (metres MSL) where a 3-D feature covers a pixel centre outside the
-    /// patch, kNone elsewhere (inside the patch, and bare ground: the DEM rays see that).
+    /// CV_32F, a window of the frame: the patch's pixel grid extended by `margin` pixels on every
+    /// side ((N + 2 margin)^2 pixels), of which `top` holds the rows and columns the covered
+    /// pixels span, its pixel (0, 0) being frame pixel (topRow0, topCol0). Terrain + feature
+    /// height (metres MSL) where a 3-D feature covers a pixel centre outside the patch, kNone
+    /// elsewhere (inside the patch, bare ground: the DEM rays see that, and outside the window).
     cv::Mat top;
+    int topRow0 = 0, topCol0 = 0;
     int margin = 0;
     int features = 0;   ///< features with a pixel in the frame
     long pixels = 0;    ///< frame pixels covered
