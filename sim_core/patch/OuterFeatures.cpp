@@ -3,6 +3,7 @@
 #include "patch/Shadows.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -146,51 +147,63 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
         std::vector<std::vector<Pt>> rings;
         float top;
     };
+    // Each footprint's projection on its own (one geodesic a feature: in parallel), then the
+    // window and the fill in feature order (overlaps keep the highest top: any order would do,
+    // this one is fixed).
+    std::vector<Shape> all(near.size());
+    std::vector<std::array<int, 4>> bounds(near.size(), {0, -1, 0, -1});
+    cv::parallel_for_(cv::Range(0, static_cast<int>(near.size())), [&](const cv::Range& range) {
+        for (int j = range.start; j < range.end; ++j) {
+            const Feature& f = *near[static_cast<std::size_t>(j)];
+            std::vector<std::vector<Pt>>& rings = all[static_cast<std::size_t>(j)].rings;
+            all[static_cast<std::size_t>(j)].top = static_cast<float>(f.heightM);
+            // One exact projection per feature (its first vertex), the rest by the patch's local
+            // linear map from there: footprints are small, the map's rotation across the frame
+            // (meridian convergence, under 1e-3 rad) moves a vertex 200 m away by under 0.2 m.
+            if (f.rings.empty() || f.rings.front().empty()) continue;
+            const LatLon anchor = f.rings.front().front();
+            double ar = 0, ac = 0;
+            g.latLonToPixel(anchor, ar, ac);
+            auto toPt = [&](LatLon p) {
+                const double dlat = p.latDeg - anchor.latDeg, dlon = p.lonDeg - anchor.lonDeg;
+                return Pt{ar + M + inv[0] * dlat + inv[1] * dlon, ac + M + inv[2] * dlat + inv[3] * dlon};
+            };
+            if (f.kind == GeometryKind::Polygon) {
+                for (const auto& ring : f.rings) {
+                    rings.emplace_back();
+                    for (const LatLon& p : ring) rings.back().push_back(toPt(p));
+                }
+            } else if (f.kind == GeometryKind::Line) {
+                // Each segment as a rectangle of the line's width (at least one pixel).
+                const double w = std::max(f.widthM, pix) / 2 / pix;
+                const auto& line = f.rings.front();
+                for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+                    const Pt a = toPt(line[i]), b = toPt(line[i + 1]);
+                    const double l = std::hypot(b.r - a.r, b.c - a.c);
+                    if (l <= 0) continue;
+                    const double nr = -(b.c - a.c) / l * w, nc = (b.r - a.r) / l * w;
+                    rings.push_back({{a.r + nr, a.c + nc}, {b.r + nr, b.c + nc}, {b.r - nr, b.c - nc}, {a.r - nr, a.c - nc}});
+                }
+            } else {
+                const Pt p = toPt(f.rings.front().front());
+                const double rad = std::max(f.widthM, pix) / 2 / pix;
+                rings.emplace_back();
+                for (int k = 0; k < 16; ++k) rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
+            }
+            auto& b = bounds[static_cast<std::size_t>(j)];
+            if (!ringBounds(rings, N, M, b[0], b[1], b[2], b[3])) b = {0, -1, 0, -1};
+        }
+    });
     std::vector<Shape> shapes;
     int wr0 = E, wr1 = -1, wc0 = E, wc1 = -1;
-    for (const Feature* fp : near) {
-        const Feature& f = *fp;
-        std::vector<std::vector<Pt>> rings;
-        // One exact projection per feature (its first vertex), the rest by the patch's local
-        // linear map from there: footprints are small, the map's rotation across the frame
-        // (meridian convergence, under 1e-3 rad) moves a vertex 200 m away by under 0.2 m.
-        if (f.rings.empty() || f.rings.front().empty()) continue;
-        const LatLon anchor = f.rings.front().front();
-        double ar = 0, ac = 0;
-        g.latLonToPixel(anchor, ar, ac);
-        auto toPt = [&](LatLon p) {
-            const double dlat = p.latDeg - anchor.latDeg, dlon = p.lonDeg - anchor.lonDeg;
-            return Pt{ar + M + inv[0] * dlat + inv[1] * dlon, ac + M + inv[2] * dlat + inv[3] * dlon};
-        };
-        if (f.kind == GeometryKind::Polygon) {
-            for (const auto& ring : f.rings) {
-                rings.emplace_back();
-                for (const LatLon& p : ring) rings.back().push_back(toPt(p));
-            }
-        } else if (f.kind == GeometryKind::Line) {
-            // Each segment as a rectangle of the line's width (at least one pixel).
-            const double w = std::max(f.widthM, pix) / 2 / pix;
-            const auto& line = f.rings.front();
-            for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-                const Pt a = toPt(line[i]), b = toPt(line[i + 1]);
-                const double l = std::hypot(b.r - a.r, b.c - a.c);
-                if (l <= 0) continue;
-                const double nr = -(b.c - a.c) / l * w, nc = (b.r - a.r) / l * w;
-                rings.push_back({{a.r + nr, a.c + nc}, {b.r + nr, b.c + nc}, {b.r - nr, b.c - nc}, {a.r - nr, a.c - nc}});
-            }
-        } else {
-            const Pt p = toPt(f.rings.front().front());
-            const double rad = std::max(f.widthM, pix) / 2 / pix;
-            rings.emplace_back();
-            for (int k = 0; k < 16; ++k) rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
-        }
-        int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
-        if (!ringBounds(rings, N, M, r0, r1, c0, c1)) continue;
-        wr0 = std::min(wr0, r0);
-        wr1 = std::max(wr1, r1);
-        wc0 = std::min(wc0, c0);
-        wc1 = std::max(wc1, c1);
-        shapes.push_back({std::move(rings), static_cast<float>(f.heightM)});
+    for (std::size_t j = 0; j < near.size(); ++j) {
+        const auto& b = bounds[j];
+        if (b[0] > b[1]) continue; // nothing in the frame
+        wr0 = std::min(wr0, b[0]);
+        wr1 = std::max(wr1, b[1]);
+        wc0 = std::min(wc0, b[2]);
+        wc1 = std::max(wc1, b[3]);
+        shapes.push_back(std::move(all[j]));
     }
     if (shapes.empty()) return out;
     cv::Mat heights(wr1 - wr0 + 1, wc1 - wc0 + 1, CV_32F, cv::Scalar(OuterFeatures::kNone));
