@@ -76,8 +76,9 @@ SnapshotController::Estimate SnapshotController::benchEstimate(const core::Snaps
     // README "Speed against error", the latest figures: default scene at 20 nmi, total ms and
     // bytes per pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference.
     static const double grids[3] = {256, 1024, 4096};
-    static const double ms[4][3] = {{3.8, 34.8, 536.9}, {6.3, 43.2, 561.0}, {10.0, 46.7, 546.5}, {20.7, 166.9, 5735.5}};
-    static const double bpp[4][3] = {{63, 72, 90}, {63, 34, 88}, {59, 34, 84}, {135, 158, 233}};
+    // test_requestmodel checks them against resources/readme/bench_rows.csv and bench_4096_rows.csv.
+    static const double ms[4][3] = {{2.7, 24.7, 533.1}, {4.9, 30.6, 641.3}, {7.0, 29.8, 553.4}, {13.2, 114.2, 7609.8}};
+    static const double bpp[4][3] = {{63, 67, 86}, {63, 35, 82}, {60, 35, 78}, {122, 160, 233}};
     const int f = static_cast<int>(r.fidelity);
     const double n = std::max(1, r.patch.grid);
     // Linear in log(ms) over log(grid), extrapolated from the nearest pair.
