@@ -89,22 +89,27 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
 /// their elevation is the caller's and their slope flat.
 struct TerrainRow {
     std::vector<double> elevationM, dzdc, dzdr;
-    std::vector<std::uint8_t> inWindow, fix;
-    explicit TerrainRow(int n) : elevationM(n), dzdc(n), dzdr(n), inWindow(n), fix(n), n_(n) {}
+    std::vector<std::uint8_t> inWindow, fallback, fix;
+    explicit TerrainRow(int n) : elevationM(n), dzdc(n), dzdr(n), inWindow(n), fallback(n), fix(n), n_(n) {}
 
-    template <bool kSlope>
-    void bilinear(const double* col, const double* row, const DemWindow& win, const PostGradients* grads)
+    /// With kFallback, `fallbackPost` is 1 at the window's fallback posts and 0 elsewhere, and
+    /// fallback[c] says whether a post with a weight above 1e-12 is one (DemWindow::bilinear's
+    /// flag, from the same weights).
+    template <bool kSlope, bool kFallback>
+    void bilinear(const double* col, const double* row, const DemWindow& win, const PostGradients* grads, const float* fallbackPost)
     {
-        bilinearRow<kSlope>(n_, col, row, win.values.data(), kSlope ? grads->dzdc.data() : nullptr, kSlope ? grads->dzdr.data() : nullptr,
-                            win.width, win.height, win.col0, win.row0, elevationM.data(), dzdc.data(), dzdr.data(), inWindow.data());
+        bilinearRow<kSlope, kFallback>(n_, col, row, win.values.data(), kSlope ? grads->dzdc.data() : nullptr,
+                                       kSlope ? grads->dzdr.data() : nullptr, fallbackPost, win.width, win.height, win.col0, win.row0,
+                                       elevationM.data(), dzdc.data(), dzdr.data(), inWindow.data(), fallback.data());
     }
 
     // The pointers as restrict parameters: GCC vectorises the gathers only when it can see that
     // they do not alias the stores, which it takes from parameters, not from restrict locals.
-    template <bool kSlope>
+    template <bool kSlope, bool kFallback>
     static void bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v,
-                            const float* __restrict gc, const float* __restrict gr, int W, int H, double col0, double row0,
-                            double* __restrict e, double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in)
+                            const float* __restrict gc, const float* __restrict gr, const float* __restrict fp, int W, int H, double col0,
+                            double row0, double* __restrict e, double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in,
+                            std::uint8_t* __restrict fb)
     {
         const int Wm2 = std::max(0, W - 2), Hm2 = std::max(0, H - 2);
         const double wMax = W - 1, hMax = H - 1;
@@ -124,21 +129,25 @@ struct TerrainRow {
                 sc[c] = w00 * gc[i00] + w10 * gc[i10] + w01 * gc[i01] + w11 * gc[i11];
                 sr[c] = w00 * gr[i00] + w10 * gr[i10] + w01 * gr[i01] + w11 * gr[i11];
             }
+            if constexpr (kFallback) {
+                const bool f = ((fp[i00] > 0) & (w00 > 1e-12)) | ((fp[i10] > 0) & (w10 > 1e-12)) | ((fp[i01] > 0) & (w01 > 1e-12)) |
+                               ((fp[i11] > 0) & (w11 > 1e-12));
+                fb[c] = f ? 1 : 0;
+            }
         }
     }
 
     /// A row's elevation, fallback and sea flags where the pixel is off the DEM (the fallback
-    /// elevation, flagged) or is the common case (on the DEM, inside the window, none of the
-    /// rules below apply: the bilinear elevation, not fallback, not sea). fix[c] marks the pixels
-    /// the caller must finish: every pixel when `all` (a mesh surface), outside the window, any
-    /// pixel on the DEM when `allOnDem` (fallback posts in the window), and pixels at sea level
-    /// under the sea rule.
+    /// elevation, flagged) or is the common case (on the DEM, inside the window, not at sea level
+    /// under the sea rule: the bilinear elevation, its posts' fallback flag `postFb`, not sea).
+    /// fix[c] marks the pixels the caller must finish: every pixel when `all` (a mesh surface),
+    /// outside the window, and pixels at sea level under the sea rule.
     /// Returns whether any is marked. The same values as the per-pixel rules, in a loop without
     /// branches that the compiler vectorises.
     static bool commonPixels(int n, const double* __restrict col, const double* __restrict row, const double* __restrict e,
-                             const std::uint8_t* __restrict in, double demW, double demH, double fallbackM, bool all, bool allOnDem,
-                             bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb, std::uint8_t* __restrict sea,
-                             std::uint8_t* __restrict fix)
+                             const std::uint8_t* __restrict in, const std::uint8_t* __restrict postFb, double demW, double demH,
+                             double fallbackM, bool all, bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb,
+                             std::uint8_t* __restrict sea, std::uint8_t* __restrict fix)
     {
         // Bitwise & and |, not && and ||: short-circuits would make loads and stores conditional
         // and keep the loop scalar.
@@ -147,9 +156,9 @@ struct TerrainRow {
             const double x = col[c], y = row[c], h = e[c];
             const bool inside = in[c] != 0;
             const bool off = !((x >= -0.5) & (y >= -0.5) & (x <= demW - 0.5) & (y <= demH - 0.5));
-            const bool f = all | ((!off) & ((!inside) | allOnDem | (seaRule & (h <= kSeaLevelM))));
+            const bool f = all | ((!off) & ((!inside) | (seaRule & (h <= kSeaLevelM))));
             elev[c] = static_cast<float>(off ? fallbackM : h);
-            fb[c] = off ? 1 : 0;
+            fb[c] = (off | (postFb[c] != 0)) ? 1 : 0;
             sea[c] = 0;
             fix[c] = f ? 1 : 0;
             marked |= f ? 1 : 0;
@@ -526,23 +535,34 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const bool seaRule = scene.terrainOptions().seaRule;
     const double demW = dem.width(), demH = dem.height(), fallbackM = dem.voidPolicy().fallbackElevationM;
     const bool anyFallbackPost = std::find(win.state.begin(), win.state.end(), PostState::Fallback) != win.state.end();
+    // The window's fallback posts as floats (1: fallback), for TerrainRow's gathers.
+    std::vector<float> fallbackPost;
+    if (anyFallbackPost)
+        for (PostState st : win.state) fallbackPost.push_back(st == PostState::Fallback ? 1.0f : 0.0f);
     cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
         TerrainRow terrain(n);
         for (int r = rows.start; r < rows.end; ++r) {
             if (!band.advance()) return;
             const double* colRow = &pc.demCol[static_cast<std::size_t>(r) * n];
             const double* rowRow = &pc.demRow[static_cast<std::size_t>(r) * n];
-            if (withSlope) terrain.bilinear<true>(colRow, rowRow, win, &grads);
-            else terrain.bilinear<false>(colRow, rowRow, win, nullptr);
+            const PostGradients* gr = withSlope ? &grads : nullptr;
+            if (anyFallbackPost) {
+                if (withSlope) terrain.bilinear<true, true>(colRow, rowRow, win, gr, fallbackPost.data());
+                else terrain.bilinear<false, true>(colRow, rowRow, win, gr, fallbackPost.data());
+            } else {
+                std::fill(terrain.fallback.begin(), terrain.fallback.end(), std::uint8_t{0});
+                if (withSlope) terrain.bilinear<true, false>(colRow, rowRow, win, gr, nullptr);
+                else terrain.bilinear<false, false>(colRow, rowRow, win, gr, nullptr);
+            }
             float* elevRow = elev.ptr<float>(r);
             std::uint8_t* fbRow = fallback.ptr<std::uint8_t>(r);
             std::uint8_t* seaRow = sea.ptr<std::uint8_t>(r);
-            // The common pixel (on the DEM, inside the window, no fallback post in the window, not
-            // at sea level) in a loop the compiler vectorises; the rest are marked for the loop
-            // after it, which applies every rule.
+            // The common pixel (on the DEM, inside the window, not at sea level) in a loop the
+            // compiler vectorises; the rest are marked for the loop after it, which applies every
+            // rule.
             const bool anyFix = TerrainRow::commonPixels(n, colRow, rowRow, terrain.elevationM.data(), terrain.inWindow.data(),
-                                                         demW, demH, fallbackM, source.mesh != nullptr, anyFallbackPost, seaRule, elevRow,
-                                                         fbRow, seaRow, terrain.fix.data());
+                                                         terrain.fallback.data(), demW, demH, fallbackM, source.mesh != nullptr, seaRule,
+                                                         elevRow, fbRow, seaRow, terrain.fix.data());
             for (int c = 0; anyFix && c < n; ++c) {
                 if (!terrain.fix[c]) continue;
                 const double col = colRow[c], row = rowRow[c];
@@ -553,7 +573,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
                 else if (!terrain.inWindow[c]) h = win.bilinear(col, row, fb); // not reached: the window covers the patch
                 else {
                     h = terrain.elevationM[c];
-                    if (anyFallbackPost) win.bilinear(col, row, fb); // the same posts and weights: only its flag
+                    fb = terrain.fallback[c] != 0;
                 }
                 if (source.mesh) {
                     // Correlated mode: the visual database's polygonal surface at the pixel centre.
