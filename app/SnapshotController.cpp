@@ -99,6 +99,7 @@ struct Calibration {
     std::mutex m;
     std::array<double, 4> logFactor{};
     std::array<int, 4> runs{};
+    bool warm = false; ///< the process's first full run has been seen (and left out)
 };
 
 Calibration& calibration()
@@ -134,8 +135,16 @@ void SnapshotController::recordRun(const core::Snapshot& s)
     if (!full || !(s.totalMs > 0) || !(bench > 0)) return;
     Calibration& c = calibration();
     std::lock_guard lock(c.m);
+    // The process's first full run pays one-time costs (lazy initialisation, and the first
+    // touch of every layer's pages, which on this VM is about 3 us a page): it took 213 ms
+    // against 15 ms warm for a 512 request under Xvfb, and set the estimate to 14.8 times the
+    // bench. It does not count.
+    if (!c.warm) {
+        c.warm = true;
+        return;
+    }
     const auto f = static_cast<std::size_t>(s.request.fidelity);
-    // The first run sets it; later ones move it a quarter of the way (a machine whose load
+    // The first counted run sets it; later ones move it a quarter of the way (a machine whose load
     // changes is followed within a few snapshots, one slow run does not swing it).
     const double x = std::log(s.totalMs / bench);
     c.logFactor[f] = c.runs[f] == 0 ? x : c.logFactor[f] + 0.25 * (x - c.logFactor[f]);
@@ -148,6 +157,7 @@ void SnapshotController::resetCalibration()
     std::lock_guard lock(c.m);
     c.logFactor = {};
     c.runs = {};
+    c.warm = false;
 }
 
 void SnapshotController::start(const core::SnapshotRequest& request)

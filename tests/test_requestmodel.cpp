@@ -276,23 +276,29 @@ void TestRequestModel::estimateFromBench()
     const double ms = app::SnapshotController::benchEstimate(r).ms;
     QVERIFY(ms > 7.0 && ms < 29.8);
 
-    // Calibrated by this workstation's full runs: a real snapshot at 512 sets the factor to its
-    // own time over the bench's; a late-stage re-run (the plan view reused) leaves it; the other
-    // presets stay at the bench.
+    // Calibrated by this workstation's full runs: the process's first full run (cold) leaves the
+    // bench's figure; the next real snapshot at 512 sets the factor to its own time over the
+    // bench's; a late-stage re-run (the plan view reused) leaves it; the other presets stay at
+    // the bench.
     app::SnapshotController::resetCalibration();
     QCOMPARE(app::SnapshotController::estimate(r).ms, ms);
     auto scene = core::Scene::loadManifest(core::defaultSceneManifest());
     core::SnapshotPipeline pipe(scene);
     r.patch.center = scene->defaults().patchCenter;
     r.patch.ownship = scene->defaults().ownship;
-    const core::Snapshot full = pipe.run(r);
+    const core::Snapshot cold = pipe.run(r);
+    app::SnapshotController::recordRun(cold);
+    QCOMPARE(app::SnapshotController::calibrationFactor(core::Fidelity::Default), 1.0);
+    core::SnapshotRequest again = r;
+    again.patch.grid = 511; // a new grid: a full run, not the stage cache's
+    const core::Snapshot full = pipe.run(again);
     app::SnapshotController::recordRun(full);
-    const double factor = full.totalMs / ms;
+    const double factor = full.totalMs / app::SnapshotController::benchEstimate(again).ms;
     QVERIFY2(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - factor) < 1e-9 * factor,
              qPrintable(QString::number(app::SnapshotController::calibrationFactor(core::Fidelity::Default))));
-    QVERIFY(std::abs(app::SnapshotController::estimate(r).ms - full.totalMs) < 1e-6 * full.totalMs);
+    QVERIFY(std::abs(app::SnapshotController::estimate(again).ms - full.totalMs) < 1e-6 * full.totalMs);
     QCOMPARE(app::SnapshotController::calibrationFactor(core::Fidelity::Reference), 1.0);
-    core::SnapshotRequest gain = r;
+    core::SnapshotRequest gain = again;
     gain.params.noise.sigma = 20; // a late-stage change: the plan view is reused
     const core::Snapshot rerun = pipe.run(gain);
     QVERIFY(std::any_of(rerun.timings.begin(), rerun.timings.end(), [](const core::StageTiming& t) { return t.stage == "planView" && t.cached; }));
