@@ -63,7 +63,8 @@ public:
     /// Measured over the bench for full runs of a preset (1 before any run of it).
     static double calibrationFactor(core::Fidelity fidelity);
     /// Takes a finished snapshot's total time into the calibration (full runs only: a run that
-    /// reused its plan view is a late-stage re-run). Called by the controller for every result.
+    /// reused its plan view is a late-stage re-run; the process's first full run, cold, is left
+    /// out). Called by the controller for every result.
     static void recordRun(const core::Snapshot& snapshot);
     static void resetCalibration(); ///< for tests
 

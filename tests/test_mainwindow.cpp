@@ -251,7 +251,7 @@ void TestMainWindow::cancelShowsAtOnceAndProgressNamesTheStage()
     QVERIFY(w);
     QVERIFY(snapshot(*w));
     const auto first = w->currentSnapshot();
-    // A slow request: 4096 with the reference preset (about 6 s on this machine), estimated in
+    // A slow request: 4096 with the reference preset (about 8 s on this machine), estimated in
     // seconds and flagged as heavy (over 3 s) before it starts.
     w->requestPanel()->gridCombo()->setCurrentIndex(w->requestPanel()->gridCombo()->findData(4096));
     w->requestPanel()->fidelityCombo()->setCurrentIndex(w->requestPanel()->fidelityCombo()->findData("reference"));

@@ -42,14 +42,14 @@ bool ringBounds(const std::vector<std::vector<Pt>>& rings, int N, int M, int& r0
 
 /// Even-odd scanline fill of pixel centres inside the rings, frame pixels only, keeping the
 /// highest top where footprints overlap, into `out`, the window of the frame whose pixel (0, 0)
-/// is frame pixel (wr0, wc0) and which holds the rings' ringBounds. Each edge adds its crossings
+/// is frame pixel (wr0, wc0) and which holds `bounds`, the rings' ringBounds (rows r0, r1,
+/// columns c0, c1; computed once, when the window is chosen). Each edge adds its crossings
 /// to the rows it spans (an edge table), so a large footprint costs its edges plus its
 /// crossings, not its edges on every row.
-void fillRings(const std::vector<std::vector<Pt>>& rings, float top, int N, int M, int wr0, int wc0, cv::Mat& out, long& pixels,
-               bool& any)
+void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 4>& bounds, float top, int N, int M, int wr0, int wc0,
+               cv::Mat& out, long& pixels, bool& any)
 {
-    int r0 = 0, r1 = -1, cb0 = 0, cb1 = -1;
-    if (!ringBounds(rings, N, M, r0, r1, cb0, cb1)) return;
+    const int r0 = bounds[0], r1 = bounds[1], cb0 = bounds[2], cb1 = bounds[3];
     std::vector<std::vector<double>> xs(static_cast<std::size_t>(r1 - r0 + 1));
     for (const auto& ring : rings)
         for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
@@ -194,23 +194,21 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
             if (!ringBounds(rings, N, M, b[0], b[1], b[2], b[3])) b = {0, -1, 0, -1};
         }
     });
-    std::vector<Shape> shapes;
     int wr0 = E, wr1 = -1, wc0 = E, wc1 = -1;
-    for (std::size_t j = 0; j < near.size(); ++j) {
-        const auto& b = bounds[j];
+    for (const auto& b : bounds) {
         if (b[0] > b[1]) continue; // nothing in the frame
         wr0 = std::min(wr0, b[0]);
         wr1 = std::max(wr1, b[1]);
         wc0 = std::min(wc0, b[2]);
         wc1 = std::max(wc1, b[3]);
-        shapes.push_back(std::move(all[j]));
     }
-    if (shapes.empty()) return out;
+    if (wr1 < 0) return out;
     cv::Mat heights(wr1 - wr0 + 1, wc1 - wc0 + 1, CV_32F, cv::Scalar(OuterFeatures::kNone));
-    for (const Shape& sh : shapes) {
+    for (std::size_t j = 0; j < near.size(); ++j) {
+        if (bounds[j][0] > bounds[j][1]) continue;
         bool any = false;
         const long before = out.pixels;
-        fillRings(sh.rings, sh.top, N, M, wr0, wc0, heights, out.pixels, any);
+        fillRings(all[j].rings, bounds[j], all[j].top, N, M, wr0, wc0, heights, out.pixels, any);
         if (any && out.pixels > before) ++out.features;
     }
     if (out.pixels == 0) return out;

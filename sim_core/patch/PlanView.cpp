@@ -392,7 +392,7 @@ FeatureRasterCache& featureRasterCache()
 struct MaterialLooks {
     std::vector<double> reflectivity8, amplitude, wavelengthM; // amplitude 0: untextured
     std::vector<int> reflIndex, water; // int, not bytes: gathered (AVX-512 has no byte gather)
-    MaterialLooks(const MaterialTable& mats, bool texture)
+    MaterialLooks(const MaterialTable& mats, bool texture, std::string scenePath) : scenePath_(std::move(scenePath))
     {
         for (const Material& m : mats.materials()) {
             const bool textured = texture && m.textureAmplitude > 0;
@@ -406,10 +406,13 @@ struct MaterialLooks {
     int checked(int material) const
     {
         if (material < 0 || static_cast<std::size_t>(material) >= reflIndex.size())
-            throw InputError("material index " + std::to_string(material) + " is not in the scene's material table (" +
+            throw InputError(scenePath_ + ": material index " + std::to_string(material) + " is not in the scene's material table (" +
                              std::to_string(reflIndex.size()) + " materials)");
         return material;
     }
+
+private:
+    std::string scenePath_; ///< for the error
 };
 
 /// One row's per-pixel attributes in loops without branches that the compiler vectorises
@@ -623,7 +626,7 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     const ReleaseOnUnwind releaseSecond(height, material, refl, water, index, ids);
     const auto origin = ecefOf(g.request().center);
     const bool useLandCover = !scene.landCovers().empty();
-    const MaterialLooks looks(mats, params.texture);
+    const MaterialLooks looks(mats, params.texture, scene.sourcePath().empty() ? std::string("the scene") : scene.sourcePath());
     // Each feature's material and height by its id in the feature layer (id 0: none drawn), so
     // the row loop gathers them without a branch. A material outside the table is refused here
     // (the scene loader checks them; this keeps the gathers in bounds whatever it let through).

@@ -98,8 +98,17 @@ struct ParallelRays {
     double y0 = 0, invPix = 1; ///< centre line of row 0; 1 / pix
 };
 
+/// The ray of column c on a line: the nearest of kAt0 + c kPerColumn, clamped to 0..kLast ((int)
+/// truncates: it differs from floor only on (-1, 0), which the clamp sends to 0 either way).
+/// Selects, not std::clamp's references, so that judgeRow's loop stays branch-free.
+inline int rayOfColumn(int c, double kAt0, double kPerColumn, int kLast)
+{
+    const int k = static_cast<int>(kAt0 + c * kPerColumn + 0.5);
+    return k < 0 ? 0 : k > kLast ? kLast : k;
+}
+
 /// The mask of columns lo..hi - 1 of a row judged on the row line: column c by the tangent T of
-/// its nearest ray (rayOfColumn in sweepRows, clamped to the rays crossing the line, ka..kb)
+/// its nearest ray (rayOfColumn, clamped to the rays crossing the line, ka..kb)
 /// against that ray's horizon H. Returns how many are hidden by something beyond the patch's
 /// entry (tangent above entry E). A function of its own with restrict parameters and no branch:
 /// GCC vectorises it (a uint8 store could alias the doubles otherwise).
@@ -108,8 +117,7 @@ struct ParallelRays {
 {
     int hidden = 0;
     for (int c = lo; c < hi; ++c) {
-        int k = static_cast<int>(kAt0 + c * kPerColumn + 0.5);
-        k = k < 0 ? 0 : k > kLast ? kLast : k;
+        int k = rayOfColumn(c, kAt0, kPerColumn, kLast);
         k = k < ka ? ka : k > kb ? kb : k;
         const double t = T[k];
         const bool lit = t <= H[k] + 1e-12;
@@ -189,8 +197,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                 if (ka >= kb) continue; // no ray of this band in the patch here, so none of its pixels
                 double kAt0 = 0, kPerColumn = 0;
                 f.pixelRays(kAt0, kPerColumn);
-                // (int) truncates: it differs from floor only on (-1, 0), which the clamp sends to 0 either way.
-                auto rayOfColumn = [&](int c) { return std::clamp(static_cast<int>(kAt0 + c * kPerColumn + 0.5), 0, rays - 1); };
+                auto rayOf = [&](int c) { return rayOfColumn(c, kAt0, kPerColumn, rays - 1); };
                 // The columns whose ray is in k0..k1 - 1 (with the clamped ones at the ends).
                 const double ca = (k0 - 0.5 - kAt0) / kPerColumn, cb = (k1 - 0.5 - kAt0) / kPerColumn;
                 int lo = static_cast<int>(std::floor(std::min(ca, cb))) - 1, hi = static_cast<int>(std::ceil(std::max(ca, cb))) + 2;
@@ -198,9 +205,9 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                 if (k1 == rays) (kPerColumn > 0 ? hi : lo) = kPerColumn > 0 ? N : 0;
                 lo = std::clamp(lo, 0, N);
                 hi = std::clamp(hi, 0, N);
-                // rayOfColumn is monotonic in c, so the columns of this band are one interval:
+                // rayOf is monotonic in c, so the columns of this band are one interval:
                 // trim the ends, and the loop has no branch (the compiler vectorises it).
-                auto outside = [&](int c) { const int kc = rayOfColumn(c); return kc < k0 || kc >= k1; };
+                auto outside = [&](int c) { const int kc = rayOf(c); return kc < k0 || kc >= k1; };
                 while (lo < hi && outside(lo)) ++lo;
                 while (hi > lo && outside(hi - 1)) --hi;
                 std::uint8_t* m = mask.ptr<std::uint8_t>(r);
@@ -208,7 +215,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                     myHidden += judgeRow(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb - 1, T, H, entry.data(), m);
                 else
                     for (int c = lo; c < hi; ++c) {
-                        const int k = std::clamp(rayOfColumn(c), ka, kb - 1);
+                        const int k = std::clamp(rayOf(c), ka, kb - 1);
                         const double t = f.pixelTangent(k, r, c, S);
                         const bool lit = t <= H[k] + 1e-12;
                         m[c] = lit ? 1 : 0;
