@@ -16,6 +16,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
+
 using namespace sarsnap::core;
 
 namespace {
@@ -97,6 +100,46 @@ void BM_InterveningOnly(benchmark::State& s) // the rays over the DEM, the patch
     for (auto _ : s) benchmark::DoNotOptimize(radialShadows(*f.scene, f.geometry, flat, p));
 }
 
+/// The bench's default-scene geometry (app/cli/BenchCommand.cpp): args grid, range nmi.
+struct BenchCase {
+    PatchGeometry geometry;
+    PlanView plan;
+};
+BenchCase& benchCase(int grid, int rangeNmi)
+{
+    static std::map<std::pair<int, int>, std::unique_ptr<BenchCase>> cases;
+    auto& c = cases[{grid, rangeNmi}];
+    if (!c) {
+        auto& f = fixture();
+        const PatchGeometry g(patchAtRangeBearing(f.scene->defaults().patchCenter, 2.6, grid, rangeNmi, 180, 15000, 270));
+        c = std::make_unique<BenchCase>(BenchCase{g, buildPlanView(*f.scene, g, PlanViewParams{})});
+    }
+    return *c;
+}
+
+void BM_ShadowsAt(benchmark::State& s) // the default preset's whole shadow stage at the bench's geometry
+{
+    auto& f = fixture();
+    auto& c = benchCase(static_cast<int>(s.range(0)), static_cast<int>(s.range(1)));
+    const ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    for (auto _ : s) benchmark::DoNotOptimize(computeShadows(*f.scene, c.geometry, c.plan, p));
+}
+
+void BM_InterveningAt(benchmark::State& s) // its intervening rays alone (a surface far below any horizon)
+{
+    auto& f = fixture();
+    auto& c = benchCase(static_cast<int>(s.range(0)), static_cast<int>(s.range(1)));
+    const cv::Mat flat(c.geometry.grid(), c.geometry.grid(), CV_32F, cv::Scalar(-1000));
+    const ShadowParams p = paramsFor(Fidelity::Default).shadow;
+    RadialShadowResult r;
+    for (auto _ : s) benchmark::DoNotOptimize(r = radialShadows(*f.scene, c.geometry, flat, p));
+    s.counters["rays"] = r.interveningRays;
+    s.counters["samples"] = static_cast<double>(r.samples);
+    s.counters["skipped"] = static_cast<double>(r.skippedSamples);
+    s.counters["fanCells"] = r.fanCells;
+    s.counters["fanFailed"] = r.fanFailedCells;
+}
+
 void BM_ShadowsReport1989(benchmark::State& s)
 {
     auto& f = fixture();
@@ -157,6 +200,8 @@ BENCHMARK(BM_ShadowsRadialBins)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SunShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IntrapatchCanShadow)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InterveningOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsAt)->ArgsProduct({{256, 1024}, {5, 20, 40}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InterveningAt)->ArgsProduct({{256, 1024}, {5, 20, 40}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadowsReport1989)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OuterFeatures)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Incidence)->Unit(benchmark::kMillisecond);

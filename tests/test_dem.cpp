@@ -32,6 +32,7 @@ private slots:
     void corruptAndTruncatedFilesNameTheFile();
     void mosaicTraceReadsOnlyCrossedBlocks();
     void geographicDemAcrossTheAntimeridian();
+    void samplerRunsMatchPointSamples();
 };
 
 void TestDem::saoTomeDtedOpens()
@@ -273,6 +274,49 @@ void TestDem::geographicDemAcrossTheAntimeridian()
     QVERIFY2(std::abs(east.elevationM - 70.0) < 1e-6, qPrintable(QString::number(east.elevationM)));
     const auto west = dem->sample({9.5, 179.895});
     QVERIFY(std::abs(west.elevationM - 39.0) < 1e-6);
+}
+
+void TestDem::samplerRunsMatchPointSamples()
+{
+    // DemSampler::atMany against at(), bit for bit, on rays that cross block edges (256 posts),
+    // leave the raster, pass a large void (fallback posts) and carry NaN coordinates.
+    const std::string dir = tempDir("dem_runs");
+    const int W = 700, H = 600;
+    const double gt[6] = {0.0, 0.001, 0, 1.0, 0, -0.001};
+    const double nd = -32767;
+    std::vector<float> v(W * H);
+    for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) v[r * W + c] = static_cast<float>(300 + 80 * std::sin(c / 37.0) * std::cos(r / 23.0) + 0.1 * c);
+    for (int r = 400; r < 460; ++r)
+        for (int c = 100; c < 180; ++c) v[r * W + c] = nd;
+    writeRaster(dir + "/runs.tif", W, H, gt, 4326, v, &nd);
+    VoidPolicy pol;
+    pol.maxFillSpanPosts = 8;
+    const auto dem = Dem::open(dir + "/runs.tif", pol);
+    DemSampler many(*dem), one(*dem);
+    std::vector<double> col(300), row(300);
+    std::vector<ElevationSample> got(300);
+    int fallback = 0, off = 0;
+    for (int ray = 0; ray < 60; ++ray) {
+        const double a = ray * 0.11, c0 = -20 + ray * 12.0, r0 = -10 + ray * 9.5;
+        for (int k = 0; k < 300; ++k) {
+            col[k] = c0 + k * 2.3 * std::cos(a);
+            row[k] = r0 + k * 2.3 * std::sin(a);
+        }
+        if (ray % 7 == 3) col[ray] = std::nan("");
+        many.atMany(300, col.data(), row.data(), got.data());
+        for (int k = 0; k < 300; ++k) {
+            const ElevationSample want = std::isfinite(col[k]) ? one.at(col[k], row[k])
+                                                               : ElevationSample{pol.fallbackElevationM, false, true};
+            QVERIFY2(got[k].elevationM == want.elevationM && got[k].onDem == want.onDem && got[k].fallback == want.fallback,
+                     qPrintable(QString("ray %1 sample %2 at (%3, %4): %5 against %6").arg(ray).arg(k).arg(col[k]).arg(row[k])
+                                    .arg(got[k].elevationM, 0, 'g', 17).arg(want.elevationM, 0, 'g', 17)));
+            fallback += want.fallback && want.onDem;
+            off += !want.onDem;
+        }
+    }
+    QVERIFY(fallback > 0); // the rays did cross the void
+    QVERIFY(off > 0);      // and left the raster
 }
 
 QTEST_GUILESS_MAIN(TestDem)

@@ -9,6 +9,7 @@
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/RadialShadows.h"
+#include "patch/RayFanLattice.h"
 #include "patch/Shadows.h"
 #include "patch/WavefrontSweep.h"
 #include "sar/FarShore.h"
@@ -79,6 +80,7 @@ private slots:
     void featuresOutsideAgreeWithALargerPatch();
     void intrapatchSkipChangesNothing();
     void raysSpacedToTheDem();
+    void fanLatticeWithinItsTolerance();
     void farShoreMatchesAColumnWalk();
     void rowOrderAgreesWithTheRayBins();
     void rowOrderIsThreadIndependent();
@@ -220,6 +222,46 @@ void TestShadowSweeps::raysSpacedToTheDem()
         QVERIFY(all.hiddenByIntervening > 1000); // the ridges outside do shade the patch
         if (!broken) QVERIFY(spaced.interveningRays * 3 < all.interveningRays);
         QVERIFY2(pct < 0.5, qPrintable(QString::number(pct)));
+    }
+}
+
+void TestShadowSweeps::fanLatticeWithinItsTolerance()
+{
+    // The intervening rays' knots from the fan's lattice (patch/RayFanLattice.h) against the exact
+    // projection, at points all over the fan from the radar to the near edge: 40 nmi at 10 N on a
+    // 3" DEM, and 75 N (meridians converging fast) at 25 nmi, squinted.
+    struct Case { double lat, rangeNmi, bearingDeg; };
+    for (const Case c : {Case{10.0, 40, 20.0}, Case{75.0, 25, 60.0}}) {
+        const LatLon centre{c.lat, 20.0};
+        const std::string dir = tempDir("fan_lattice");
+        const double halfDeg = c.lat > 45 ? 1.2 : 0.8;
+        const std::string demPath = writeDemFunction(dir + "/dem.tif", centre.latDeg, centre.lonDeg, halfDeg, 1.0 / 1200,
+                                                     [](double, double) { return 100.0; });
+        const auto scene = Scene::fromFiles(demPath, {});
+        const PatchGeometry g(analyticRequest(centre, c.rangeNmi, c.bearingDeg, 15000, 2.6, 256).patch);
+        const Dem& dem = *scene->dems().front();
+        const double ox = g.radarX(), oy = g.radarY(), half = g.sideM() / 2;
+        const RayFanLattice fan(g, dem, ox, oy, 16 * dem.postSpacingM());
+        cv::RNG rng(3);
+        double worst = 0;
+        int held = 0;
+        for (int k = 0; k < 4000; ++k) {
+            // A point of the wedge from the radar to the near edge.
+            const double t = rng.uniform(0.0, 1.0), ex = rng.uniform(-half, half);
+            const double x = ox + t * (ex - ox), y = oy + t * (-half - oy);
+            double lc = 0, lr = 0, ec = 0, er = 0;
+            QVERIFY(dem.toPost(g.xyToLatLon(x, y), ec, er));
+            if (!fan.post(x, y, lc, lr)) continue;
+            ++held;
+            worst = std::max({worst, std::abs(lc - ec), std::abs(lr - er)});
+        }
+        qInfo("%.0f N, %.0f nmi: %d cells (%d projected exactly), %d of 4000 points from the lattice, worst %.2e posts",
+              c.lat, c.rangeNmi, fan.cells(), fan.failedCells(), held, worst);
+        QVERIFY(held > 3000);
+        QVERIFY2(worst < RayFanLattice::kTolerancePosts, qPrintable(QString::number(worst)));
+        double col = 0, row = 0;
+        QVERIFY(!fan.post(0, half, col, row));       // beyond the near edge: not the lattice's
+        QVERIFY(!fan.post(ox, oy - 1000, col, row)); // behind the radar
     }
 }
 

@@ -15,6 +15,8 @@ target_sources(sarsnap_core PRIVATE
   PlanView.h
   RadialShadows.cpp
   RadialShadows.h
+  RayFanLattice.cpp
+  RayFanLattice.h
   WavefrontSweep.cpp
   WavefrontSweep.h
   Shadows.cpp

@@ -4,6 +4,7 @@
 #include "base/Units.h"
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
+#include "patch/RayFanLattice.h"
 #include "patch/Shadows.h"
 #include "patch/WavefrontSweep.h"
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <atomic>
 #include <numeric>
+#include <optional>
 
 namespace sarsnap::core {
 
@@ -164,7 +166,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     std::vector<double> offLen(rays, 0), totLen(rays, 0);
     std::vector<int> hidden(rays, 0);
 
-    const RayTerrain terrain(scene, g, src, twoRe);
+    RayTerrain terrain(scene, g, src, twoRe);
     // At infinity a ray is traced back towards the source until no terrain could rise above it
     // (the early stop), and at most this far: the highest terrain seen from the lowest surface
     // point of the patch at the source's elevation, and never beyond 200 km.
@@ -220,6 +222,21 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     for (int k = 0; k < rays; k += stride) traced.push_back(k);
     if (traced.back() != rays - 1) traced.push_back(rays - 1);
     res.interveningRays = static_cast<int>(traced.size());
+    // The rays' knots from a lattice over the fan where that takes fewer projections than one a
+    // knot (patch/RayFanLattice.h): a node every kFanNodeEvery samples keeps it within its
+    // tolerance on a kilometre-scale cell.
+    std::optional<RayFanLattice> fan;
+    if (below && scene.dems().size() == 1) {
+        constexpr int kFanNodeEvery = 16;
+        const double spacingM = kFanNodeEvery * demStep;
+        const double knots = static_cast<double>(traced.size()) * (-half - oy) / demStep / kRayKnotEvery;
+        if (RayFanLattice::nodesFor(g, ox, oy, spacingM) < knots / 2) {
+            fan.emplace(g, dem, ox, oy, spacingM);
+            terrain.useFan(&*fan);
+            res.fanCells = fan->cells();
+            res.fanFailedCells = fan->failedCells();
+        }
+    }
     ProgressBand band(progress, fromPercent, toPercent, 2L * rays);
     auto traceRays = [&](const std::vector<int>& which) {
         cv::parallel_for_(cv::Range(0, static_cast<int>(which.size())), [&](const cv::Range& range) {

@@ -32,6 +32,8 @@ struct RadialShadowResult {
     bool intrapatchSkipped = false; ///< the patch cannot shade itself (see intrapatchCanShadow)
     long intrapatchSamples = 0; ///< surface samples taken inside the patch
     int raysShadedByOuter = 0;  ///< rays whose entry horizon a feature outside the patch raised
+    int fanCells = 0;           ///< cells of the rays' knot lattice (0: knots projected one by one)
+    int fanFailedCells = 0;     ///< of them, cells projected exactly (off the lattice's tolerance)
 };
 
 /// False when no point of `surface` (CV_32F, metres, the patch grid) can shade another seen from

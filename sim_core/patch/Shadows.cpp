@@ -7,6 +7,7 @@
 #include "patch/OuterFeatures.h"
 #include "patch/PatchSampling.h"
 #include "patch/RadialShadows.h"
+#include "patch/RayFanLattice.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -17,11 +18,6 @@
 namespace sarsnap::core {
 
 namespace {
-
-/// Ray samples between exact conversions (base/Knots.h): the map from the patch frame to the
-/// DEM is smooth, and a projected DEM then pays for its serialised CRS transformation once per
-/// 32 samples, not per sample.
-constexpr int kExactEvery = 32;
 
 /// The report's intrapatch sweep: one front-to-back pass per column, starting from the
 /// column's interpolated intervening tangent.
@@ -95,7 +91,8 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
     constexpr int kChunk = 128;
     std::vector<LatLon> pts;
     std::vector<ElevationSample> el(kChunk);
-    std::vector<double> col(kChunk), row(kChunk);
+    std::vector<double> col(kChunk), row(kChunk), exactCol, exactRow;
+    std::vector<std::size_t> exactAt;
     std::optional<DemSampler> sampler;
     if (dem_) sampler.emplace(*dem_);
     // The lowest tangent any terrain (at most hmax) could have at a distance in [d0, d1]:
@@ -124,21 +121,32 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
         const int m = std::min(kChunk, n - k0);
         const double d0 = k0 * step;
         if (sampler) {
-            // Post coordinates exact at the knots, linear between (kExactEvery above).
+            // Post coordinates exact at the knots (from the fan's lattice where it holds them),
+            // linear between (kRayKnotEvery above).
             pts.clear();
-            const std::vector<int> at = knotIndices(m, kExactEvery);
-            for (int k : at) {
-                const double d = d0 + (k + 1) * step;
-                pts.push_back(g_.xyToLatLon(ox + d * ux, oy + d * uy));
-            }
+            exactAt.clear();
+            const std::vector<int> at = knotIndices(m, kRayKnotEvery);
             std::vector<double> ac(at.size()), ar(at.size());
-            dem_->toPostMany(pts.data(), pts.size(), ac.data(), ar.data());
+            for (std::size_t j = 0; j < at.size(); ++j) {
+                const double d = d0 + (at[j] + 1) * step;
+                const double x = ox + d * ux, y = oy + d * uy;
+                if (fan_ && !infinite_ && fan_->post(x, y, ac[j], ar[j])) continue;
+                pts.push_back(g_.xyToLatLon(x, y));
+                exactAt.push_back(j);
+            }
+            if (!pts.empty()) {
+                exactCol.resize(pts.size());
+                exactRow.resize(pts.size());
+                dem_->toPostMany(pts.data(), pts.size(), exactCol.data(), exactRow.data());
+                for (std::size_t e = 0; e < exactAt.size(); ++e) {
+                    ac[exactAt[e]] = exactCol[e];
+                    ar[exactAt[e]] = exactRow[e];
+                }
+            }
             auto lerp = [](double a, double b, double f) { return a + f * (b - a); };
             fillBetweenKnots(at, ac, col.data(), lerp);
             fillBetweenKnots(at, ar, row.data(), lerp);
-            for (int k = 0; k < m; ++k)
-                el[k] = std::isfinite(col[k]) ? sampler->at(col[k], row[k])
-                                              : ElevationSample{dem_->voidPolicy().fallbackElevationM, false, true};
+            sampler->atMany(m, col.data(), row.data(), el.data());
             lastCol = col[m - 1];
             lastRow = row[m - 1];
         } else {
@@ -166,7 +174,7 @@ void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double u
 {
     out.resize(n);
     if (n <= 0) return;
-    const std::vector<int> at = knotIndices(n, kExactEvery);
+    const std::vector<int> at = knotIndices(n, kRayKnotEvery);
     std::vector<LatLon> exact;
     for (int k : at) {
         const double d = (k + 1) * step;

@@ -72,6 +72,13 @@ inline double sunTangent(double h, double px, double py, double s, double tanEle
     return -(h - (twoRe > 0 ? (px * px + py * py) / twoRe : 0.0) + s * tanElevation);
 }
 
+class RayFanLattice;
+
+/// Ray samples between exact conversions (base/Knots.h): the map from the patch frame to the
+/// DEM is smooth, and a projected DEM then pays for its serialised CRS transformation once per
+/// 32 samples, not per sample.
+constexpr int kRayKnotEvery = 32;
+
 /// Intervening terrain along rays from the radar: samples at a fixed step, bilinear on the DEM
 /// through a per-ray DemSampler (so only the blocks a ray crosses are read, with the DEM's lock
 /// taken per block, not per sample; several DEMs: the scene's own sampling). A ray stops early
@@ -95,6 +102,9 @@ public:
     /// `sAtOrigin` is the light coordinate of the origin (it falls by one per metre traced, the
     /// trace running towards the source).
     Trace traceFrom(double ox, double oy, double ux, double uy, double step, int n, double sAtOrigin) const;
+    /// Post coordinates of the radar's ray knots from `fan` where it holds them (it must outlive
+    /// the traces; the single-DEM case only).
+    void useFan(const RayFanLattice* fan) { fan_ = fan; }
 
 private:
     const Scene& scene_;
@@ -103,6 +113,7 @@ private:
     double altM_, twoRe_, hmax_;
     bool infinite_ = false;
     double tanElev_ = 0;
+    const RayFanLattice* fan_ = nullptr;
 };
 
 /// WGS84 points at distances step, 2 step, ..., n step from (x0, y0) along the unit direction

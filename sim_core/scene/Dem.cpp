@@ -60,6 +60,7 @@ struct DemBlockData {
     std::vector<float> values;   // kBlockPosts^2 (clipped at the raster edge), void-handled
     std::vector<PostState> state;
     int x0 = 0, y0 = 0, w = 0, h = 0;
+    bool anyFallback = false; // a fallback post in the block (DemSampler::atMany's fast path has none)
 };
 
 struct Dem::Impl {
@@ -145,7 +146,10 @@ std::shared_ptr<DemBlockData> Dem::Impl::readBlock(int bx, int by)
             b->values[dst] = values[src];
             b->state[dst] = state[src];
             if (state[src] == PostState::Filled) ++stats.filledVoidPosts;
-            if (state[src] == PostState::Fallback) ++stats.fallbackVoidPosts;
+            if (state[src] == PostState::Fallback) {
+                ++stats.fallbackVoidPosts;
+                b->anyFallback = true;
+            }
         }
     ++stats.blocksRead;
     return b;
@@ -569,6 +573,66 @@ ElevationSample DemSampler::at(double col, double row)
             return b->values[i];
         });
     return bilinearPosts(c, r, W, H, [this](int ci, int ri, PostState& st) { return post(ci, ri, st); });
+}
+
+namespace {
+/// at()'s bilinearPosts for points whose four posts are all inside block b, which holds no
+/// fallback post (c, r already in [0, W - 2] x [0, H - 2], so the clamps are no-ops): operation
+/// for operation the same values. (Reading the post states too would keep GCC 12 from
+/// vectorising: there is no byte gather.)
+[[gnu::noinline]] void bilinearInBlock(int m, const double* __restrict col, const double* __restrict row, const DemBlockData& b,
+                                       double* __restrict v)
+{
+    const float* values = b.values.data();
+    const int w = b.w, x0 = b.x0, y0 = b.y0;
+    for (int k = 0; k < m; ++k) {
+        const double c = col[k], r = row[k];
+        const int c0 = static_cast<int>(c), r0 = static_cast<int>(r);
+        const double fx = c - c0, fy = r - r0;
+        const int i = (r0 - y0) * w + (c0 - x0);
+        const double v00 = values[i], v10 = values[i + 1], v01 = values[i + w], v11 = values[i + w + 1];
+        const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+        v[k] = w00 * v00 + w10 * v10 + w01 * v01 + w11 * v11;
+    }
+}
+} // namespace
+
+void DemSampler::atMany(int m, const double* col, const double* row, ElevationSample* out)
+{
+    constexpr int kRun = 64, kMinRun = 8;
+    const int W = dem_.width(), H = dem_.height();
+    auto pointByPoint = [&](int k0, int n) {
+        for (int k = k0; k < k0 + n; ++k)
+            out[k] = std::isfinite(col[k]) && std::isfinite(row[k]) ? at(col[k], row[k])
+                                                                   : ElevationSample{dem_.voidPolicy().fallbackElevationM, false, true};
+    };
+    // A run whose cells (their far posts included) lie inside the raster's interior and in one
+    // block without fallback posts goes through the loop; one across a block edge is halved
+    // (a ray crosses a block edge every 256 posts), anything else (NaN, off the raster, a void)
+    // goes point by point.
+    auto run = [&](auto& self, int k0, int n) -> void {
+        double cMin = 1e300, cMax = -1e300, rMin = 1e300, rMax = -1e300;
+        bool nan = false; // std::min and std::max pass over NaN: tested apart
+        for (int k = k0; k < k0 + n; ++k) {
+            cMin = std::min(cMin, col[k]);
+            cMax = std::max(cMax, col[k]);
+            rMin = std::min(rMin, row[k]);
+            rMax = std::max(rMax, row[k]);
+            nan |= (col[k] != col[k]) | (row[k] != row[k]);
+        }
+        if (nan || !(cMin >= 0 && rMin >= 0 && cMax < W - 1 && rMax < H - 1)) return pointByPoint(k0, n);
+        const DemBlockData* b = blockOf(static_cast<int>(cMin) / kBlockPosts, static_cast<int>(rMin) / kBlockPosts);
+        if (b->anyFallback) return pointByPoint(k0, n);
+        if (!(static_cast<int>(cMax) + 1 < b->x0 + b->w && static_cast<int>(rMax) + 1 < b->y0 + b->h)) {
+            if (n < 2 * kMinRun) return pointByPoint(k0, n);
+            self(self, k0, n / 2);
+            return self(self, k0 + n / 2, n - n / 2);
+        }
+        double v[kRun];
+        bilinearInBlock(n, col + k0, row + k0, *b, v);
+        for (int k = 0; k < n; ++k) out[k0 + k] = {v[k], true, false};
+    };
+    for (int k0 = 0; k0 < m; k0 += kRun) run(run, k0, std::min(kRun, m - k0));
 }
 
 DemWindow readDemWindow(const Dem& dem, int col0, int row0, int width, int height)

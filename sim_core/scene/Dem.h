@@ -136,6 +136,10 @@ public:
     explicit DemSampler(const Dem& dem);
     /// Bilinear at fractional post coordinates; off the raster: fallback, onDem false.
     ElevationSample at(double col, double row);
+    /// at() for m points (non-finite coordinates: off the raster), the same values: a run of
+    /// points whose cells all lie in one block is one loop the compiler vectorises (a ray's
+    /// samples mostly are).
+    void atMany(int m, const double* col, const double* row, ElevationSample* out);
 
 private:
     float post(int col, int row, PostState& state);
