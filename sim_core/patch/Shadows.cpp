@@ -65,6 +65,39 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
 
 }
 
+/// Ray samples per chunk: between the early-stop checks, and one vectorised pass each.
+constexpr int kChunk = 128;
+
+/// The least depression tangent of samples k0 + 1 .. k0 + m (el[k] at (k0 + k + 1) step, m <= kChunk):
+/// the tangents in one loop and their least in eight lanes, both of which GCC vectorises (a running
+/// std::min over doubles it does not: NaN and signed zero make the order matter to it; here there
+/// is no NaN, and the least value is the same in any order).
+[[gnu::noinline]] double lowestDepressionTangent(const ElevationSample* __restrict el, int m, int k0, double step, double altM,
+                                                 double twoRe)
+{
+    double tan[kChunk];
+    if (twoRe > 0)
+        for (int k = 0; k < m; ++k) {
+            const double d = (k0 + k + 1) * step;
+            tan[k] = (altM - el[k].elevationM + d * d / twoRe) / d; // depressionTangent, curved
+        }
+    else
+        for (int k = 0; k < m; ++k) {
+            const double d = (k0 + k + 1) * step;
+            tan[k] = (altM - el[k].elevationM + 0.0) / d; // and flat
+        }
+    constexpr int kLanes = 8;
+    double lane[kLanes];
+    for (double& l : lane) l = 1e300;
+    int k = 0;
+    for (; k + kLanes <= m; k += kLanes)
+        for (int j = 0; j < kLanes; ++j) lane[j] = tan[k + j] < lane[j] ? tan[k + j] : lane[j];
+    double least = 1e300;
+    for (double l : lane) least = std::min(least, l);
+    for (; k < m; ++k) least = std::min(least, tan[k]);
+    return least;
+}
+
 } // namespace
 
 RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, double altM, double twoRe)
@@ -88,7 +121,6 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
     // Post coordinates of the ray's end, for bounding the terrain still ahead.
     double endCol = 0, endRow = 0;
     const bool bounded = dem_ && dem_->toPost(g_.xyToLatLon(ox + n * step * ux, oy + n * step * uy), endCol, endRow);
-    constexpr int kChunk = 128;
     std::vector<LatLon> pts;
     std::vector<ElevationSample> el(kChunk);
     std::vector<double> col(kChunk), row(kChunk), exactCol, exactRow;
@@ -110,9 +142,12 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
         return m;
     };
     double lastCol = 0, lastRow = 0;
+    std::optional<Dem::BoundAhead> ahead;
     for (int k0 = 0; k0 < n; k0 += kChunk) {
         if (t.tanMin < 1e299) {
-            const double hmax = bounded && k0 > 0 ? dem_->maxElevationAlong(lastCol, lastRow, endCol, endRow) : hmax_;
+            // The bound ahead from the ray's first chunk on, walked once (Dem::BoundAhead).
+            if (bounded && k0 > 0 && !ahead) ahead = dem_->boundAhead(lastCol, lastRow, endCol, endRow);
+            const double hmax = ahead ? ahead->from(lastCol, lastRow) : hmax_;
             if (lowestPossible((k0 + 1) * step, n * step, hmax) >= t.tanMin) {
                 t.skipped = n - k0;
                 break;
@@ -153,16 +188,16 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
             rayPoints(g_, ox + d0 * ux, oy + d0 * uy, ux, uy, step, m, pts);
             scene_.elevations(pts.data(), m, el.data());
         }
-        for (int k = 0; k < m; ++k) {
-            const double d = (k0 + k + 1) * step;
-            if (infinite_) {
+        if (infinite_)
+            for (int k = 0; k < m; ++k) {
+                const double d = (k0 + k + 1) * step;
                 const double px = ox + d * ux, py = oy + d * uy;
                 t.tanMin = std::min(t.tanMin, sunTangent(el[k].elevationM, px, py, sAtOrigin - d, tanElev_, twoRe_));
-            } else {
-                t.tanMin = std::min(t.tanMin, depressionTangent(altM_, el[k].elevationM, d, twoRe_));
             }
+        else
+            t.tanMin = std::min(t.tanMin, lowestDepressionTangent(el.data(), m, k0, step, altM_, twoRe_));
+        for (int k = 0; k < m; ++k)
             if (!el[k].onDem) t.offDemM += step;
-        }
         t.samples += m;
         t.lengthM += m * step;
     }

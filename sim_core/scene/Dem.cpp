@@ -438,27 +438,53 @@ void Dem::fillWindow(DemWindow& w) const
         }
 }
 
-double Dem::maxElevationAlong(double c0, double r0, double c1, double r1) const
+namespace {
+/// The half-cell steps of maxElevationAlong's walk: n + 1 of them from (c0, r0) to (c1, r1).
+int stepsAlong(double c0, double r0, double c1, double r1, double cell)
+{
+    return std::max(1, static_cast<int>(std::ceil(std::hypot(c1 - c0, r1 - r0) / cell * 2)));
+}
+} // namespace
+
+/// The coarse maximum around step k of n along the segment: the cell and its neighbours
+/// (bilinear reads reach a post beyond, and a line sampled at half-cell steps may cut a corner).
+double Dem::maxAroundStep(double c0, double r0, double c1, double r1, int k, int n) const
 {
     const Impl& im = *impl_;
     const double cell = im.maxCellPosts;
-    const double len = std::hypot(c1 - c0, r1 - r0) / cell;
-    const int n = std::max(1, static_cast<int>(std::ceil(len * 2)));
+    const double t = static_cast<double>(k) / n;
+    const int cx = static_cast<int>(std::floor((c0 + t * (c1 - c0)) / cell));
+    const int cy = static_cast<int>(std::floor((r0 + t * (r1 - r0)) / cell));
     double m = policy_.fallbackElevationM;
-    for (int k = 0; k <= n; ++k) {
-        const double t = static_cast<double>(k) / n;
-        const int cx = static_cast<int>(std::floor((c0 + t * (c1 - c0)) / cell));
-        const int cy = static_cast<int>(std::floor((r0 + t * (r1 - r0)) / cell));
-        // The cell and its neighbours: bilinear reads reach a post beyond, and a line sampled at
-        // half-cell steps may cut a corner.
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int x = cx + dx, y = cy + dy;
-                if (x < 0 || y < 0 || x >= im.maxW || y >= im.maxH) continue;
-                m = std::max(m, static_cast<double>(im.maxGrid[static_cast<std::size_t>(y) * im.maxW + x]));
-            }
-    }
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int x = cx + dx, y = cy + dy;
+            if (x < 0 || y < 0 || x >= im.maxW || y >= im.maxH) continue;
+            m = std::max(m, static_cast<double>(im.maxGrid[static_cast<std::size_t>(y) * im.maxW + x]));
+        }
     return m;
+}
+
+double Dem::maxElevationAlong(double c0, double r0, double c1, double r1) const
+{
+    const int n = stepsAlong(c0, r0, c1, r1, impl_->maxCellPosts);
+    double m = policy_.fallbackElevationM;
+    for (int k = 0; k <= n; ++k) m = std::max(m, maxAroundStep(c0, r0, c1, r1, k, n));
+    return m;
+}
+
+Dem::BoundAhead Dem::boundAhead(double c0, double r0, double c1, double r1) const
+{
+    BoundAhead b;
+    b.c0_ = c0;
+    b.r0_ = r0;
+    b.dc_ = c1 - c0;
+    b.dr_ = r1 - r0;
+    b.n_ = stepsAlong(c0, r0, c1, r1, impl_->maxCellPosts);
+    b.suffix_.resize(b.n_ + 1);
+    double m = policy_.fallbackElevationM;
+    for (int k = b.n_; k >= 0; --k) b.suffix_[k] = m = std::max(m, maxAroundStep(c0, r0, c1, r1, k, b.n_));
+    return b;
 }
 
 bool Dem::isSeaAtPost(double col, double row) const

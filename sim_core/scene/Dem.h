@@ -104,6 +104,26 @@ public:
     /// grid of per-cell maxima built at open; off the raster: the fallback elevation). Lets a
     /// ray trace stop once nothing ahead could rise above what it has already met.
     double maxElevationAlong(double col0, double row0, double col1, double row1) const;
+    /// maxElevationAlong from any point of the segment to its end, for a trace that asks again and
+    /// again as it advances: one walk, back from the end.
+    class BoundAhead {
+    public:
+        /// The bound from the point of the segment nearest (col, row) on (conservatively: from
+        /// the half-cell step at or before it).
+        double from(double col, double row) const
+        {
+            const double t = ((col - c0_) * dc_ + (row - r0_) * dr_) / std::max(dc_ * dc_ + dr_ * dr_, 1e-300);
+            const int k = static_cast<int>(std::clamp(std::floor(t * n_), 0.0, static_cast<double>(n_)));
+            return suffix_[k];
+        }
+
+    private:
+        friend class Dem;
+        double c0_ = 0, r0_ = 0, dc_ = 0, dr_ = 0;
+        int n_ = 0;
+        std::vector<double> suffix_; ///< suffix_[k]: the bound over steps k..n
+    };
+    BoundAhead boundAhead(double col0, double row0, double col1, double row1) const;
     /// No post of the DEM (after void handling) is higher than this, metres.
     double maxElevationBoundM() const { return std::max(maxBound_, policy_.fallbackElevationM); }
     const VoidPolicy& voidPolicy() const { return policy_; }
@@ -115,6 +135,7 @@ public:
 private:
     friend class DemSampler;
     Dem() = default;
+    double maxAroundStep(double c0, double r0, double c1, double r1, int k, int n) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::string path_, driver_, crsWkt_;
