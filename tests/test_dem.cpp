@@ -11,6 +11,7 @@
 
 #include <gdal_priv.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +34,7 @@ private slots:
     void mosaicTraceReadsOnlyCrossedBlocks();
     void geographicDemAcrossTheAntimeridian();
     void samplerRunsMatchPointSamples();
+    void boundAheadCoversWhatLiesAhead();
 };
 
 void TestDem::saoTomeDtedOpens()
@@ -317,6 +319,37 @@ void TestDem::samplerRunsMatchPointSamples()
     }
     QVERIFY(fallback > 0); // the rays did cross the void
     QVERIFY(off > 0);      // and left the raster
+}
+
+void TestDem::boundAheadCoversWhatLiesAhead()
+{
+    // The early stop's bound (Dem::BoundAhead): from any point of a segment, at least every post
+    // a bilinear read further along it touches, and once past a 900 m spike halfway along the
+    // first segment, below it again (so that a ray can stop).
+    const std::string dir = tempDir("dem_ahead");
+    const int W = 400, H = 300;
+    const double gt[6] = {0.0, 0.001, 0, 1.0, 0, -0.001};
+    std::vector<float> v(W * H);
+    for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) v[r * W + c] = static_cast<float>(100 + 50 * std::sin(c / 11.0) * std::sin(r / 7.0) + (c == 197 && r == 148) * 900);
+    writeRaster(dir + "/ahead.tif", W, H, gt, 4326, v);
+    const auto dem = Dem::open(dir + "/ahead.tif");
+    for (const auto& [c0, r0, c1, r1] : {std::array<double, 4>{5, 7, 390, 290}, std::array<double, 4>{390.5, 12, 3, 250.2}}) {
+        const Dem::BoundAhead ahead = dem->boundAhead(c0, r0, c1, r1);
+        for (int q = 0; q <= 50; ++q) {
+            const double t0 = q / 50.0, qc = c0 + t0 * (c1 - c0), qr = r0 + t0 * (r1 - r0);
+            double highest = -1e300;
+            for (double t = t0; t <= 1.0; t += 0.0005) {
+                const int c = static_cast<int>(c0 + t * (c1 - c0)), r = static_cast<int>(r0 + t * (r1 - r0));
+                for (int dr = 0; dr <= 1; ++dr)
+                    for (int dc = 0; dc <= 1; ++dc) highest = std::max(highest, static_cast<double>(dem->post(c + dc, r + dr)));
+            }
+            const double bound = ahead.from(qc, qr);
+            QVERIFY2(bound >= highest, qPrintable(QString("at %1: bound %2 below %3").arg(t0).arg(bound).arg(highest)));
+            QVERIFY(bound <= dem->maxElevationAlong(c0, r0, c1, r1));
+            if (c0 == 5 && t0 > 0.6) QVERIFY2(bound < 500, qPrintable(QString::number(bound)));
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestDem)
