@@ -325,7 +325,7 @@ void TestDem::boundAheadCoversWhatLiesAhead()
 {
     // The early stop's bound (Dem::BoundAhead): from any point of a segment, at least every post
     // a bilinear read further along it touches, and once past a 900 m spike halfway along the
-    // first segment, below it again (so that a ray can stop).
+    // first segment (and two 32-post cells of margin), below it again (so that a ray can stop).
     const std::string dir = tempDir("dem_ahead");
     const int W = 400, H = 300;
     const double gt[6] = {0.0, 0.001, 0, 1.0, 0, -0.001};
@@ -347,7 +347,7 @@ void TestDem::boundAheadCoversWhatLiesAhead()
             const double bound = ahead.from(qc, qr);
             QVERIFY2(bound >= highest, qPrintable(QString("at %1: bound %2 below %3").arg(t0).arg(bound).arg(highest)));
             QVERIFY(bound <= dem->maxElevationAlong(c0, r0, c1, r1));
-            if (c0 == 5 && t0 > 0.6) QVERIFY2(bound < 500, qPrintable(QString::number(bound)));
+            if (c0 == 5 && t0 > 0.75) QVERIFY2(bound < 500, qPrintable(QString::number(bound)));
         }
     }
 }
