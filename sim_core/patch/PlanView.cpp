@@ -682,9 +682,10 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
     pv.featureId = ids;
     pv.fallbackFraction = cv::countNonZero(pv.fallback) / static_cast<double>(n) / n;
     pv.anyWater = cv::countNonZero(pv.water) > 0;
-    double hmax = 0;
-    cv::minMaxLoc(pv.height, nullptr, &hmax);
+    double hmin = 0, hmax = 0;
+    cv::minMaxLoc(pv.height, &hmin, &hmax);
     pv.any3d = hmax > 0;
+    pv.noHeight = hmin == 0 && hmax == 0;
     return pv;
 }
 

@@ -39,6 +39,7 @@ struct PlanView {
     int exactLatticeCells = 0;     ///< see PatchSampling.h
     bool anyWater = false;
     bool any3d = false;            ///< any feature height > 0 in the patch
+    bool noHeight = false;         ///< every feature height in the patch is 0 m (the surface is the terrain)
 };
 
 /// The DEM of the scene that holds the patch centre (the first one when none does).

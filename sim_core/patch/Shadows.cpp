@@ -303,7 +303,9 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     } else {
         res.intrapatchTerrain = pv.elevation;
     }
-    cv::Mat surface = res.intrapatchTerrain + pv.height;
+    // The surface the rays meet: terrain and feature tops. With every height 0 m it is the
+    // terrain itself, shared, not a 4 MB sum of zeros (the same values).
+    cv::Mat surface = pv.noHeight ? res.intrapatchTerrain : cv::Mat(res.intrapatchTerrain + pv.height);
     const ReleaseOnUnwind release(surface, res); // a cancel frees them off this thread (base/ReleaseOnUnwind.h)
 
     if (p.sweep != SweepKind::Parallel) {
