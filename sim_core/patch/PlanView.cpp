@@ -87,6 +87,38 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
 /// per-pixel code it replaced (DemWindow::bilinear's weights, PlanView::terrainSlope's rule): the
 /// same values. Pixels outside the window are computed at post (0, 0) and flagged (inWindow 0):
 /// their elevation is the caller's and their slope flat.
+/// The extent of the finite post coordinates of pixels [from, to): lo/hi of columns and rows,
+/// in eight lanes with selects, which GCC vectorises (an `if (!finite) continue` and a running
+/// std::min it does not; the least and greatest values are the same in any order).
+[[gnu::noinline]] void finiteExtent(const double* __restrict col, const double* __restrict row, std::size_t from, std::size_t to,
+                                    double& cLo, double& cHi, double& rLo, double& rHi)
+{
+    constexpr int kLanes = 8;
+    double c0[kLanes], c1[kLanes], r0[kLanes], r1[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+        c0[j] = r0[j] = 1e300;
+        c1[j] = r1[j] = -1e300;
+    }
+    auto take = [&](std::size_t i, int j) {
+        const double c = col[i], r = row[i];
+        const bool ok = std::abs(c) <= 1.7e308 && std::abs(r) <= 1.7e308; // finite: NaN and inf fail
+        c0[j] = ok && c < c0[j] ? c : c0[j];
+        c1[j] = ok && c > c1[j] ? c : c1[j];
+        r0[j] = ok && r < r0[j] ? r : r0[j];
+        r1[j] = ok && r > r1[j] ? r : r1[j];
+    };
+    std::size_t i = from;
+    for (; i + kLanes <= to; i += kLanes)
+        for (int j = 0; j < kLanes; ++j) take(i + j, j);
+    for (int j = 0; i < to; ++i, ++j) take(i, j);
+    for (int j = 0; j < kLanes; ++j) {
+        cLo = std::min(cLo, c0[j]);
+        cHi = std::max(cHi, c1[j]);
+        rLo = std::min(rLo, r0[j]);
+        rHi = std::max(rHi, r1[j]);
+    }
+}
+
 struct TerrainRow {
     std::vector<double> elevationM, dzdc, dzdr;
     std::vector<std::uint8_t> inWindow, fallback, fix;
@@ -511,12 +543,8 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
         std::mutex m;
         cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& rows) {
             double lc0 = 1e300, lc1 = -1e300, lr0 = 1e300, lr1 = -1e300;
-            const std::size_t end = static_cast<std::size_t>(rows.end) * n;
-            for (std::size_t i = static_cast<std::size_t>(rows.start) * n; i < end; ++i) {
-                if (!std::isfinite(pc.demCol[i]) || !std::isfinite(pc.demRow[i])) continue;
-                lc0 = std::min(lc0, pc.demCol[i]); lc1 = std::max(lc1, pc.demCol[i]);
-                lr0 = std::min(lr0, pc.demRow[i]); lr1 = std::max(lr1, pc.demRow[i]);
-            }
+            finiteExtent(pc.demCol.data(), pc.demRow.data(), static_cast<std::size_t>(rows.start) * n,
+                         static_cast<std::size_t>(rows.end) * n, lc0, lc1, lr0, lr1);
             std::lock_guard lock(m);
             cmin = std::min(cmin, lc0); cmax = std::max(cmax, lc1); rmin = std::min(rmin, lr0); rmax = std::max(rmax, lr1);
         });
