@@ -60,7 +60,8 @@ struct DemBlockData {
     std::vector<float> values;   // kBlockPosts^2 (clipped at the raster edge), void-handled
     std::vector<PostState> state;
     int x0 = 0, y0 = 0, w = 0, h = 0;
-    bool anyFallback = false; // a fallback post in the block (DemSampler::atMany's fast path has none)
+    bool anyFallback = false;        // a fallback post in the block
+    std::vector<float> fallbackPost; // with one: 1 at fallback posts, else 0 (DemSampler::atMany gathers it)
 };
 
 struct Dem::Impl {
@@ -151,6 +152,10 @@ std::shared_ptr<DemBlockData> Dem::Impl::readBlock(int bx, int by)
                 b->anyFallback = true;
             }
         }
+    if (b->anyFallback) {
+        b->fallbackPost.resize(b->state.size());
+        for (std::size_t i = 0; i < b->state.size(); ++i) b->fallbackPost[i] = b->state[i] == PostState::Fallback ? 1.0f : 0.0f;
+    }
     ++stats.blocksRead;
     return b;
 }
@@ -602,14 +607,16 @@ ElevationSample DemSampler::at(double col, double row)
 }
 
 namespace {
-/// at()'s bilinearPosts for points whose four posts are all inside block b, which holds no
-/// fallback post (c, r already in [0, W - 2] x [0, H - 2], so the clamps are no-ops): operation
-/// for operation the same values. (Reading the post states too would keep GCC 12 from
-/// vectorising: there is no byte gather.)
+/// at()'s bilinearPosts for points whose four posts are all inside block b (c, r already in
+/// [0, W - 2] x [0, H - 2], so the clamps are no-ops): operation for operation the same values,
+/// and with kFallback the same flag, from the block's fallback posts as floats (GCC 12 has no
+/// byte gather, and reading the post states would keep the loop scalar).
+template <bool kFallback>
 [[gnu::noinline]] void bilinearInBlock(int m, const double* __restrict col, const double* __restrict row, const DemBlockData& b,
-                                       double* __restrict v)
+                                       double* __restrict v, std::uint8_t* __restrict fallback)
 {
     const float* values = b.values.data();
+    const float* fb = kFallback ? b.fallbackPost.data() : nullptr;
     const int w = b.w, x0 = b.x0, y0 = b.y0;
     for (int k = 0; k < m; ++k) {
         const double c = col[k], r = row[k];
@@ -619,6 +626,9 @@ namespace {
         const double v00 = values[i], v10 = values[i + 1], v01 = values[i + w], v11 = values[i + w + 1];
         const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
         v[k] = w00 * v00 + w10 * v10 + w01 * v01 + w11 * v11;
+        if constexpr (kFallback)
+            fallback[k] = static_cast<std::uint8_t>(((fb[i] > 0) & (w00 > 1e-12)) | ((fb[i + 1] > 0) & (w10 > 1e-12)) |
+                                                    ((fb[i + w] > 0) & (w01 > 1e-12)) | ((fb[i + w + 1] > 0) & (w11 > 1e-12)));
     }
 }
 } // namespace
@@ -633,9 +643,8 @@ void DemSampler::atMany(int m, const double* col, const double* row, ElevationSa
                                                                    : ElevationSample{dem_.voidPolicy().fallbackElevationM, false, true};
     };
     // A run whose cells (their far posts included) lie inside the raster's interior and in one
-    // block without fallback posts goes through the loop; one across a block edge is halved
-    // (a ray crosses a block edge every 256 posts), anything else (NaN, off the raster, a void)
-    // goes point by point.
+    // block goes through the loop; one across a block edge is halved (a ray crosses a block edge
+    // every 256 posts), anything else (NaN, off the raster) goes point by point.
     auto run = [&](auto& self, int k0, int n) -> void {
         double cMin = 1e300, cMax = -1e300, rMin = 1e300, rMax = -1e300;
         bool nan = false; // std::min and std::max pass over NaN: tested apart
@@ -648,15 +657,16 @@ void DemSampler::atMany(int m, const double* col, const double* row, ElevationSa
         }
         if (nan || !(cMin >= 0 && rMin >= 0 && cMax < W - 1 && rMax < H - 1)) return pointByPoint(k0, n);
         const DemBlockData* b = blockOf(static_cast<int>(cMin) / kBlockPosts, static_cast<int>(rMin) / kBlockPosts);
-        if (b->anyFallback) return pointByPoint(k0, n);
         if (!(static_cast<int>(cMax) + 1 < b->x0 + b->w && static_cast<int>(rMax) + 1 < b->y0 + b->h)) {
             if (n < 2 * kMinRun) return pointByPoint(k0, n);
             self(self, k0, n / 2);
             return self(self, k0 + n / 2, n - n / 2);
         }
         double v[kRun];
-        bilinearInBlock(n, col + k0, row + k0, *b, v);
-        for (int k = 0; k < n; ++k) out[k0 + k] = {v[k], true, false};
+        std::uint8_t fb[kRun] = {};
+        if (b->anyFallback) bilinearInBlock<true>(n, col + k0, row + k0, *b, v, fb);
+        else bilinearInBlock<false>(n, col + k0, row + k0, *b, v, fb);
+        for (int k = 0; k < n; ++k) out[k0 + k] = {v[k], true, fb[k] != 0};
     };
     for (int k0 = 0; k0 < m; k0 += kRun) run(run, k0, std::min(kRun, m - k0));
 }
