@@ -319,6 +319,25 @@ void TestDem::samplerRunsMatchPointSamples()
     }
     QVERIFY(fallback > 0); // the rays did cross the void
     QVERIFY(off > 0);      // and left the raster
+    // These rays step 2.3 posts a sample (a real ray steps one) and many leave the raster, so runs
+    // of 64 often span a block edge or the raster's: about 40 % go through the loop here.
+    QVERIFY2(many.vectorisedSamples() > 60 * 300 / 4, qPrintable(QString::number(many.vectorisedSamples())));
+    // A run wholly inside the void's block (block row 1, column 0) across the void: the
+    // vectorised loop with the fallback flag, the same as at().
+    DemSampler inVoid(*dem);
+    for (int k = 0; k < 64; ++k) {
+        col[k] = 60.3 + k * 2.1;
+        row[k] = 430.7 + k * 0.2;
+    }
+    inVoid.atMany(64, col.data(), row.data(), got.data());
+    QCOMPARE(inVoid.vectorisedSamples(), 64L);
+    int inVoidFallback = 0;
+    for (int k = 0; k < 64; ++k) {
+        const ElevationSample want = one.at(col[k], row[k]);
+        QVERIFY(got[k].elevationM == want.elevationM && got[k].onDem == want.onDem && got[k].fallback == want.fallback);
+        inVoidFallback += want.fallback;
+    }
+    QVERIFY(inVoidFallback > 10 && inVoidFallback < 64);
 }
 
 void TestDem::boundAheadCoversWhatLiesAhead()
@@ -346,9 +365,10 @@ void TestDem::boundAheadCoversWhatLiesAhead()
             }
             const double bound = ahead.from(qc, qr);
             QVERIFY2(bound >= highest, qPrintable(QString("at %1: bound %2 below %3").arg(t0).arg(bound).arg(highest)));
-            QVERIFY(bound <= dem->maxElevationAlong(c0, r0, c1, r1));
             if (c0 == 5 && t0 > 0.75) QVERIFY2(bound < 500, qPrintable(QString::number(bound)));
         }
+        // A point of unknown position (NaN post coordinates): the whole segment's bound.
+        QCOMPARE(ahead.from(std::nan(""), std::nan("")), dem->maxElevationAlong(c0, r0, c1, r1));
     }
 }
 

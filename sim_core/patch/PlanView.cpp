@@ -80,13 +80,6 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
     return pcC < 1 && pcR < 1;
 }
 
-/// The plan view's terrain for one row of pixels, in loops without calls or branches that the
-/// compiler vectorises (gathers of the four posts; checked with -fopt-info-vec): the bilinear
-/// elevation inside the DEM window and, with the smooth normals, the post gradients bilinear to
-/// the pixel, then the chain rule through the pixel -> post mapping. Operation for operation the
-/// per-pixel code it replaced (DemWindow::bilinear's weights, PlanView::terrainSlope's rule): the
-/// same values. Pixels outside the window are computed at post (0, 0) and flagged (inWindow 0):
-/// their elevation is the caller's and their slope flat.
 /// The extent of the finite post coordinates of pixels [from, to): lo/hi of columns and rows,
 /// in eight lanes with selects, which GCC vectorises (an `if (!finite) continue` and a running
 /// std::min it does not; the least and greatest values are the same in any order).
@@ -94,6 +87,7 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
                                     double& cLo, double& cHi, double& rLo, double& rHi)
 {
     constexpr int kLanes = 8;
+    constexpr double kFinite = std::numeric_limits<double>::max();
     double c0[kLanes], c1[kLanes], r0[kLanes], r1[kLanes];
     for (int j = 0; j < kLanes; ++j) {
         c0[j] = r0[j] = 1e300;
@@ -101,7 +95,7 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
     }
     auto take = [&](std::size_t i, int j) {
         const double c = col[i], r = row[i];
-        const bool ok = std::abs(c) <= 1.7e308 && std::abs(r) <= 1.7e308; // finite: NaN and inf fail
+        const bool ok = std::abs(c) <= kFinite && std::abs(r) <= kFinite; // NaN and inf fail
         c0[j] = ok && c < c0[j] ? c : c0[j];
         c1[j] = ok && c > c1[j] ? c : c1[j];
         r0[j] = ok && r < r0[j] ? r : r0[j];
@@ -119,6 +113,13 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
     }
 }
 
+/// The plan view's terrain for one row of pixels, in loops without calls or branches that the
+/// compiler vectorises (gathers of the four posts; checked with -fopt-info-vec): the bilinear
+/// elevation inside the DEM window and, with the smooth normals, the post gradients bilinear to
+/// the pixel, then the chain rule through the pixel -> post mapping. Operation for operation the
+/// per-pixel code it replaced (DemWindow::bilinear's weights, PlanView::terrainSlope's rule): the
+/// same values. Pixels outside the window are computed at post (0, 0) and flagged (inWindow 0):
+/// their elevation is the caller's and their slope flat.
 struct TerrainRow {
     std::vector<double> elevationM, dzdc, dzdr;
     std::vector<std::uint8_t> inWindow, fallback, fix;

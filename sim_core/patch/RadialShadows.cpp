@@ -223,12 +223,13 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     if (traced.back() != rays - 1) traced.push_back(rays - 1);
     res.interveningRays = static_cast<int>(traced.size());
     // The rays' knots from a lattice over the fan where that takes fewer projections than one a
-    // knot (patch/RayFanLattice.h): a node every kFanNodeEvery samples keeps it within its
-    // tolerance on a kilometre-scale cell.
+    // knot (patch/RayFanLattice.h): a node every kFanNodeEvery samples, and at most that many
+    // posts apart (coarser samples, raySamplesPerPost < 1, would make cells too large for the
+    // lattice's tolerance), keeps it within its tolerance on a kilometre-scale cell.
     std::optional<RayFanLattice> fan;
     if (below && scene.dems().size() == 1) {
         constexpr int kFanNodeEvery = 16;
-        const double spacingM = kFanNodeEvery * demStep;
+        const double spacingM = kFanNodeEvery * std::min(demStep, dem.postSpacingM());
         const double knots = static_cast<double>(traced.size()) * (-half - oy) / demStep / kRayKnotEvery;
         if (RayFanLattice::nodesFor(g, ox, oy, spacingM) < knots / 2) {
             fan.emplace(g, dem, ox, oy, spacingM);

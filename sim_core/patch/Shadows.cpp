@@ -145,9 +145,12 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
     std::optional<Dem::BoundAhead> ahead;
     for (int k0 = 0; k0 < n; k0 += kChunk) {
         if (t.tanMin < 1e299) {
-            // The bound ahead from the ray's first chunk on, walked once (Dem::BoundAhead).
-            if (bounded && k0 > 0 && !ahead) ahead = dem_->boundAhead(lastCol, lastRow, endCol, endRow);
-            const double hmax = ahead ? ahead->from(lastCol, lastRow) : hmax_;
+            // The bound ahead from the ray's first chunk on, walked once (Dem::BoundAhead); where
+            // the last sample's post coordinates are unknown (a failed projection), the DEM's
+            // maximum.
+            const bool known = std::isfinite(lastCol) && std::isfinite(lastRow);
+            if (bounded && k0 > 0 && known && !ahead) ahead = dem_->boundAhead(lastCol, lastRow, endCol, endRow);
+            const double hmax = ahead && known ? ahead->from(lastCol, lastRow) : hmax_;
             if (lowestPossible((k0 + 1) * step, n * step, hmax) >= t.tanMin) {
                 t.skipped = n - k0;
                 break;

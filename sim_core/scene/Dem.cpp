@@ -656,8 +656,9 @@ void DemSampler::atMany(int m, const double* col, const double* row, ElevationSa
             nan |= (col[k] != col[k]) | (row[k] != row[k]);
         }
         if (nan || !(cMin >= 0 && rMin >= 0 && cMax < W - 1 && rMax < H - 1)) return pointByPoint(k0, n);
-        const DemBlockData* b = blockOf(static_cast<int>(cMin) / kBlockPosts, static_cast<int>(rMin) / kBlockPosts);
-        if (!(static_cast<int>(cMax) + 1 < b->x0 + b->w && static_cast<int>(rMax) + 1 < b->y0 + b->h)) {
+        // The block of the run's first cell (one the ray does read), holding every other cell.
+        const DemBlockData* b = blockOf(static_cast<int>(col[k0]) / kBlockPosts, static_cast<int>(row[k0]) / kBlockPosts);
+        if (!(cMin >= b->x0 && rMin >= b->y0 && static_cast<int>(cMax) + 1 < b->x0 + b->w && static_cast<int>(rMax) + 1 < b->y0 + b->h)) {
             if (n < 2 * kMinRun) return pointByPoint(k0, n);
             self(self, k0, n / 2);
             return self(self, k0 + n / 2, n - n / 2);
@@ -667,6 +668,7 @@ void DemSampler::atMany(int m, const double* col, const double* row, ElevationSa
         if (b->anyFallback) bilinearInBlock<true>(n, col + k0, row + k0, *b, v, fb);
         else bilinearInBlock<false>(n, col + k0, row + k0, *b, v, fb);
         for (int k = 0; k < n; ++k) out[k0 + k] = {v[k], true, fb[k] != 0};
+        vectorised_ += n;
     };
     for (int k0 = 0; k0 < m; k0 += kRun) run(run, k0, std::min(kRun, m - k0));
 }

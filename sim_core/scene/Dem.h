@@ -113,6 +113,7 @@ public:
         double from(double col, double row) const
         {
             const double t = ((col - c0_) * dc_ + (row - r0_) * dr_) / std::max(dc_ * dc_ + dr_ * dr_, 1e-300);
+            if (!(t == t)) return suffix_[0]; // NaN: the whole segment's bound
             const int k = static_cast<int>(std::clamp(std::floor(t * n_), 0.0, static_cast<double>(n_)));
             return suffix_[k];
         }
@@ -161,6 +162,8 @@ public:
     /// points whose cells all lie in one block is one loop the compiler vectorises (a ray's
     /// samples mostly are).
     void atMany(int m, const double* col, const double* row, ElevationSample* out);
+    /// Samples atMany took through its vectorised loop (the rest went point by point).
+    long vectorisedSamples() const { return vectorised_; }
 
 private:
     float post(int col, int row, PostState& state);
@@ -172,6 +175,7 @@ private:
     };
     std::array<Recent, 4> recent_{};
     std::size_t next_ = 0;
+    long vectorised_ = 0;
 };
 
 /// Full scan of a DEM's raw values (no void handling): for `scene info`.
