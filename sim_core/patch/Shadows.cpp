@@ -76,16 +76,7 @@ constexpr int kChunk = 128;
                                                  double twoRe)
 {
     double tan[kChunk];
-    if (twoRe > 0)
-        for (int k = 0; k < m; ++k) {
-            const double d = (k0 + k + 1) * step;
-            tan[k] = (altM - el[k].elevationM + d * d / twoRe) / d; // depressionTangent, curved
-        }
-    else
-        for (int k = 0; k < m; ++k) {
-            const double d = (k0 + k + 1) * step;
-            tan[k] = (altM - el[k].elevationM + 0.0) / d; // and flat
-        }
+    for (int k = 0; k < m; ++k) tan[k] = depressionTangent(altM, el[k].elevationM, (k0 + k + 1) * step, twoRe);
     constexpr int kLanes = 8;
     double lane[kLanes];
     for (double& l : lane) l = 1e300;
