@@ -6,9 +6,11 @@
 // radial sweep's per-pixel ray bins it replaces.
 #include "PipelineFixtures.h"
 #include "TestSupport.h"
+#include "base/Kernel.h"
 #include "patch/OuterFeatures.h"
 #include "patch/PlanView.h"
 #include "patch/RadialShadows.h"
+#include "patch/RayCrossings.h"
 #include "patch/RayFanLattice.h"
 #include "patch/Shadows.h"
 #include "patch/WavefrontSweep.h"
@@ -22,6 +24,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 using namespace sarsnap::core;
 using namespace sarsnap::test;
@@ -85,6 +89,8 @@ private slots:
     void rowOrderAgreesWithTheRayBins();
     void rowOrderIsThreadIndependent();
     void sunRowOrderAgreesWithTheRayBins();
+    void rayCrossingsMatchTheirDefinition();
+    void maskFilterMatchesFilter2D();
 };
 
 void TestShadowSweeps::rowJustOutsideTheNearEdge()
@@ -449,6 +455,97 @@ void TestShadowSweeps::sunRowOrderAgreesWithTheRayBins()
                 QCOMPARE(cv::countNonZero(one.mask != a.mask), 0);
             }
         }
+}
+
+// The sweep's inner loops (patch/RayCrossings.h) against the plain loops that define them, to
+// the bit: rays spaced as the sweep spaces them (neighbours under a pixel apart, the windowed
+// loads) and spread wider (read pixel by pixel), columns past both ends (clamped), rows as short
+// as the window and shorter, any start and end of the run, with and without the join.
+void TestShadowSweeps::rayCrossingsMatchTheirDefinition()
+{
+    qInfo("ray crossings vectorised in this build: %s", rayCrossingsVectorised() ? "yes (AVX-512)" : "no (plain loops)");
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    long compared = 0;
+    for (int n : {1024, 257, 17, 16, 9, 2}) {
+        std::vector<float> a(static_cast<std::size_t>(n)), b(a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            a[i] = static_cast<float>(400 * unit(rng) - 50);
+            b[i] = static_cast<float>(400 * unit(rng) - 50);
+        }
+        for (double spread : {0.3, 0.95, 1.7, 2.5}) { // columns between neighbouring rays
+            const int rays = n + 40;
+            std::vector<double> slope(static_cast<std::size_t>(rays)), length(slope.size()), invLength(slope.size());
+            const double dy = 5000 + 20000 * unit(rng);
+            for (int k = 0; k < rays; ++k) {
+                // Column uo + slope dy runs from 10 before the row to past its end.
+                const double a0 = (-10.0 + k * spread) / dy;
+                slope[static_cast<std::size_t>(k)] = a0;
+                length[static_cast<std::size_t>(k)] = std::sqrt(1 + a0 * a0);
+                invLength[static_cast<std::size_t>(k)] = 1 / length[static_cast<std::size_t>(k)];
+            }
+            RayLine line{slope.data(), length.data(), invLength.data(), 0.25 * unit(rng), dy, 1 / dy, dy / 1.7e7, 7600};
+            for (int trial = 0; trial < 20; ++trial) {
+                const int ka = static_cast<int>(unit(rng) * rays / 3), kb = std::min(rays, ka + static_cast<int>(unit(rng) * rays));
+                // Horizons and previous tangents within 5 % of the tangents here, so that the joins
+                // take either side.
+                std::vector<double> T0(slope.size()), H0(slope.size());
+                exact::tangentsAlong(line, 0, rays, a.data(), n, T0.data());
+                for (std::size_t k = 0; k < T0.size(); ++k) {
+                    H0[k] = T0[k] * (0.95 + 0.1 * unit(rng));
+                    T0[k] *= 0.95 + 0.1 * unit(rng);
+                }
+                std::vector<double> T1 = T0, T2 = T0, H1 = H0, H2 = H0;
+                tangentsAlong(line, ka, kb, a.data(), n, T1.data());
+                exact::tangentsAlong(line, ka, kb, a.data(), n, T2.data());
+                QVERIFY2(std::memcmp(T1.data(), T2.data(), T1.size() * sizeof(double)) == 0,
+                         qPrintable(QString("tangentsAlong differs: n %1, spread %2, rays %3..%4").arg(n).arg(spread).arg(ka).arg(kb)));
+                const bool join = trial % 2 == 0;
+                horizonsBetween(line, ka, kb, join, a.data(), b.data(), n, T0.data(), H1.data());
+                exact::horizonsBetween(line, ka, kb, join, a.data(), b.data(), n, T0.data(), H2.data());
+                QVERIFY2(std::memcmp(H1.data(), H2.data(), H1.size() * sizeof(double)) == 0,
+                         qPrintable(QString("horizonsBetween differs: n %1, spread %2, rays %3..%4, join %5").arg(n).arg(spread).arg(ka).arg(kb).arg(join)));
+                compared += std::max(0, kb - ka);
+            }
+        }
+    }
+    qInfo("%ld rays compared", compared);
+    QVERIFY(compared > 20000);
+}
+
+// The shadow mask's low-pass (base/Kernel.h filterMask) against cv::filter2D on the mask as
+// floats, to the bit: the preset's 3 x 3 box, the largest box it sums itself (7 x 7), thin and
+// even-sized boxes, a single tap, on masks of any density and odd sizes; and the kernels and
+// masks it hands to filter2D itself (unequal taps, the request's largest box 9 x 15, a value
+// other than 0 and 1).
+void TestShadowSweeps::maskFilterMatchesFilter2D()
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto box = [](int r, int c, double v) { return normalizedKernel(r, c, std::vector<double>(static_cast<std::size_t>(r * c), v), "k"); };
+    std::vector<cv::Mat> kernels = {box(3, 3, 1.0), box(9, 15, 1.0), box(1, 5, 2.0), box(4, 2, 0.3), box(1, 1, 1.0), box(7, 3, 1.0), box(7, 7, 1.0)};
+    kernels.push_back(normalizedKernel(3, 3, {1, 2, 1, 2, 4, 2, 1, 2, 1}, "k")); // unequal taps: filter2D
+    for (const cv::Size size : {cv::Size(1024, 1024), cv::Size(37, 19), cv::Size(1, 40), cv::Size(40, 1), cv::Size(2, 2)})
+        for (double density : {0.0, 0.03, 0.5, 0.97, 1.0})
+            for (const cv::Mat& k : kernels) {
+                cv::Mat mask(size, CV_8U);
+                for (int r = 0; r < mask.rows; ++r)
+                    for (int c = 0; c < mask.cols; ++c) mask.at<std::uint8_t>(r, c) = unit(rng) < density ? 1 : 0;
+                for (bool other : {false, true}) {
+                    if (other) mask.at<std::uint8_t>(mask.rows / 2, mask.cols / 2) = 2; // not a 0/1 mask: filter2D
+                    cv::Mat mf, want;
+                    mask.convertTo(mf, CV_32F);
+                    cv::filter2D(mf, want, CV_32F, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+                    const cv::Mat got = filterMask(mask, k);
+                    QCOMPARE(got.type(), CV_32F);
+                    QCOMPARE(got.size(), want.size());
+                    bool same = true;
+                    for (int r = 0; r < want.rows && same; ++r) same = std::memcmp(got.ptr(r), want.ptr(r), want.cols * sizeof(float)) == 0;
+                    QVERIFY2(same, qPrintable(QString("differs from filter2D: %1 x %2 mask, density %3, kernel %4 x %5%6")
+                                                  .arg(size.height).arg(size.width).arg(density).arg(k.rows).arg(k.cols)
+                                                  .arg(other ? ", a value of 2" : "")));
+                }
+            }
 }
 
 QTEST_GUILESS_MAIN(TestShadowSweeps)

@@ -2,7 +2,12 @@
 
 #include "base/Error.h"
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace sarsnap::core {
@@ -21,6 +26,70 @@ cv::Mat normalizedKernel(int rows, int cols, const std::vector<double>& k, const
     cv::Mat m(rows, cols, CV_64F);
     for (int i = 0; i < rows * cols; ++i) m.at<double>(i / cols, i % cols) = k[i] / sum;
     return m;
+}
+
+namespace {
+
+[[gnu::noinline]] void addBytes(std::uint8_t* __restrict to, const std::uint8_t* __restrict from, int n)
+{
+    for (int x = 0; x < n; ++x) to[x] = static_cast<std::uint8_t>(to[x] + from[x]);
+}
+
+[[gnu::noinline]] std::uint8_t orOf(const std::uint8_t* __restrict m, int n)
+{
+    std::uint8_t a = 0;
+    for (int x = 0; x < n; ++x) a |= m[x];
+    return a;
+}
+
+} // namespace
+
+cv::Mat filterMask(const cv::Mat& mask, const cv::Mat& kernel)
+{
+    cv::Mat kf;
+    kernel.convertTo(kf, CV_32F); // what filter2D does with a kernel for float images
+    const float w = kf.at<float>(0, 0);
+    bool uniform = w != 0 && kf.isContinuous();
+    for (int i = 0; uniform && i < static_cast<int>(kf.total()); ++i) uniform = kf.ptr<float>(0)[i] == w;
+    const int R = kf.rows, C = kf.cols, ay = R / 2, ax = C / 2, rows = mask.rows, cols = mask.cols;
+    auto generic = [&] {
+        cv::Mat mf, out;
+        mask.convertTo(mf, CV_32F);
+        cv::filter2D(mf, out, CV_32F, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+        return out;
+    };
+    // filter2D sums directly only below 50 taps (from 50 or 130, depending on the CPU, it filters
+    // by DFT, whose sums are not these); the counts then fit a byte.
+    if (!uniform || mask.type() != CV_8U || R * C >= 50 || rows < 1 || cols < 1) return generic();
+    std::vector<float> table(static_cast<std::size_t>(R * C) + 1);
+    table[0] = 0.0f;
+    for (int n = 1; n <= R * C; ++n) table[static_cast<std::size_t>(n)] = table[static_cast<std::size_t>(n) - 1] + w;
+    cv::Mat out(rows, cols, CV_32F);
+    std::atomic<bool> binary{true};
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+        // A row of vertical sums with the replicated columns on either side.
+        std::vector<std::uint8_t> padded(static_cast<std::size_t>(cols + C - 1)), count(static_cast<std::size_t>(cols));
+        std::uint8_t* v = padded.data() + ax;
+        std::uint8_t seen = 0;
+        for (int y = range.start; y < range.end; ++y) {
+            std::fill(v, v + cols, std::uint8_t{0});
+            for (int i = 0; i < R; ++i) {
+                const std::uint8_t* m = mask.ptr<std::uint8_t>(std::clamp(y + i - ay, 0, rows - 1));
+                addBytes(v, m, cols);
+                if (i == ay) seen |= orOf(m, cols); // each row once, as the centre row
+            }
+            std::fill(padded.data(), v, v[0]);
+            std::fill(v + cols, padded.data() + padded.size(), v[cols - 1]);
+            // Horizontal sums, one kernel column at a time (byte adds the compiler vectorises),
+            // then the table.
+            std::copy(padded.data(), padded.data() + cols, count.data());
+            for (int j = 1; j < C; ++j) addBytes(count.data(), padded.data() + j, cols);
+            float* o = out.ptr<float>(y);
+            for (int x = 0; x < cols; ++x) o[x] = table[count[static_cast<std::size_t>(x)]];
+        }
+        if (seen > 1) binary = false;
+    });
+    return binary ? out : generic();
 }
 
 } // namespace sarsnap::core

@@ -16,6 +16,8 @@ target_sources(sarsnap_core PRIVATE
   RadialShadows.cpp
   RadialShadows.h
   RayFanLattice.cpp
+  RayCrossings.cpp
+  RayCrossings.h
   RayFanLattice.h
   WavefrontSweep.cpp
   WavefrontSweep.h

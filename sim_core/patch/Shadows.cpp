@@ -331,10 +331,7 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     res.shadowedPixels = N * N - cv::countNonZero(res.mask);
     res.interveningOccludes = res.shadowedByIntervening > 0;
 
-    cv::Mat mf;
-    res.mask.convertTo(mf, CV_32F);
-    cv::filter2D(mf, res.smoothed, CV_32F, normalizedKernel(p.smoothRows, p.smoothCols, p.smoothKernel, "shadow.smoothKernel"),
-                 cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+    res.smoothed = filterMask(res.mask, normalizedKernel(p.smoothRows, p.smoothCols, p.smoothKernel, "shadow.smoothKernel"));
     return res;
 }
 

@@ -1,5 +1,7 @@
 #include "patch/WavefrontSweep.h"
 
+#include "patch/RayCrossings.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -29,7 +31,8 @@ inline double betweenRows(const float* a, const float* b, int n, double u)
 }
 
 /// Rays from the radar: ray k crosses the line y at column uo + slope_k (y - oy), slope_k in
-/// columns per metre; its tangent is the depression tangent at distance (y - oy) L_k.
+/// columns per metre; its tangent is the depression tangent at distance (y - oy) L_k
+/// (patch/RayCrossings.h has the loops).
 struct PointRays {
     const double *slope = nullptr, *length = nullptr, *invLength = nullptr;
     double uo = 0, ox = 0, oy = 0, A = 0, invTwoRe = 0, rayBase = 0, invStep = 1, x0 = 0, pix = 1;
@@ -41,7 +44,19 @@ struct PointRays {
         curve = dy * invTwoRe;
     }
     double u(int k) const { return uo + slope[k] * dy; }
-    double tangent(int k, double /*u*/, double h) const { return (A - h) * invDy * invLength[k] + curve * length[k]; }
+    /// T[k] for rays ka..kb - 1 on the row line (patch/RayCrossings.h).
+    void onRow(int ka, int kb, const float* row, int n, double* T) const { tangentsAlong(crossings(), ka, kb, row, n, T); }
+    /// H[k] joined half-way from the previous row, and with T[k] for the rays kaPrev..kbPrev - 1
+    /// that have the previous row's own tangent there: three runs, each without a branch.
+    void between(int ka, int kb, int kaPrev, int kbPrev, const float* prev, const float* row, int n, const double* T, double* H) const
+    {
+        const RayLine L = crossings();
+        const int j0 = std::clamp(kaPrev, ka, kb), j1 = std::clamp(kbPrev, j0, kb);
+        horizonsBetween(L, ka, j0, false, prev, row, n, T, H);
+        horizonsBetween(L, j0, j1, true, prev, row, n, T, H);
+        horizonsBetween(L, j1, kb, false, prev, row, n, T, H);
+    }
+    RayLine crossings() const { return {slope, length, invLength, uo, dy, invDy, curve, A}; }
     /// A pixel is judged by its ray's tangent on the row line (the pixel's own point on the ray
     /// to within its lateral offset times the ray's slope, a few hundredths of a pixel): there
     /// is no pixelTangent, unlike ParallelRays.
@@ -71,6 +86,22 @@ struct ParallelRays {
         const double px = x0 + u * pix;
         const double s = px * lx + y * ly - s0;
         return -(h - (px * px + y * y) * invTwoRe + s * tanE);
+    }
+    void onRow(int ka, int kb, const float* row, int n, double* T) const
+    {
+        for (int k = ka; k < kb; ++k) {
+            const double uk = u(k);
+            T[k] = tangent(k, uk, alongRow(row, n, uk));
+        }
+    }
+    void between(int ka, int kb, int kaPrev, int kbPrev, const float* prev, const float* row, int n, const double* T, double* H) const
+    {
+        for (int k = ka; k < kb; ++k) {
+            const double uk = u(k);
+            const double t = tangent(k, uk, betweenRows(prev, row, n, uk));
+            const double before = k >= kaPrev && k < kbPrev ? std::min(H[k], T[k]) : H[k];
+            H[k] = std::min(before, t);
+        }
     }
     void pixelRays(double& kAt0, double& kPerColumn) const
     {
@@ -173,21 +204,24 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                     const float* prev = step == 0 ? row : S.ptr<float>(upwards ? r + 1 : r - 1);
                     f.line(y, -towards * pix / 2);
                     crossing(ka, kb);
-                    for (int k = ka; k < kb; ++k) {
-                        const double u = f.u(k);
-                        const double t = f.tangent(k, u, betweenRows(prev, row, N, u));
-                        const double before = k >= kaPrev && k < kbPrev ? std::min(H[k], T[k]) : H[k];
-                        H[k] = std::min(before, t);
-                    }
+                    f.between(ka, kb, kaPrev, kbPrev, prev, row, N, T, H);
                     mySamples += kb - ka;
                 }
                 // The row's own line: each ray's tangent there judges the pixels nearest to it
                 // (the pixel's own point on its ray), and joins the ray's horizon at the next row.
                 f.line(y, 0.0);
                 crossing(ka, kb);
-                for (int k = ka; k < kb; ++k) {
-                    const double u = f.u(k);
-                    T[k] = f.tangent(k, u, alongRow(row, N, u));
+                f.onRow(ka, kb, row, N, T);
+                if (ka < kb && step + 1 < N) {
+                    // The next row under this band's rays, fetched while this one is judged: the
+                    // rows are a page apart, where the hardware's prefetch stops.
+                    const int rn = upwards ? r - 1 : r + 1;
+                    const double ua = f.u(ka), ub = f.u(kb - 1);
+                    const int c0 = std::clamp(static_cast<int>(std::min(ua, ub)) - 2, 0, N - 1);
+                    const int c1 = std::clamp(static_cast<int>(std::max(ua, ub)) + 3, 0, N - 1);
+                    const float* next = S.ptr<float>(rn);
+                    for (int c = c0; c <= c1; c += 16) __builtin_prefetch(next + c);
+                    __builtin_prefetch(next + c1);
                 }
                 if (selfShadow) {
                     kaPrev = ka;
