@@ -460,7 +460,8 @@ void TestShadowSweeps::sunRowOrderAgreesWithTheRayBins()
 // The sweep's inner loops (patch/RayCrossings.h) against the plain loops that define them, to
 // the bit: rays spaced as the sweep spaces them (neighbours under a pixel apart, the windowed
 // loads) and spread wider (read pixel by pixel), columns past both ends (clamped), rows as short
-// as the window and shorter, any start and end of the run, with and without the join.
+// as the window and shorter, any start and end of the run, with and without the join; and the
+// judging of a row's columns by their rays.
 void TestShadowSweeps::rayCrossingsMatchTheirDefinition()
 {
     qInfo("ray crossings vectorised in this build: %s", rayCrossingsVectorised() ? "yes (AVX-512)" : "no (plain loops)");
@@ -509,8 +510,31 @@ void TestShadowSweeps::rayCrossingsMatchTheirDefinition()
             }
         }
     }
-    qInfo("%ld rays compared", compared);
-    QVERIFY(compared > 20000);
+    // The judging of a row's columns: rays denser and sparser than the columns, columns past the
+    // rays at both ends, any run of crossing rays.
+    long judged = 0;
+    for (int rays : {1100, 300, 17, 12}) {
+        std::vector<double> T(static_cast<std::size_t>(rays)), H(T.size()), E(T.size());
+        for (int trial = 0; trial < 200; ++trial) {
+            for (std::size_t k = 0; k < T.size(); ++k) {
+                T[k] = 0.2 + 0.01 * unit(rng);
+                // Some on the horizon, some within its tolerance, the rest either side.
+                H[k] = k % 4 == 0 ? T[k] : k % 4 == 1 ? T[k] - 0.5e-12 : 0.2 + 0.01 * unit(rng);
+                E[k] = 0.2 + 0.01 * unit(rng);
+            }
+            const double kPerColumn = 0.4 + 2.0 * unit(rng), kAt0 = -20 + 40 * unit(rng);
+            const int ka = static_cast<int>(unit(rng) * rays / 2), kb = std::min(rays - 1, ka + static_cast<int>(unit(rng) * rays));
+            const int lo = static_cast<int>(unit(rng) * 50), hi = lo + static_cast<int>(unit(rng) * rays);
+            std::vector<std::uint8_t> m1(static_cast<std::size_t>(hi) + 1, 7), m2 = m1;
+            const int h1 = judgeColumns(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb, T.data(), H.data(), E.data(), m1.data());
+            const int h2 = exact::judgeColumns(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb, T.data(), H.data(), E.data(), m2.data());
+            QCOMPARE(h1, h2);
+            QVERIFY2(m1 == m2, qPrintable(QString("judgeColumns differs: %1 rays, columns %2..%3, %4 rays a column").arg(rays).arg(lo).arg(hi).arg(kPerColumn)));
+            judged += hi - lo;
+        }
+    }
+    qInfo("%ld ray samples and %ld columns compared", compared, judged);
+    QVERIFY(compared > 20000 && judged > 50000);
 }
 
 // The shadow mask's low-pass (base/Kernel.h filterMask) against cv::filter2D on the mask as

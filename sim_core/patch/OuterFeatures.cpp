@@ -41,14 +41,25 @@ bool ringBounds(const std::vector<std::vector<Pt>>& rings, int N, int M, int& r0
     return !(r0 >= M && r1 < M + N && c0 >= M && c1 < M + N);
 }
 
+/// A covered frame pixel's value, its tile stored on first use.
+float& coverCell(OuterFeatures& out, int r, int c)
+{
+    constexpr int T = OuterFeatures::kTile;
+    int& t = out.tileIndex[static_cast<std::size_t>(r / T) * out.tilesPerSide + c / T];
+    if (t < 0) {
+        t = static_cast<int>(out.tiles.size() / (T * T));
+        out.tiles.resize(out.tiles.size() + T * T, OuterFeatures::kNone);
+    }
+    return out.tiles[static_cast<std::size_t>(t) * T * T + (r % T) * T + c % T];
+}
+
 /// Even-odd scanline fill of pixel centres inside the rings, frame pixels only, keeping the
-/// highest top where footprints overlap, into `out`, the window of the frame whose pixel (0, 0)
-/// is frame pixel (wr0, wc0) and which holds `bounds`, the rings' ringBounds (rows r0, r1,
-/// columns c0, c1; computed once, when the window is chosen). Each edge adds its crossings
-/// to the rows it spans (an edge table), so a large footprint costs its edges plus its
-/// crossings, not its edges on every row.
-void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 4>& bounds, float top, int N, int M, int wr0, int wc0,
-               cv::Mat& out, long& pixels, bool& any)
+/// highest top where footprints overlap, into `out` (each pixel's frame index r E + c added to
+/// `covered` when first covered), within `bounds`, the rings' ringBounds (rows r0, r1, columns
+/// c0, c1). Each edge adds its crossings to the rows it spans (an edge table), so a large
+/// footprint costs its edges plus its crossings, not its edges on every row.
+void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 4>& bounds, float top, int N, int M, OuterFeatures& out,
+               std::vector<long>& covered, bool& any)
 {
     const int r0 = bounds[0], r1 = bounds[1], cb0 = bounds[2], cb1 = bounds[3];
     std::vector<std::vector<double>> xs(static_cast<std::size_t>(r1 - r0 + 1));
@@ -69,7 +80,6 @@ void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 
     for (int r = r0; r <= r1; ++r) {
         std::vector<double>& x = xs[static_cast<std::size_t>(r - r0)];
         std::sort(x.begin(), x.end());
-        float* row = out.ptr<float>(r - wr0) - wc0; // indexed by frame column
         const bool innerRow = r >= M && r < M + N;
         for (std::size_t k = 0; k + 1 < x.size(); k += 2) {
             // Pixel centres c + 0.5 within [x[k], x[k + 1]), inside the rings' column bounds.
@@ -77,8 +87,9 @@ void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 
             const int c1 = std::min(cb1, static_cast<int>(std::ceil(std::min(x[k + 1], cb1 + 1.0) - 0.5)) - 1);
             for (int c = c0; c <= c1; ++c) {
                 if (innerRow && c >= M && c < M + N) continue; // the patch's own surface has it
-                if (row[c] == OuterFeatures::kNone) ++pixels;
-                row[c] = std::max(row[c], top);
+                float& v = coverCell(out, r, c);
+                if (v == OuterFeatures::kNone) covered.push_back(static_cast<long>(r) * out.frame + c);
+                v = std::max(v, top);
                 any = true;
             }
         }
@@ -229,42 +240,29 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
             if (!ringBounds(rings, N, M, b[0], b[1], b[2], b[3])) b = {0, -1, 0, -1};
         }
     });
-    int wr0 = E, wr1 = -1, wc0 = E, wc1 = -1;
-    for (const auto& b : bounds) {
-        if (b[0] > b[1]) continue; // nothing in the frame
-        wr0 = std::min(wr0, b[0]);
-        wr1 = std::max(wr1, b[1]);
-        wc0 = std::min(wc0, b[2]);
-        wc1 = std::max(wc1, b[3]);
-    }
-    if (wr1 < 0) return out;
-    cv::Mat heights(wr1 - wr0 + 1, wc1 - wc0 + 1, CV_32F, cv::Scalar(OuterFeatures::kNone));
+    if (std::none_of(bounds.begin(), bounds.end(), [](const std::array<int, 4>& b) { return b[0] <= b[1]; })) return out;
+    out.frame = E;
+    out.tilesPerSide = (E + OuterFeatures::kTile - 1) / OuterFeatures::kTile;
+    out.tileIndex.assign(static_cast<std::size_t>(out.tilesPerSide) * out.tilesPerSide, -1);
+    std::vector<long> covered; // frame indices, in the order the fill first covers them
     for (std::size_t j = 0; j < near.size(); ++j) {
-        if (bounds[j][0] > bounds[j][1]) continue;
+        if (bounds[j][0] > bounds[j][1]) continue; // nothing in the frame
         bool any = false;
-        const long before = out.pixels;
-        fillRings(all[j].rings, bounds[j], all[j].top, N, M, wr0, wc0, heights, out.pixels, any);
-        if (any && out.pixels > before) ++out.features;
+        const std::size_t before = covered.size();
+        fillRings(all[j].rings, bounds[j], all[j].top, N, M, out, covered, any);
+        if (any && covered.size() > before) ++out.features;
     }
+    out.pixels = static_cast<long>(covered.size());
     if (out.pixels == 0) return out;
     // Terrain + height at the covered pixels, the DEM sampled in one batch.
-    std::vector<LatLon> pts;
-    std::vector<int> at;
-    for (int r = 0; r < heights.rows; ++r) {
-        const float* h = heights.ptr<float>(r);
-        for (int c = 0; c < heights.cols; ++c)
-            if (h[c] != OuterFeatures::kNone) {
-                pts.push_back(latLonOf(wr0 + r - M + 0.5, wc0 + c - M + 0.5));
-                at.push_back(r * heights.cols + c);
-            }
-    }
+    std::vector<LatLon> pts(covered.size());
+    for (std::size_t i = 0; i < covered.size(); ++i) pts[i] = latLonOf(covered[i] / E - M + 0.5, covered[i] % E - M + 0.5);
     std::vector<ElevationSample> el(pts.size());
-    scene.elevations(pts.data(), static_cast<int>(pts.size()), el.data());
-    float* hd = heights.ptr<float>(0);
-    for (std::size_t i = 0; i < at.size(); ++i) hd[at[i]] = static_cast<float>(el[i].elevationM + hd[at[i]]);
-    out.top = heights;
-    out.topRow0 = wr0;
-    out.topCol0 = wc0;
+    scene.elevations(pts.data(), pts.size(), el.data());
+    for (std::size_t i = 0; i < covered.size(); ++i) {
+        float& v = coverCell(out, static_cast<int>(covered[i] / E), static_cast<int>(covered[i] % E));
+        v = static_cast<float>(el[i].elevationM + v);
+    }
     out.margin = M;
     return out;
 }
@@ -276,14 +274,9 @@ double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double o
     const double pix = g.pixelSizeM(), cN = g.grid() / 2.0;
     // Pixel coordinates along the ray are linear in the distance.
     const double c0 = ox / pix + cN, r0 = cN - oy / pix, dc = ux / pix, dr = -uy / pix;
-    const int H = outer.top.rows, W = outer.top.cols, Mg = outer.margin;
-    const float* od = outer.top.ptr<float>(0);
+    const int Mg = outer.margin;
     for (double d = std::max(stepM, t0 - Mg * pix * 1.5); d < t0; d += stepM) {
-        // Frame pixel, then its place in the stored window.
-        const int re = static_cast<int>(std::floor(r0 + d * dr)) + Mg - outer.topRow0;
-        const int ce = static_cast<int>(std::floor(c0 + d * dc)) + Mg - outer.topCol0;
-        if (re < 0 || ce < 0 || re >= H || ce >= W) continue;
-        const float v = od[static_cast<std::size_t>(re) * W + ce];
+        const float v = outer.top(static_cast<int>(std::floor(r0 + d * dr)) + Mg, static_cast<int>(std::floor(c0 + d * dc)) + Mg);
         if (v == OuterFeatures::kNone) continue;
         tangent = std::min(tangent, depressionTangent(altM, v, d, twoRe));
     }

@@ -11,16 +11,21 @@
 
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 namespace sarsnap::core {
 
 struct OuterFeatures {
-    /// CV_32F, a window of the frame: the patch's pixel grid extended by `margin` pixels on every
-    /// side ((N + 2 margin)^2 pixels), of which `top` holds the rows and columns the covered
-    /// pixels span, its pixel (0, 0) being frame pixel (topRow0, topCol0). Terrain + feature
-    /// height (metres MSL) where a 3-D feature covers a pixel centre outside the patch, kNone
-    /// elsewhere (inside the patch, bare ground: the DEM rays see that, and outside the window).
-    cv::Mat top;
-    int topRow0 = 0, topCol0 = 0;
+    /// Terrain + feature height (metres MSL) at frame pixel (r, c): the patch's pixel grid
+    /// extended by `margin` pixels on every side ((N + 2 margin)^2 pixels, patch pixel (0, 0) at
+    /// frame pixel (margin, margin)), where a 3-D feature covers the pixel centre outside the
+    /// patch; kNone elsewhere (inside the patch, bare ground: the DEM rays see that).
+    float top(int r, int c) const
+    {
+        if (r < 0 || c < 0 || r >= frame || c >= frame) return kNone;
+        const int t = tileIndex[static_cast<std::size_t>(r / kTile) * tilesPerSide + c / kTile];
+        return t < 0 ? kNone : tiles[static_cast<std::size_t>(t) * kTile * kTile + (r % kTile) * kTile + c % kTile];
+    }
     int margin = 0;
     int features = 0;   ///< features with a pixel in the frame
     long pixels = 0;    ///< frame pixels covered
@@ -28,6 +33,14 @@ struct OuterFeatures {
     bool capped = false; ///< reach limited to half the patch side
     static constexpr float kNone = -1e9f;
     bool empty() const { return pixels == 0; }
+
+    /// The frame in tiles of kTile x kTile pixels, only those a feature covers stored: a frame is
+    /// mostly bare (Monaco at 1024: 8,000 covered pixels of 1.4 million), and a dense window over
+    /// them was 4 MB to fill with kNone for each snapshot.
+    static constexpr int kTile = 32;
+    int frame = 0, tilesPerSide = 0;
+    std::vector<int> tileIndex; ///< tilesPerSide^2, row-major: the tile's place in `tiles`, -1 none
+    std::vector<float> tiles;   ///< kTile^2 values a stored tile, row-major
 };
 
 /// The frame of feature tops around the patch for a radar at g's ownship; empty when the scene

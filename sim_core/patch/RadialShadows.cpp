@@ -263,18 +263,22 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
         });
         checkCancel(progress);
     };
-    traceRays(traced);
+    // Each interval's middle ray is traced as a check (below), in the same pass as the traced
+    // rays: one wait for the threads, not two.
+    std::vector<int> mids;
+    for (std::size_t j = 0; stride > 1 && j + 1 < traced.size(); ++j)
+        if (traced[j + 1] - traced[j] > 1) mids.push_back((traced[j] + traced[j + 1]) / 2);
+    std::vector<int> firstPass(traced);
+    firstPass.insert(firstPass.end(), mids.begin(), mids.end());
+    traceRays(firstPass);
     if (stride > 1) {
-        // Each interval's middle ray is traced as a check: where it departs from the line between
-        // its traced neighbours by more than would move a shadow edge a quarter of a pixel (a
-        // pixel's own tangent changes by about t p / d per pixel of range), every ray of the
-        // interval is traced; elsewhere the horizon is linear between them.
+        // Where an interval's middle ray departs from the line between its traced neighbours by
+        // more than would move a shadow edge a quarter of a pixel (a pixel's own tangent changes
+        // by about t p / d per pixel of range), every ray of the interval is traced; elsewhere the
+        // horizon is linear between them.
         const double dNear = -half - oy;
-        std::vector<int> mids, refine;
+        std::vector<int> refine;
         std::vector<char> exact(rays, 0);
-        for (std::size_t j = 0; j + 1 < traced.size(); ++j)
-            if (traced[j + 1] - traced[j] > 1) mids.push_back((traced[j] + traced[j + 1]) / 2);
-        traceRays(mids);
         for (int k : mids) exact[k] = 1;
         for (std::size_t j = 0; j + 1 < traced.size(); ++j) {
             const int ka = traced[j], kb = traced[j + 1];
@@ -325,15 +329,20 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     };
     if (wave) {
         // Each ray's entry horizon with the feature tops in the frame before the patch.
-        if (!inf && options.outer && !options.outer->empty())
-            for (int k = 0; k < rays; ++k) {
-                double ux, uy, rox, roy, t0 = 0;
-                rayDir(k, ux, uy, rox, roy);
-                if (!entry(k, t0)) continue;
-                const double before = entryTan[k];
-                entryTan[k] = outerHorizon(*options.outer, g, rox, roy, A, twoRe, ux, uy, t0, inStep, entryTan[k]);
-                if (entryTan[k] < before) ++res.raysShadedByOuter;
-            }
+        if (!inf && options.outer && !options.outer->empty()) {
+            std::vector<char> shaded(rays, 0); // rays are independent: on every thread
+            cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {
+                for (int k = range.start; k < range.end; ++k) {
+                    double ux, uy, rox, roy, t0 = 0;
+                    rayDir(k, ux, uy, rox, roy);
+                    if (!entry(k, t0)) continue;
+                    const double before = entryTan[k];
+                    entryTan[k] = outerHorizon(*options.outer, g, rox, roy, A, twoRe, ux, uy, t0, inStep, entryTan[k]);
+                    shaded[k] = entryTan[k] < before;
+                }
+            });
+            res.raysShadedByOuter += static_cast<int>(std::count(shaded.begin(), shaded.end(), 1));
+        }
         WavefrontInput in;
         in.geometry = &g;
         in.surface = &surface;
@@ -362,7 +371,7 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     const double cN = N / 2.0;
     std::vector<long> inSamples(rays, 0);
     std::uint8_t* maskData = res.mask.ptr<std::uint8_t>(0); // continuous N x N, indexed as `order`
-    const cv::Mat* outerTop = !inf && options.outer && !options.outer->empty() ? &options.outer->top : nullptr;
+    const bool outerTop = !inf && options.outer && !options.outer->empty();
     const OuterFeatures* outer = options.outer;
     std::vector<int> shadedByOuter(rays, 0);
     cv::parallel_for_(cv::Range(0, rays), [&](const cv::Range& range) {

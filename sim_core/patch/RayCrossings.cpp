@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
 #include <immintrin.h>
 #define SARSNAP_RAY_CROSSINGS_AVX512 1
 #endif
@@ -106,6 +106,22 @@ void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a
     }
 }
 
+int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
+                 const double* __restrict H, const double* __restrict E, std::uint8_t* __restrict m)
+{
+    // Restrict and no branch: GCC vectorises this loop (a byte store could alias the doubles).
+    int hidden = 0;
+    for (int c = lo; c < hi; ++c) {
+        int k = rayOfColumn(c, kAt0, kPerColumn, kLast);
+        k = k < ka ? ka : k > kb ? kb : k;
+        const double t = T[k];
+        const bool lit = t <= H[k] + 1e-12;
+        m[c] = lit ? 1 : 0;
+        hidden += (!lit & (t > E[k])) ? 1 : 0;
+    }
+    return hidden;
+}
+
 } // namespace exact
 
 #ifdef SARSNAP_RAY_CROSSINGS_AVX512
@@ -146,6 +162,37 @@ void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a
     exact::horizonsBetween(L, k, kb, join, a, b, n, T, H);
 }
 
+int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
+                 const double* E, std::uint8_t* m)
+{
+    int hidden = 0, c = lo;
+    if (kLast >= 15) {
+        const __m512d iota = _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0);
+        const __m256i zero = _mm256_setzero_si256(), last = _mm256_set1_epi32(kLast), lo8 = _mm256_set1_epi32(ka), hi8 = _mm256_set1_epi32(kb);
+        for (; c + 8 <= hi; c += 8) {
+            // rayOfColumn, then the clamp to ka..kb (ka <= kb).
+            const __m512d x = _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(kAt0), _mm512_mul_pd(_mm512_add_pd(_mm512_set1_pd(c), iota), _mm512_set1_pd(kPerColumn))),
+                                            _mm512_set1_pd(0.5));
+            __m256i k = _mm256_min_epi32(_mm256_max_epi32(_mm512_cvttpd_epi32(x), zero), last);
+            k = _mm256_min_epi32(_mm256_max_epi32(k, lo8), hi8);
+            const int base = std::min(_mm256_cvtsi256_si32(k), kLast - 15);
+            const __m256i at = _mm256_sub_epi32(k, _mm256_set1_epi32(base));
+            if (_mm256_cmp_epu32_mask(at, _mm256_set1_epi32(15), _MM_CMPINT_LE) != 0xFF) {
+                hidden += exact::judgeColumns(c, c + 8, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
+                continue;
+            }
+            const __m512i idx = _mm512_cvtepi32_epi64(at);
+            auto window = [&](const double* v) { return _mm512_permutex2var_pd(_mm512_loadu_pd(v + base), idx, _mm512_loadu_pd(v + base + 8)); };
+            const __m512d t = window(T);
+            const __mmask8 lit = _mm512_cmp_pd_mask(t, _mm512_add_pd(window(H), _mm512_set1_pd(1e-12)), _CMP_LE_OQ);
+            const __mmask8 above = _mm512_cmp_pd_mask(t, window(E), _CMP_GT_OQ);
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(m + c), _mm_maskz_set1_epi8(lit, 1));
+            hidden += __builtin_popcount(static_cast<unsigned>(above & static_cast<__mmask8>(~lit)));
+        }
+    }
+    return hidden + exact::judgeColumns(c, hi, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
+}
+
 #else
 
 bool rayCrossingsVectorised() { return false; }
@@ -155,6 +202,12 @@ void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, doub
 void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
 {
     exact::horizonsBetween(L, ka, kb, join, a, b, n, T, H);
+}
+
+int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
+                 const double* E, std::uint8_t* m)
+{
+    return exact::judgeColumns(lo, hi, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
 }
 
 #endif

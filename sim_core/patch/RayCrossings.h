@@ -6,9 +6,12 @@
 // with AVX-512). The rays are evenly spaced in slope, and neighbouring rays cross a row a pixel
 // or less apart, so eight rays' columns fall inside 16 consecutive pixels. The AVX-512 version
 // loads those 16 pixels once and permutes them into place. Eight rays whose columns are spread
-// wider (at the clamped ends) are read pixel by pixel. The arithmetic is the plain loops'
+// wider (at the clamped ends) are read pixel by pixel. The same holds for the judging of a row's
+// pixels by their rays. The arithmetic is the plain loops'
 // arithmetic, operation for operation: `exact` holds those loops, as the definition, and the
 // build's version gives the same bits (test_shadow_sweeps checks this on random lines).
+
+#include <cstdint>
 
 namespace sarsnap::core {
 
@@ -31,12 +34,31 @@ void tangentsAlong(const RayLine& line, int ka, int kb, const float* a, int n, d
 /// there joins its horizon H, and so does its previous tangent T where `join` holds.
 void horizonsBetween(const RayLine& line, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H);
 
+/// The ray of column c on a line: the nearest of kAt0 + c kPerColumn, clamped to 0..kLast ((int)
+/// truncates: it differs from floor only on (-1, 0), which the clamp sends to 0 either way).
+inline int rayOfColumn(int c, double kAt0, double kPerColumn, int kLast)
+{
+    const int k = static_cast<int>(kAt0 + c * kPerColumn + 0.5);
+    return k < 0 ? 0 : k > kLast ? kLast : k;
+}
+
+/// The mask m of columns lo..hi - 1 of a row judged on the row line: column c by the tangent T
+/// of its nearest ray (rayOfColumn, clamped to the rays crossing the line, ka..kb) against that
+/// ray's horizon H (1 lit, 0 shadow). Returns how many are hidden by something beyond the patch's
+/// entry (tangent above the entry horizon E). T, H and E hold kLast + 1 rays. Eight columns'
+/// rays span at most 16 neighbours (a column is at most about two rays wide), read as one window
+/// like the rows above.
+int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
+                 const double* E, std::uint8_t* m);
+
 /// True when this build has the AVX-512 versions (the build machine's instruction set).
 bool rayCrossingsVectorised();
 
 namespace exact {
 void tangentsAlong(const RayLine& line, int ka, int kb, const float* a, int n, double* T);
 void horizonsBetween(const RayLine& line, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H);
+int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
+                 const double* E, std::uint8_t* m);
 } // namespace exact
 
 } // namespace sarsnap::core

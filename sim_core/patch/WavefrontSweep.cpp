@@ -129,35 +129,6 @@ struct ParallelRays {
     double y0 = 0, invPix = 1; ///< centre line of row 0; 1 / pix
 };
 
-/// The ray of column c on a line: the nearest of kAt0 + c kPerColumn, clamped to 0..kLast ((int)
-/// truncates: it differs from floor only on (-1, 0), which the clamp sends to 0 either way).
-/// Selects, not std::clamp's references, so that judgeRow's loop stays branch-free.
-inline int rayOfColumn(int c, double kAt0, double kPerColumn, int kLast)
-{
-    const int k = static_cast<int>(kAt0 + c * kPerColumn + 0.5);
-    return k < 0 ? 0 : k > kLast ? kLast : k;
-}
-
-/// The mask of columns lo..hi - 1 of a row judged on the row line: column c by the tangent T of
-/// its nearest ray (rayOfColumn, clamped to the rays crossing the line, ka..kb)
-/// against that ray's horizon H. Returns how many are hidden by something beyond the patch's
-/// entry (tangent above entry E). A function of its own with restrict parameters and no branch:
-/// GCC vectorises it (a uint8 store could alias the doubles otherwise).
-[[gnu::noinline]] int judgeRow(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
-                               const double* __restrict H, const double* __restrict E, std::uint8_t* __restrict m)
-{
-    int hidden = 0;
-    for (int c = lo; c < hi; ++c) {
-        int k = rayOfColumn(c, kAt0, kPerColumn, kLast);
-        k = k < ka ? ka : k > kb ? kb : k;
-        const double t = T[k];
-        const bool lit = t <= H[k] + 1e-12;
-        m[c] = lit ? 1 : 0;
-        hidden += (!lit & (t > E[k])) ? 1 : 0;
-    }
-    return hidden;
-}
-
 /// The sweep over the rows of S (N x N; row r's centre line at y0 - r pix), from the last row up
 /// (towards +y) or from the first down. The ray family knows where pixel (0, 0) is.
 template <typename Rays>
@@ -167,7 +138,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
     const int N = S.rows, rays = static_cast<int>(entry.size());
     mask.create(N, N, CV_8U);
     // Bands of rays fixed by their index, so the threads do not change the result.
-    const int bands = std::max(1, std::min(rays / 64, 16));
+    const int bands = std::max(1, std::min(rays / 64, 4));
     std::vector<double> horizon(entry), onRow(rays);
     std::atomic<int> hidden{0};
     std::atomic<long> samples{0};
@@ -246,7 +217,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                 while (hi > lo && outside(hi - 1)) --hi;
                 std::uint8_t* m = mask.ptr<std::uint8_t>(r);
                 if constexpr (Rays::kRowLineJudges)
-                    myHidden += judgeRow(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb - 1, T, H, entry.data(), m);
+                    myHidden += judgeColumns(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb - 1, T, H, entry.data(), m);
                 else
                     for (int c = lo; c < hi; ++c) {
                         const int k = std::clamp(rayOf(c), ka, kb - 1);

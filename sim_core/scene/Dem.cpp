@@ -400,6 +400,21 @@ ElevationSample Dem::sample(LatLon p) const
 
 void Dem::sampleMany(const LatLon* points, std::size_t count, ElevationSample* out) const
 {
+    // Many points: their post coordinates in one call, then a sampler's vectorised runs, the same
+    // values (DemSampler::at is this loop's rule: fallback off the raster or where the projection
+    // fails, the edge posts within half a post of the edge) at a fraction of the time, its blocks
+    // fetched once instead of four hash lookups a point.
+    if (count >= 64) {
+        constexpr std::size_t kPiece = 4096;
+        std::vector<double> col(std::min(count, kPiece)), row(col.size());
+        DemSampler sampler(*this);
+        for (std::size_t k0 = 0; k0 < count; k0 += kPiece) {
+            const std::size_t n = std::min(kPiece, count - k0);
+            toPostMany(points + k0, n, col.data(), row.data());
+            sampler.atMany(static_cast<int>(n), col.data(), row.data(), out + k0);
+        }
+        return;
+    }
     std::lock_guard lock(impl_->mutex);
     Impl& im = *impl_;
     for (std::size_t k = 0; k < count; ++k) {

@@ -62,7 +62,8 @@ public:
 
     /// Bilinear elevation at a WGS84 point. Thread-safe.
     ElevationSample sample(LatLon p) const;
-    /// Samples many points at once (one lock, one coordinate transformation call). Thread-safe.
+    /// Samples many points at once (one coordinate transformation call; from 64 points on, through
+    /// a DemSampler, the same values). Thread-safe.
     void sampleMany(const LatLon* points, std::size_t count, ElevationSample* out) const;
 
     /// Elevation of one post after void handling, and its state. Indices are clamped. Thread-safe.
