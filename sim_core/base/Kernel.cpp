@@ -4,6 +4,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -33,6 +37,25 @@ namespace {
 [[gnu::noinline]] void addBytes(std::uint8_t* __restrict to, const std::uint8_t* __restrict from, int n)
 {
     for (int x = 0; x < n; ++x) to[x] = static_cast<std::uint8_t>(to[x] + from[x]);
+}
+
+/// o[x] = table[count[x]]; a table of at most 16 values (a kernel of up to 15 taps, the preset's
+/// 3 x 3 among them) sits in one AVX-512 register, sixteen pixels a permute.
+[[gnu::noinline]] void lookUp(const std::uint8_t* __restrict count, const float* __restrict table, int entries, float* __restrict o, int n)
+{
+    int x = 0;
+#if defined(__AVX512F__)
+    if (entries <= 16) {
+        alignas(64) float t[16] = {};
+        std::copy(table, table + entries, t);
+        const __m512 tv = _mm512_load_ps(t);
+        for (; x + 16 <= n; x += 16) {
+            const __m512i i = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(count + x)));
+            _mm512_storeu_ps(o + x, _mm512_permutexvar_ps(i, tv));
+        }
+    }
+#endif
+    for (; x < n; ++x) o[x] = table[count[x]];
 }
 
 [[gnu::noinline]] std::uint8_t orOf(const std::uint8_t* __restrict m, int n)
@@ -85,7 +108,7 @@ cv::Mat filterMask(const cv::Mat& mask, const cv::Mat& kernel)
             std::copy(padded.data(), padded.data() + cols, count.data());
             for (int j = 1; j < C; ++j) addBytes(count.data(), padded.data() + j, cols);
             float* o = out.ptr<float>(y);
-            for (int x = 0; x < cols; ++x) o[x] = table[count[static_cast<std::size_t>(x)]];
+            lookUp(count.data(), table.data(), static_cast<int>(table.size()), o, cols);
         }
         if (seen > 1) binary = false;
     });

@@ -19,6 +19,21 @@ namespace sarsnap::core {
 
 namespace {
 
+/// a + b (CV_32F, one size) in bands of rows on every thread: cv::add takes one.
+cv::Mat sumOf(const cv::Mat& a, const cv::Mat& b)
+{
+    cv::Mat out(a.size(), CV_32F);
+    cv::parallel_for_(cv::Range(0, a.rows), [&](const cv::Range& rr) {
+        for (int r = rr.start; r < rr.end; ++r) {
+            const float* __restrict x = a.ptr<float>(r);
+            const float* __restrict y = b.ptr<float>(r);
+            float* __restrict o = out.ptr<float>(r);
+            for (int c = 0; c < a.cols; ++c) o[c] = x[c] + y[c];
+        }
+    });
+    return out;
+}
+
 /// The report's intrapatch sweep: one front-to-back pass per column, starting from the
 /// column's interpolated intervening tangent.
 void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowParams& p, ShadowResult& res)
@@ -106,6 +121,8 @@ RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, const Visibil
     tanElev_ = source.tanElevation;
 }
 
+std::atomic<long> gPh[8];
+void resetPh() { for (auto& a : gPh) a = 0; }
 RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double uy, double step, int n, double sAtOrigin) const
 {
     Trace t;
@@ -299,7 +316,7 @@ ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const Pl
     }
     // The surface the rays meet: terrain and feature tops. With every height 0 m it is the
     // terrain itself, shared, not a 4 MB sum of zeros (the same values).
-    cv::Mat surface = pv.noHeight ? res.intrapatchTerrain : cv::Mat(res.intrapatchTerrain + pv.height);
+    cv::Mat surface = pv.noHeight ? res.intrapatchTerrain : sumOf(res.intrapatchTerrain, pv.height);
     const ReleaseOnUnwind release(surface, res); // a cancel frees them off this thread (base/ReleaseOnUnwind.h)
 
     if (p.sweep != SweepKind::Parallel) {
