@@ -96,24 +96,18 @@ void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 
     }
 }
 
-/// The lowest value of rows r0..r1 - 1 of a CV_32F matrix, in sixteen lanes that the compiler
-/// vectorises (a floating-point minimum is no reduction it may reorder on its own).
+/// The lowest value of rows r0..r1 - 1 of a CV_32F matrix (NaN passed over).
 float lowestInRows(const cv::Mat& m, int r0, int r1)
 {
-    constexpr int kLanes = 16;
-    float lane[kLanes];
-    std::fill(lane, lane + kLanes, std::numeric_limits<float>::infinity());
+    float low = std::numeric_limits<float>::infinity();
     for (int r = r0; r < r1; ++r) {
         const float* v = m.ptr<float>(r);
-        int c = 0;
-        for (; c + kLanes <= m.cols; c += kLanes)
-            for (int j = 0; j < kLanes; ++j) lane[j] = v[c + j] < lane[j] ? v[c + j] : lane[j];
-        for (; c < m.cols; ++c) lane[0] = v[c] < lane[0] ? v[c] : lane[0];
+        for (int c = 0; c < m.cols; ++c) low = v[c] < low ? v[c] : low;
     }
-    return *std::min_element(lane, lane + kLanes);
+    return low;
 }
 
-/// cv::minMaxLoc's minimum without its locations, in two halves on the threads: a sixth of
+/// cv::minMaxLoc's minimum without its locations, in two halves on the threads: a third of
 /// minMaxLoc's time on a 1024 x 1024 surface.
 double lowestValue(const cv::Mat& m)
 {
