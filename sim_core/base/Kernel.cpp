@@ -39,19 +39,20 @@ namespace {
     for (int x = 0; x < n; ++x) to[x] = static_cast<std::uint8_t>(to[x] + from[x]);
 }
 
-/// o[x] = table[count[x]]; a table of at most 16 values (a kernel of up to 15 taps, the preset's
-/// 3 x 3 among them) sits in one AVX-512 register, sixteen pixels a permute.
+/// o[x] = table[count[x]]; where the counts reach at most 15 (`entries` <= 16: a kernel of up
+/// to 15 taps, the preset's 3 x 3 among them), the table's first 16 values sit in one AVX-512
+/// register, sixteen pixels a permute (which reads the low 4 bits of each count).
 [[gnu::noinline]] void lookUp(const std::uint8_t* __restrict count, const float* __restrict table, int entries, float* __restrict o, int n)
 {
     int x = 0;
 #if defined(__AVX512F__)
     if (entries <= 16) {
-        alignas(64) float t[16] = {};
-        std::copy(table, table + entries, t);
-        const __m512 tv = _mm512_load_ps(t);
+        const __m512 tv = _mm512_loadu_ps(table); // the table holds 256
         for (; x + 16 <= n; x += 16) {
-            const __m512i i = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(count + x)));
-            _mm512_storeu_ps(o + x, _mm512_permutexvar_ps(i, tv));
+            // The zero-masked forms (all lanes kept): the plain ones start from an undefined
+            // register, which GCC 12 warns about inside its own header (GCC bug 105593).
+            const __m512i i = _mm512_maskz_cvtepu8_epi32(0xFFFF, _mm_loadu_si128(reinterpret_cast<const __m128i*>(count + x)));
+            _mm512_storeu_ps(o + x, _mm512_maskz_permutexvar_ps(0xFFFF, i, tv));
         }
     }
 #endif
@@ -84,9 +85,11 @@ cv::Mat filterMask(const cv::Mat& mask, const cv::Mat& kernel)
     // filter2D sums directly only below 50 taps (from 50 or 130, depending on the CPU, it filters
     // by DFT, whose sums are not these); the counts then fit a byte.
     if (!uniform || mask.type() != CV_8U || R * C >= 50 || rows < 1 || cols < 1) return generic();
-    std::vector<float> table(static_cast<std::size_t>(R * C) + 1);
+    // Every byte count has an entry: a mask with other values (found below, then filtered by
+    // filter2D) can make counts above R C, and the lookup must not read past the table first.
+    std::vector<float> table(256);
     table[0] = 0.0f;
-    for (int n = 1; n <= R * C; ++n) table[static_cast<std::size_t>(n)] = table[static_cast<std::size_t>(n) - 1] + w;
+    for (std::size_t n = 1; n < table.size(); ++n) table[n] = table[n - 1] + w;
     cv::Mat out(rows, cols, CV_32F);
     std::atomic<bool> binary{true};
     cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
@@ -108,7 +111,7 @@ cv::Mat filterMask(const cv::Mat& mask, const cv::Mat& kernel)
             std::copy(padded.data(), padded.data() + cols, count.data());
             for (int j = 1; j < C; ++j) addBytes(count.data(), padded.data() + j, cols);
             float* o = out.ptr<float>(y);
-            lookUp(count.data(), table.data(), static_cast<int>(table.size()), o, cols);
+            lookUp(count.data(), table.data(), R * C + 1, o, cols);
         }
         if (seen > 1) binary = false;
     });

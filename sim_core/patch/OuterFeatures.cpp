@@ -1,5 +1,6 @@
 #include "patch/OuterFeatures.h"
 
+#include "base/Units.h"
 #include "patch/Shadows.h"
 
 #include <algorithm>
@@ -168,10 +169,12 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     // A feature wholly inside the patch is the patch surface's own (ringBounds drops it), known
     // without projecting it: its bounding box's corners by the local map from the patch centre,
     // more than `inner` pixels inside the edges. The margin covers the map's error against the
-    // exact projection below (a few metres even near the poles, where the meridians converge
-    // across the patch: 5 m and 0.4 % of the side), two pixels, and a line's or point's own half
-    // width.
-    const double mapErrorPx = (5.0 + 4e-3 * g.sideM()) / pix;
+    // exact projection below, two pixels, and a line's or point's own half width. The map's error
+    // grows as x y tan(lat) / R across the patch (the meridians converge): 5 m, 0.4 % of the side
+    // and twice that term at the corners (a 10 nmi patch at 60 N: 74 m of it); towards a pole the
+    // margin grows without bound and nothing is skipped.
+    const double halfSide = g.sideM() / 2, tanLat = std::abs(std::tan(c0.latDeg * kPi / 180));
+    const double mapErrorPx = (5.0 + 4e-3 * g.sideM() + 2.0 * halfSide * halfSide * (1.0 + tanLat) / 6.3e6) / pix;
     auto wellInside = [&](const Feature& f) {
         const double inner = 2.0 + mapErrorPx + (f.kind == GeometryKind::Polygon ? 0.0 : std::max(f.widthM, pix) / 2 / pix);
         for (int k = 0; k < 4; ++k) {

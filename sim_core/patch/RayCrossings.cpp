@@ -3,7 +3,16 @@
 #include <algorithm>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+// GCC 12 warns inside its own AVX-512 headers (the _mm512_undefined_* they start from, GCC bug
+// 105593): nothing of ours is uninitialised.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #define SARSNAP_RAY_CROSSINGS_AVX512 1
 #endif
 
@@ -77,6 +86,16 @@ inline __m512d alongAt8(const float* a, bool windowed, int base, __m256i at, __m
     return _mm512_add_pd(_mm512_cvtps_pd(ai), _mm512_mul_pd(f, _mm512_cvtps_pd(_mm256_sub_ps(ai1, ai))));
 }
 
+/// Eight rays from k where they cross the line: pixels, fractions and where to read them.
+struct Crossing8 {
+    __m512d f;
+    __m256i i, at;
+    int base = 0;
+    bool windowed = false;
+    Crossing8(const RayLine& L, int k, int n) : i(pixelsAt(L, k, n, f)) { windowed = inWindow(i, n, base, at); }
+    __m512d along(const float* a) const { return alongAt8(a, windowed, base, at, i, f); }
+};
+
 inline __m512d tangentOf8(const RayLine& L, int k, __m512d h)
 {
     const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_sub_pd(_mm512_set1_pd(L.A), h), _mm512_set1_pd(L.invDy)), _mm512_loadu_pd(L.invLength + k));
@@ -132,14 +151,7 @@ void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, doub
 {
     int k = ka;
     if (n >= 16)
-        for (; k + 8 <= kb; k += 8) {
-            __m512d f;
-            const __m256i i = pixelsAt(L, k, n, f);
-            int base = 0;
-            __m256i at;
-            const bool windowed = inWindow(i, n, base, at);
-            _mm512_storeu_pd(T + k, tangentOf8(L, k, alongAt8(a, windowed, base, at, i, f)));
-        }
+        for (; k + 8 <= kb; k += 8) _mm512_storeu_pd(T + k, tangentOf8(L, k, Crossing8(L, k, n).along(a)));
     exact::tangentsAlong(L, k, kb, a, n, T);
 }
 
@@ -148,12 +160,8 @@ void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a
     int k = ka;
     if (n >= 16)
         for (; k + 8 <= kb; k += 8) {
-            __m512d f;
-            const __m256i i = pixelsAt(L, k, n, f);
-            int base = 0;
-            __m256i at;
-            const bool windowed = inWindow(i, n, base, at);
-            const __m512d h = _mm512_mul_pd(_mm512_set1_pd(0.5), _mm512_add_pd(alongAt8(a, windowed, base, at, i, f), alongAt8(b, windowed, base, at, i, f)));
+            const Crossing8 x(L, k, n);
+            const __m512d h = _mm512_mul_pd(_mm512_set1_pd(0.5), _mm512_add_pd(x.along(a), x.along(b)));
             const __m512d t = tangentOf8(L, k, h);
             __m512d before = _mm512_loadu_pd(H + k);
             if (join) before = _mm512_min_pd(_mm512_loadu_pd(T + k), before); // T < H ? T : H
@@ -165,8 +173,10 @@ void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a
 int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
                  const double* E, std::uint8_t* m)
 {
+    // The windows stay inside ka..kb, the rays of the caller's band that cross this line: the
+    // other bands' threads write their own rays' T and H meanwhile.
     int hidden = 0, c = lo;
-    if (kLast >= 15) {
+    if (kb - ka >= 15) {
         const __m512d iota = _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0);
         const __m256i zero = _mm256_setzero_si256(), last = _mm256_set1_epi32(kLast), lo8 = _mm256_set1_epi32(ka), hi8 = _mm256_set1_epi32(kb);
         for (; c + 8 <= hi; c += 8) {
@@ -175,7 +185,7 @@ int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int 
                                             _mm512_set1_pd(0.5));
             __m256i k = _mm256_min_epi32(_mm256_max_epi32(_mm512_cvttpd_epi32(x), zero), last);
             k = _mm256_min_epi32(_mm256_max_epi32(k, lo8), hi8);
-            const int base = std::min(_mm256_cvtsi256_si32(k), kLast - 15);
+            const int base = std::min(_mm256_cvtsi256_si32(k), kb - 15);
             const __m256i at = _mm256_sub_epi32(k, _mm256_set1_epi32(base));
             if (_mm256_cmp_epu32_mask(at, _mm256_set1_epi32(15), _MM_CMPINT_LE) != 0xFF) {
                 hidden += exact::judgeColumns(c, c + 8, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);

@@ -5,9 +5,10 @@
 // row at its own column, which is a gather, and gathers are slow on this machine (an AMD EPYC
 // with AVX-512). The rays are evenly spaced in slope, and neighbouring rays cross a row a pixel
 // or less apart, so eight rays' columns fall inside 16 consecutive pixels. The AVX-512 version
-// loads those 16 pixels once and permutes them into place. Eight rays whose columns are spread
-// wider (at the clamped ends) are read pixel by pixel. The same holds for the judging of a row's
-// pixels by their rays. The arithmetic is the plain loops'
+// loads those 16 pixels once and permutes them into place. Eight rays spread wider than that
+// (neighbours about two pixels apart or more) are read pixel by pixel. The same holds for the
+// judging of a row's pixels by their rays (eight columns' rays in one window of 16 of the band's
+// own rays). The arithmetic is the plain loops'
 // arithmetic, operation for operation: `exact` holds those loops, as the definition, and the
 // build's version gives the same bits (test_shadow_sweeps checks this on random lines).
 

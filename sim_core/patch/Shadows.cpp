@@ -121,8 +121,6 @@ RayTerrain::RayTerrain(const Scene& scene, const PatchGeometry& g, const Visibil
     tanElev_ = source.tanElevation;
 }
 
-std::atomic<long> gPh[8];
-void resetPh() { for (auto& a : gPh) a = 0; }
 RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double uy, double step, int n, double sAtOrigin) const
 {
     Trace t;
