@@ -77,8 +77,8 @@ SnapshotController::Estimate SnapshotController::benchEstimate(const core::Snaps
     // bytes per pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference.
     static const double grids[3] = {256, 1024, 4096};
     // test_requestmodel checks them against resources/readme/bench_rows.csv and bench_4096_rows.csv.
-    static const double ms[4][3] = {{2.2, 20.9, 378.2}, {4.0, 25.9, 413.7}, {3.1, 21.2, 340.8}, {7.1, 81.5, 3754.4}};
-    static const double bpp[4][3] = {{63, 67, 86}, {63, 35, 82}, {59, 35, 78}, {125, 160, 233}};
+    static const double ms[4][3] = {{2.3, 21.2, 358.6}, {4.0, 26.0, 399.9}, {3.0, 21.3, 325.3}, {7.2, 81.4, 3483.6}};
+    static const double bpp[4][3] = {{64, 68, 86}, {64, 36, 82}, {60, 36, 78}, {141, 160, 233}};
     const int f = static_cast<int>(r.fidelity);
     const double n = std::max(1, r.patch.grid);
     // Linear in log(ms) over log(grid), extrapolated from the nearest pair.

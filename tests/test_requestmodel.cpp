@@ -267,14 +267,14 @@ void TestRequestModel::estimateFromBench()
     r.patch.grid = 4096;
     r.fidelity = core::Fidelity::Reference;
     const auto e = app::SnapshotController::benchEstimate(r);
-    QVERIFY(std::abs(e.ms - 3754.4) < 1); // README bench, default scene, 20 nmi
+    QVERIFY(std::abs(e.ms - 3483.6) < 1); // README bench, default scene, 20 nmi
     QVERIFY(std::abs(e.bytes - 4096.0 * 4096 * 233) < 1);
     r.patch.grid = 256;
     r.fidelity = core::Fidelity::Default;
-    QVERIFY(std::abs(app::SnapshotController::benchEstimate(r).ms - 3.1) < 0.01);
+    QVERIFY(std::abs(app::SnapshotController::benchEstimate(r).ms - 3.0) < 0.01);
     r.patch.grid = 512; // between the bench's grids
     const double ms = app::SnapshotController::benchEstimate(r).ms;
-    QVERIFY(ms > 3.1 && ms < 21.2);
+    QVERIFY(ms > 3.0 && ms < 21.3);
 
     // Calibrated by this workstation's full runs: the process's first full run (cold) leaves the
     // bench's figure; the next real snapshot at 512 sets the factor to its own time over the
