@@ -173,8 +173,8 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     // grows as x y tan(lat) / R across the patch (the meridians converge): 5 m, 0.4 % of the side
     // and twice that term at the corners (a 10 nmi patch at 60 N: 74 m of it); towards a pole the
     // margin grows without bound and nothing is skipped.
-    const double halfSide = g.sideM() / 2, tanLat = std::abs(std::tan(c0.latDeg * kPi / 180));
-    const double mapErrorPx = (5.0 + 4e-3 * g.sideM() + 2.0 * halfSide * halfSide * (1.0 + tanLat) / 6.3e6) / pix;
+    const double tanLat = std::abs(std::tan(c0.latDeg * kDegToRad));
+    const double mapErrorPx = (5.0 + 4e-3 * g.sideM() + 2.0 * half * half * (1.0 + tanLat) / 6.3e6) / pix;
     auto wellInside = [&](const Feature& f) {
         const double inner = 2.0 + mapErrorPx + (f.kind == GeometryKind::Polygon ? 0.0 : std::max(f.widthM, pix) / 2 / pix);
         for (int k = 0; k < 4; ++k) {

@@ -20,19 +20,6 @@ namespace sarsnap::core {
 
 namespace {
 
-/// The column u clamped to 0..n - 1: its pixel i (at most n - 2, so that i + 1 is on the row)
-/// and the fraction past it. Selects, not std::clamp, in the order the vector code compares.
-inline double fractionAt(double u, int n, int& i)
-{
-    const double hi = n - 1.0;
-    u = u < 0.0 ? 0.0 : hi < u ? hi : u;
-    i = static_cast<int>(u);
-    i = n - 2 < i ? n - 2 : i;
-    return u - i;
-}
-
-inline double alongAt(const float* a, int i, double f) { return a[i] + f * (a[i + 1] - a[i]); }
-
 inline double tangentOf(const RayLine& L, int k, double h) { return (L.A - h) * L.invDy * L.invLength[k] + L.curve * L.length[k]; }
 
 inline void joinHorizon(int k, bool join, double t, const double* T, double* H)
@@ -42,7 +29,7 @@ inline void joinHorizon(int k, bool join, double t, const double* T, double* H)
 }
 
 #ifdef SARSNAP_RAY_CROSSINGS_AVX512
-/// Eight rays from k: their pixels (as fractionAt) and fractions.
+/// Eight rays from k: their pixels and fractions (as heightAlong finds them).
 inline __m256i pixelsAt(const RayLine& L, int k, int n, __m512d& f)
 {
     const __m512d zero = _mm512_setzero_pd(), hi = _mm512_set1_pd(n - 1.0);
@@ -109,20 +96,12 @@ namespace exact {
 
 void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
 {
-    for (int k = ka; k < kb; ++k) {
-        int i = 0;
-        const double f = fractionAt(L.uo + L.slope[k] * L.dy, n, i);
-        T[k] = tangentOf(L, k, alongAt(a, i, f));
-    }
+    for (int k = ka; k < kb; ++k) T[k] = tangentOf(L, k, heightAlong(a, n, L.uo + L.slope[k] * L.dy));
 }
 
 void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
 {
-    for (int k = ka; k < kb; ++k) {
-        int i = 0;
-        const double f = fractionAt(L.uo + L.slope[k] * L.dy, n, i);
-        joinHorizon(k, join, tangentOf(L, k, 0.5 * (alongAt(a, i, f) + alongAt(b, i, f))), T, H);
-    }
+    for (int k = ka; k < kb; ++k) joinHorizon(k, join, tangentOf(L, k, heightBetween(a, b, n, L.uo + L.slope[k] * L.dy)), T, H);
 }
 
 int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,

@@ -27,6 +27,29 @@ struct RayLine {
     double uo = 0, dy = 1, invDy = 1, curve = 0, A = 0;
 };
 
+/// The surface on a row's centre line at column u (pixel centres at integer columns): linear
+/// along row `a` (n pixels), u clamped to 0..n - 1. Selects in the order the vector code compares.
+inline double heightAlong(const float* a, int n, double u)
+{
+    const double hi = n - 1.0;
+    u = u < 0.0 ? 0.0 : hi < u ? hi : u;
+    int i = static_cast<int>(u);
+    i = n - 2 < i ? n - 2 : i;
+    const double f = u - i;
+    return a[i] + f * (a[i + 1] - a[i]);
+}
+
+/// Half-way between rows `a` and `b`: the mean of heightAlong on each, the weights found once.
+inline double heightBetween(const float* a, const float* b, int n, double u)
+{
+    const double hi = n - 1.0;
+    u = u < 0.0 ? 0.0 : hi < u ? hi : u;
+    int i = static_cast<int>(u);
+    i = n - 2 < i ? n - 2 : i;
+    const double f = u - i;
+    return 0.5 * ((a[i] + f * (a[i + 1] - a[i])) + (b[i] + f * (b[i + 1] - b[i])));
+}
+
 /// T[k] for rays ka..kb - 1: each one's tangent over row `a` (n pixels), linear along the row at
 /// its column clamped to 0..n - 1.
 void tangentsAlong(const RayLine& line, int ka, int kb, const float* a, int n, double* T);

@@ -10,26 +10,6 @@ namespace sarsnap::core {
 
 namespace {
 
-/// Linear along a row at column coordinate u (pixel centres at integers), clamped: the bilinear
-/// surface on a row's centre line, as the radial sweep samples it.
-inline double alongRow(const float* row, int n, double u)
-{
-    u = std::clamp(u, 0.0, n - 1.0);
-    const int i = std::min(static_cast<int>(u), n - 2);
-    const double f = u - i;
-    return row[i] + f * (row[i + 1] - row[i]);
-}
-
-/// Half-way between two rows at column coordinate u: the mean of alongRow on each, the
-/// interpolation weights found once.
-inline double betweenRows(const float* a, const float* b, int n, double u)
-{
-    u = std::clamp(u, 0.0, n - 1.0);
-    const int i = std::min(static_cast<int>(u), n - 2);
-    const double f = u - i;
-    return 0.5 * ((a[i] + f * (a[i + 1] - a[i])) + (b[i] + f * (b[i + 1] - b[i])));
-}
-
 /// Rays from the radar: ray k crosses the line y at column uo + slope_k (y - oy), slope_k in
 /// columns per metre; its tangent is the depression tangent at distance (y - oy) L_k
 /// (patch/RayCrossings.h has the loops).
@@ -91,14 +71,14 @@ struct ParallelRays {
     {
         for (int k = ka; k < kb; ++k) {
             const double uk = u(k);
-            T[k] = tangent(k, uk, alongRow(row, n, uk));
+            T[k] = tangent(k, uk, heightAlong(row, n, uk));
         }
     }
     void between(int ka, int kb, int kaPrev, int kbPrev, const float* prev, const float* row, int n, const double* T, double* H) const
     {
         for (int k = ka; k < kb; ++k) {
             const double uk = u(k);
-            const double t = tangent(k, uk, betweenRows(prev, row, n, uk));
+            const double t = tangent(k, uk, heightBetween(prev, row, n, uk));
             const double before = k >= kaPrev && k < kbPrev ? std::min(H[k], T[k]) : H[k];
             H[k] = std::min(before, t);
         }
