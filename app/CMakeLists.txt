@@ -9,6 +9,7 @@ target_sources(sarsnap-cli PRIVATE
   cli/CliRequest.cpp
   cli/CoverageCommand.cpp
   cli/ExerciseCommand.cpp
+  cli/ParamsCommand.cpp
   cli/PatchCommand.cpp
   cli/RenderCommand.cpp
   cli/SceneInfoCommand.cpp
@@ -30,6 +31,7 @@ target_sources(sarsnap_app PRIVATE
   BackgroundJobs.cpp BackgroundJobs.h
   CoverageController.cpp CoverageController.h
   ExerciseController.cpp ExerciseController.h
+  FieldEditors.cpp FieldEditors.h
   FileDialogs.cpp FileDialogs.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h

@@ -48,30 +48,22 @@ double RequestModel::bearingDeg() const
     return b >= 360.0 ? 0.0 : b;
 }
 
-double RequestModel::sigmaInUse() const
+core::NoiseInUse RequestModel::noiseInUse() const
 {
-    const double s = request_.params.noise.sigma;
-    if (s >= 0 || !modes_) return s;
-    try {
-        return core::modeOf(*modes_, request_).sigma;
-    } catch (const core::InputError&) {
-        return s;
+    // A mode the table lacks is refused by the validation; until then, the mode gives nothing.
+    core::RadarMode mode;
+    if (modes_) {
+        try {
+            mode = core::modeOf(*modes_, request_);
+        } catch (const core::InputError&) {
+        }
     }
+    return core::noiseInUse(request_.params.noise.sigma, request_.params.noise.threshold, mode);
 }
 
-double RequestModel::thresholdInUse() const
-{
-    // As the pipeline's noise stage: the request's value, else the mode's, else 16.
-    const double t = request_.params.noise.threshold;
-    if (t >= 0) return t;
-    if (!modes_) return 16.0;
-    try {
-        const double m = core::modeOf(*modes_, request_).threshold;
-        return m >= 0 ? m : 16.0;
-    } catch (const core::InputError&) {
-        return 16.0;
-    }
-}
+double RequestModel::sigmaInUse() const { return noiseInUse().sigma; }
+
+double RequestModel::thresholdInUse() const { return noiseInUse().threshold; }
 
 std::vector<std::string> RequestModel::problems(const core::SnapshotRequest& c) const
 {

@@ -46,6 +46,7 @@ public:
     double bearingDeg() const;
     /// The noise scale and threshold the pipeline will use (the mode's where the request says -1),
     /// and whether each comes from the mode. Grey levels.
+    core::NoiseInUse noiseInUse() const;
     double sigmaInUse() const;
     double thresholdInUse() const;
     bool sigmaFromMode() const { return request_.params.noise.sigma < 0; }

@@ -24,13 +24,13 @@ using namespace sarsnap::core;
 namespace {
 
 /// Draws a value of a field: mostly inside its range, sometimes its special value or just outside.
-double draw(SplitMix64& rng, const FieldRange& f)
+double draw(SplitMix64& rng, const RequestField& f)
 {
     const double u = rng.uniform();
     if (f.special && u < 0.1) return *f.special;
     double v = f.min + rng.uniform() * (f.max - f.min);
     if (u > 0.97) v = f.max + 1 + rng.uniform() * 10; // outside: must be refused by name
-    return f.integer ? std::floor(v) : v;
+    return f.type == FieldType::Integer ? std::floor(v) : v;
 }
 
 SnapshotRequest randomRequest(SplitMix64& rng, const Scene& scene, const std::vector<std::string>& modes)
@@ -51,7 +51,7 @@ SnapshotRequest randomRequest(SplitMix64& rng, const Scene& scene, const std::ve
     r.seed = rng.next();
     SnapshotParams& p = r.params;
     auto pick = [&](const char* field, auto& target, double chance = 0.3) {
-        if (rng.uniform() < chance) target = static_cast<std::decay_t<decltype(target)>>(draw(rng, fieldRange(field)));
+        if (rng.uniform() < chance) target = static_cast<std::decay_t<decltype(target)>>(draw(rng, requestField(field)));
     };
     pick("params.incidence.k1", p.incidence.k1);
     pick("params.incidence.k2", p.incidence.k2);

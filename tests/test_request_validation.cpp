@@ -96,15 +96,16 @@ void TestRequestValidation::tableMatchesTheRequestSchema()
     // and the default request's value is allowed: a typo in the table, or a default outside its
     // own range, fails here.
     const nlohmann::json j = requestToJson(SnapshotRequest{});
-    QVERIFY(requestFieldRanges().size() >= 30);
-    for (const FieldRange& r : requestFieldRanges()) {
-        const auto ptr = pointerOf(r.field);
-        QVERIFY2(j.contains(ptr), r.field.c_str());
-        QVERIFY2(j.at(ptr).is_number(), r.field.c_str());
-        QVERIFY2(r.min < r.max, r.field.c_str());
-        QVERIFY2(inRange(r, j.at(ptr).get<double>()), r.field.c_str());
+    QVERIFY(requestFields().size() >= 30);
+    for (const RequestField& r : requestFields()) {
+        if (!r.isNumeric()) continue;
+        const auto ptr = pointerOf(r.path);
+        QVERIFY2(j.contains(ptr), r.path.c_str());
+        QVERIFY2(j.at(ptr).is_number(), r.path.c_str());
+        QVERIFY2(r.min < r.max, r.path.c_str());
+        QVERIFY2(inRange(r, j.at(ptr).get<double>()), r.path.c_str());
     }
-    QVERIFY_THROWS_EXCEPTION(std::out_of_range, fieldRange("params.noise.sigmaa"));
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, requestField("params.noise.sigmaa"));
 }
 
 void TestRequestValidation::presetsAndDefaultsAreValid()
@@ -129,26 +130,27 @@ void TestRequestValidation::eachFieldJustOutsideItsRangeIsRefused()
     // Through the JSON, as a user's request file would say it: max + 1 (or + 0.5 for whole
     // numbers, which is also not whole) and min - 1 where that is not the special value. Each must
     // be refused naming the field; the bounds themselves must not.
-    for (const FieldRange& r : requestFieldRanges()) {
-        const double outside[] = {r.max + (r.integer ? 1 : std::max(1.0, std::abs(r.max) * 0.01)),
-                                  r.min - (r.integer ? 1 : std::max(1.0, std::abs(r.min) * 0.01)), 1e308, -1e308};
+    for (const RequestField& r : requestFields()) {
+        if (!r.isNumeric()) continue;
+        const double outside[] = {r.max + ((r.type == FieldType::Integer) ? std::max(1.0, std::abs(r.max) * 1e-9) : std::max(1.0, std::abs(r.max) * 0.01)),
+                                  r.min - ((r.type == FieldType::Integer) ? 1 : std::max(1.0, std::abs(r.min) * 0.01)), 1e308, -1e308};
         for (double v : outside) {
             if (r.special && v == *r.special) continue;
             nlohmann::json j = requestToJson(validRequest());
-            j[pointerOf(r.field)] = v;
-            QVERIFY2(refusedNaming(j, r.field), qPrintable(QString("%1 = %2 accepted").arg(r.field.c_str()).arg(v)));
+            j[pointerOf(r.path)] = v;
+            QVERIFY2(refusedNaming(j, r.path), qPrintable(QString("%1 = %2 accepted").arg(r.path.c_str()).arg(v)));
         }
         // The bounds themselves are allowed (but where another rule ties the field to the grid).
         for (double v : {r.min, r.max}) {
-            if (r.field == "params.shadow.intrapatchGrid" && v > 256) continue; // finer than the grid
+            if (r.path == "params.shadow.intrapatchGrid" && v > 256) continue; // finer than the grid
             nlohmann::json j = requestToJson(validRequest());
-            j[pointerOf(r.field)] = v;
-            QVERIFY2(!refusedNaming(j, r.field), qPrintable(QString("%1 = %2 refused").arg(r.field.c_str()).arg(v)));
+            j[pointerOf(r.path)] = v;
+            QVERIFY2(!refusedNaming(j, r.path), qPrintable(QString("%1 = %2 refused").arg(r.path.c_str()).arg(v)));
         }
-        if (r.integer) {
+        if (r.type == FieldType::Integer) {
             nlohmann::json j = requestToJson(validRequest());
-            j[pointerOf(r.field)] = r.min + 0.5; // not whole: never truncated silently
-            QVERIFY2(refusedNaming(j, r.field), r.field.c_str());
+            j[pointerOf(r.path)] = r.min + 0.5; // not whole: never truncated silently
+            QVERIFY2(refusedNaming(j, r.path), r.path.c_str());
         }
     }
 }
@@ -274,15 +276,15 @@ void TestRequestValidation::everyProblemIsListed()
 
 void TestRequestValidation::rangesReadAsTheUserSeesThem()
 {
-    QCOMPARE(describeRange(fieldRange("params.noise.sigma")), std::string("0..255 grey levels, or -1 (the radar mode's value)"));
-    QCOMPARE(describeRange(fieldRange("patch.grid")), std::string("64..4096 px (whole numbers)"));
+    QCOMPARE(describeRange(requestField("params.noise.sigma")), std::string("0..255 grey levels, or -1 (the radar mode's value)"));
+    QCOMPARE(describeRange(requestField("patch.grid")), std::string("64..4096 px (whole numbers)"));
     SnapshotRequest r = validRequest();
     r.params.noise.sigma = 1e308;
     QCOMPARE(requestProblems(r).front(),
              std::string("request: params.noise.sigma: 1e+308 is not allowed: must be 0..255 grey levels, or -1 (the radar mode's value)"));
-    const FieldRange& g = fieldRange("patch.grid");
+    const RequestField& g = requestField("patch.grid");
     QVERIFY(inRange(g, 64) && inRange(g, 4096) && !inRange(g, 63) && !inRange(g, 100.5));
-    QVERIFY(!inRange(fieldRange("params.noise.sigma"), std::numeric_limits<double>::infinity()));
+    QVERIFY(!inRange(requestField("params.noise.sigma"), std::numeric_limits<double>::infinity()));
 }
 
 void TestRequestValidation::misspeltFieldsAreRefused()

@@ -342,7 +342,7 @@ void TestTerrainMesh::requestFields()
     j = requestToJson(r);
     j["polygons"] = 12.5;
     QVERIFY_THROWS_EXCEPTION(InputError, requestFromJson(j, "req.json"));
-    QVERIFY(fieldRange("polygons").max == kMaxPolygonBudget);
+    QVERIFY(requestField("polygons").max == kMaxPolygonBudget);
 }
 
 QTEST_GUILESS_MAIN(TestTerrainMesh)

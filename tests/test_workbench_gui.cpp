@@ -285,7 +285,7 @@ void TestWorkbenchGui::invalidEntriesAreRefused()
                   [&] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("-5"); },
                   [](core::SnapshotRequest& c) { c.params.noise.sigma = -5; });
     // The spin boxes offer only the validation's range.
-    const core::FieldRange& r = core::fieldRange("params.farShore.pixels");
+    const core::RequestField& r = core::requestField("params.farShore.pixels");
     auto* pixels = bench_->findChild<QSpinBox*>("params.farShore.pixels");
     QCOMPARE(pixels->maximum(), static_cast<int>(r.max));
     QCOMPARE(pixels->minimum(), static_cast<int>(r.min));

@@ -32,7 +32,8 @@ const char* kUsage =
     "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
     "  bench-workbench ... re-run time of one edit in each workbench panel\n"
     "  sweep ...           a parameter sweep: every combination of --vary values, images, contact sheet, CSV\n"
-    "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n";
+    "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n"
+    "  params [--json]     every request field: default, allowed values, unit, stage, description\n";
 
 } // namespace
 
@@ -66,6 +67,7 @@ int main(int argc, char** argv)
         if (cmd == "bench-workbench") return sarsnap::cli::workbenchBenchCommand(args);
         if (cmd == "sweep") return sarsnap::cli::sweepCommand(args);
         if (cmd == "render") return sarsnap::cli::renderCommand(args);
+        if (cmd == "params") return sarsnap::cli::paramsCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
     } catch (const sarsnap::core::InputError& e) {

@@ -37,7 +37,7 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     row->addWidget(new QLabel(tr("Polygons:"), this));
     polygons_ = new QSpinBox(this);
     polygons_->setObjectName("otwPolygons");
-    const core::FieldRange& pr = core::fieldRange("polygons"); // the core's range, not a copy of it
+    const core::RequestField& pr = core::requestField("polygons"); // the core's range, not a copy of it
     polygons_->setRange(static_cast<int>(pr.min), static_cast<int>(pr.max));
     polygons_->setSingleStep(1000);
     polygons_->setGroupSeparatorShown(true);

@@ -31,7 +31,7 @@ namespace {
 /// A spin box whose range is the request field's (sar/RequestValidation.h).
 QDoubleSpinBox* fieldSpin(QWidget* parent, const char* field, int decimals, double step, const QString& suffix, const QString& tip)
 {
-    const core::FieldRange& r = core::fieldRange(field);
+    const core::RequestField& r = core::requestField(field);
     auto* s = new QDoubleSpinBox(parent);
     s->setRange(r.min, r.max);
     s->setDecimals(decimals);
@@ -97,11 +97,11 @@ RequestPanel::RequestPanel(RequestModel* model, QWidget* parent) : QWidget(paren
     lonSpin_ = fieldSpin(this, "patch.lon", 5, 0.001, deg, tr("Patch centre longitude (WGS84)"));
     scaleCombo_ = new QComboBox(this);
     for (double v : core::kReportScalesNmi)
-        if (core::inRange(core::fieldRange("patch.scaleNmi"), v)) scaleCombo_->addItem(Labels::nmi(v), v);
+        if (core::inRange(core::requestField("patch.scaleNmi"), v)) scaleCombo_->addItem(Labels::nmi(v), v);
     scaleCombo_->setToolTip(tr("Patch size (field of view side)"));
     gridCombo_ = new QComboBox(this);
     for (int n : {256, 512, 1024, 2048, 4096})
-        if (core::inRange(core::fieldRange("patch.grid"), n)) gridCombo_->addItem(tr("%1 x %1").arg(n), n);
+        if (core::inRange(core::requestField("patch.grid"), n)) gridCombo_->addItem(tr("%1 x %1").arg(n), n);
     gridCombo_->setToolTip(tr("Snapshot size in pixels"));
     fidelityCombo_ = new QComboBox(this);
     for (core::Fidelity f : {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference}) {

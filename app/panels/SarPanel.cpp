@@ -42,7 +42,7 @@ cv::Mat layerToByte(const core::Snapshot& s, SarLayer layer)
 
 QDoubleSpinBox* greySpin(QWidget* parent, const char* field, const QString& tip)
 {
-    const core::FieldRange& r = core::fieldRange(field);
+    const core::RequestField& r = core::requestField(field);
     auto* s = new QDoubleSpinBox(parent);
     s->setRange(r.min, r.max); // the special -1 is the "from mode" box, not a number to type
     s->setDecimals(1);
@@ -99,7 +99,7 @@ SarPanel::SarPanel(RequestModel* model, QWidget* parent) : QWidget(parent), mode
     display->addWidget(layerLabel_);
     display->addWidget(layerCombo_);
     display->addSpacing(8);
-    const core::FieldRange& ir = core::fieldRange("params.gain.intercept");
+    const core::RequestField& ir = core::requestField("params.gain.intercept");
     gainSlider_ = new QSlider(Qt::Horizontal, this);
     // About a pixel per grey level over the fine middle (a 73 px drag is about +70, not +216).
     gainSlider_->setRange(positionForGain(static_cast<int>(-ir.max)), positionForGain(static_cast<int>(-ir.min)));
@@ -114,7 +114,7 @@ SarPanel::SarPanel(RequestModel* model, QWidget* parent) : QWidget(parent), mode
     gainValue_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     gainReset_ = new QPushButton(tr("Reset"), this);
     gainReset_->setToolTip(tr("Gain 0, slope 1: the image as simulated"));
-    const core::FieldRange& sr = core::fieldRange("params.gain.slope");
+    const core::RequestField& sr = core::requestField("params.gain.slope");
     slopeSpin_ = new QDoubleSpinBox(this);
     slopeSpin_->setRange(sr.min, sr.max);
     slopeSpin_->setDecimals(2);
@@ -250,7 +250,7 @@ void SarPanel::setLayer(SarLayer l) { layerCombo_->setCurrentIndex(layerCombo_->
 
 int SarPanel::gainAtPosition(int position)
 {
-    const core::FieldRange& ir = core::fieldRange("params.gain.intercept");
+    const core::RequestField& ir = core::requestField("params.gain.intercept");
     const int a = std::abs(position);
     const int g = a <= kFineGain ? a : kFineGain + (a - kFineGain) * kCoarseStep;
     return position >= 0 ? std::min(g, static_cast<int>(-ir.min)) : std::max(-g, static_cast<int>(-ir.max));
@@ -267,7 +267,7 @@ int SarPanel::operatorGain() const { return gain_; }
 
 void SarPanel::setOperatorGain(int gain)
 {
-    const core::FieldRange& ir = core::fieldRange("params.gain.intercept");
+    const core::RequestField& ir = core::requestField("params.gain.intercept");
     gain_ = std::clamp(gain, static_cast<int>(-ir.max), static_cast<int>(-ir.min));
     {
         const QSignalBlocker b(gainSlider_);

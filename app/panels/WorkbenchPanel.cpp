@@ -8,6 +8,7 @@
 #include "LinkedViews.h"
 #include "NoiseHistogram.h"
 #include "PsfPreview.h"
+#include "FieldEditors.h"
 #include "FileDialogs.h"
 #include "RequestModel.h"
 #include "panels/SweepDialog.h"
@@ -50,7 +51,7 @@ using core::SnapshotRequest;
 
 QString rangeTip(const char* field)
 {
-    return WorkbenchPanel::tr("%1: %2").arg(QString::fromLatin1(field), QString::fromStdString(core::describeRange(core::fieldRange(field))));
+    return WorkbenchPanel::tr("%1: %2").arg(QString::fromLatin1(field), QString::fromStdString(core::describeRange(core::requestField(field))));
 }
 
 QWidget* scrolled(QWidget* inner)
@@ -125,7 +126,8 @@ std::vector<ui::KernelEditor::Preset> smoothPresets()
 
 } // namespace
 
-WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(parent), model_(model)
+WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent)
+    : QWidget(parent), model_(model), fields_(model, [this](const SnapshotRequest& c) { return commit(c); })
 {
     auto* split = new QSplitter(Qt::Horizontal, this);
     auto* outer = new QVBoxLayout(this);
@@ -211,59 +213,6 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
 
     connect(model_, &RequestModel::changed, this, &WorkbenchPanel::sync);
     sync();
-}
-
-// ---- editors bound to one field
-
-QDoubleSpinBox* WorkbenchPanel::doubleSpin(const char* field, int decimals, double step, Get get, Set set)
-{
-    const core::FieldRange& r = core::fieldRange(field);
-    auto* s = new QDoubleSpinBox;
-    s->setObjectName(QString::fromLatin1(field));
-    s->setDecimals(decimals);
-    s->setSingleStep(step);
-    s->setRange(r.special ? std::min(r.min, *r.special) : r.min, r.max);
-    s->setKeyboardTracking(false); // one re-run when the value is entered, not per keystroke
-    s->setToolTip(rangeTip(field));
-    if (!r.unit.empty() && r.unit != "grey levels") s->setSuffix(" " + QString::fromStdString(r.unit));
-    connect(s, &QDoubleSpinBox::valueChanged, this, [this, set](double v) {
-        SnapshotRequest c = model_->request();
-        set(c, v);
-        commit(c);
-    });
-    bound_.push_back({s, std::move(get)});
-    return s;
-}
-
-QSpinBox* WorkbenchPanel::intSpin(const char* field, Get get, Set set)
-{
-    const core::FieldRange& r = core::fieldRange(field);
-    auto* s = new QSpinBox;
-    s->setObjectName(QString::fromLatin1(field));
-    s->setRange(static_cast<int>(r.special ? std::min(r.min, *r.special) : r.min), static_cast<int>(r.max));
-    s->setKeyboardTracking(false);
-    s->setToolTip(rangeTip(field));
-    if (r.unit == "px") s->setSuffix(tr(" px"));
-    connect(s, &QSpinBox::valueChanged, this, [this, set](int v) {
-        SnapshotRequest c = model_->request();
-        set(c, v);
-        commit(c);
-    });
-    bound_.push_back({s, std::move(get)});
-    return s;
-}
-
-QCheckBox* WorkbenchPanel::check(const char* field, const QString& text, Get get, Set set)
-{
-    auto* b = new QCheckBox(text);
-    b->setObjectName(QString::fromLatin1(field));
-    connect(b, &QCheckBox::toggled, this, [this, set](bool on) {
-        SnapshotRequest c = model_->request();
-        set(c, on ? 1.0 : 0.0);
-        commit(c);
-    });
-    bound_.push_back({b, std::move(get)});
-    return b;
 }
 
 // ---- sections
@@ -440,11 +389,8 @@ QWidget* WorkbenchPanel::buildFarShore()
 {
     auto* w = new QWidget;
     auto* f = new QFormLayout(w);
-    f->addRow(check("params.farShore.enabled", tr("Enhance land behind water-to-land transitions"),
-                    [](const SnapshotRequest& r) { return r.params.farShore.enabled; },
-                    [](SnapshotRequest& r, double v) { r.params.farShore.enabled = v != 0; }));
-    auto* shift = intSpin("params.farShore.shift", [](const SnapshotRequest& r) { return r.params.farShore.shift; },
-                          [](SnapshotRequest& r, double v) { r.params.farShore.shift = static_cast<int>(v); });
+    f->addRow(fields_.check("params.farShore.enabled", tr("Enhance land behind water-to-land transitions")));
+    auto* shift = fields_.integer("params.farShore.shift");
     shoreFactor_ = new QLabel;
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel(tr("2^")));
@@ -452,22 +398,12 @@ QWidget* WorkbenchPanel::buildFarShore()
     row->addWidget(shoreFactor_, 1);
     f->addRow(tr("Factor"), row);
     f->addRow(tr("Pixels behind the transition"),
-              intSpin("params.farShore.pixels", [](const SnapshotRequest& r) { return r.params.farShore.pixels; },
-                      [](SnapshotRequest& r, double v) { r.params.farShore.pixels = static_cast<int>(v); }));
-    waterSource_ = new QComboBox;
-    waterSource_->setObjectName("params.farShore.waterSource");
-    waterSource_->addItem(tr("water flag or reflectivity test"), static_cast<int>(core::WaterSource::Either));
-    waterSource_->addItem(tr("water flag only (features, sea rule)"), static_cast<int>(core::WaterSource::Flag));
-    waterSource_->addItem(tr("pre-shadow reflectivity only (the report's test)"), static_cast<int>(core::WaterSource::Reflectivity));
-    connect(waterSource_, &QComboBox::activated, this, [this](int i) {
-        SnapshotRequest c = model_->request();
-        c.params.farShore.waterSource = static_cast<core::WaterSource>(waterSource_->itemData(i).toInt());
-        commit(c);
-    });
+              fields_.integer("params.farShore.pixels"));
+    waterSource_ = fields_.choice("params.farShore.waterSource", {tr("water flag or reflectivity test"), tr("water flag only (features, sea rule)"),
+                                                                  tr("pre-shadow reflectivity only (the report's test)")});
     f->addRow(tr("Water source"), waterSource_);
     f->addRow(tr("Water threshold (pre-shadow reflectivity)"),
-              intSpin("params.farShore.waterThreshold", [](const SnapshotRequest& r) { return r.params.farShore.waterThreshold; },
-                      [](SnapshotRequest& r, double v) { r.params.farShore.waterThreshold = static_cast<int>(v); }));
+              fields_.integer("params.farShore.waterThreshold"));
     shoreOverlay_ = new QCheckBox(tr("Mark the pixels it touched (cyan)"));
     shoreOverlay_->setObjectName("shoreOverlay");
     shoreOverlay_->setChecked(true);
@@ -484,15 +420,10 @@ QWidget* WorkbenchPanel::buildBrightening()
 {
     auto* w = new QWidget;
     auto* f = new QFormLayout(w);
-    f->addRow(check("params.brightening.enabled", tr("Brighten beyond the leading edges of features"),
-                    [](const SnapshotRequest& r) { return r.params.brightening.enabled; },
-                    [](SnapshotRequest& r, double v) { r.params.brightening.enabled = v != 0; }));
-    f->addRow(tr("Height step"), doubleSpin("params.brightening.stepM", 2, 0.5, [](const SnapshotRequest& r) { return r.params.brightening.stepM; },
-                                            [](SnapshotRequest& r, double v) { r.params.brightening.stepM = v; }));
-    f->addRow(tr("Pixels"), intSpin("params.brightening.pixels", [](const SnapshotRequest& r) { return r.params.brightening.pixels; },
-                                    [](SnapshotRequest& r, double v) { r.params.brightening.pixels = static_cast<int>(v); }));
-    auto* shift = intSpin("params.brightening.shift", [](const SnapshotRequest& r) { return r.params.brightening.shift; },
-                          [](SnapshotRequest& r, double v) { r.params.brightening.shift = static_cast<int>(v); });
+    f->addRow(fields_.check("params.brightening.enabled", tr("Brighten beyond the leading edges of features")));
+    f->addRow(tr("Height step"), fields_.number("params.brightening.stepM"));
+    f->addRow(tr("Pixels"), fields_.integer("params.brightening.pixels"));
+    auto* shift = fields_.integer("params.brightening.shift");
     brightFactor_ = new QLabel;
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel(tr("2^")));
@@ -515,11 +446,9 @@ QWidget* WorkbenchPanel::buildBlur()
     auto* v = new QVBoxLayout(w);
     auto* f = new QFormLayout;
     f->addRow(tr("Large kernel below squint"),
-              doubleSpin("params.blur.narrowBelowDeg", 1, 1, [](const SnapshotRequest& r) { return r.params.blur.narrowBelowDeg; },
-                         [](SnapshotRequest& r, double x) { r.params.blur.narrowBelowDeg = x; }));
+              fields_.number("params.blur.narrowBelowDeg"));
     f->addRow(tr("No blur above squint"),
-              doubleSpin("params.blur.noneAboveDeg", 1, 1, [](const SnapshotRequest& r) { return r.params.blur.noneAboveDeg; },
-                         [](SnapshotRequest& r, double x) { r.params.blur.noneAboveDeg = x; }));
+              fields_.number("params.blur.noneAboveDeg"));
     v->addLayout(f);
     auto* dialRow = new QHBoxLayout;
     dial_ = new ui::SquintDial;
@@ -530,8 +459,8 @@ QWidget* WorkbenchPanel::buildBlur()
     blurNow_ = new QLabel;
     blurNow_->setWordWrap(true);
     v->addWidget(blurNow_);
-    const core::FieldRange& lr = core::fieldRange("params.blur.largeRows");
-    const core::FieldRange& lc = core::fieldRange("params.blur.largeCols");
+    const core::RequestField& lr = core::requestField("params.blur.largeRows");
+    const core::RequestField& lc = core::requestField("params.blur.largeCols");
     v->addWidget(note(tr("<b>Large kernel</b> (squint below the first threshold; report 4 × 8)")));
     large_ = new ui::KernelEditor;
     large_->setObjectName("params.blur.largeKernel");
@@ -540,8 +469,8 @@ QWidget* WorkbenchPanel::buildBlur()
     v->addWidget(large_);
     v->addSpacing(6);
     v->addWidget(note(tr("<b>Small kernel</b> (squint between the thresholds; report 1 × 4)")));
-    const core::FieldRange& sr = core::fieldRange("params.blur.smallRows");
-    const core::FieldRange& sc = core::fieldRange("params.blur.smallCols");
+    const core::RequestField& sr = core::requestField("params.blur.smallRows");
+    const core::RequestField& sc = core::requestField("params.blur.smallCols");
     small_ = new ui::KernelEditor;
     small_->setObjectName("params.blur.smallKernel");
     small_->setSizeLimits(static_cast<int>(sr.max), static_cast<int>(sc.max));
@@ -570,14 +499,10 @@ QWidget* WorkbenchPanel::buildIncidence()
     auto* w = new QWidget;
     auto* v = new QVBoxLayout(w);
     auto* f = new QFormLayout;
-    f->addRow(tr("k1 (ambient)"), doubleSpin("params.incidence.k1", 3, 0.05, [](const SnapshotRequest& r) { return r.params.incidence.k1; },
-                                             [](SnapshotRequest& r, double x) { r.params.incidence.k1 = x; }));
+    f->addRow(tr("k1 (ambient)"), fields_.number("params.incidence.k1"));
     f->addRow(tr("k2 (multiplicative)"),
-              doubleSpin("params.incidence.k2", 3, 0.05, [](const SnapshotRequest& r) { return r.params.incidence.k2; },
-                         [](SnapshotRequest& r, double x) { r.params.incidence.k2 = x; }));
-    f->addRow(check("params.incidence.collimated", tr("Collimated illumination (one direction for the patch, as gdaldem)"),
-                    [](const SnapshotRequest& r) { return r.params.incidence.collimated; },
-                    [](SnapshotRequest& r, double x) { r.params.incidence.collimated = x != 0; }));
+              fields_.number("params.incidence.k2"));
+    f->addRow(fields_.check("params.incidence.collimated", tr("Collimated illumination (one direction for the patch, as gdaldem)")));
     v->addLayout(f);
     v->addWidget(note(tr("Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction "
                          "to the antenna (on flat ground the sine of the grazing angle).")));
@@ -633,7 +558,8 @@ QWidget* WorkbenchPanel::buildNoise()
             const core::RadarMode file = t->mode(name);
             v.sigma = c.radarModes.count(name) ? c.radarModes[name].sigma : file.sigma;
             v.threshold = c.radarModes.count(name) ? c.radarModes[name].threshold : file.threshold;
-            const double thr = item->column() == 2 && x == 16.0 && file.threshold < 0 ? -1.0 : x; // 16 shown for "the default"
+            // The default threshold is shown for "the mode has none".
+            const double thr = item->column() == 2 && x == core::kDefaultNoiseThreshold && file.threshold < 0 ? -1.0 : x;
             (item->column() == 1 ? v.sigma : v.threshold) = item->column() == 1 ? x : thr;
             if (v.sigma == file.sigma && v.threshold == file.threshold) c.radarModes.erase(name);
             else c.radarModes[name] = v;
@@ -696,45 +622,27 @@ QWidget* WorkbenchPanel::buildShadow()
         commit(c);
     });
     f->addRow(tr("Start from preset"), fidelity_);
-    f->addRow(tr("Intervening rays"), intSpin("params.shadow.rays", [](const SnapshotRequest& r) { return r.params.shadow.rays; },
-                                              [](SnapshotRequest& r, double x) { r.params.shadow.rays = static_cast<int>(x); }));
+    f->addRow(tr("Intervening rays"), fields_.integer("params.shadow.rays"));
     f->addRow(tr("Intrapatch grid"),
-              intSpin("params.shadow.intrapatchGrid", [](const SnapshotRequest& r) { return r.params.shadow.intrapatchGrid; },
-                      [](SnapshotRequest& r, double x) { r.params.shadow.intrapatchGrid = static_cast<int>(x); }));
-    sweep_ = new QComboBox;
-    sweep_->setObjectName("params.shadow.sweep");
-    sweep_->addItem(tr("parallel (the report's columns)"), 0);
-    sweep_->addItem(tr("radial (rays from the radar)"), 1);
-    sweep_->addItem(tr("radial in row order (fast, the default)"), 2);
-    connect(sweep_, &QComboBox::activated, this, [this](int i) {
-        SnapshotRequest c = model_->request();
-        c.params.shadow.sweep = static_cast<core::SweepKind>(sweep_->itemData(i).toInt());
-        commit(c);
-    });
+              fields_.integer("params.shadow.intrapatchGrid"));
+    sweep_ = fields_.choice("params.shadow.sweep", {tr("parallel (the report's columns)"), tr("radial (rays from the radar)"),
+                                                     tr("radial in row order (fast, the default)")});
     f->addRow(tr("Sweep"), sweep_);
-    f->addRow(check("params.shadow.reportDistance", tr("The report's range-only distance in the sweep's tangent"),
-                    [](const SnapshotRequest& r) { return r.params.shadow.reportDistance; },
-                    [](SnapshotRequest& r, double x) { r.params.shadow.reportDistance = x != 0; }));
-    f->addRow(check("params.shadow.curvature", tr("Earth curvature with refraction"),
-                    [](const SnapshotRequest& r) { return r.params.shadow.curvature; },
-                    [](SnapshotRequest& r, double x) { r.params.shadow.curvature = x != 0; }));
-    f->addRow(tr("k-factor"), doubleSpin("params.shadow.kFactor", 3, 0.05, [](const SnapshotRequest& r) { return r.params.shadow.kFactor; },
-                                         [](SnapshotRequest& r, double x) { r.params.shadow.kFactor = x; }));
+    f->addRow(fields_.check("params.shadow.reportDistance", tr("The report's range-only distance in the sweep's tangent")));
+    f->addRow(fields_.check("params.shadow.curvature", tr("Earth curvature with refraction")));
+    f->addRow(tr("k-factor"), fields_.number("params.shadow.kFactor"));
     f->addRow(tr("Ray samples per DEM post"),
-              doubleSpin("params.shadow.raySamplesPerPost", 2, 0.25, [](const SnapshotRequest& r) { return r.params.shadow.raySamplesPerPost; },
-                         [](SnapshotRequest& r, double x) { r.params.shadow.raySamplesPerPost = x; }));
+              fields_.number("params.shadow.raySamplesPerPost"));
     f->addRow(tr("Plan-view supersampling"),
-              intSpin("params.planView.supersample", [](const SnapshotRequest& r) { return r.params.planView.supersample; },
-                      [](SnapshotRequest& r, double x) { r.params.planView.supersample = static_cast<int>(x); }));
-    f->addRow(check("params.planView.texture", tr("Material texture (SAR only)"),
-                    [](const SnapshotRequest& r) { return r.params.planView.texture; },
-                    [](SnapshotRequest& r, double x) { r.params.planView.texture = x != 0; }));
+              fields_.integer("params.planView.supersample"));
+    f->addRow(fields_.check("params.planView.texture", tr("Material texture (SAR only)")));
+    f->addRow(fields_.check("params.planView.smoothNormals", tr("Terrain normals continuous across DEM post lines")));
     v->addLayout(f);
     v->addWidget(note(tr("<b>Shadow smoothing kernel</b> (low-pass on the shadow mask before it is merged)")));
     smooth_ = new ui::KernelEditor;
     smooth_->setObjectName("params.shadow.smoothKernel");
-    smooth_->setSizeLimits(static_cast<int>(core::fieldRange("params.shadow.smoothRows").max),
-                           static_cast<int>(core::fieldRange("params.shadow.smoothCols").max));
+    smooth_->setSizeLimits(static_cast<int>(core::requestField("params.shadow.smoothRows").max),
+                           static_cast<int>(core::requestField("params.shadow.smoothCols").max));
     smooth_->setPresets(smoothPresets());
     v->addWidget(smooth_);
     v->addStretch(1);
@@ -810,13 +718,7 @@ void WorkbenchPanel::sync()
     }
     const SnapshotRequest& r = model_->request();
     thermalEditor_->sync();
-    for (const Bound& b : bound_) {
-        QSignalBlocker block(b.widget);
-        const double v = b.get(r);
-        if (auto* d = qobject_cast<QDoubleSpinBox*>(b.widget)) d->setValue(v);
-        else if (auto* i = qobject_cast<QSpinBox*>(b.widget)) i->setValue(static_cast<int>(v));
-        else if (auto* c = qobject_cast<QCheckBox*>(b.widget)) c->setChecked(v != 0);
-    }
+    fields_.sync();
     const core::BlurParams& bl = r.params.blur;
     large_->setKernel(bl.largeRows, bl.largeCols, bl.largeKernel);
     small_->setKernel(bl.smallRows, bl.smallCols, bl.smallKernel);
@@ -824,10 +726,8 @@ void WorkbenchPanel::sync()
     tlu_->setCurve(r.params.incidence.tlu);
     tlu_->setIllumination(r.params.incidence.k1, r.params.incidence.k2);
     {
-        QSignalBlocker a(fidelity_), b(sweep_), c(seed_), d(waterSource_);
-        waterSource_->setCurrentIndex(waterSource_->findData(static_cast<int>(r.params.farShore.waterSource)));
+        QSignalBlocker a(fidelity_), c(seed_);
         fidelity_->setCurrentIndex(fidelity_->findData(static_cast<int>(r.fidelity)));
-        sweep_->setCurrentIndex(sweep_->findData(static_cast<int>(r.params.shadow.sweep)));
         seed_->setValue(static_cast<int>(std::min<std::uint64_t>(r.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
     }
     {
@@ -849,7 +749,7 @@ void WorkbenchPanel::sync()
             modes_->insertRow(row);
             const bool current = m.name == r.mode;
             const double sigma = current ? model_->sigmaInUse() : m.sigma;
-            const double thr = current ? model_->thresholdInUse() : (m.threshold >= 0 ? m.threshold : 16.0);
+            const double thr = current ? model_->thresholdInUse() : core::noiseInUse(-1, -1, m).threshold;
             QString sigmaText = QString::number(sigma, 'g', 6), thrText = QString::number(thr, 'g', 6);
             auto* name = new QTableWidgetItem(QString::fromStdString(m.name));
             name->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);

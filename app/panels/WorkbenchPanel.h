@@ -1,5 +1,5 @@
 #pragma once
-// The experimenter's workbench (issue 12): every effect parameter of the request tunable live,
+// The experimenter's workbench: every effect parameter of the request tunable live,
 // one section per stage (far shore, vertical-surface brightening, blur, incidence, noise by
 // radar mode, shadow smoothing and fidelity, IR materials), beside a preview of the last
 // snapshot with the touched pixels marked and the re-run timings.
@@ -8,9 +8,10 @@
 // validation, the one table of ranges): an accepted edit emits edited() and the window re-runs
 // the snapshot, where SnapshotPipeline's stage cache re-runs only the stages after the edited
 // one; a refused edit shows the validation's own message (field, value, allowed range) in the
-// panel, the editor goes back to the request's value and the last good image stays. Spin boxes
-// take their ranges from sar/RequestValidation's fieldRange(), so they offer only values the core
-// accepts; the free-text tables (kernels, TLU) are where a bad entry can be typed, and refused.
+// panel, the editor goes back to the request's value and the last good image stays. The spin,
+// check and combo boxes are FieldEditors bound by path to sim_core's field table, so they offer
+// only values the core accepts; the free-text tables (kernels, TLU) are where a bad entry can be typed, and refused.
+#include "FieldEditors.h"
 #include "sar/Snapshot.h"
 #include "study/EffectPreset.h"
 
@@ -123,12 +124,6 @@ private:
     QWidget* buildNoise();
     QWidget* buildShadow();
     QWidget* buildThermal();
-    using Get = std::function<double(const core::SnapshotRequest&)>;
-    using Set = std::function<void(core::SnapshotRequest&, double)>;
-    /// A spin box for one request field: range and tooltip from the validation's table.
-    QDoubleSpinBox* doubleSpin(const char* field, int decimals, double step, Get get, Set set);
-    QSpinBox* intSpin(const char* field, Get get, Set set);
-    QCheckBox* check(const char* field, const QString& text, Get get, Set set);
     void sync();           ///< the request -> every editor
     void updatePreview();
     void updateDerived();  ///< dial, PSF, factor labels from the request
@@ -152,18 +147,14 @@ private:
     QComboBox *fidelity_ = nullptr, *sweep_ = nullptr, *waterSource_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QPushButton* modeValues_ = nullptr;
-    struct Bound {
-        QWidget* widget;
-        Get get;
-    };
-    std::vector<Bound> bound_;
+    FieldEditors fields_; ///< the spin, check and combo boxes bound to one request field each
     std::vector<core::EffectPreset> presets_;
     std::vector<std::vector<core::EffectSection>> pageSections_; ///< per page, the sections it edits
     const core::EffectPreset& basePreset() const;
     void fillPresetCombo();
     QComboBox* presetCombo_ = nullptr;
     QLabel* presetLabel_ = nullptr;
-    QPushButton* resetPage_ = nullptr; ///< every spin and check box with its field's getter
+    QPushButton* resetPage_ = nullptr;
     QLabel *shoreFactor_ = nullptr, *brightFactor_ = nullptr, *blurNow_ = nullptr;
 };
 

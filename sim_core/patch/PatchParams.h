@@ -12,13 +12,18 @@ namespace sarsnap::core {
 /// wavefront: the same rays swept over the rows near to far, each pixel from its nearest pixel one
 /// row nearer (patch/WavefrontSweep.h; radial where the radar is not beyond the near edge).
 enum class SweepKind { Parallel, Radial, Wavefront };
+/// "parallel", "radial", "wavefront" (the request JSON's params.shadow.sweep).
+inline const char* sweepKindName(SweepKind s)
+{
+    return s == SweepKind::Radial ? "radial" : s == SweepKind::Wavefront ? "wavefront" : "parallel";
+}
 
 struct PlanViewParams {
     int supersample = 1;        ///< plan view computed at grid x supersample, then area-averaged
     bool texture = true;        ///< SAR-only texture modulation per material (world-anchored)
     /// Terrain normals continuous across post lines where pixels are finer than posts (gradients
     /// at the posts interpolated, PlanView::terrainSlope); false: Horn on the bilinear pixels,
-    /// which shows every post cell as a facet (the behaviour before issue 13, kept to compare).
+    /// which shows every post cell as a facet (kept to compare).
     bool smoothNormals = true;
 };
 

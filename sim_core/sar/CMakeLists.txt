@@ -15,6 +15,8 @@ target_sources(sarsnap_core PRIVATE
   Noise.h
   RadarModes.cpp
   RadarModes.h
+  RequestFields.cpp
+  RequestFields.h
   RequestValidation.cpp
   RequestValidation.h
   Snapshot.cpp

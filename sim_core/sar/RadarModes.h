@@ -21,6 +21,20 @@ struct RadarModeValues {
     double threshold = -1.0; ///< < 0: the global default
 };
 
+/// The threshold of a mode that gives none (the report's shadow and water levels stay clean).
+inline constexpr double kDefaultNoiseThreshold = 16.0;
+
+/// The speckle a snapshot applies: the request's sigma and threshold where set (>= 0), else the
+/// mode's, and for the threshold kDefaultNoiseThreshold when the mode has none either.
+struct NoiseInUse {
+    double sigma = 0, threshold = kDefaultNoiseThreshold;
+};
+inline NoiseInUse noiseInUse(double requestSigma, double requestThreshold, const RadarMode& mode)
+{
+    return {requestSigma >= 0 ? requestSigma : mode.sigma,
+            requestThreshold >= 0 ? requestThreshold : mode.threshold >= 0 ? mode.threshold : kDefaultNoiseThreshold};
+}
+
 /// resources/radar_modes.json (or a given file).
 class RadarModeTable {
 public:

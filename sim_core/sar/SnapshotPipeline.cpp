@@ -4,6 +4,7 @@
 #include "base/JsonUtil.h"
 #include "base/Units.h"
 #include "sar/Noise.h"
+#include "sar/RequestFields.h"
 #include "sar/RequestValidation.h"
 
 #include <chrono>
@@ -15,8 +16,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-std::string key(const Json& j) { return j.dump(); }
 
 } // namespace
 
@@ -56,21 +55,18 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     validateAgainstScene(req.patch, *scene_);
     Snapshot s;
     s.request = req;
-    const Json params = paramsToJson(req.params);
     const RadarMode mode = modeOf(modes_, req);
 
-    // Keys: each stage's own inputs plus the key of the stage before it.
-    const Json whole = requestToJson(req);
-    const std::string gKey = key(Json{{"patch", whole["patch"]}, {"ownship", whole["ownship"]}, {"maxRange", req.limits.maxRangeNmi}});
+    // Keys: the fields each stage and the stages before it read (sar/RequestFields.h).
     const bool correlated = req.correlation == Correlation::Correlated;
-    const std::string mKey = gKey + "polygons" + std::to_string(req.polygons);
-    // High density keeps the key it always had; correlated adds the mesh it samples.
-    const std::string pKey = gKey + key(params["planView"]) + (correlated ? "correlated" + mKey : std::string());
-    const std::string sKey = pKey + key(params["shadow"]);
-    const std::string iKey = sKey + key(params["incidence"]) + key(params["brightening"]) + key(params["farShore"]);
-    const std::string bKey = iKey + key(params["blur"]);
-    // The mode's values too: a request's radarModes edit of its mode re-runs the noise.
-    const std::string nKey = bKey + key(params["noise"]) + req.mode + Json{mode.sigma, mode.threshold}.dump() + std::to_string(req.seed);
+    const std::string gKey = stageKey(req, Stage::Geometry);
+    const std::string mKey = stageKey(req, Stage::TerrainMesh);
+    const std::string pKey = stageKey(req, Stage::PlanView);
+    const std::string sKey = stageKey(req, Stage::Shadows);
+    const std::string iKey = stageKey(req, Stage::Incidence);
+    const std::string bKey = stageKey(req, Stage::Blur);
+    // The mode's values too: an edit of the radar-mode table re-runs the noise.
+    const std::string nKey = stageKey(req, Stage::Noise) + Json{mode.sigma, mode.threshold}.dump();
 
     auto stage = [&](const char* name, bool cached, auto&& work) {
         if (progress && !cached) progress->stage(name);
@@ -177,17 +173,17 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         inc->iDotN = c.iDotN;
         inc->brighteningSkipped = !pv.any3d || !bp.enabled;
         inc->farShoreSkipped = farShoreSkips(pv.anyWater, pv.reflectivity, fp);
-        const std::string roKey = dotKey + key(params["incidence"]);
+        const std::string roKey = dotKey + fieldsKey(req, "params.incidence.");
         if (roKey != c.roKey) {
             c.ro = incidenceLayer(pv.reflectivity, c.iDotN, req.params.incidence);
             c.roKey = roKey;
         }
-        const std::string brightKey = pKey + (inc->brighteningSkipped ? std::string("skipped") : key(params["brightening"]));
+        const std::string brightKey = pKey + (inc->brighteningSkipped ? std::string("skipped") : fieldsKey(req, "params.brightening."));
         if (brightKey != c.brightKey) {
             c.brightMask = inc->brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
             c.brightKey = brightKey;
         }
-        const std::string shoreKey = pKey + (inc->farShoreSkipped ? std::string("skipped") : key(params["farShore"]));
+        const std::string shoreKey = pKey + (inc->farShoreSkipped ? std::string("skipped") : fieldsKey(req, "params.farShore."));
         if (shoreKey != c.shoreKey) {
             c.shoreMask = inc->farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
             c.shoreKey = shoreKey;
@@ -221,8 +217,9 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     if (c.blur == BlurChoice::None) s.timings.back().skipped = true;
 
     stage("noise", nKey == c.noiseKey, [&](StageTiming& t) {
-        c.sigma = req.params.noise.sigma >= 0 ? req.params.noise.sigma : mode.sigma;
-        c.threshold = req.params.noise.threshold >= 0 ? req.params.noise.threshold : (mode.threshold >= 0 ? mode.threshold : 16.0);
+        const NoiseInUse n = noiseInUse(req.params.noise.sigma, req.params.noise.threshold, mode);
+        c.sigma = n.sigma;
+        c.threshold = n.threshold;
         if (c.sigma != 0) {
             const std::string fieldKey = std::to_string(req.seed) + "/" + std::to_string(c.prenoise.rows) + "x" + std::to_string(c.prenoise.cols);
             if (fieldKey != c.fieldKey) {

@@ -1,5 +1,7 @@
 #include "sar/SnapshotRequest.h"
 
+#include "sar/RequestFields.h"
+
 #include "base/AtomicFiles.h"
 #include "base/Error.h"
 #include "base/JsonUtil.h"
@@ -7,116 +9,9 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <optional>
 
 namespace sarsnap::core {
-
-namespace {
-
-/// Lists every parameter once, for both directions of the JSON mapping.
-template <class V>
-void visitParams(V& v, SnapshotParams& p)
-{
-    v.group("planView");
-    v.field("supersample", p.planView.supersample);
-    v.field("texture", p.planView.texture);
-    v.field("smoothNormals", p.planView.smoothNormals);
-    v.group("shadow");
-    v.field("rays", p.shadow.rays);
-    v.field("intrapatchGrid", p.shadow.intrapatchGrid);
-    v.field("curvature", p.shadow.curvature);
-    v.field("kFactor", p.shadow.kFactor);
-    v.field("reportDistance", p.shadow.reportDistance);
-    v.field("sweep", p.shadow.sweep);
-    v.field("raySamplesPerPost", p.shadow.raySamplesPerPost);
-    v.field("smoothRows", p.shadow.smoothRows);
-    v.field("smoothCols", p.shadow.smoothCols);
-    v.field("smoothKernel", p.shadow.smoothKernel);
-    v.group("incidence");
-    v.field("k1", p.incidence.k1);
-    v.field("k2", p.incidence.k2);
-    v.field("tlu", p.incidence.tlu);
-    v.field("collimated", p.incidence.collimated);
-    v.group("brightening");
-    v.field("enabled", p.brightening.enabled);
-    v.field("stepM", p.brightening.stepM);
-    v.field("pixels", p.brightening.pixels);
-    v.field("shift", p.brightening.shift);
-    v.group("farShore");
-    v.field("enabled", p.farShore.enabled);
-    v.field("waterSource", p.farShore.waterSource);
-    v.field("waterThreshold", p.farShore.waterThreshold);
-    v.field("pixels", p.farShore.pixels);
-    v.field("shift", p.farShore.shift);
-    v.group("blur");
-    v.field("narrowBelowDeg", p.blur.narrowBelowDeg);
-    v.field("noneAboveDeg", p.blur.noneAboveDeg);
-    v.field("largeRows", p.blur.largeRows);
-    v.field("largeCols", p.blur.largeCols);
-    v.field("largeKernel", p.blur.largeKernel);
-    v.field("smallRows", p.blur.smallRows);
-    v.field("smallCols", p.blur.smallCols);
-    v.field("smallKernel", p.blur.smallKernel);
-    v.group("noise");
-    v.field("sigma", p.noise.sigma);
-    v.field("threshold", p.noise.threshold);
-    v.group("gain");
-    v.field("slope", p.gain.slope);
-    v.field("intercept", p.gain.intercept);
-}
-
-struct Writer {
-    Json& root;
-    std::string g;
-    void group(const char* name) { g = name; root[g] = Json::object(); }
-    template <class T> void field(const char* name, const T& value) { root[g][name] = value; }
-    void field(const char* name, const SweepKind& s)
-    {
-        root[g][name] = s == SweepKind::Radial ? "radial" : s == SweepKind::Wavefront ? "wavefront" : "parallel";
-    }
-    void field(const char* name, const WaterSource& s) { root[g][name] = waterSourceName(s); }
-};
-
-struct Reader {
-    const JsonField& root;
-    std::string g;
-    bool has = false;
-    void group(const char* name)
-    {
-        g = name;
-        has = root.has(g);
-    }
-    bool present(const char* name) const { return has && root[g].has(name); }
-    void field(const char* name, int& v) { if (present(name)) v = root[g][name].integer(); }
-    void field(const char* name, double& v) { if (present(name)) v = root[g][name].num(); }
-    void field(const char* name, bool& v) { if (present(name)) v = root[g][name].boolean(); }
-    void field(const char* name, std::vector<double>& v)
-    {
-        if (!present(name)) return;
-        const JsonField f = root[g][name];
-        v.clear();
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            // JSON has no NaN: a null or string here is refused by num() with the field named.
-            v.push_back(f[i].num());
-        }
-    }
-    void field(const char* name, SweepKind& v)
-    {
-        if (!present(name)) return;
-        const std::string s = root[g][name].str();
-        if (s == "parallel") v = SweepKind::Parallel;
-        else if (s == "radial") v = SweepKind::Radial;
-        else if (s == "wavefront") v = SweepKind::Wavefront;
-        else root[g][name].fail("must be 'parallel', 'radial' or 'wavefront', got '" + s + "'");
-    }
-    void field(const char* name, WaterSource& v)
-    {
-        if (!present(name)) return;
-        const std::string s = root[g][name].str();
-        if (!parseWaterSource(s, v)) root[g][name].fail("must be 'either', 'flag' or 'reflectivity', got '" + s + "'");
-    }
-};
-
-} // namespace
 
 RadarMode modeOf(const RadarModeTable& table, const SnapshotRequest& r)
 {
@@ -125,47 +20,19 @@ RadarMode modeOf(const RadarModeTable& table, const SnapshotRequest& r)
 
 Json paramsToJson(const SnapshotParams& p)
 {
-    Json j = Json::object();
-    Writer w{j, ""};
-    visitParams(w, const_cast<SnapshotParams&>(p));
-    return j;
+    SnapshotRequest r;
+    r.params = p;
+    return requestToJson(r)["params"];
 }
 
 Json requestToJson(const SnapshotRequest& r)
 {
-    Json scene;
-    if (!r.scene.dem.empty()) scene = {{"dem", r.scene.dem}, {"features", r.scene.features}};
-    else scene = r.scene.manifest;
-    Json j = {
-        {"scene", scene},
-        {"patch", {{"lat", r.patch.center.latDeg}, {"lon", r.patch.center.lonDeg}, {"scaleNmi", r.patch.scaleNmi}, {"grid", r.patch.grid}}},
-        {"ownship", {{"lat", r.patch.ownship.position.latDeg}, {"lon", r.patch.ownship.position.lonDeg},
-                     {"altFt", r.patch.ownship.altFt}, {"headingDeg", r.patch.ownship.headingDeg}}},
-        {"mode", r.mode},
-        {"seed", r.seed},
-        {"fidelity", fidelityName(r.fidelity)},
-        {"maxRangeNmi", r.limits.maxRangeNmi},
-        {"params", paramsToJson(r.params)},
-        {"sensors", sensorsText(r.sensors)},
-        {"environment", {{"time", r.environment.time}, {"airTempC", r.environment.airTempC}, {"airSwingK", r.environment.airSwingK},
-                         {"humidityPct", r.environment.humidityPct}, {"windMs", r.environment.windMs}, {"cloud", r.environment.cloud},
-                         {"band", bandName(r.environment.band)}}},
-        {"correlation", correlationName(r.correlation)},
-        {"polygons", r.polygons},
-    };
-    if (!r.radarModes.empty()) {
-        Json m = Json::object();
-        for (const auto& [name, v] : r.radarModes) m[name] = {{"sigma", v.sigma}, {"threshold", v.threshold}};
-        j["radarModes"] = m;
+    Json j = Json::object();
+    for (const RequestField& f : requestFields()) {
+        Json v = f.toJson(r);
+        if (f.optional && v.is_null()) continue; // only when set: requests without it keep their JSON
+        j[f.pointer()] = std::move(v);
     }
-    // Only when set, like the preset: requests without overrides keep the JSON they had.
-    if (!r.environment.thermal.empty()) {
-        Json t = Json::object();
-        for (const auto& [name, m] : r.environment.thermal) t[name] = thermalMaterialJson(m);
-        j["environment"]["thermal"] = t;
-    }
-    // Only when set: requests without a preset keep the JSON (and the hashes of it) they had.
-    if (!r.preset.empty()) j["preset"] = r.preset;
     return j;
 }
 
@@ -246,99 +113,19 @@ SnapshotRequest requestFromJson(const Json& j, const std::string& file, Snapshot
     const JsonField root(j, file);
     if (!root.isObject()) root.fail("a request must be a JSON object");
     refuseUnknownKeys(j, requestSchema(), file, "");
-    if (root.has("scene")) {
-        const JsonField s = root["scene"];
-        r.scene = {};
-        if (s.isString()) {
-            r.scene.manifest = s.str();
-        } else {
-            r.scene.dem = s["dem"].str();
-            if (s.has("features"))
-                for (std::size_t i = 0; i < s["features"].size(); ++i) r.scene.features.push_back(s["features"][i].str());
+    for (const RequestField& f : requestFields()) {
+        // The field's cursor when every object on its path is present (absent fields keep `r`'s).
+        std::optional<JsonField> at(root);
+        std::size_t from = 0;
+        while (at) {
+            const std::size_t dot = f.path.find('.', from);
+            const std::string key = f.path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+            if (!at->has(key)) at.reset();
+            else at.emplace((*at)[key]);
+            if (dot == std::string::npos) break;
+            from = dot + 1;
         }
-    }
-    if (root.has("patch")) {
-        const JsonField p = root["patch"];
-        r.patch.center.latDeg = p.numOr("lat", r.patch.center.latDeg);
-        r.patch.center.lonDeg = p.numOr("lon", r.patch.center.lonDeg);
-        r.patch.scaleNmi = p.numOr("scaleNmi", r.patch.scaleNmi);
-        r.patch.grid = p.intOr("grid", r.patch.grid);
-    }
-    if (root.has("ownship")) {
-        const JsonField o = root["ownship"];
-        r.patch.ownship.position.latDeg = o.numOr("lat", r.patch.ownship.position.latDeg);
-        r.patch.ownship.position.lonDeg = o.numOr("lon", r.patch.ownship.position.lonDeg);
-        r.patch.ownship.altFt = o.numOr("altFt", r.patch.ownship.altFt);
-        r.patch.ownship.headingDeg = o.numOr("headingDeg", r.patch.ownship.headingDeg);
-    }
-    r.mode = root.strOr("mode", r.mode);
-    if (root.has("seed")) {
-        const double s = root["seed"].num();
-        if (s < 0 || s != std::floor(s) || s > 9.007199254740992e15) root["seed"].fail("must be a non-negative integer");
-        r.seed = static_cast<std::uint64_t>(s);
-    }
-    if (root.has("fidelity")) {
-        try {
-            r.fidelity = parseFidelity(root["fidelity"].str());
-        } catch (const InputError& e) {
-            root["fidelity"].fail(e.what());
-        }
-        applyFidelity(r.fidelity, r.params);
-    }
-    r.limits.maxRangeNmi = root.numOr("maxRangeNmi", r.limits.maxRangeNmi);
-    if (root.has("sensors")) {
-        const std::string list = root["sensors"].str();
-        try {
-            r.sensors = parseSensors(list, "sensors");
-        } catch (const InputError&) {
-            root["sensors"].fail("'" + list + "' must be a comma-separated list of sar, visual, ir (at least one)");
-        }
-    }
-    if (root.has("environment")) {
-        const JsonField e = root["environment"];
-        Environment& env = r.environment;
-        env.time = e.strOr("time", env.time);
-        env.airTempC = e.numOr("airTempC", env.airTempC);
-        env.airSwingK = e.numOr("airSwingK", env.airSwingK);
-        env.humidityPct = e.numOr("humidityPct", env.humidityPct);
-        env.windMs = e.numOr("windMs", env.windMs);
-        env.cloud = e.numOr("cloud", env.cloud);
-        if (e.has("band")) {
-            const std::string b = e["band"].str();
-            if (b != "lwir" && b != "mwir") e["band"].fail("'" + b + "' must be 'lwir' (8-12 um) or 'mwir' (3-5 um)");
-            env.band = parseBand(b, "environment.band");
-        }
-        if (e.has("thermal")) {
-            const JsonField t = e["thermal"];
-            env.thermal.clear();
-            for (const std::string& name : t.keys()) env.thermal[name] = parseThermalMaterial(t[name], name);
-        }
-    }
-    if (root.has("correlation")) {
-        const std::string c = root["correlation"].str();
-        if (c == "high-density") r.correlation = Correlation::HighDensity;
-        else if (c == "correlated") r.correlation = Correlation::Correlated;
-        else root["correlation"].fail("must be 'high-density' or 'correlated', got '" + c + "'");
-    }
-    r.polygons = root.intOr("polygons", r.polygons); // its range is checked by validateRequest
-    r.preset = root.strOr("preset", r.preset); // its length is checked by validateRequest
-    if (root.has("radarModes")) {
-        const JsonField modes = root["radarModes"];
-        r.radarModes.clear();
-        for (const std::string& name : modes.keys()) {
-            const JsonField m = modes[name];
-            for (const std::string& k : m.keys())
-                if (k != "sigma" && k != "threshold" && k != "comment") m[k].fail("unknown field; known here: sigma, threshold");
-            RadarModeValues v;
-            v.sigma = m["sigma"].num();
-            v.threshold = m.numOr("threshold", -1.0);
-            r.radarModes[name] = v; // ranges and mode names: validateRequest
-        }
-    }
-    if (root.has("params")) {
-        const JsonField params = root["params"];
-        Reader rd{params, ""};
-        visitParams(rd, r.params);
+        if (at) f.fromJson(*at, r);
     }
     return r;
 }

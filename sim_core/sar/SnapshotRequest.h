@@ -1,6 +1,7 @@
 #pragma once
 // A snapshot request: scene, patch, ownship, radar mode, seed, fidelity and every effect
-// parameter. One JSON schema for `sarsnap-cli snapshot --params` and the GUI's session file.
+// parameter. One JSON schema for `sarsnap-cli snapshot --params` and the GUI's session file,
+// read and written field by field from the table of sar/RequestFields.h.
 #include "patch/PatchGeometry.h"
 #include "sar/RadarModes.h"
 #include "sar/SnapshotParams.h"
@@ -66,7 +67,7 @@ SnapshotRequest readRequestFile(const std::string& path, SnapshotRequest base = 
 nlohmann::json requestJsonOf(nlohmann::json j);
 void writeRequestFile(const SnapshotRequest& r, const std::string& path);
 
-/// JSON of the parameter groups only (the pipeline's cache keys are built from these).
+/// JSON of the parameter groups only ("params" of the request JSON; presets compare these).
 nlohmann::json paramsToJson(const SnapshotParams& p);
 
 } // namespace sarsnap::core

@@ -258,10 +258,9 @@ std::vector<ParamDifference> parameterDifferences(const SnapshotParams& a, const
 SnapshotParams resolveNoise(const SnapshotParams& p, const RadarMode& mode)
 {
     SnapshotParams q = p;
-    // The pipeline's rule (sar/SnapshotPipeline.cpp): -1 takes the mode's value, the threshold
-    // the mode's if it has one, else 16.
-    if (q.noise.sigma < 0) q.noise.sigma = mode.sigma;
-    if (q.noise.threshold < 0) q.noise.threshold = mode.threshold >= 0 ? mode.threshold : 16.0;
+    const NoiseInUse n = noiseInUse(p.noise.sigma, p.noise.threshold, mode);
+    q.noise.sigma = n.sigma;
+    q.noise.threshold = n.threshold;
     return q;
 }
 
