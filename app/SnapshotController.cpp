@@ -73,10 +73,11 @@ QString SnapshotController::stageName(int percent)
 
 SnapshotController::Estimate SnapshotController::benchEstimate(const core::SnapshotRequest& r)
 {
-    // README "Speed against error", the latest figures: default scene at 20 nmi, total ms and
-    // bytes per pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference.
+    // The bench's figures (docs/performance.md): default scene at 20 nmi, total ms and bytes per
+    // pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference. Copied here
+    // because the installed GUI has no bench files.
     static const double grids[3] = {256, 1024, 4096};
-    // test_requestmodel checks them against resources/readme/bench_rows.csv and bench_4096_rows.csv.
+    // test_requestmodel checks them against docs/bench/bench_rows.csv and bench_4096_rows.csv.
     static const double ms[4][3] = {{2.3, 21.2, 358.6}, {4.0, 26.0, 399.9}, {3.0, 21.3, 325.3}, {7.2, 81.4, 3483.6}};
     static const double bpp[4][3] = {{64, 68, 86}, {64, 36, 82}, {60, 36, 78}, {141, 160, 233}};
     const int f = static_cast<int>(r.fidelity);

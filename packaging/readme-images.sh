@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Regenerates the pictures in README.md from the current build: a default-scene snapshot with
-# its reflectivity and shadow layers, the instructor, trainee, coverage and exercise screenshots
+# Regenerates the pictures of README.md and docs/ (into docs/images/) from the current build: a
+# default-scene snapshot with its reflectivity and shadow layers, the instructor, trainee, coverage and exercise screenshots
 # the GUI tests write, the out-the-window view from sarsnap-cli render and the out-the-window tab
 # test_perspective writes, and the workbench screenshots of test_workbench_gui.
 # Run after packaging/test.sh (it needs build/ and the test's screenshot).
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-out="$top/resources/readme"
+out="$top/docs/images"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
@@ -25,7 +25,7 @@ for shot in mainwindow trainee trainee_sar_ir; do
 done
 f="$top/build/tests/tmp/screenshots_correlation/correlation.png" # written by test_correlation
 if [ -f "$f" ]; then cp "$f" "$out/correlation.png"; else echo "no GUI screenshot correlation.png: run packaging/test.sh first" >&2; fi
-# The visual and IR plan views of the default snapshot (sensors of issue 11).
+# The visual and IR plan views of the default snapshot.
 "$top/build/app/sarsnap-cli" snapshot --scene default --out "$tmp/s" --sensors visual,ir --time 2026-06-21T10:00 >/dev/null
 cp "$tmp/s_visual.png" "$out/snapshot_default_visual.png"
 cp "$tmp/s_ir.png" "$out/snapshot_default_ir.png"
@@ -35,24 +35,24 @@ for shot in coverage exercise_trainee exercise_score; do
   f="$top/build/tests/tmp/screenshots_exercise/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
-for shot in workbench workbench_ab; do # written by test_workbench_gui (issue 12)
+for shot in workbench workbench_ab; do # written by test_workbench_gui
   f="$top/build/tests/tmp/screenshots_workbench/$shot.png"
   if [ -f "$f" ]; then cp "$f" "$out/$shot.png"; else echo "no GUI screenshot $shot.png: run packaging/test.sh first" >&2; fi
 done
-# A parameter sweep's contact sheet (issue 12): ambient k1 against the noise sigma on the
+# A parameter sweep's contact sheet: ambient k1 against the noise sigma on the
 # default scene at 512 px.
 "$top/build/app/sarsnap-cli" snapshot --scene default --grid 512 --out "$tmp/sw" --save-request "$tmp/sweep_base.json" >/dev/null
 "$top/build/app/sarsnap-cli" sweep --params "$tmp/sweep_base.json" --vary incidence.k1=0.1,0.3,0.6 --vary noise.sigma=0,10,25 \
     --thumb 200 --out "$tmp/sweep" >/dev/null
 cp "$tmp/sweep/contact_sheet.png" "$out/sweep_contact_sheet.png"
-# A terrain surface without facets (issue 13): the same São Tomé patch (the closest real 3" DTED
-# in ../shared/data to the issue's Andorra case) with the faceted normals of before and the
-# continuous ones, crops of I.N (incidence layer) and of the final image.
+# Faceted against continuous terrain normals (params.planView.smoothNormals false / true) on a
+# São Tomé patch whose pixels are much finer than its 3" DTED posts: crops of I.N (incidence
+# layer) and of the final image.
 sao="$top/../shared/data/sao_tome/n00_e006_3arc_v2.dt1"
 if [ -f "$sao" ]; then
   echo '{"params": {"planView": {"smoothNormals": false}}}' > "$tmp/faceted.json"
-  for v in before after; do
-    extra=(); [ "$v" = before ] && extra=(--params "$tmp/faceted.json")
+  for v in faceted smooth; do
+    extra=(); [ "$v" = faceted ] && extra=(--params "$tmp/faceted.json")
     "$top/build/app/sarsnap-cli" snapshot --dem "$sao" --center 0.215,6.59 --scale 1.3 --grid 1024 --range 8 --bearing 45 \
         --alt 25000 --heading 315 "${extra[@]}" --out "$tmp/sao_$v" --layers >/dev/null
     GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -ot Byte -scale -0.2 1 0 255 -srcwin 352 352 320 320 "$tmp/sao_${v}_incidence.tif" \
@@ -60,6 +60,6 @@ if [ -f "$sao" ]; then
     GDAL_PAM_ENABLED=NO gdal_translate -q -of PNG -srcwin 352 352 320 320 "$tmp/sao_$v.png" "$out/surface_${v}_image.png"
   done
 else
-  echo "no $sao: the surface before/after crops were not regenerated" >&2
+  echo "no $sao: the faceted/smooth surface crops were not regenerated" >&2
 fi
-echo "README images updated in $out"
+echo "Documentation images updated in $out"

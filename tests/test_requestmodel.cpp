@@ -267,7 +267,7 @@ void TestRequestModel::estimateFromBench()
     r.patch.grid = 4096;
     r.fidelity = core::Fidelity::Reference;
     const auto e = app::SnapshotController::benchEstimate(r);
-    QVERIFY(std::abs(e.ms - 3483.6) < 1); // README bench, default scene, 20 nmi
+    QVERIFY(std::abs(e.ms - 3483.6) < 1); // the bench (docs/bench/bench_4096_rows.csv), default scene, 20 nmi
     QVERIFY(std::abs(e.bytes - 4096.0 * 4096 * 233) < 1);
     r.patch.grid = 256;
     r.fidelity = core::Fidelity::Default;
@@ -401,7 +401,7 @@ void TestRequestModel::estimateTableIsTheBench()
 {
     // SnapshotController's table is a copy of the bench's figures (the installed GUI has no bench
     // files): it must be the latest bench, so re-running the bench without updating it fails here.
-    const QString dir = qEnvironmentVariable("SARSNAP_RESOURCES") + "/readme/";
+    const QString dir = qEnvironmentVariable("SARSNAP_RESOURCES") + "/../docs/bench/";
     const char* presets[4] = {"report1989", "fast", "default", "reference"};
     const core::Fidelity fid[4] = {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference};
     int checked = 0;
