@@ -137,9 +137,8 @@ void SnapshotController::recordRun(const core::Snapshot& s)
     Calibration& c = calibration();
     std::lock_guard lock(c.m);
     // The process's first full run pays one-time costs (lazy initialisation, and the first
-    // touch of every layer's pages, which on this VM is about 3 us a page): it took 213 ms
-    // against 15 ms warm for a 512 request under Xvfb, and set the estimate to 14.8 times the
-    // bench. It does not count.
+    // touch of every layer's pages): it can take ten times a warm run and would set the
+    // estimate that far off the bench. It does not count.
     if (!c.warm) {
         c.warm = true;
         return;

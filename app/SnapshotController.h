@@ -6,7 +6,7 @@
 // being run is named from the percentages the pipeline reports (geometry below 5, the plan view
 // 5..30 and the shadows 30..60 per row and per ray, incidence to 80, blur and noise to 100);
 // heavy requests are estimated
-// before they start from the bench figures in the README, scaled by what this workstation's own
+// before they start from the bench figures (docs/performance.md), scaled by what this workstation's own
 // full runs took (estimate, recordRun).
 #include "BackgroundJobs.h"
 #include "sar/SnapshotPipeline.h"
@@ -55,7 +55,7 @@ public:
         double ms = 0;
         double bytes = 0;
     };
-    /// From the README's bench (default scene, 20 nmi, two cores), interpolated in grid size.
+    /// From the bench (docs/performance.md: default scene, 20 nmi, two cores), interpolated in grid size.
     static Estimate benchEstimate(const core::SnapshotRequest& request);
     /// On this workstation: the bench's time scaled by calibrationFactor for the request's
     /// preset, learned from the snapshots this process has run (recordRun); bytes as the bench.

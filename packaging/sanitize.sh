@@ -42,8 +42,8 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # Latency bounds in tests (cancellation within 100 ms) scale with the sanitizers' slowdown.
   export SARSNAP_TIME_SCALE=5
   # The random-request soak: 1,000 a scene under ASan (Qt Test's five-minute watchdog: 10,000 in
-  # all are far beyond it at ASan's speed, and 2,000 a scene took 235 s for the first scene alone
-  # with the two cores shared, so the second scene ran into the watchdog).
+  # all are far beyond it at ASan's speed, and 2,000 a scene can take four minutes for one scene
+  # on two loaded cores).
   export SARSNAP_SOAK_REQUESTS=1000
   # The GUI soak: 200 cycles (1,000 at ASan's speed exceed CTest's ten minutes a test).
   export SARSNAP_SOAK_CYCLES=200
@@ -84,10 +84,9 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # runs no code of ours before exec.
   # ignore_noninstrumented_modules=1: Qt, Mesa and GDAL are not instrumented, so TSan sees only
   # their calls to malloc/free/memcpy, never their atomics or futexes, and every hand-off between
-  # Qt's own pool threads (Qt 6.4 fills and scales large images on QThreadPool) looked like a
-  # race. Those reports matched the Qt suppressions, but each first cost TSan a search of every
-  # earlier racy address: the GUI soak's 100 cycles ran past Qt Test's five minutes with it,
-  # 94 s without. Nothing checkable is lost: a race inside an uninstrumented library could only
+  # Qt's own pool threads (Qt 6.4 fills and scales large images on QThreadPool) looks like a
+  # race. Those reports match the Qt suppressions, but each first costs TSan a search of every
+  # earlier racy address, enough to push the GUI soak past Qt Test's five minutes. Nothing checkable is lost: a race inside an uninstrumented library could only
   # be reported through those same interceptors, and its stack would match the suppressions.
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:ignore_noninstrumented_modules=1:print_suppressions=1:suppressions=$sup/tsan.supp"
   run_suite "$top/build-tsan" -R '^(test_pipeline|test_cancellation|test_requestmodel|test_mainwindow|test_soak_gui|test_session_restore|test_support)$'

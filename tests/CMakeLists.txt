@@ -18,7 +18,7 @@ function(sarsnap_add_test name)
   target_link_libraries(${name} PRIVATE sarsnap_test_support sarsnap_core ${T_LIBS})
   target_include_directories(${name} PRIVATE ${GeographicLib_INCLUDE_DIRS})
   add_test(NAME ${name} COMMAND ${name})
-  # GUI tests draw in a real X window (the README's test command runs ctest under xvfb-run);
+  # GUI tests draw in a real X window (packaging/test.sh runs ctest under xvfb-run);
   # the others need no display at all.
   if("gui" IN_LIST T_LABELS)
     set(platform xcb)
@@ -54,7 +54,7 @@ if(benchmark_FOUND)
 endif()
 
 # The layering rule (sim_core folders include only downward; no Qt/VTK; the GUI never links the
-# referees) and the CLI's output bytes against the record taken before the restructuring.
+# referees) and the CLI's output bytes against a committed record (tests/golden/).
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh)
 add_test(NAME output_hashes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_hashes.sh
          $<TARGET_FILE:sarsnap-cli> ${SARSNAP_DEFAULT_DATA_DIR} check)
@@ -67,7 +67,7 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 sarsnap_add_test(test_coverage SOURCES test_coverage.cpp LABELS core)
 sarsnap_add_test(test_exercise SOURCES test_exercise.cpp LABELS core)
 sarsnap_add_test(test_exercise_gui SOURCES test_exercise_gui.cpp LIBS sarsnap_app ${GeographicLib_LIBRARIES} LABELS gui)
-sarsnap_add_test(test_workbench_gui SOURCES test_workbench_gui.cpp LIBS sarsnap_app LABELS gui) # issue 12
+sarsnap_add_test(test_workbench_gui SOURCES test_workbench_gui.cpp LIBS sarsnap_app LABELS gui)
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
@@ -85,8 +85,8 @@ set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_
 sarsnap_add_test(test_sensors SOURCES test_sensors.cpp LABELS core)
 sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app LABELS gui)
 # Tests that bound a latency (cancellation within 100 ms, the GUI thread free while a snapshot
-# runs) run alone: beside another test's worker threads on this 2-core machine they measure the
-# neighbour, not the code (test_cancellation took 122 to 292 ms at a load of 7 to 11).
+# runs) run alone: beside another test's worker threads on a machine with few cores they measure
+# the neighbour, not the code.
 set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRUE)
 
 # The visual database's terrain mesh and the correlated vs high-density modes (no VTK), and the

@@ -189,7 +189,7 @@ void TestBatch::shardFromEnvironment()
 void TestBatch::shardOnTheCommandLine()
 {
     // The CLI's --list for a few N (the arithmetic for every N = 1..17 is shardArithmetic's; a
-    // process start costs up to half a second here), odd N by --shard, even N through Slurm's
+    // process start can cost half a second), odd N by --shard, even N through Slurm's
     // variables: each job exactly once.
     const QString dir = QString::fromStdString(tempDir("batch_shard_cli"));
     const QString jobs = dir + "/jobs.jsonl";

@@ -100,7 +100,7 @@ void TestCancellation::cancelInsideTheStage_data()
     // The pipeline's bands: plan view 5..30 %, shadows 30..60 %.
     QTest::newRow("plan view") << 5.5 << 29.5 << "planView" << false;
     // Before the plan view's first row: its geodesic lattice and its 470 MB of per-pixel
-    // coordinates being zero-filled, which a stop used to wait for.
+    // coordinates being zero-filled, which a stop must not wait for.
     QTest::newRow("plan view start") << 5.0 << 5.0 << "planView" << true;
     QTest::newRow("radial shadows") << 30.5 << 59.5 << "shadows" << false;
 }
@@ -125,7 +125,7 @@ void TestCancellation::cancelInsideTheStage()
     QVERIFY2(cancelled, "the run finished although a stop was asked for");
     QCOMPARE(QString::fromStdString(stop.lastStage()), stage);
     qInfo("%s: stop asked at %.1f %%, the run ended %lld ms later", qPrintable(stage), stop.stoppedAt(), ms);
-    // 100 ms on a normal build (the bound); sanitizer builds run several times slower and
+    // 100 ms on a normal build (the workstation's promise); sanitizer builds run several times slower and
     // say so through SARSNAP_TIME_SCALE (packaging/sanitize.sh).
     const double scale = qEnvironmentVariableIsSet("SARSNAP_TIME_SCALE") ? qEnvironmentVariable("SARSNAP_TIME_SCALE").toDouble() : 1.0;
     QVERIFY2(ms >= 0 && ms <= 100 * scale, qPrintable(QString("%1 ms after the stop (bound %2 ms)").arg(ms).arg(100 * scale)));

@@ -240,7 +240,7 @@ void TestCli::snapshotBadRequests()
 
 void TestCli::outputsNeverOverwriteInputs()
 {
-    // `--params q1.json --out q1` used to replace the request file with the snapshot's summary.
+    // `--params q1.json --out q1` must not replace the request file with the snapshot's summary.
     const QString dir = QString::fromStdString(tempDir("cli_no_overwrite"));
     Run r = cli({"snapshot", "--scene", "default", "--grid", "64", "--save-request", dir + "/q1.json", "--out", dir + "/first"});
     QVERIFY2(r.code == 0, qPrintable(r.err));

@@ -1,8 +1,8 @@
-// The correlation panel (issue 11) in a real window: SAR, visual and IR of the default scene's
+// The correlation panel in a real window: SAR, visual and IR of the default scene's
 // default snapshot side by side; the linked cursor maps a ground point to the same pixel in each
 // view and back; moving the mouse over one view puts the crosshair and the readout on that
 // ground point; the time-of-day slider recomputes visual and IR off the GUI thread with the
-// thermal tables reused; palette and flip modes; the README screenshot.
+// thermal tables reused; palette and flip modes; the documentation's screenshot.
 #include "LinkedViews.h"
 #include "panels/CorrelationPanel.h"
 #include "RequestModel.h"
@@ -111,7 +111,7 @@ void TestCorrelation::panelOnTheDefaultScene()
     panel.modeBox()->setCurrentIndex(4);
     QCOMPARE(v->mode(), ui::LinkedViews::Mode::Swipe);
 
-    // The README screenshot: side by side at 10:00, white-hot, cursor on the town.
+    // The documentation's screenshot: side by side at 10:00, white-hot, cursor on the town.
     panel.paletteBox()->setCurrentIndex(0);
     panel.modeBox()->setCurrentIndex(0);
     const int m = updated.count();

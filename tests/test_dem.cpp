@@ -142,8 +142,8 @@ void TestDem::bilinearIsExactOnAPlane()
 void TestDem::feetAreMetresEverywhere()
 {
     // A DEM stored in feet with a scale and offset: 1000 ft + 2 x value. Dem::open and scanDem
-    // (which scene info and the elevation range use) must both read metres. scanDem used to skip
-    // the foot.
+    // (which scene info and the elevation range use) must both read metres, scale and offset
+    // applied.
     const std::string dir = tempDir("dem_feet");
     const int W = 20, H = 20;
     const double gt[6] = {10.0, 0.001, 0, 20.0, 0, -0.001};

@@ -1,4 +1,4 @@
-// Each effect changes the image only where it acts (issue 12): a far-shore edit only within its
+// Each effect changes the image only where it acts: a far-shore edit only within its
 // pixel count behind water-to-land transitions, a brightening edit only beyond leading edges, a
 // 1 x N blur kernel edit only along rows within the kernels' reach of an edge of its input, a TLU
 // edit only on pixels the shadow leaves lit. The zones are computed here from the plan view's

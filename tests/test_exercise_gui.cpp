@@ -1,11 +1,11 @@
-// Issue 15 in the real window under Xvfb: the coverage overlay follows the ownship (recomputed
+// Radar coverage and the navigation-update exercise in the real window under Xvfb: the coverage overlay follows the ownship (recomputed
 // off the GUI thread) with the shadow prediction beside Request; the exercise tab driven as the
 // instructor and a scripted trainee use it (record the request as a trial, mark a target with a
 // click on the map, start the trial in the trainee view, click the answer on the image, confirm):
 // the reported error equals the geodesic distance (GeographicLib) between the clicked ground
 // point and the target within half a pixel; the trainee sees no target position and no truth;
 // the trial saved to a file and rendered by sarsnap-cli gives the image bytes the trainee saw.
-// Screenshots for the README: coverage.png, exercise_trainee.png, exercise_score.png.
+// Screenshots for docs/images/: coverage.png, exercise_trainee.png, exercise_score.png.
 #include "CoverageController.h"
 #include "ExerciseController.h"
 #include "MainWindow.h"
@@ -95,7 +95,7 @@ void TestExerciseGui::coverageFollowsTheOwnship()
                                  cov->last().coverage->request.altFt == 3000, kLoadMs);
     // Lower means less seen (same ground, same radius).
     QVERIFY(cov->last().coverage->seenFraction > 0);
-    // The README's picture: low over the sea, where the ridges hide whole valleys; the map zoomed
+    // The documentation's picture: low over the sea, where the ridges hide whole valleys; the map zoomed
     // out to the 40-nmi ring.
     auto* map = w->requestPanel()->mapView();
     map->frameRequest();

@@ -1,4 +1,4 @@
-// Area-true feature footprints (issue 13): the plan view's feature layer against gdal_rasterize
+// Area-true feature footprints: the plan view's feature layer against gdal_rasterize
 // (pixel centre inside, no ALL_TOUCHED) on Monaco's OSM buildings, and analytic footprints of
 // polygons, lines and points of stated sizes.
 #include "patch/FeatureRaster.h"
@@ -77,7 +77,7 @@ cv::Mat gdalFeatureIds(const Scene& scene, const PatchGeometry& g, const std::st
     return ids;
 }
 
-/// OpenCV's fillPoly (the rule before issue 13: every pixel the outline touches) of the polygon
+/// OpenCV's fillPoly (the touched-pixel rule: every pixel the outline touches) of the polygon
 /// features, for the printed comparison.
 cv::Mat touchedFeatureIds(const Scene& scene, const PatchGeometry& g)
 {

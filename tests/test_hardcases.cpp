@@ -1,4 +1,4 @@
-// Hard cases (issue 4): each a named test; none may crash, hang or put NaN/Inf in any layer, and
+// Hard cases: each a named test; none may crash, hang or put NaN/Inf in any layer, and
 // bad requests get clear errors naming the value.
 #include "scene/DefaultScene.h"
 #include "base/Error.h"

@@ -1,11 +1,11 @@
-// The workstation as the instructor and the trainee use it (issues 6, 9 and 10), in a real
+// The workstation as the instructor and the trainee use it, in a real
 // window under Xvfb: map clicks and range/bearing edits, the 40 nmi refusal in a fixed message
 // line, snapshots off the GUI thread with cancellation that shows at once and names the stage,
 // the operator's gain (right = brighter) never re-simulating, noise re-runs, the trainee view
 // that shows no layer values and changes no request, images tied to their settings (caption,
 // stale, recall), the history strip, a scene change clearing the old image, the fallback at a
 // bad start, recent scenes with their feature files, sessions with .json, the German UI, and the
-// README screenshots. Expectations are typed or derived independently (GeographicLib, the
+// The documentation's screenshots. Expectations are typed or derived independently (GeographicLib, the
 // projection's definition, the LUT's formula with typed numbers), never with the widget's own
 // functions; waits are on signals and QTRY_*, never fixed sleeps.
 #include "base/Units.h"
@@ -251,7 +251,7 @@ void TestMainWindow::cancelShowsAtOnceAndProgressNamesTheStage()
     QVERIFY(w);
     QVERIFY(snapshot(*w));
     const auto first = w->currentSnapshot();
-    // A slow request: 4096 with the reference preset (about 8 s on this machine), estimated in
+    // A slow request: 4096 with the reference preset (seconds), estimated in
     // seconds and flagged as heavy (over 3 s) before it starts.
     w->requestPanel()->gridCombo()->setCurrentIndex(w->requestPanel()->gridCombo()->findData(4096));
     w->requestPanel()->fidelityCombo()->setCurrentIndex(w->requestPanel()->fidelityCombo()->findData("reference"));
@@ -422,7 +422,7 @@ void TestMainWindow::traineeViewShowsNoAnswersAndChangesNothing()
     QCOMPARE(core::requestToJson(w->currentRequest()).dump(), before);
     // The look-direction arrow stays, without its true bearing.
     QCOMPARE(sar->sarView()->lookLabel(), QString("radar look"));
-    // Trainee screenshot for the README.
+    // Trainee screenshot for the documentation.
     QTRY_VERIFY(w->isFullScreen());
     QVERIFY(w->grab().toImage().save(screenshotDir() + "/trainee.png"));
     // Leaving is deliberate: F11 asks (a question); No stays, Yes leaves.
@@ -941,7 +941,7 @@ void TestMainWindow::ringLabelsClearThePatch()
     auto w = windowWithDefaultScene();
     QVERIFY(w);
     app::RequestPanel* rp = w->requestPanel();
-    // The patch straight north at 10 nmi: where the 10 nmi label used to go.
+    // The patch straight north at 10 nmi: where a range ring's label would sit on it.
     rp->bearingSpin()->setValue(0.0);
     rp->rangeSpin()->setValue(10.0);
     ui::MapView* map = rp->mapView();
@@ -985,7 +985,7 @@ void TestMainWindow::screenshotsForReadme()
         for (int x = 0; x < shot.width(); x += 7) colours.insert(shot.pixel(x, y));
     QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
     QVERIFY(shot.save(screenshotDir() + "/mainwindow.png"));
-    // The trainee view, as the README shows it.
+    // The trainee view, as the documentation shows it.
     w->setTraineeView(true);
     QTRY_VERIFY(w->isFullScreen());
     QApplication::sendPostedEvents();

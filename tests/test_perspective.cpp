@@ -443,7 +443,7 @@ void TestPerspective::panelBudgetAndOwnship()
     QTRY_VERIFY_WITH_TIMEOUT(panel.view()->hasScene() && !panel.busy(), 120000);
     QCOMPARE(panel.polygonsBox()->value(), kAvtsPolygonBudget);
     QVERIFY(panel.view()->otwScene().terrainTriangles() <= kAvtsPolygonBudget);
-    // The README's picture of the tab (the patch draped with its plan-view materials).
+    // The documentation's picture of the tab (the patch draped with its plan-view materials).
     const QString shots = QString(SARSNAP_TEST_TMP) + "/screenshots_otw";
     QDir().mkpath(shots);
     QTest::qWait(200); // the status line's new height is laid out (a posted layout request)

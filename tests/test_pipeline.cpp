@@ -1,4 +1,4 @@
-// The snapshot pipeline against analytic and statistical expectations (issue 3): wall shadows on
+// The snapshot pipeline against analytic and statistical expectations: wall shadows on
 // flat and curved earth, flat-ground incidence, ridge rays, tilted planes, far shore, blur
 // choice, Rayleigh noise, gain, the GeoTIFF georeference and determinism across threads.
 #include "scene/DefaultScene.h"

@@ -1,4 +1,4 @@
-// The pipeline soak without the GUI (issue 14): thousands of random requests (random patch,
+// The pipeline soak without the GUI: thousands of random requests (random patch,
 // ownship, grid, preset, radar mode and effect parameters drawn across each field's whole range)
 // on the default scene and on São Tomé's DTED, through one pipeline per scene so the stage cache
 // is exercised too. Every snapshot must have finite layers and an 8-bit image of the grid's size;

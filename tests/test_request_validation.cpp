@@ -155,7 +155,7 @@ void TestRequestValidation::eachFieldJustOutsideItsRangeIsRefused()
 
 void TestRequestValidation::casesFoundByHandAreRefused()
 {
-    // The cases that used to exit 0 and write an image.
+    // Values found by hand that must be refused rather than make an image.
     struct Case {
         const char* field;
         std::function<void(SnapshotRequest&)> edit;
@@ -227,7 +227,7 @@ void TestRequestValidation::kernelsAndTluAreChecked()
 
 void TestRequestValidation::refusedBeforeAnyStageRuns()
 {
-    // A bad brightening shift used to be refused after the plan view and shadows had run.
+    // A bad brightening shift is refused before the plan view and shadows run.
     const auto scene = Scene::load(SceneRef{"default", "", {}});
     SnapshotRequest r;
     r.patch.center = scene->defaults().patchCenter;
@@ -287,7 +287,7 @@ void TestRequestValidation::rangesReadAsTheUserSeesThem()
 
 void TestRequestValidation::misspeltFieldsAreRefused()
 {
-    // A typo used to be ignored and the request ran with the default value.
+    // A typo must be refused, not ignored (the request would run with the default value).
     struct Case {
         const char* json;
         const char* mustSay;

@@ -317,10 +317,9 @@ void TestRequestModel::estimateFromBench()
 void TestRequestModel::newestRequestWinsInTheResultGap()
 {
     // The gap between the worker returning and its result being handled on the GUI thread: a
-    // request made there used to start at once, the finished result was dropped, and an older
-    // pending request then ran last, so the window showed stale parameters (seen in CI as
-    // test_workbench_gui "not settled"). Made on purpose here: wait for the pool without
-    // handling events, then request.
+    // request made there must not start at once, drop the finished result and let an older
+    // pending request run last (the window would show stale parameters). Made on purpose
+    // here: wait for the pool without handling events, then request.
     auto scene = core::Scene::loadManifest(core::defaultSceneManifest());
     app::SnapshotController c;
     QVERIFY(c.setScene(scene).isEmpty());

@@ -1,4 +1,4 @@
-// The visual and IR sensors (issue 11): the sun against published NOAA / NREL SPA / Meeus values,
+// The visual and IR sensors: the sun against published NOAA / NREL SPA / Meeus values,
 // the thermal model against analytic cases (steady state, energy residual, thermal inertia,
 // lag of the daily maximum, clear and cloudy nights), band radiance against numerical Planck
 // integration, sun shadows by the radar's engine against the wall's analytic shadow, a building

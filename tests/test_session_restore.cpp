@@ -1,4 +1,4 @@
-// Nothing lost (issue 14): the session is autosaved after every change and restored after a
+// Nothing lost: the session is autosaved after every change and restored after a
 // crash. A child process (this executable with --work) opens the default scene, makes three
 // snapshots and then keeps changing the request, so the autosave is being rewritten when it is
 // killed with SIGKILL; the file must still be whole, and a second child (--restore) starting

@@ -1,4 +1,4 @@
-// The radial shadow engine's shortcuts against the full computation (issue 13): features just
+// The radial shadow engine's shortcuts against the full computation: features just
 // outside the patch shading it (an analytic shadow length, and a patch twice the size that holds
 // the features inside as the oracle), the intrapatch sweep skipped only where it would change
 // nothing, intervening rays spaced to the DEM within 0.5 % of every ray traced, the far-shore

@@ -1,4 +1,4 @@
-// The workstation under a thousand rapid cycles (issue 14): request, cancel, parameter change,
+// The workstation under a thousand rapid cycles: request, cancel, parameter change,
 // noise re-run, gain drag and layer switch, with scene opens (the default scene and, where
 // ../shared/data has it, Monaco's DEM with its OpenStreetMap features) in between, in the real
 // window. Checked: no crash, no deadlock (the window comes back to idle every 25 cycles and the

@@ -1,4 +1,4 @@
-// The experimenter's study tools (issue 12): effect presets (round trip to the image byte, the
+// The experimenter's study tools: effect presets (round trip to the image byte, the
 // built-ins read-only, bad entries refused with the validation's message), the parameter
 // differences and hashes, image statistics and differences against hand-computed values.
 #include "base/Error.h"

@@ -1,4 +1,4 @@
-// A terrain surface without facets (issue 13): the plan view's terrain gradient (normals at the
+// A terrain surface without facets: the plan view's terrain gradient (normals at the
 // DEM posts, interpolated) against analytic surfaces sampled at the posts, the jump of I.N across
 // post lines against its change inside a post cell, and exact planes. The oracle is the analytic
 // function composed with the patch geometry's own pixel -> WGS84 mapping, differentiated

@@ -1,4 +1,4 @@
-// `sarsnap-cli sweep` and study/Sweep (issue 12): every combination run once (the CSV holds the
+// `sarsnap-cli sweep` and study/Sweep: every combination run once (the CSV holds the
 // product of the value counts), the CSV's statistics recomputed here from the PNGs it names,
 // each image byte-identical to `sarsnap-cli snapshot` of the same request and to a sweep without
 // the stage cache, the later-stage sweeps reusing the cached earlier stages, bad values refused

@@ -1,4 +1,4 @@
-// Independent referees (issue 4): our unsmoothed shadow mask against gdal_viewshed and GRASS
+// Independent referees: our unsmoothed shadow mask against gdal_viewshed and GRASS
 // r.viewshed on the real DEMs (the reference and the shipped default preset at >= 99.5 %), and the
 // pipeline's I.N (incidenceDot, collimated, on the DEM's own grid) against gdaldem hillshade -alg Horn.
 #include "TestSupport.h"

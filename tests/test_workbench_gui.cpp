@@ -1,11 +1,11 @@
-// Issue 12's tuning panels in the real window under Xvfb: each editor of the experimenter's
+// The workbench's tuning panels in the real window under Xvfb: each editor of the experimenter's
 // workbench changes exactly its request field (the request JSON before and after differs in that
 // field only); an accepted edit re-runs only the stages after it; invalid entries (a kernel of
 // zeros, text that is not a number, a TLU entry out of range, crossed blur thresholds) are
 // refused with sim_core's own validation message and the image stays; the far-shore edit
 // changes the incidence image only where far shore acts, the TLU edit only lit pixels; and after
 // edits in every panel the session saved from the GUI gives the same image bytes from
-// `sarsnap-cli snapshot --params`. Screenshot for the README: workbench.png.
+// `sarsnap-cli snapshot --params`. Screenshots for docs/images/: workbench.png, workbench_ab.png.
 #include "CurveEditor.h"
 #include "KernelEditor.h"
 #include "MainWindow.h"
@@ -381,12 +381,12 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     bench_->findChild<QSpinBox*>("params.shadow.rays")->setValue(15);
     QVERIFY(settle());
     QVERIFY(bench_->lastRefusal().isEmpty());
-    // The screenshot for the README: the blur section with its dial and PSF.
+    // The screenshot for the documentation: the blur section with its dial and PSF.
     bench_->sections()->setCurrentIndex(3); // Blur
     w_->splitter()->setSizes({360, 1240});
     QTest::qWait(300);
     QVERIFY(w_->grab().save(screenshotDir() + "/workbench.png"));
-    // Every section, for looking at (not in the README).
+    // Every section, for looking at (not in the documentation).
     for (int i = 0; i < bench_->sections()->count(); ++i) {
         bench_->sections()->setCurrentIndex(i);
         QTest::qWait(100);
@@ -524,7 +524,7 @@ void TestWorkbenchGui::abComparison()
     QCOMPARE(ab->views()->count(), 3);
     // The F shortcut needs the window active and the focus in the views. activateWindow() only
     // asks the X server, and with ctest -j2 another GUI test's window on the same Xvfb may hold
-    // the focus for a while (the ASan suite once sent F to an inactive window here), so wait.
+    // the focus for a while (F would then go to an inactive window), so wait.
     ab->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(ab->window()));
     ab->views()->setFocus();
@@ -536,7 +536,7 @@ void TestWorkbenchGui::abComparison()
     QCOMPARE(ab->flipped(), 1);
     QTest::keyClick(ab->views(), Qt::Key_F);
     QCOMPARE(ab->flipped(), 0);
-    // README screenshot: side by side with the difference.
+    // The documentation's screenshot: side by side with the difference.
     ab->setView(app::ABComparePanel::View::SideBySide);
     QTest::qWait(300);
     QVERIFY(w_->grab().save(screenshotDir() + "/workbench_ab.png"));
@@ -699,7 +699,7 @@ void TestWorkbenchGui::modeTableRows()
 QTEST_MAIN(TestWorkbenchGui)
 void TestWorkbenchGui::editToDisplayAt1024()
 {
-    // Issue 12: "every edit shows the result within one frame at 1024 x 1024". Figures printed,
+    // The goal: every edit shows its result within one frame at 1024 x 1024. Figures printed,
     // not asserted (the machine is shared): per panel, the median over alternating edits of the
     // time from the edit to MainWindow::snapshotShown (its last receiver, so every panel's
     // handler has run), of the pipeline's own total, the difference (the hand-over to the

@@ -85,7 +85,7 @@ namespace {
 struct Observers {
     // Qt's context on its own surface, as QVTKRenderWindowAdapter does: not the widget's
     // makeCurrent(), which also binds the widget's framebuffer object behind the back of VTK's
-    // state cache (VTK then attached its own render targets to Qt's framebuffer and drew there).
+    // state cache (VTK would then attach its own render targets to Qt's framebuffer and draw there).
     static void makeCurrent(vtkObject*, unsigned long, void* view, void*)
     {
         QOpenGLContext* c = static_cast<PerspectiveViewGl*>(view)->context();

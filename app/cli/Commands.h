@@ -16,7 +16,7 @@ int batchReportCommand(const std::vector<std::string>& args);
 int coverageCommand(const std::vector<std::string>& args);
 int exerciseCommand(const std::vector<std::string>& args);
 int sensorBenchCommand(const std::vector<std::string>& args);
-int workbenchBenchCommand(const std::vector<std::string>& args); ///< issue 12: re-run time per workbench panel
+int workbenchBenchCommand(const std::vector<std::string>& args); ///< re-run time per workbench panel
 int sweepCommand(const std::vector<std::string>& args); ///< parameter sweeps (study/Sweep.h)
 int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
 

@@ -1,4 +1,4 @@
-// sarsnap-cli bench-sensors: the visual and IR plan views' speed (issue 11): the thermal tables'
+// sarsnap-cli bench-sensors: the visual and IR plan views' speed: the thermal tables'
 // build time, then per time of day the sun's shadows, the visual view and the IR view, on the
 // default request's SAR plan view at the given grid. Timings are printed, never asserted.
 #include "Commands.h"

@@ -1,4 +1,4 @@
-// sarsnap-cli sweep ...: a parameter sweep (issue 12's research runs): every combination of the
+// sarsnap-cli sweep ...: a parameter sweep (the experimenter's research runs): every combination of the
 // --vary fields' values on one base request and seed, through one pipeline (sim_core/study/Sweep.h).
 #include "Commands.h"
 

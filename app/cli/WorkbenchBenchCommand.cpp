@@ -1,5 +1,5 @@
 // sarsnap-cli bench-workbench: what one edit in each of the experimenter's workbench panels
-// costs (issue 12: "the bench reports the re-run time of each panel's stage"). On the default
+// costs, so the workbench's promise of a live re-run can be measured per panel. On the default
 // scene's default request at the given grid, the pipeline is warmed once; then for each panel its
 // parameter is edited and un-edited, run after run, on the same SnapshotPipeline the GUI
 // uses, so only the stages after the edit re-run (the stage cache). Prints the median, minimum

@@ -1,5 +1,5 @@
 #pragma once
-// A/B comparison of two parameter sets (issue 12): both run on the current request's patch,
+// A/B comparison of two parameter sets: both run on the current request's patch,
 // mode and seed (only the effect sections differ), off the GUI thread on one pipeline (B reuses
 // A's stages up to the first that differs). Shown side by side with a linked cursor (widgets/
 // LinkedViews), flipped between A and B with a key (F), or as the difference B - A in a diverging

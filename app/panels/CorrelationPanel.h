@@ -1,5 +1,5 @@
 #pragma once
-// The correlation panel (issue 11): the SAR snapshot and the visual and IR plan views of the same
+// The correlation panel: the SAR snapshot and the visual and IR plan views of the same
 // patch on the same grid, side by side or one at a time (flip), or two overlaid (swipe, blend),
 // with a linked cursor (a crosshair at the same ground point in all three and a readout of its
 // lat/lon and every layer) and linked zoom and pan. Time of day (a slider: visual and IR follow

@@ -1,5 +1,5 @@
 #pragma once
-// The Exercise tab (issue 15): the instructor's side (exercise file, trials recorded from the
+// The Exercise tab: the instructor's side (exercise file, trials recorded from the
 // current request, targets marked by clicking the map, the trainee's id, the results table and
 // summary) beside the trainee's side (the prompt naming the target, the trial's SAR image with
 // gain and zoom, a click to answer and Confirm). In the trainee view only the trainee's side is

@@ -187,7 +187,7 @@ QString HistoryModel::variantLabel(int row, int v) const
         .arg(Labels::mode(r.mode), sigma)
         .arg(r.seed)
         .arg(var.time.toString("HH:mm:ss"));
-    // The workbench's preset and the hash of the effective parameters (issue 12).
+    // The workbench's preset and the hash of the effective parameters.
     if (!r.preset.empty()) label += tr(", preset %1").arg(QString::fromStdString(r.preset));
     if (!var.paramsHash.empty()) label += tr(", params %1").arg(QString::fromStdString(var.paramsHash));
     return label;

@@ -1,5 +1,5 @@
 #pragma once
-// The GUI's parameter sweep (issue 12): the same as `sarsnap-cli sweep`, on the request being
+// The GUI's parameter sweep: the same as `sarsnap-cli sweep`, on the request being
 // edited. One "FIELD=V1,V2,..." per line (study/Sweep.h parseSweepAxis), an output folder, Run
 // and Cancel with a progress bar; sim_core's runSweep runs off the GUI thread through
 // runInBackground() with a Qt-free Progress; when it ends the contact sheet is shown and the

@@ -1,5 +1,5 @@
 #pragma once
-// The workbench's IR materials page (issue 12): the thermal table of resources/thermal.json per
+// The workbench's IR materials page: the thermal table of resources/thermal.json per
 // material, editable. An edit becomes the request's environment.thermal override for that
 // material (the file's format, validated by the same ranges as the file), so a session saved
 // from the GUI carries it and `sarsnap-cli` reproduces the IR view. Overridden cells are bold;

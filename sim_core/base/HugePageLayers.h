@@ -1,10 +1,9 @@
 #pragma once
 // Layer buffers on transparent huge pages. A snapshot's layers are new buffers of megabytes
 // each (the history keeps the old ones, so the heap cannot recycle them), and every 4 KB page of
-// a new buffer is a page fault on first touch: on this class of virtual machine about 18 us
-// each, 18 ms for one 1024 x 1024 float layer, more than the late stages compute (measured,
-// README "Experimenter's workbench"). Advised for huge pages, the same buffer takes two 2 MB
-// faults (0.2 ms). Freed buffers are kept for reuse up to a bound, so a workbench edit that
+// a new buffer is a page fault on first touch. On virtual machines a fault can cost more than
+// the late stages' whole computation on that layer (figures in docs/performance.md). Advised
+// for huge pages, the same buffer takes two 2 MB faults instead of a thousand. Freed buffers are kept for reuse up to a bound, so a workbench edit that
 // replaces its layers takes the ones the history let go.
 #include <cstddef>
 

@@ -1,8 +1,8 @@
 #pragma once
 // Keeping freed layer memory in the process. A snapshot allocates tens of megabytes of layers;
 // glibc returns blocks above its mmap threshold to the kernel on free, so the next snapshot
-// page-faults all of it in again, which on this class of virtual machine costs more than the
-// simulation itself (measured: about 100 ms of a 1024 x 1024 snapshot). Applications call this
+// page-faults all of it in again, which on virtual machines can cost more than the simulation
+// itself (figures in docs/performance.md). Applications call this
 // once at start-up.
 namespace sarsnap::core {
 

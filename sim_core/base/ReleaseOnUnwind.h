@@ -1,11 +1,11 @@
 #pragma once
 // Freeing a cancelled stage's large buffers off the cancelling thread. Why: a stop inside the plan
 // view unwinds through hundreds of megabytes (at 4096 x 4096 the per-pixel coordinates alone are
-// 470 MB, the row layers 90 to 190 MB more), and giving those pages back to the kernel was what the
-// stop waited for: 60 to 150 ms of munmap here on a normal build without retainLayerMemory(), and
-// about 4 s under ThreadSanitizer, which also releases its shadow of every page (measured on this
-// machine with a 470 MB free: 60 ms plain, 112 ms ASan, 3.2 s TSan). Only unwinding takes this
-// path; a finished stage frees as before, so nothing changes for runs that are not cancelled.
+// 470 MB, the row layers 90 to 190 MB more), and giving those pages back to the kernel is what the
+// stop would wait for: tens of milliseconds of munmap on a normal build without
+// retainLayerMemory(), and seconds under ThreadSanitizer, which also releases its shadow of every
+// page. Only unwinding takes this path; a finished stage frees on its own thread, so nothing
+// changes for runs that are not cancelled.
 #include <exception>
 #include <system_error>
 #include <thread>

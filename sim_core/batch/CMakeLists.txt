@@ -1,4 +1,4 @@
-# batch/: many requests in one process, for clusters (README "Batch runs"): job files and
+# batch/: many requests in one process, for clusters (docs/experimenter.md "Batch runs"): job files and
 # generator specs, shards, locality order, done-records, the runner and the report.
 target_sources(sarsnap_core PRIVATE
   BatchJob.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // A generator spec: the product of lists of patch centres, scales, ranges, bearings, altitudes,
-// headings, modes, fidelity presets, sensors and seeds, in a stable order (README "Batch runs"):
+// headings, modes, fidelity presets, sensors and seeds, in a stable order (docs/experimenter.md "Batch runs"):
 //
 //   {"generate": {
 //      "scene": "default",                     // or {"dem": PATH, "features": [PATH, ...]}

@@ -32,8 +32,8 @@ target_sources(sarsnap_core PRIVATE
 # TARGET_DIRECTORY).
 set_source_files_properties(RadialShadows.cpp PlanView.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # The sweep's ray loops sample a row at each ray's crossing: with AVX-512 gathers (-march=native)
-# they waited on the gathers (a third of the sweep's samples on one vsubps after them), and
-# built from scalar loads, as here, the sweep takes 0.85 to 0.9 of the time (sarsnap_microbench
-# BM_ShadowsDefault, this machine). The plan view's post gathers are faster as gathers (0.9).
+# they wait on the gathers, and built from scalar loads, as here, the sweep is faster
+# (sarsnap_microbench BM_ShadowsDefault measures it). The plan view's post gathers are faster as
+# gathers, so the flag is for this file only.
 # The tuning flag (GCC only; clang has none) changes which instructions load, not any result.
 set_source_files_properties(WavefrontSweep.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-mtune-ctrl=^use_gather>")

@@ -1,5 +1,5 @@
 #pragma once
-// Area-true feature footprints on a pixel grid (issue 13): a pixel belongs to a feature when its
+// Area-true feature footprints on a pixel grid: a pixel belongs to a feature when its
 // centre lies inside the feature's footprint, the rule of gdal_rasterize without ALL_TOUCHED, so a
 // footprint covers as many pixels as its area holds (OpenCV's fillPoly also takes every pixel its
 // outline touches: about half a pixel fat all round). Coordinates are fractional pixel positions

@@ -25,7 +25,7 @@ struct Node {
 /// Exact nodes for a list of fractional pixel positions (in the n-grid): projections in
 /// parallel, then one batched DEM coordinate conversion. With `band`: asks every 1024 nodes
 /// whether to stop (the lattice of a 4096 grid is 130,000 geodesic projections before the first
-/// row, which a cancel used to wait for) and throws Cancelled after the loop.
+/// row, too long for a cancel to wait for) and throws Cancelled after the loop.
 std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::vector<std::pair<double, double>>& rc,
                              double scale, const std::array<double, 3>& origin, ProgressBand* band = nullptr)
 {

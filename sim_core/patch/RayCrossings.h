@@ -2,8 +2,8 @@
 // The radar's rays where they cross one row line of the patch: each ray's depression tangent at
 // the surface there, and the join into its horizon. These are the wavefront sweep's inner loops
 // (patch/WavefrontSweep.cpp): two samples a ray a row, 2 N^2 in a snapshot. Each ray needs the
-// row at its own column, which is a gather, and gathers are slow on this machine (an AMD EPYC
-// with AVX-512). The rays are evenly spaced in slope, and neighbouring rays cross a row a pixel
+// row at its own column, which is a gather, and AVX-512 gathers are slow on some processors
+// (AMD EPYC among them). The rays are evenly spaced in slope, and neighbouring rays cross a row a pixel
 // or less apart, so eight rays' columns fall inside 16 consecutive pixels. The AVX-512 version
 // loads those 16 pixels once and permutes them into place. Eight rays spread wider than that
 // (neighbours about two pixels apart or more) are read pixel by pixel. The same holds for the

@@ -30,5 +30,5 @@ target_sources(sarsnap_core PRIVATE
 # be evaluated (checked with -fopt-info-vec): neither flag changes an IEEE result.
 # The same for the row loops of Ro, the merge and the far-shore and brightening masks.
 # TARGET_DIRECTORY: source properties are per directory, and the target is made in sim_core/
-# (without it the flags were never applied).
+# (without it the flags would silently not apply).
 set_source_files_properties(Incidence.cpp FarShore.cpp Brightening.cpp TARGET_DIRECTORY sarsnap_core PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -1,6 +1,6 @@
 #pragma once
 // The IR model's physics: a 1-D surface energy balance per surface class over a layered
-// subsurface (README "Infrared model" has the equations).
+// subsurface (docs/models.md "Infrared" has the equations).
 //
 //   C0 dT0/dt = (1 - a) [Ib cos(i) s + Id Vs + a_g G (1 - Vs)] + eps [Ld Vs + sigma Ta^4 (1 - Vs)]
 //               - eps sigma T0^4 + h (Ta - T0) - LE + conduction from below

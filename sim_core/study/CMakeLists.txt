@@ -1,5 +1,5 @@
 # study/: the experimenter's tools over the SAR pipeline: effect presets, image statistics and
-# differences, parameter sweeps (issue 12). Above sar/ (it runs the pipeline), below output/.
+# differences, parameter sweeps. Above sar/ (it runs the pipeline), below output/.
 target_sources(sarsnap_core PRIVATE
   EffectPreset.cpp
   EffectPreset.h

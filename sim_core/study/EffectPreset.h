@@ -1,6 +1,6 @@
 #pragma once
 // Effect presets: named parameter sets of the request schema's effect sections, for the
-// experimenter's workbench (issue 12).
+// experimenter's workbench.
 //
 // API summary. An EffectPreset is a name plus a SnapshotParams whose effect sections count:
 // planView (supersample, texture), shadow (rays, intrapatch grid, curvature, k-factor, sweep,

@@ -1,6 +1,6 @@
 #pragma once
 // Statistics of snapshot images and of the difference of two, for the A/B comparison and the
-// parameter sweep (issue 12).
+// parameter sweep.
 //
 // API summary. imageStats() of an 8-bit single-channel image: pixel count, mean and standard
 // deviation (population, grey levels), the 256-bin histogram, the fraction of pixels at 255

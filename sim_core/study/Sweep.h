@@ -1,5 +1,5 @@
 #pragma once
-// Parameter sweeps (issue 12's research runs): every combination of a few request fields' values
+// Parameter sweeps (the experimenter's research runs): every combination of a few request fields' values
 // on one base request and seed, through one SnapshotPipeline.
 //
 // API summary. parseSweepAxis("farShore.pixels=1,3,5") reads one --vary: a request JSON path
@@ -106,7 +106,7 @@ SweepResult runSweep(std::shared_ptr<const Scene> scene, const SnapshotRequest& 
 /// below with its name and "FIELD=VALUE" per axis.
 cv::Mat contactSheet(const SweepRun& base, const std::vector<SweepRun>& runs, const std::vector<SweepAxis>& axes, int thumbnailPx);
 
-/// The CSV text (header + the base + one row per run); columns in the README.
+/// The CSV text (header + the base + one row per run); columns in docs/experimenter.md.
 std::string sweepCsv(const SweepResult& r);
 
 /// The stage columns of the CSV, in pipeline order.

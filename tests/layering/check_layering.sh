@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layering rule of sim_core (README "Architecture"): a folder includes only itself and the
+# The layering rule of sim_core (docs/architecture.md): a folder includes only itself and the
 # folders below it, base < scene < patch < sensors < sar < study < output < exercise < batch < referees; no Qt or VTK anywhere in
 # sim_core; and the GUI (app/ outside cli/, widgets/) never includes the referees. CTest runs it.
 set -euo pipefail
