@@ -75,9 +75,9 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   # views (4096 and the 8192 supersampled pass, over 3 GB of layers and four times that in shadow
   # memory) outlast Qt Test's five minutes a test function before any stop is asked.
   export OPENCV_FOR_THREADS_NUM=1 SARSNAP_TIME_SCALE=10 SARSNAP_SOAK_CYCLES=100 SARSNAP_CANCEL_GRID=1024
-  # Qt Test's own watchdog knob: the TSan run of test_mainwindow passed its first 24 functions,
-  # then the watchdog stopped the last 2.4 s into it, at 300 s of the whole executable (Qt 6.4's
-  # figures: function time 2,356 ms, total 300,015 ms). 570 s stays inside CTest's 600 s a test.
+  # Qt Test's own watchdog knob: in Qt 6.4 its five minutes run out for the whole executable,
+  # not for one function, and test_mainwindow under TSan takes longer than that. 570 s stays
+  # inside CTest's 600 s a test.
   export QTEST_FUNCTION_TIMEOUT=570000
   # die_after_fork=0: the session-restore test starts child processes (QProcess forks a
   # multi-threaded parent, then execs at once), which TSan refuses by default though the child
