@@ -1,6 +1,6 @@
 // Cancellation inside the long stages: a 4096 x 4096 `reference` snapshot stopped while its plan
 // view is being built and while its radial shadow sweep runs ends within 100 ms of the request
-// (the bound; the figure is printed), and the pipeline that was cancelled then makes the
+// (the bound the workstation promises; the figure is printed), and the pipeline that was cancelled then makes the
 // same bytes as a fresh one (nothing half-cached).
 #include "TestSupport.h"
 

@@ -1,6 +1,6 @@
 // One validation of the whole request before any stage (sar/RequestValidation.h): every field of
 // the table exists in the request JSON and holds its default in range; a value just outside each
-// field's range is refused naming the field, the value and the range; the hand-found
+// field's range is refused naming the field, the value and the range; the hand-found
 // cases (1e308 sigma, negative k1, empty TLU, a million-pixel kernel at broadside, 1e6 ray samples
 // per post) are refused before any stage runs; nothing is clamped silently.
 #include "PipelineFixtures.h"

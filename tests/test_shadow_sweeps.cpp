@@ -366,7 +366,7 @@ void TestShadowSweeps::rowOrderAgreesWithTheRayBins()
     // slope a pixel's tangent and its horizon are equal to within the sampling, so isolated pixels
     // there flip either way. Bounds: at most 0.25 % of the pixels differ from the bins, at most 1
     // in 10,000 more than a pixel from the bins' shadow edges, and against the fine sweep (every
-    // ray traced, quarter-pixel steps: the reference preset's settings) under the 0.5 %
+    // ray traced, quarter-pixel steps: the reference preset's settings) under the 0.5 % the default preset promises
     // and at most twice the bins' disagreement plus 0.02 % (measured: 1.4 to 1.7 times; moving
     // the last sample before a pixel closer to it did not change that).
     auto check = [](const char* name, const SweepComparison& r, int grid) {

@@ -44,7 +44,7 @@ Setup make(const std::string& name, const Surface& f, double postDeg = kPostDeg)
     const std::string dir = tempDir("surface_normals_" + name);
     const std::string dem = writeDemFunction(dir + "/dem.tif", kCentre.latDeg, kCentre.lonDeg, 0.12, postDeg,
                                              [&](double lat, double lon) { return f(eastOf(lon), northOf(lat)); });
-    // Seen from 8 nmi south-west at 25,000 ft, the case: the patch is turned against the
+    // Seen from 8 nmi south-west at 25,000 ft: the patch is turned against the
     // DEM's grid, so post lines cross the pixel rows obliquely.
     return {Scene::fromFiles(dem, {}), analyticRequest(kCentre, 8.0, 45.0, 25000.0, 1.3, kGrid), f};
 }
