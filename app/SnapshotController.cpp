@@ -73,10 +73,11 @@ QString SnapshotController::stageName(int percent)
 
 SnapshotController::Estimate SnapshotController::benchEstimate(const core::SnapshotRequest& r)
 {
-    // README "Speed against error", the latest figures: default scene at 20 nmi, total ms and
-    // bytes per pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference.
+    // The bench's figures (docs/performance.md): default scene at 20 nmi, total ms and bytes per
+    // pixel at grids 256, 1024 and 4096 for report1989, fast, default, reference. Copied here
+    // because the installed GUI has no bench files.
     static const double grids[3] = {256, 1024, 4096};
-    // test_requestmodel checks them against resources/readme/bench_rows.csv and bench_4096_rows.csv.
+    // test_requestmodel checks them against docs/bench/bench_rows.csv and bench_4096_rows.csv.
     static const double ms[4][3] = {{2.3, 21.2, 358.6}, {4.0, 26.0, 399.9}, {3.0, 21.3, 325.3}, {7.2, 81.4, 3483.6}};
     static const double bpp[4][3] = {{64, 68, 86}, {64, 36, 82}, {60, 36, 78}, {141, 160, 233}};
     const int f = static_cast<int>(r.fidelity);
@@ -136,9 +137,8 @@ void SnapshotController::recordRun(const core::Snapshot& s)
     Calibration& c = calibration();
     std::lock_guard lock(c.m);
     // The process's first full run pays one-time costs (lazy initialisation, and the first
-    // touch of every layer's pages, which on this VM is about 3 us a page): it took 213 ms
-    // against 15 ms warm for a 512 request under Xvfb, and set the estimate to 14.8 times the
-    // bench. It does not count.
+    // touch of every layer's pages): it can take ten times a warm run and would set the
+    // estimate that far off the bench. It does not count.
     if (!c.warm) {
         c.warm = true;
         return;

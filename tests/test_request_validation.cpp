@@ -1,6 +1,6 @@
 // One validation of the whole request before any stage (sar/RequestValidation.h): every field of
 // the table exists in the request JSON and holds its default in range; a value just outside each
-// field's range is refused naming the field, the value and the range; the hand-found
+// field's range is refused naming the field, the value and the range; the hand-found
 // cases (1e308 sigma, negative k1, empty TLU, a million-pixel kernel at broadside, 1e6 ray samples
 // per post) are refused before any stage runs; nothing is clamped silently.
 #include "PipelineFixtures.h"
@@ -157,7 +157,7 @@ void TestRequestValidation::eachFieldJustOutsideItsRangeIsRefused()
 
 void TestRequestValidation::casesFoundByHandAreRefused()
 {
-    // The cases that used to exit 0 and write an image.
+    // Values found by hand that must be refused rather than make an image.
     struct Case {
         const char* field;
         std::function<void(SnapshotRequest&)> edit;
@@ -229,7 +229,7 @@ void TestRequestValidation::kernelsAndTluAreChecked()
 
 void TestRequestValidation::refusedBeforeAnyStageRuns()
 {
-    // A bad brightening shift used to be refused after the plan view and shadows had run.
+    // A bad brightening shift is refused before the plan view and shadows run.
     const auto scene = Scene::load(SceneRef{"default", "", {}});
     SnapshotRequest r;
     r.patch.center = scene->defaults().patchCenter;
@@ -289,7 +289,7 @@ void TestRequestValidation::rangesReadAsTheUserSeesThem()
 
 void TestRequestValidation::misspeltFieldsAreRefused()
 {
-    // A typo used to be ignored and the request ran with the default value.
+    // A typo must be refused, not ignored (the request would run with the default value).
     struct Case {
         const char* json;
         const char* mustSay;

@@ -267,7 +267,7 @@ void TestRequestModel::estimateFromBench()
     r.patch.grid = 4096;
     r.fidelity = core::Fidelity::Reference;
     const auto e = app::SnapshotController::benchEstimate(r);
-    QVERIFY(std::abs(e.ms - 3483.6) < 1); // README bench, default scene, 20 nmi
+    QVERIFY(std::abs(e.ms - 3483.6) < 1); // the bench (docs/bench/bench_4096_rows.csv), default scene, 20 nmi
     QVERIFY(std::abs(e.bytes - 4096.0 * 4096 * 233) < 1);
     r.patch.grid = 256;
     r.fidelity = core::Fidelity::Default;
@@ -317,10 +317,9 @@ void TestRequestModel::estimateFromBench()
 void TestRequestModel::newestRequestWinsInTheResultGap()
 {
     // The gap between the worker returning and its result being handled on the GUI thread: a
-    // request made there used to start at once, the finished result was dropped, and an older
-    // pending request then ran last, so the window showed stale parameters (seen in CI as
-    // test_workbench_gui "not settled"). Made on purpose here: wait for the pool without
-    // handling events, then request.
+    // request made there must not start at once, drop the finished result and let an older
+    // pending request run last (the window would show stale parameters). Made on purpose
+    // here: wait for the pool without handling events, then request.
     auto scene = core::Scene::loadManifest(core::defaultSceneManifest());
     app::SnapshotController c;
     QVERIFY(c.setScene(scene).isEmpty());
@@ -401,7 +400,7 @@ void TestRequestModel::estimateTableIsTheBench()
 {
     // SnapshotController's table is a copy of the bench's figures (the installed GUI has no bench
     // files): it must be the latest bench, so re-running the bench without updating it fails here.
-    const QString dir = qEnvironmentVariable("SARSNAP_RESOURCES") + "/readme/";
+    const QString dir = qEnvironmentVariable("SARSNAP_RESOURCES") + "/../docs/bench/";
     const char* presets[4] = {"report1989", "fast", "default", "reference"};
     const core::Fidelity fid[4] = {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference};
     int checked = 0;
