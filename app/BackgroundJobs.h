@@ -24,8 +24,11 @@ namespace sarsnap::app {
 struct AtomicProgress : core::Progress {
     mutable std::atomic<int> percent{0};
     std::atomic<bool> cancel{false};
+    /// The stage now running, as the pipeline names it (a string literal there), or nullptr.
+    mutable std::atomic<const char*> stageName{nullptr};
     void update(double p) const override { percent.store(static_cast<int>(p)); }
     bool isCancelRequested() const override { return cancel.load(); }
+    void stage(const char* name) const override { stageName.store(name); }
 };
 
 /// The pool the workstation's background jobs share (threads: the core count plus two, so a

@@ -109,7 +109,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     connect(progressTimer_, &QTimer::timeout, this, [this] {
         if (controller_->isCancelling()) return;
         const int p = controller_->progress();
-        requestPanel_->setProgress(p, SnapshotController::stageName(p));
+        requestPanel_->setProgress(p, controller_->currentStage());
     });
 
     buildMenus();
@@ -123,7 +123,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     connect(controller_, &SnapshotController::finished, this, &MainWindow::onSnapshot);
     connect(controller_, &SnapshotController::started, this, [this] {
         requestPanel_->setRunning(true);
-        requestPanel_->setProgress(0, SnapshotController::stageName(0));
+        requestPanel_->setProgress(0, controller_->currentStage());
         cancelAct_->setEnabled(!trainee_);
         progressTimer_->start();
     });

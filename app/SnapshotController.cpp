@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <mutex>
 
 namespace sarsnap::app {
@@ -61,14 +62,23 @@ void SnapshotController::cancel()
     }
 }
 
-QString SnapshotController::stageName(int percent)
+QString SnapshotController::currentStage() const
 {
-    if (percent < 5) return tr("geometry");
-    if (percent < 30) return tr("plan view");
-    if (percent < 60) return tr("shadows");
-    if (percent < 80) return tr("incidence");
-    if (percent < 100) return tr("blur and noise");
-    return tr("done");
+    const char* s = progress_.stageName.load();
+    return stageLabel(s ? s : "geometry");
+}
+
+QString SnapshotController::stageLabel(const std::string& stage)
+{
+    static const std::map<std::string, const char*> labels = {
+        {"geometry", QT_TR_NOOP("geometry")},   {"terrainMesh", QT_TR_NOOP("terrain mesh")}, {"planView", QT_TR_NOOP("plan view")},
+        {"shadows", QT_TR_NOOP("shadows")},     {"incidence", QT_TR_NOOP("incidence")},      {"blur", QT_TR_NOOP("blur")},
+        {"noise", QT_TR_NOOP("noise")},         {"brightening", QT_TR_NOOP("brightening")}, {"farShore", QT_TR_NOOP("far shore")},         {"sensorSurface", QT_TR_NOOP("sensor surface")},
+        {"sunShadows", QT_TR_NOOP("sun shadows")}, {"visual", QT_TR_NOOP("visual view")},
+        {"thermalTables", QT_TR_NOOP("thermal tables")}, {"ir", QT_TR_NOOP("infrared view")},
+    };
+    const auto it = labels.find(stage);
+    return it == labels.end() ? QString::fromStdString(stage) : tr(it->second);
 }
 
 SnapshotController::Estimate SnapshotController::benchEstimate(const core::SnapshotRequest& r)
@@ -164,6 +174,7 @@ void SnapshotController::start(const core::SnapshotRequest& request)
 {
     progress_.cancel = false;
     progress_.percent = 0;
+    progress_.stageName = nullptr;
     running_ = true;
     auto pipeline = pipeline_;
     const core::Progress* prog = &progress_;

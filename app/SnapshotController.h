@@ -48,7 +48,10 @@ public:
     /// Pipeline runs completed (for tests: a gain change must not add one).
     int runsCompleted() const { return runs_; }
     /// The stage running at `percent` ("plan view", "shadows", ...), translated.
-    static QString stageName(int percent);
+    /// The running stage for the progress bar, from the pipeline's own Progress::stage.
+    QString currentStage() const;
+    /// A pipeline stage's name ("planView") as the progress bar shows it ("plan view").
+    static QString stageLabel(const std::string& stage);
 
     /// What a request costs: milliseconds and bytes of layers.
     struct Estimate {

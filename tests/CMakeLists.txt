@@ -55,12 +55,16 @@ endif()
 
 # The layering rule (sim_core folders include only downward; no Qt/VTK; the GUI never links the
 # referees) and the CLI's output bytes against a committed record (tests/golden/).
+# The CLI reference in docs/ is the commands' own --help, regenerated and compared.
+add_test(NAME cli_reference COMMAND ${PROJECT_SOURCE_DIR}/docs/gen-cli-reference.sh --check $<TARGET_FILE:sarsnap-cli> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli_reference PROPERTIES LABELS "structure" TIMEOUT 120)
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh)
 add_test(NAME output_hashes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_hashes.sh
          $<TARGET_FILE:sarsnap-cli> ${SARSNAP_DEFAULT_DATA_DIR} check)
 set_tests_properties(layering output_hashes PROPERTIES LABELS "structure" TIMEOUT 300
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 sarsnap_add_test(test_request_validation SOURCES test_request_validation.cpp LABELS core)
+sarsnap_add_test(test_request_fields SOURCES test_request_fields.cpp LABELS core)
 sarsnap_add_test(test_cancellation SOURCES test_cancellation.cpp LABELS core)
 sarsnap_add_test(test_support SOURCES test_support.cpp LABELS core)
 sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS core)

@@ -22,6 +22,7 @@
 
 #include <QFile>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -310,8 +311,11 @@ void TestRequestModel::estimateFromBench()
     app::SnapshotController::recordRun(slow);
     QVERIFY(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - 2 * factor) < 1e-9 * factor);
     app::SnapshotController::resetCalibration();
-    QCOMPARE(app::SnapshotController::stageName(5), QString("plan view"));
-    QCOMPARE(app::SnapshotController::stageName(45), QString("shadows"));
+    // The progress bar names the stage the pipeline reports, every one of them.
+    QCOMPARE(app::SnapshotController::stageLabel("planView"), QString("plan view"));
+    QCOMPARE(app::SnapshotController::stageLabel("shadows"), QString("shadows"));
+    for (const core::StageTiming& t : full.timings)
+        QVERIFY2(!app::SnapshotController::stageLabel(t.stage).contains(QRegularExpression("[A-Z]")), t.stage.c_str());
 }
 
 void TestRequestModel::newestRequestWinsInTheResultGap()

@@ -114,6 +114,7 @@ class TestWorkbenchGui : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase();
+    void everyScalarFieldHasAnEditorWithItsRange();
     void eachEditorChangesOnlyItsField();
     void invalidEntriesAreRefused();
     void editsReRunOnlyLaterStages();
@@ -166,6 +167,51 @@ void TestWorkbenchGui::initTestCase()
     w_->views()->setCurrentWidget(bench_);
     QVERIFY(snapshotNow());
     QVERIFY(bench_->snapshot());
+}
+
+void TestWorkbenchGui::everyScalarFieldHasAnEditorWithItsRange()
+{
+    // Every number, whole number, switch and choice of the request has an editor named after its
+    // path somewhere in the window, offering exactly the field's range (or its choices). The
+    // fields below have a different kind of editor, for the reason given.
+    const std::map<std::string, const char*> otherEditor = {
+        {"ownship.lat", "placed on the map (drag the aircraft) and by range and bearing"},
+        {"ownship.lon", "placed on the map (drag the aircraft) and by range and bearing"},
+        {"seed", "the noise page's seed box (a QSpinBox holds 0..2^31-1 of the 0..2^53 allowed)"},
+        {"fidelity", "the shadow page's preset box, which also applies the preset's knobs"},
+        {"correlation", "the out-the-window tab's correlated toggle"},
+        {"environment.band", "the correlation tab's band box"},
+    };
+    QStringList missing;
+    for (const core::RequestField& f : core::requestFields()) {
+        if (!f.isScalar() || otherEditor.count(f.path)) continue;
+        const QString name = QString::fromStdString(f.path);
+        QWidget* editor = w_->findChild<QWidget*>(name);
+        if (!editor) {
+            missing << name;
+            continue;
+        }
+        const double lowest = f.special ? std::min(f.min, *f.special) : f.min;
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) {
+            QVERIFY2(f.type == core::FieldType::Number, qPrintable(name));
+            QCOMPARE(d->minimum(), lowest);
+            QCOMPARE(d->maximum(), f.max);
+        } else if (auto* i = qobject_cast<QSpinBox*>(editor)) {
+            QVERIFY2(f.type == core::FieldType::Integer, qPrintable(name));
+            QCOMPARE(i->minimum(), static_cast<int>(lowest));
+            QCOMPARE(i->maximum(), static_cast<int>(f.max));
+        } else if (qobject_cast<QCheckBox*>(editor)) {
+            QVERIFY2(f.type == core::FieldType::Boolean, qPrintable(name));
+        } else if (auto* c = qobject_cast<QComboBox*>(editor)) {
+            QVERIFY2(f.type == core::FieldType::Choice || f.type == core::FieldType::Number || f.type == core::FieldType::Integer, qPrintable(name));
+            if (f.type == core::FieldType::Choice) QCOMPARE(static_cast<std::size_t>(c->count()), f.choices.size());
+            else
+                for (int k = 0; k < c->count(); ++k) QVERIFY2(core::inRange(f, c->itemData(k).toDouble()), qPrintable(name));
+        } else {
+            QFAIL(qPrintable(name + ": an editor of an unexpected kind: " + editor->metaObject()->className()));
+        }
+    }
+    QVERIFY2(missing.isEmpty(), qPrintable("no editor named after: " + missing.join(", ")));
 }
 
 void TestWorkbenchGui::eachEditorChangesOnlyItsField()

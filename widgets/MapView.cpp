@@ -2,6 +2,7 @@
 
 #include "base/Units.h"
 #include "scene/Scene.h"
+#include "sensors/MaterialColours.h"
 #include "TerrainOverview.h"
 
 #include <QKeyEvent>
@@ -18,17 +19,12 @@ namespace sarsnap::ui {
 using core::LatLon;
 
 namespace {
-/// Display colours of materials on the map (by name; unknown materials grey).
+/// The map draws materials in the visual database's colours (resources/colours.json), so the
+/// map, the visual view and the out-the-window view agree.
 QColor materialColour(const std::string& m)
 {
-    if (m == "water" || m == "sea" || m == "rough_water") return {60, 110, 200};
-    if (m.rfind("building", 0) == 0) return {200, 80, 60};
-    if (m == "asphalt" || m == "concrete" || m == "rail") return {70, 70, 70};
-    if (m == "forest" || m == "orchard") return {50, 120, 50};
-    if (m == "cropland" || m == "grass" || m == "park") return {170, 190, 90};
-    if (m == "urban") return {190, 150, 140};
-    if (m == "snow_ice") return {240, 240, 255};
-    return {150, 150, 150};
+    const auto c = core::ColourTable::defaults().forMaterial(m);
+    return {c[0], c[1], c[2]};
 }
 } // namespace
 

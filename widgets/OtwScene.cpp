@@ -2,6 +2,7 @@
 
 #include "base/Error.h"
 #include "base/Units.h"
+#include "sensors/MaterialColours.h"
 
 #include <vtkActor.h>
 #include <vtkBox.h>
@@ -93,20 +94,9 @@ vtkSmartPointer<vtkActor> actorOf(vtkPolyData* pd)
 
 std::array<unsigned char, 3> materialColour(const std::string& name)
 {
-    // Out-the-window colours of the materials in resources/materials.json (daylight, as an image
-    // generator's base colours; lighting is VTK's). A visual plan view can be draped instead.
-    static const std::map<std::string, std::array<unsigned char, 3>> colours = {
-        {"sea", {28, 62, 108}},         {"water", {40, 82, 128}},         {"rough_water", {46, 88, 132}},
-        {"asphalt", {72, 72, 76}},      {"concrete", {172, 168, 160}},    {"bare_soil", {146, 122, 90}},
-        {"sand", {212, 196, 150}},      {"grass", {104, 146, 72}},        {"cropland", {170, 162, 94}},
-        {"scrub", {122, 130, 78}},      {"wetland", {92, 116, 86}},       {"forest", {50, 88, 48}},
-        {"rock", {128, 122, 116}},      {"snow_ice", {240, 244, 250}},    {"gravel", {152, 146, 136}},
-        {"urban", {150, 140, 130}},     {"building_brick", {168, 88, 62}}, {"building_concrete", {196, 190, 180}},
-        {"building_metal", {164, 172, 182}}, {"rail", {92, 82, 76}},      {"metal_structure", {142, 152, 162}},
-        {"barren", {162, 146, 120}},    {"orchard", {96, 132, 62}},       {"park", {112, 160, 82}},
-    };
-    const auto it = colours.find(name);
-    return it == colours.end() ? std::array<unsigned char, 3>{150, 150, 150} : it->second;
+    // The visual database's colours (resources/colours.json), as the visual plan view uses them;
+    // lighting is VTK's. A visual plan view can be draped instead.
+    return core::ColourTable::defaults().forMaterial(name);
 }
 
 cv::Mat materialColours(const PlanView& pv, const MaterialTable& materials)

@@ -74,11 +74,16 @@ ABComparePanel::ABComparePanel(RequestModel* model, QWidget* parent) : QWidget(p
     compare_->setObjectName("abCompare");
     compare_->setToolTip(tr("Run A and B on the current patch, mode and seed"));
     connect(compare_, &QPushButton::clicked, this, &ABComparePanel::compare);
+    cancel_ = new QPushButton(tr("Cancel"));
+    cancel_->setObjectName("abCancel");
+    cancel_->setEnabled(false);
+    connect(cancel_, &QPushButton::clicked, this, &ABComparePanel::cancel);
     viewCombo_ = new QComboBox;
     viewCombo_->addItems({tr("side by side"), tr("flip (F)"), tr("difference B − A")});
     connect(viewCombo_, &QComboBox::activated, this, [this](int i) { setView(static_cast<View>(i)); });
     top->addWidget(compare_, 0, 4);
-    top->addWidget(viewCombo_, 1, 4);
+    top->addWidget(cancel_, 0, 5);
+    top->addWidget(viewCombo_, 1, 4, 1, 2);
     v->addLayout(top);
     status_ = new QLabel(tr("Choose A and B, then Compare."));
     status_->setWordWrap(true);
@@ -173,13 +178,17 @@ bool ABComparePanel::compare()
     core::applyPreset(a_, ra);
     core::applyPreset(b_, rb);
     compare_->setEnabled(false);
+    cancel_->setEnabled(true);
     status_->setText(tr("Running A and B…"));
-    watcher_.setFuture(runInBackground([scene, ra, rb] {
+    progress_ = std::make_shared<AtomicProgress>();
+    watcher_.setFuture(runInBackground([scene, ra, rb, progress = progress_] {
         Outcome o;
         try {
             core::SnapshotPipeline pipe(scene);
-            o.a = std::make_shared<const core::Snapshot>(pipe.run(ra));
-            o.b = std::make_shared<const core::Snapshot>(pipe.run(rb));
+            o.a = std::make_shared<const core::Snapshot>(pipe.run(ra, progress.get()));
+            o.b = std::make_shared<const core::Snapshot>(pipe.run(rb, progress.get()));
+        } catch (const core::Cancelled&) {
+            o.error = tr("cancelled");
         } catch (const std::exception& e) {
             o.error = QString::fromStdString(e.what());
         }
@@ -189,9 +198,15 @@ bool ABComparePanel::compare()
     return true;
 }
 
+void ABComparePanel::cancel()
+{
+    if (running() && progress_) progress_->cancel = true;
+}
+
 void ABComparePanel::onDone()
 {
     compare_->setEnabled(true);
+    cancel_->setEnabled(false);
     const Outcome o = watcher_.result();
     if (!o.error.isEmpty()) {
         status_->setText(tr("Not compared: %1").arg(o.error));

@@ -6,6 +6,7 @@
 // colour map (study/ImageStats: red brighter in B, blue darker, white equal); the parameters that
 // differ are listed, and each image's statistics (mean, std, shadow and saturated fractions,
 // histogram) with the difference's RMSE, maximum and fraction changed.
+#include "BackgroundJobs.h"
 #include "sar/Snapshot.h"
 #include "study/EffectPreset.h"
 #include "study/ImageStats.h"
@@ -46,6 +47,8 @@ public:
     /// Runs both (compared() follows); false when there is no scene or a run is going.
     bool compare();
     bool running() const { return watcher_.isRunning(); }
+    /// Stops a running comparison (compared(false) follows, nothing shown changes).
+    void cancel();
 
     enum class View { SideBySide, Flip, Difference };
     void setView(View v);
@@ -86,11 +89,14 @@ private:
     View view_ = View::SideBySide;
     QComboBox *aSource_ = nullptr, *bSource_ = nullptr, *viewCombo_ = nullptr;
     QPushButton* compare_ = nullptr;
+    QPushButton* cancel_ = nullptr;
     QLabel *aLabel_ = nullptr, *bLabel_ = nullptr, *status_ = nullptr;
     ui::LinkedViews* views_ = nullptr;
     QTableWidget *changedTable_ = nullptr, *statsTable_ = nullptr;
     ui::GainHistogram *histA_ = nullptr, *histB_ = nullptr;
     QFutureWatcher<Outcome> watcher_;
+    /// Shared with the running job, which may finish after a cancel.
+    std::shared_ptr<AtomicProgress> progress_;
     std::shared_ptr<const core::Snapshot> snapA_, snapB_;
     core::ImageStats statsA_, statsB_;
     core::ImageDifference diff_;

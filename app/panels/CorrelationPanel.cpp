@@ -121,7 +121,7 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     lay->addWidget(readout_);
     lay->addWidget(status_);
 
-    watcher_ = new QFutureWatcher<std::shared_ptr<const core::SensorViews>>(this);
+    watcher_ = new QFutureWatcher<Computed>(this);
     connect(watcher_, &QFutureWatcherBase::finished, this, &CorrelationPanel::onComputed);
     connect(time_, &QSlider::valueChanged, this, [this] {
         timeLabel_->setText(tr("%1 local").arg(QString("%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0'))));
@@ -262,25 +262,24 @@ void CorrelationPanel::compute()
     auto snap = snap_;
     const core::Environment env = environment();
     status_->setText(tr("Computing visual and IR for %1 ...").arg(QString::fromStdString(env.time)));
-    watcher_->setFuture(runInBackground([pipe, snap, env]() -> std::shared_ptr<const core::SensorViews> {
+    watcher_->setFuture(runInBackground([pipe, snap, env]() -> Computed {
         try {
-            return std::make_shared<core::SensorViews>(
-                pipe->run(snap->geometry, snap->planView, env, core::SensorSet{true, true, true}, snap->request.params.shadow));
+            return {std::make_shared<core::SensorViews>(
+                        pipe->run(snap->geometry, snap->planView, env, core::SensorSet{true, true, true}, snap->request.params.shadow)),
+                    {}};
         } catch (const std::exception& e) {
-            auto v = std::make_shared<core::SensorViews>();
-            v->environment = env;
-            v->timings.push_back({"error", 0, false, e.what()});
-            return v;
+            return {nullptr, QString::fromStdString(e.what())};
         }
     }));
 }
 
 void CorrelationPanel::onComputed()
 {
-    auto v = watcher_->result();
+    const Computed result = watcher_->result();
+    auto v = result.views;
     if (again_) { compute(); }
     if (!v || v->visual.empty()) {
-        status_->setText(tr("Visual and IR failed: %1").arg(v && !v->timings.empty() ? QString::fromStdString(v->timings.back().note) : QString()));
+        status_->setText(tr("Visual and IR failed: %1").arg(result.error));
         return;
     }
     if (!snap_ || v->planView != snap_->planView) return; // made for an earlier snapshot

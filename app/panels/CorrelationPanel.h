@@ -87,7 +87,12 @@ private:
     std::shared_ptr<const core::Scene> pipelineScene_;
     std::shared_ptr<core::SensorPipeline> pipeline_;
     std::shared_ptr<const core::SensorViews> current_;
-    QFutureWatcher<std::shared_ptr<const core::SensorViews>>* watcher_ = nullptr;
+    /// A background computation's outcome: the views, or why there are none.
+    struct Computed {
+        std::shared_ptr<const core::SensorViews> views;
+        QString error;
+    };
+    QFutureWatcher<Computed>* watcher_ = nullptr;
     bool again_ = false; ///< inputs changed while a job ran: run once more when it ends
     QString error_;
     bool trainee_ = false;

@@ -19,6 +19,7 @@ target_sources(sarsnap_core PRIVATE
   OpenCvThreads.h
   Ownship.h
   Progress.h
+  StageTiming.h
   Random.h
   ReleaseOnUnwind.h
   Resources.cpp

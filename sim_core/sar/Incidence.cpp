@@ -244,17 +244,35 @@ cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, cons
 }
 
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
-                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp)
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp, IncidenceParts* parts,
+                               const IncidenceKeys* keys)
 {
     // Parameters were checked before any stage ran (sar/RequestValidation.h).
     const int N = g.grid();
+    IncidenceParts local;
+    IncidenceParts& p = parts ? *parts : local;
     IncidenceResult res;
     res.iDotN = iDotN;
     res.brighteningSkipped = !pv.any3d || !bp.enabled;
     res.farShoreSkipped = farShoreSkips(pv.anyWater, pv.reflectivity, fp);
-    res.brightMask = res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
-    res.shoreMask = res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
-    res.incidence = incidenceLayer(pv.reflectivity, iDotN, ip);
+    // A skipped part is all zeros whatever its parameters: its key leaves them out.
+    auto part = [&](std::string& have, std::string want, cv::Mat& m, auto&& make) {
+        if (keys && have == want && !m.empty()) return;
+        m = make();
+        have = keys ? std::move(want) : std::string();
+    };
+    const IncidenceKeys none;
+    const IncidenceKeys& k = keys ? *keys : none;
+    part(p.roKey, k.dot + k.incidence, p.ro, [&] { return incidenceLayer(pv.reflectivity, iDotN, ip); });
+    part(p.brightKey, k.plan + (res.brighteningSkipped ? std::string("skipped") : k.brightening), p.brightMask, [&] {
+        return res.brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
+    });
+    part(p.shoreKey, k.plan + (res.farShoreSkipped ? std::string("skipped") : k.farShore), p.shoreMask, [&] {
+        return res.farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
+    });
+    res.incidence = p.ro;
+    res.brightMask = p.brightMask;
+    res.shoreMask = p.shoreMask;
     res.image = mergeIncidence(res.incidence, res.brightMask, res.shoreMask, shadows.smoothed, bp.shift, fp.shift);
     return res;
 }

@@ -12,6 +12,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <string>
+
 namespace sarsnap::core {
 
 struct IncidenceResult {
@@ -46,9 +48,24 @@ cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const 
 /// shoreMask is set (each product capped at 255), times the smoothed shadow mask (CV_32F).
 cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, const cv::Mat& shoreMask, const cv::Mat& smoothed,
                        int brightShift, int shoreShift);
+/// The parts of the incidence stage a caller keeps between runs (the pipeline): Ro, the
+/// brightening mask and the far-shore mask, each with the key of what it was made from.
+struct IncidenceParts {
+    std::string roKey, brightKey, shoreKey;
+    cv::Mat ro, brightMask, shoreMask;
+};
+/// What each part reads, as keys: I.N (`dot`), the plan view (`plan`) and each part's
+/// parameters. A part is made again only when its key changed.
+struct IncidenceKeys {
+    std::string dot, plan, incidence, brightening, farShore;
+};
+
 /// Everything after I.N (computed by incidenceDot on elevation + height, and cached apart by the
-/// pipeline: it does not change with the TLU, brightening or far-shore parameters).
+/// pipeline: it does not change with the TLU, brightening or far-shore parameters). With `parts`
+/// and `keys`, the parts whose inputs are unchanged are reused (a far-shore edit does not
+/// recompute Ro); without them every part is computed.
 IncidenceResult applyIncidence(const PatchGeometry& g, const PlanView& pv, const ShadowResult& shadows, const cv::Mat& iDotN,
-                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp);
+                               const IncidenceParams& ip, const BrighteningParams& bp, const FarShoreParams& fp,
+                               IncidenceParts* parts = nullptr, const IncidenceKeys* keys = nullptr);
 
 } // namespace sarsnap::core

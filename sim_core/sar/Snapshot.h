@@ -1,6 +1,7 @@
 #pragma once
 // One SAR snapshot: its request, geometry, every stage's layers, the 8-bit image and the
 // per-stage timings (made by sar/SnapshotPipeline.h).
+#include "base/StageTiming.h"
 #include "patch/PatchGeometry.h"
 #include "patch/PlanView.h"
 #include "patch/Shadows.h"
@@ -16,14 +17,6 @@
 #include <vector>
 
 namespace sarsnap::core {
-
-struct StageTiming {
-    std::string stage;
-    double ms = 0.0;
-    bool skipped = false; ///< nothing to do in this patch (see note)
-    bool cached = false;  ///< reused from the previous run (inputs unchanged)
-    std::string note;
-};
 
 struct Snapshot {
     SnapshotRequest request;

@@ -28,8 +28,7 @@ struct SnapshotPipeline::Cache {
     // part and the merge: Ro (reflectivity, I.N, incidence parameters), the brightening mask
     // (feature heights, brightening parameters), the far-shore mask (water, reflectivity,
     // far-shore parameters).
-    std::string roKey, brightKey, shoreKey;
-    cv::Mat ro, brightMask, shoreMask;
+    IncidenceParts incidenceParts;
     std::shared_ptr<const PatchGeometry> geometry;
     std::shared_ptr<const PlanView> planView;
     std::shared_ptr<const ShadowResult> shadows;
@@ -164,34 +163,10 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
             c.iDotN = incidenceDot(g, *c.planView, req.params.incidence, earth);
             c.dotKey = dotKey;
         }
-        // As applyIncidence (sar/Incidence.h), part by part.
-        auto inc = std::make_shared<IncidenceResult>();
-        const PlanView& pv = *c.planView;
-        const auto& bp = req.params.brightening;
-        const auto& fp = req.params.farShore;
-        const int N = g.grid();
-        inc->iDotN = c.iDotN;
-        inc->brighteningSkipped = !pv.any3d || !bp.enabled;
-        inc->farShoreSkipped = farShoreSkips(pv.anyWater, pv.reflectivity, fp);
-        const std::string roKey = dotKey + fieldsKey(req, "params.incidence.");
-        if (roKey != c.roKey) {
-            c.ro = incidenceLayer(pv.reflectivity, c.iDotN, req.params.incidence);
-            c.roKey = roKey;
-        }
-        const std::string brightKey = pKey + (inc->brighteningSkipped ? std::string("skipped") : fieldsKey(req, "params.brightening."));
-        if (brightKey != c.brightKey) {
-            c.brightMask = inc->brighteningSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : brighteningMask(pv.height, bp);
-            c.brightKey = brightKey;
-        }
-        const std::string shoreKey = pKey + (inc->farShoreSkipped ? std::string("skipped") : fieldsKey(req, "params.farShore."));
-        if (shoreKey != c.shoreKey) {
-            c.shoreMask = inc->farShoreSkipped ? cv::Mat(N, N, CV_8U, cv::Scalar(0)) : farShoreMask(pv.water, pv.reflectivity, fp);
-            c.shoreKey = shoreKey;
-        }
-        inc->incidence = c.ro;
-        inc->brightMask = c.brightMask;
-        inc->shoreMask = c.shoreMask;
-        inc->image = mergeIncidence(c.ro, c.brightMask, c.shoreMask, c.shadows->smoothed, bp.shift, fp.shift);
+        const IncidenceKeys keys{dotKey, pKey, fieldsKey(req, "params.incidence."), fieldsKey(req, "params.brightening."),
+                                 fieldsKey(req, "params.farShore.")};
+        auto inc = std::make_shared<IncidenceResult>(applyIncidence(g, *c.planView, *c.shadows, c.iDotN, req.params.incidence,
+                                                                    req.params.brightening, req.params.farShore, &c.incidenceParts, &keys));
         if (inc->brighteningSkipped) t.note += "vertical-surface brightening skipped (" + brighteningSkip + "); ";
         if (inc->farShoreSkipped) t.note += "far-shore enhancement skipped (" + farShoreSkip + "); ";
         c.incidence = inc;

@@ -28,6 +28,12 @@ ColourTable ColourTable::load(const std::string& path)
 
 ColourTable ColourTable::loadDefault() { return load(resourcePath("colours.json")); }
 
+const ColourTable& ColourTable::defaults()
+{
+    static const ColourTable table = loadDefault();
+    return table;
+}
+
 std::array<unsigned char, 3> ColourTable::forMaterial(const std::string& name) const
 {
     auto it = byName_.find(name);

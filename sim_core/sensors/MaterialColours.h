@@ -12,6 +12,8 @@ public:
     /// Throws InputError naming the file and field.
     static ColourTable load(const std::string& path);
     static ColourTable loadDefault(); ///< resources/colours.json
+    /// resources/colours.json, read once per process (the map and out-the-window views' colours).
+    static const ColourTable& defaults();
     /// sRGB 0..255 of a scene material, or of "default"; InputError naming the file when neither.
     std::array<unsigned char, 3> forMaterial(const std::string& name) const;
 

@@ -87,7 +87,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     if (!which.visual && !which.ir) return v;
     auto stage = [&](const char* name, bool cached, auto&& work) {
         if (progress && !cached) progress->stage(name);
-        SensorTiming t;
+        StageTiming t;
         t.stage = name;
         t.cached = cached;
         const auto ts = Clock::now();
@@ -98,7 +98,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     };
 
     const bool samePlan = c.surfacePlan == planView.get() && c.surface;
-    stage("sensorSurface", samePlan, [&](SensorTiming& t) {
+    stage("sensorSurface", samePlan, [&](StageTiming& t) {
         c.surface = buildSensorSurface(*scene_, g, *planView);
         c.surfacePlan = planView.get();
         c.planHold = planView;
@@ -112,7 +112,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     std::ostringstream sk;
     sk.precision(12);
     sk << v.sun.position.azimuthDeg << ' ' << v.sun.position.elevationDeg << ' ' << shadow.raySamplesPerPost << ' ' << shadow.curvature;
-    stage("sunShadows", sk.str() == c.shadowKey, [&](SensorTiming& t) {
+    stage("sunShadows", sk.str() == c.shadowKey, [&](StageTiming& t) {
         c.sunLit = sunShadowMask(*scene_, g, *planView, v.sun.position, shadow, progress);
         c.shadowKey = sk.str();
         std::ostringstream n;
@@ -129,7 +129,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     for (const std::string& m : c.surface->slotMaterials) c.slotThermal.push_back(thermal.forMaterial(m));
 
     if (which.visual)
-        stage("visual", false, [&](SensorTiming&) { v.visual = renderVisual(*c.surface, c.slotColours, c.sunLit, v.sun); });
+        stage("visual", false, [&](StageTiming&) { v.visual = renderVisual(*c.surface, c.slotColours, c.sunLit, v.sun); });
 
     if (which.ir) {
         // Tables: per local solar day, place (0.1 degree) and weather, for the patch's materials.
@@ -141,7 +141,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
            << env.airTempC << ' ' << env.airSwingK << ' ' << env.humidityPct << ' ' << env.windMs << ' ' << env.cloud;
         for (const std::string& m : c.surface->slotMaterials) tk << ' ' << m;
         for (const auto& [name, m] : env.thermal) tk << ' ' << name << thermalMaterialJson(m).dump();
-        stage("thermalTables", tk.str() == c.tableKey, [&](SensorTiming& t) {
+        stage("thermalTables", tk.str() == c.tableKey, [&](StageTiming& t) {
             const DayForcing f = buildDayForcing(env, v.sun.time, std::round(ctr.latDeg * 10) / 10, std::round(ctr.lonDeg * 10) / 10, probe.stepS);
             c.tables = ThermalTables::build(c.slotThermal, f);
             c.tableKey = tk.str();
@@ -154,7 +154,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
         v.tableColumns = c.tables.columns;
         v.tableMaxResidualWm2 = c.tables.maxResidualWm2;
         if (!c.band || c.band->band() != env.band) c.band.emplace(env.band);
-        stage("ir", false, [&](SensorTiming& t) {
+        stage("ir", false, [&](StageTiming& t) {
             IrImage im = renderIr(*c.surface, c.tables, c.slotThermal, c.sunLit, v.sun, *c.band);
             v.surfaceK = im.surfaceK;
             v.radiance = im.radiance;

@@ -1,6 +1,7 @@
 #pragma once
 // The visual and IR plan views of one patch at one time, on exactly the SAR snapshot's grid
 // (same geometry and plan view objects), with the sun and the timings that made them.
+#include "base/StageTiming.h"
 #include "patch/PatchGeometry.h"
 #include "patch/PlanView.h"
 #include "sensors/Atmosphere.h"
@@ -25,13 +26,6 @@ struct SunState {
     double secondsIntoDay = 0; ///< since the local mean solar midnight
 };
 
-struct SensorTiming {
-    std::string stage;
-    double ms = 0;
-    bool cached = false;
-    std::string note;
-};
-
 struct SensorViews {
     std::shared_ptr<const PatchGeometry> geometry;
     std::shared_ptr<const PlanView> planView;
@@ -42,7 +36,7 @@ struct SensorViews {
     cv::Mat visual;   ///< CV_8UC3 BGR (OpenCV order), empty unless asked for
     cv::Mat surfaceK; ///< CV_32F surface temperature, kelvin, empty unless IR
     cv::Mat radiance; ///< CV_32F band radiance, W/(m^2 sr), empty unless IR
-    std::vector<SensorTiming> timings;
+    std::vector<StageTiming> timings;
     double totalMs = 0;
     double tableBuildMs = 0;   ///< of the thermal tables (0 when cached)
     int tableColumns = 0;
