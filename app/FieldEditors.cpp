@@ -44,9 +44,16 @@ QString FieldEditors::rangeTip(const core::RequestField& f)
            QStringLiteral("%1: %2").arg(QString::fromStdString(f.path), QString::fromStdString(core::describeRange(f)));
 }
 
+void FieldEditors::tag(QWidget* editor, const char* path)
+{
+    core::requestField(path); // a misspelt path fails here, at construction
+    editor->setProperty("requestField", QString::fromLatin1(path));
+}
+
 void FieldEditors::bind(QWidget* editor, const core::RequestField& f)
 {
     editor->setObjectName(QString::fromStdString(f.path));
+    tag(editor, f.path.c_str());
     editor->setToolTip(rangeTip(f));
     bound_.push_back({editor, &f});
 }

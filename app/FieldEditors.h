@@ -44,6 +44,9 @@ public:
 
     /// "path: range" for a tooltip.
     static QString rangeTip(const core::RequestField& f);
+    /// Marks `editor` as the editor of the field at `path` (property "requestField"), for a
+    /// panel that lays out an editor of its own kind (a combo of the report's scales, say).
+    static void tag(QWidget* editor, const char* path);
 
 private:
     void bind(QWidget* editor, const core::RequestField& f);

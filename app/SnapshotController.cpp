@@ -72,7 +72,7 @@ QString SnapshotController::stageLabel(const std::string& stage)
 {
     static const std::map<std::string, const char*> labels = {
         {"geometry", QT_TR_NOOP("geometry")},   {"terrainMesh", QT_TR_NOOP("terrain mesh")}, {"planView", QT_TR_NOOP("plan view")},
-        {"shadows", QT_TR_NOOP("shadows")},     {"incidence", QT_TR_NOOP("incidence")},      {"blur", QT_TR_NOOP("blur")},
+        {"shadows", QT_TR_NOOP("shadows")}, {"intrapatchSweep", QT_TR_NOOP("intrapatch sweep")},     {"incidence", QT_TR_NOOP("incidence")},      {"blur", QT_TR_NOOP("blur")},
         {"noise", QT_TR_NOOP("noise")},         {"brightening", QT_TR_NOOP("brightening")}, {"farShore", QT_TR_NOOP("far shore")},         {"sensorSurface", QT_TR_NOOP("sensor surface")},
         {"sunShadows", QT_TR_NOOP("sun shadows")}, {"visual", QT_TR_NOOP("visual view")},
         {"thermalTables", QT_TR_NOOP("thermal tables")}, {"ir", QT_TR_NOOP("infrared view")},

@@ -48,7 +48,7 @@ SnapshotRequest randomRequest(SplitMix64& rng, const Scene& scene, const std::ve
     r.fidelity = static_cast<Fidelity>(rng.next() % 4);
     applyFidelity(r.fidelity, r.params);
     r.mode = modes[rng.next() % modes.size()];
-    r.seed = rng.next();
+    r.seed = rng.next() >> 11; // a JSON number holds seeds up to 2^53 exactly (the seed field's range)
     SnapshotParams& p = r.params;
     auto pick = [&](const char* field, auto& target, double chance = 0.3) {
         if (rng.uniform() < chance) target = static_cast<std::decay_t<decltype(target)>>(draw(rng, requestField(field)));

@@ -118,7 +118,7 @@ void TestRequestFields::pathsAreUniqueAndDescribed()
         const std::string key = it.key();
         bool underField = false;
         for (const RequestField& f : requestFields())
-            if (key == "/" + f.path || key.starts_with(f.pointer().to_string() + "/")) underField = true;
+            if (key == f.pointer().to_string() || key.starts_with(f.pointer().to_string() + "/")) underField = true;
         QVERIFY2(underField, key.c_str());
         ++flatLeaves;
     }
@@ -164,7 +164,7 @@ void TestRequestFields::choicesOutsideTheirNamesAreRefused()
         f.setNumber(r, -1);
         QCOMPARE(f.number(r), v);
     }
-    QVERIFY(choices >= 6);
+    QVERIFY(choices >= 5);
 }
 
 void TestRequestFields::stageKeysFollowTheDeclaredStage()

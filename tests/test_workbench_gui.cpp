@@ -171,47 +171,63 @@ void TestWorkbenchGui::initTestCase()
 
 void TestWorkbenchGui::everyScalarFieldHasAnEditorWithItsRange()
 {
-    // Every number, whole number, switch and choice of the request has an editor named after its
-    // path somewhere in the window, offering exactly the field's range (or its choices). The
-    // fields below have a different kind of editor, for the reason given.
+    // Every number, whole number, switch and choice of the request has an editor in the window
+    // (marked with its path, property "requestField"), offering exactly the field's range, or
+    // values inside it, or its choices. The fields below are edited another way, for the reason
+    // given; a new field must get an editor or a line here.
     const std::map<std::string, const char*> otherEditor = {
         {"ownship.lat", "placed on the map (drag the aircraft) and by range and bearing"},
         {"ownship.lon", "placed on the map (drag the aircraft) and by range and bearing"},
         {"seed", "the noise page's seed box (a QSpinBox holds 0..2^31-1 of the 0..2^53 allowed)"},
-        {"fidelity", "the shadow page's preset box, which also applies the preset's knobs"},
-        {"correlation", "the out-the-window tab's correlated toggle"},
-        {"environment.band", "the correlation tab's band box"},
+        {"maxRangeNmi", "the radar's limit: a scene or request-file setting; the range box edits the distance within it"},
+        {"params.shadow.smoothRows", "the shadow kernel editor's size, limited to the field's maximum"},
+        {"params.shadow.smoothCols", "the shadow kernel editor's size, limited to the field's maximum"},
+        {"params.blur.largeRows", "the large kernel editor's size, limited to the field's maximum"},
+        {"params.blur.largeCols", "the large kernel editor's size, limited to the field's maximum"},
+        {"params.blur.smallRows", "the small kernel editor's size, limited to the field's maximum"},
+        {"params.blur.smallCols", "the small kernel editor's size, limited to the field's maximum"},
+        {"params.gain.intercept", "the gain slider (about a pixel per grey level over the fine middle)"},
+        {"environment.band", "the correlation tab's band box, which also sets the IR view's palette range"},
     };
+    std::map<QString, QWidget*> editors;
+    for (QWidget* w : w_->findChildren<QWidget*>())
+        if (const QVariant p = w->property("requestField"); p.isValid()) {
+            QVERIFY2(!editors.count(p.toString()), qPrintable("two editors for " + p.toString()));
+            editors[p.toString()] = w;
+        }
     QStringList missing;
     for (const core::RequestField& f : core::requestFields()) {
         if (!f.isScalar() || otherEditor.count(f.path)) continue;
         const QString name = QString::fromStdString(f.path);
-        QWidget* editor = w_->findChild<QWidget*>(name);
+        QWidget* editor = editors.count(name) ? editors[name] : nullptr;
         if (!editor) {
             missing << name;
             continue;
         }
+        // A special value (-1: the radar mode's) may be offered by the box or by a toggle beside it.
         const double lowest = f.special ? std::min(f.min, *f.special) : f.min;
         if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) {
             QVERIFY2(f.type == core::FieldType::Number, qPrintable(name));
-            QCOMPARE(d->minimum(), lowest);
+            QVERIFY2(d->minimum() == lowest || (f.special && d->minimum() == f.min), qPrintable(name));
             QCOMPARE(d->maximum(), f.max);
         } else if (auto* i = qobject_cast<QSpinBox*>(editor)) {
             QVERIFY2(f.type == core::FieldType::Integer, qPrintable(name));
-            QCOMPARE(i->minimum(), static_cast<int>(lowest));
+            QVERIFY2(i->minimum() == static_cast<int>(lowest) || (f.special && i->minimum() == static_cast<int>(f.min)), qPrintable(name));
             QCOMPARE(i->maximum(), static_cast<int>(f.max));
         } else if (qobject_cast<QCheckBox*>(editor)) {
             QVERIFY2(f.type == core::FieldType::Boolean, qPrintable(name));
         } else if (auto* c = qobject_cast<QComboBox*>(editor)) {
-            QVERIFY2(f.type == core::FieldType::Choice || f.type == core::FieldType::Number || f.type == core::FieldType::Integer, qPrintable(name));
-            if (f.type == core::FieldType::Choice) QCOMPARE(static_cast<std::size_t>(c->count()), f.choices.size());
-            else
+            if (f.type == core::FieldType::Choice) {
+                QCOMPARE(static_cast<std::size_t>(c->count()), f.choices.size());
+            } else {
+                QVERIFY2(f.isNumeric() && c->count() > 0, qPrintable(name));
                 for (int k = 0; k < c->count(); ++k) QVERIFY2(core::inRange(f, c->itemData(k).toDouble()), qPrintable(name));
+            }
         } else {
             QFAIL(qPrintable(name + ": an editor of an unexpected kind: " + editor->metaObject()->className()));
         }
     }
-    QVERIFY2(missing.isEmpty(), qPrintable("no editor named after: " + missing.join(", ")));
+    QVERIFY2(missing.isEmpty(), qPrintable("no editor for: " + missing.join(", ")));
 }
 
 void TestWorkbenchGui::eachEditorChangesOnlyItsField()

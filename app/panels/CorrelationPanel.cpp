@@ -1,6 +1,7 @@
 #include "panels/CorrelationPanel.h"
 #include "BackgroundJobs.h"
 
+#include "FieldEditors.h"
 #include "Labels.h"
 #include "LinkedViews.h"
 #include "RequestModel.h"
@@ -112,9 +113,31 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     row2->addWidget(new QLabel(tr("Gain"), this));
     row2->addWidget(gain_);
     row2->addStretch(1);
+    // The weather the visual and IR views see; an edit re-computes them (the radar does not change).
+    weather_ = std::make_unique<FieldEditors>(model_, [this](const core::SnapshotRequest& c) {
+        if (!model_->setRequest(c)) return false; // refused: the model says why
+        if (isVisible()) compute();
+        return true;
+    });
+    auto* row3 = new QHBoxLayout;
+    const std::pair<const char*, QString> weather[] = {{"environment.airTempC", tr("Air")}, {"environment.airSwingK", tr("daily swing")},
+                                                       {"environment.humidityPct", tr("humidity")}, {"environment.windMs", tr("wind")},
+                                                       {"environment.cloud", tr("cloud")}};
+    for (const auto& [path, title] : weather) {
+        auto* label = new QLabel(title, this);
+        QWidget* editor = weather_->number(path);
+        editor->setParent(this);
+        row3->addWidget(label);
+        row3->addWidget(editor);
+        instructorOnly_ << label << editor;
+    }
+    row3->addStretch(1);
+    weather_->sync();
+    connect(model_, &RequestModel::changed, this, [this] { weather_->sync(); });
     auto* controls = new QVBoxLayout;
     controls->addLayout(row1);
     controls->addLayout(row2);
+    controls->addLayout(row3);
     auto* lay = new QVBoxLayout(this);
     lay->addWidget(views_, 1);
     lay->addLayout(controls);

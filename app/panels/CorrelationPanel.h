@@ -32,6 +32,7 @@ class LinkedViews;
 
 namespace sarsnap::app {
 
+class FieldEditors;
 class RequestModel;
 
 class CorrelationPanel : public QWidget {
@@ -97,6 +98,8 @@ private:
     QString error_;
     bool trainee_ = false;
     QList<QWidget*> instructorOnly_;
+    /// The weather of the request (air, humidity, wind, cloud), bound by field path.
+    std::unique_ptr<FieldEditors> weather_;
 };
 
 } // namespace sarsnap::app

@@ -1,6 +1,7 @@
 #include "panels/PerspectivePanel.h"
 #include "BackgroundJobs.h"
 
+#include "FieldEditors.h"
 #include "RequestModel.h"
 #include "OtwScene.h"
 #include "PerspectiveView.h"
@@ -43,10 +44,12 @@ PerspectivePanel::PerspectivePanel(RequestModel* model, QWidget* parent) : QWidg
     polygons_->setGroupSeparatorShown(true);
     polygons_->setKeyboardTracking(false);
     polygons_->setToolTip(tr("Triangle budget of the visual database's terrain (AVTS: 4,000)"));
+    FieldEditors::tag(polygons_, "polygons");
     row->addWidget(polygons_);
     row->addWidget(new QLabel(tr("Radar terrain:"), this));
     correlation_ = new QComboBox(this);
     correlation_->setObjectName("otwCorrelation");
+    FieldEditors::tag(correlation_, "correlation");
     correlation_->addItem(tr("High density (full DEM, SAR-only features)"), QString("high-density"));
     correlation_->addItem(tr("Correlated (this mesh, visual features)"), QString("correlated"));
     row->addWidget(correlation_);

@@ -1,5 +1,6 @@
 #include "panels/RequestPanel.h"
 
+#include "FieldEditors.h"
 #include "base/Units.h"
 #include "Labels.h"
 #include "MapView.h"
@@ -39,6 +40,7 @@ QDoubleSpinBox* fieldSpin(QWidget* parent, const char* field, int decimals, doub
     s->setSuffix(suffix);
     s->setToolTip(tip + "\n" + RequestPanel::tr("Allowed: %1").arg(QString::fromStdString(core::describeRange(r))));
     s->setKeyboardTracking(false);
+    if (std::string_view(field) != "maxRangeNmi") FieldEditors::tag(s, field); // the range box edits the distance, within that limit
     return s;
 }
 
@@ -99,15 +101,18 @@ RequestPanel::RequestPanel(RequestModel* model, QWidget* parent) : QWidget(paren
     for (double v : core::kReportScalesNmi)
         if (core::inRange(core::requestField("patch.scaleNmi"), v)) scaleCombo_->addItem(Labels::nmi(v), v);
     scaleCombo_->setToolTip(tr("Patch size (field of view side)"));
+    FieldEditors::tag(scaleCombo_, "patch.scaleNmi");
     gridCombo_ = new QComboBox(this);
     for (int n : {256, 512, 1024, 2048, 4096})
         if (core::inRange(core::requestField("patch.grid"), n)) gridCombo_->addItem(tr("%1 x %1").arg(n), n);
     gridCombo_->setToolTip(tr("Snapshot size in pixels"));
+    FieldEditors::tag(gridCombo_, "patch.grid");
     fidelityCombo_ = new QComboBox(this);
     for (core::Fidelity f : {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference}) {
         fidelityCombo_->addItem(Labels::fidelity(f), QString::fromStdString(core::fidelityName(f)));
         fidelityCombo_->setItemData(fidelityCombo_->count() - 1, Labels::fidelityTip(f), Qt::ToolTipRole);
     }
+    FieldEditors::tag(fidelityCombo_, "fidelity");
     fidelityCombo_->setToolTip(tr("Accuracy preset: the 1989 report's approximations up to the reference path"));
 
     auto* grid = new QGridLayout;

@@ -1,5 +1,6 @@
 #include "panels/SarPanel.h"
 
+#include "FieldEditors.h"
 #include "base/Units.h"
 #include "GainHistogram.h"
 #include "RequestModel.h"
@@ -49,6 +50,7 @@ QDoubleSpinBox* greySpin(QWidget* parent, const char* field, const QString& tip)
     s->setSingleStep(1);
     s->setKeyboardTracking(false);
     s->setToolTip(tip + "\n" + SarPanel::tr("Allowed: %1").arg(QString::fromStdString(core::describeRange(r))));
+    FieldEditors::tag(s, field);
     return s;
 }
 
@@ -121,6 +123,7 @@ SarPanel::SarPanel(RequestModel* model, QWidget* parent) : QWidget(parent), mode
     slopeSpin_->setSingleStep(0.1);
     slopeSpin_->setValue(1.0);
     slopeSpin_->setToolTip(tr("Contrast: the LUT's slope, displayed levels per input level"));
+    FieldEditors::tag(slopeSpin_, "params.gain.slope");
     display->addWidget(new QLabel(tr("Gain"), this));
     display->addWidget(gainSlider_, 2);
     display->addWidget(gainValue_);
