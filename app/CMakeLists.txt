@@ -31,6 +31,7 @@ target_sources(sarsnap_app PRIVATE
   CoverageController.cpp CoverageController.h
   ExerciseController.cpp ExerciseController.h
   FileDialogs.cpp FileDialogs.h
+  InstructorPin.cpp InstructorPin.h
   Labels.cpp Labels.h
   MainWindow.cpp MainWindow.h
   RequestModel.cpp RequestModel.h
@@ -38,7 +39,8 @@ target_sources(sarsnap_app PRIVATE
   Settings.h
   SnapshotController.cpp SnapshotController.h
   Startup.cpp Startup.h
-  panels/ExercisePanel.cpp panels/ExercisePanel.h
+  TraineeView.cpp TraineeView.h
+  panels/ExercisePanel.cpp panels/ExercisePanel.h panels/TrialAnswerView.cpp panels/TrialAnswerView.h
   panels/CorrelationPanel.cpp panels/CorrelationPanel.h
   panels/HistoryModel.cpp panels/HistoryModel.h
   panels/HistoryPanel.cpp panels/HistoryPanel.h
@@ -53,9 +55,9 @@ target_link_libraries(sarsnap_app PUBLIC sarsnap_widgets sarsnap_core Qt6::Widge
 qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sarsnap_de.ts
   RESOURCE_PREFIX /i18n
   SOURCES
-    main.cpp CoverageController.cpp ExerciseController.cpp FileDialogs.cpp Labels.cpp MainWindow.cpp
-    RequestModel.cpp SessionAutosave.cpp SnapshotController.cpp
-    panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
+    main.cpp CoverageController.cpp ExerciseController.cpp FileDialogs.cpp InstructorPin.cpp Labels.cpp MainWindow.cpp
+    RequestModel.cpp SessionAutosave.cpp SnapshotController.cpp Startup.cpp TraineeView.cpp
+    panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/TrialAnswerView.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
     panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp panels/WorkbenchPanel.cpp panels/ThermalEditor.cpp
     panels/SweepDialog.cpp panels/ABComparePanel.cpp
     ${PROJECT_SOURCE_DIR}/widgets/CurveEditor.cpp ${PROJECT_SOURCE_DIR}/widgets/KernelEditor.cpp

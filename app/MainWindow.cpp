@@ -6,6 +6,7 @@
 #include "CoverageController.h"
 #include "ExerciseController.h"
 #include "FileDialogs.h"
+#include "InstructorPin.h"
 #include "panels/ExercisePanel.h"
 #include "Labels.h"
 #include "MapView.h"
@@ -25,15 +26,18 @@
 #include "Settings.h"
 #include "SessionAutosave.h"
 #include "SnapshotController.h"
+#include "TraineeView.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -77,11 +81,28 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     addViewPanel(sarPanel_, tr("SAR"));
     exercise_ = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
     addViewPanel(exercise_, tr("Exercise"));
-    connect(exercise_, &ExercisePanel::traineeViewWanted, this, [this] { setTraineeView(true); views_->setCurrentWidget(exercise_); });
+    // A trial runs in front of the trainee: on the trainee's display when one is open, else in
+    // the locked trainee view (which needs the instructor's PIN to be set first).
+    exercise_->setTrialDisplay([this] {
+        if (traineeScreen_) {
+            traineeScreen_->showTrial();
+            return true;
+        }
+        if (!trainee_ && !enterTraineeViewAsking()) return false;
+        traineeLock_->showTrial();
+        return true;
+    });
     connect(this, &MainWindow::traineeViewChanged, exercise_, &ExercisePanel::setTrainee);
     correlation_ = new CorrelationPanel(model_, this); // visual and IR on the shown snapshot's plan view
     addViewPanel(correlation_, tr("SAR / visual / IR"));
     connect(this, &MainWindow::snapshotShown, correlation_, [this] { correlation_->showSnapshot(currentSnapshot()); });
+    // The trainee's windows follow the instructor's snapshots and their visual and IR views.
+    connect(this, &MainWindow::snapshotShown, this, [this] {
+        for (TraineeView* v : traineeViews()) v->showSnapshot(currentSnapshot());
+    });
+    connect(correlation_, &CorrelationPanel::viewsUpdated, this, [this] {
+        for (TraineeView* v : traineeViews()) v->showSensorViews(correlation_->sensorViews());
+    });
     addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
     auto* workbench = new WorkbenchPanel(model_, this); // issue 12: every effect tunable live
     addViewPanel(workbench, tr("Workbench"));
@@ -154,7 +175,13 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     autosave_ = new SessionAutosave(this, SessionAutosave::defaultPath());
 }
 
-MainWindow::~MainWindow() { loader_.waitForFinished(); }
+MainWindow::~MainWindow()
+{
+    loader_.waitForFinished();
+    // The trainee's windows go before the panels whose exercise controller they listen to.
+    traineeLock_.reset();
+    traineeScreen_.reset();
+}
 
 int MainWindow::addViewPanel(QWidget* panel, const QString& title) { return views_->addTab(panel, title); }
 
@@ -225,10 +252,12 @@ void MainWindow::buildMenus()
     traineeAct_ = view->addAction(tr("&Trainee view"));
     traineeAct_->setCheckable(true);
     traineeAct_->setShortcut(QKeySequence(Qt::Key_F11));
-    traineeAct_->setToolTip(tr("Full-screen display of the sensors the trainee may see (View > Trainee sees) with only their display controls; leaving it asks for confirmation"));
+    traineeAct_->setToolTip(tr("Full-screen trainee display of the sensors the trainee may see (View > Trainee sees) with only "
+                               "their display controls, locked: leaving it (F11) needs the instructor's PIN"));
     connect(traineeAct_, &QAction::triggered, this, [this](bool on) {
-        if (on) setTraineeView(true);
-        else if (!leaveTraineeViewAsking()) traineeAct_->setChecked(true);
+        if (on) enterTraineeViewAsking();
+        else leaveTraineeViewAsking();
+        traineeAct_->setChecked(trainee_);
     });
     // What the trainee view may show: the instructor's choice, remembered across sessions.
     QMenu* sees = view->addMenu(tr("Trainee &sees"));
@@ -248,6 +277,17 @@ void MainWindow::buildMenus()
         if (traineeSensors().empty()) traineeSensorActs_[0]->setChecked(true);
     }
     instructorActions_ << sees->menuAction();
+    // The trainee's display as a second window, on a screen of its own beside the station.
+    traineeScreenMenu_ = view->addMenu(tr("Trainee &display"));
+    connect(traineeScreenMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildTraineeScreenMenu);
+    rebuildTraineeScreenMenu();
+    instructorActions_ << traineeScreenMenu_->menuAction();
+    QAction* pin = view->addAction(tr("Set instructor &PIN…"), this, [this] {
+        if (askToSetInstructorPin(this)) statusBar()->showMessage(tr("Instructor PIN set"), 5000);
+    });
+    pin->setObjectName("setInstructorPin");
+    pin->setToolTip(tr("The PIN that leaving the trainee view asks for (stored salted and hashed)"));
+    instructorActions_ << pin;
     view->addAction(tr("&Fit snapshot"), sarPanel_->sarView(), &ui::SarView::resetView)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     historyAct_ = historyDock_->toggleViewAction();
     historyAct_->setText(tr("&History strip"));
@@ -443,37 +483,133 @@ void MainWindow::recall(int row, int variant)
     emit snapshotShown();
 }
 
-void MainWindow::setTraineeView(bool on)
+std::unique_ptr<TraineeView> MainWindow::makeTraineeView()
+{
+    auto v = std::make_unique<TraineeView>(exercise_->controller());
+    v->setSensors(traineeSensors());
+    const auto& gain = model_->request().params.gain;
+    v->setSarGain(gain.slope, gain.intercept); // from the instructor's; the trainee's own after
+    v->showSnapshot(currentSnapshot());
+    v->showSensorViews(correlation_->sensorViews());
+    return v;
+}
+
+QList<TraineeView*> MainWindow::traineeViews() const
+{
+    QList<TraineeView*> all;
+    if (traineeLock_) all << traineeLock_.get();
+    if (traineeScreen_) all << traineeScreen_.get();
+    return all;
+}
+
+void MainWindow::updateSensorWork()
+{
+    // Visual and IR are worked out for each snapshot while a trainee's window shows them.
+    bool wanted = false;
+    for (TraineeView* v : traineeViews())
+        for (int i : v->sensors()) wanted = wanted || i != 0;
+    correlation_->setComputeWhileHidden(wanted);
+}
+
+namespace {
+
+/// Closes a trainee window that may be the sender of the signal being handled: deleted later.
+void dropTraineeView(std::unique_ptr<TraineeView>& v)
+{
+    if (!v) return;
+    v->release();
+    v->close();
+    v.release()->deleteLater();
+}
+
+} // namespace
+
+bool MainWindow::setTraineeView(bool on)
 {
     if (on == trainee_) {
         traineeAct_->setChecked(on);
-        return;
+        return true;
     }
-    if (on) {
-        historyWasVisible_ = historyDock_->isVisible();
-        wasMaximized_ = isMaximized();
+    if (on && !instructorPinIsSet()) {
+        // Without a PIN there would be no way out that the trainee could not take too.
+        traineeAct_->setChecked(false);
+        statusBar()->showMessage(tr("Set the instructor PIN first (View > Set instructor PIN…): leaving the trainee view asks for it"), 10000);
+        return false;
     }
     trainee_ = on;
     traineeAct_->setChecked(on);
-    requestPanel_->setVisible(!on);
-    historyDock_->setVisible(!on && historyWasVisible_);
-    views_->tabBar()->setVisible(!on);
-    const std::vector<int> sensors = traineeSensors();
-    const bool sarOnly = sensors == std::vector<int>{0};
-    if (on) views_->setCurrentWidget(sarOnly ? static_cast<QWidget*>(sarPanel_) : correlation_);
-    sarPanel_->setTrainee(on);
-    correlation_->setTrainee(on && !sarOnly, sensors);
+    if (on) {
+        wasMaximized_ = isMaximized();
+        traineeLock_ = makeTraineeView();
+        connect(traineeLock_.get(), &TraineeView::leaveRequested, this, [this] { setTraineeView(false); });
+        // The trainee's window on this window's screen, then this one out of sight: nothing of
+        // the instructor's is left to reach by key, mouse or menu.
+        if (QScreen* here = screen()) traineeLock_->setGeometry(here->geometry());
+        traineeLock_->showFullScreen();
+        traineeLock_->raise();
+        traineeLock_->activateWindow();
+        hide();
+    } else {
+        if (wasMaximized_) showMaximized();
+        else showNormal();
+        raise();
+        activateWindow();
+        dropTraineeView(traineeLock_);
+    }
+    updateSensorWork();
     emit traineeViewChanged(on);
     updateActions();
-    setWindowTitle(on ? tr("sarsnap — trainee display") : tr("sarsnap — %1").arg(sceneName()));
-    if (on) {
-        statusBar()->clearMessage();
-        showFullScreen();
-    } else if (wasMaximized_) {
-        showMaximized();
-    } else {
-        showNormal();
+    return true;
+}
+
+bool MainWindow::enterTraineeViewAsking()
+{
+    if (trainee_) return true;
+    if (!instructorPinIsSet() && !askToSetInstructorPin(this)) return false;
+    return setTraineeView(true);
+}
+
+bool MainWindow::showTraineeScreen(int index)
+{
+    const QList<QScreen*> screens = QGuiApplication::screens();
+    if (index < 0 || index >= screens.size()) {
+        statusBar()->showMessage(tr("There is no screen %1 (this display has %n screen(s))", nullptr, static_cast<int>(screens.size())).arg(index + 1), 10000);
+        return false;
     }
+    if (!traineeScreen_) {
+        traineeScreen_ = makeTraineeView();
+        connect(traineeScreen_.get(), &TraineeView::leaveRequested, this, &MainWindow::closeTraineeScreen);
+        if (exercise_->controller()->running()) traineeScreen_->showTrial();
+    }
+    traineeScreenIndex_ = index;
+    traineeScreen_->setScreen(screens[index]);
+    traineeScreen_->setGeometry(screens[index]->geometry());
+    traineeScreen_->showFullScreen();
+    updateSensorWork();
+    return true;
+}
+
+void MainWindow::closeTraineeScreen()
+{
+    dropTraineeView(traineeScreen_);
+    traineeScreenIndex_ = -1;
+    updateSensorWork();
+}
+
+void MainWindow::rebuildTraineeScreenMenu()
+{
+    traineeScreenMenu_->clear();
+    const QList<QScreen*> screens = QGuiApplication::screens();
+    for (int i = 0; i < screens.size(); ++i) {
+        const QRect g = screens[i]->geometry();
+        QAction* a = traineeScreenMenu_->addAction(tr("Trainee display on screen %1 (%2, %3 × %4)").arg(i + 1).arg(screens[i]->name()).arg(g.width()).arg(g.height()));
+        a->setCheckable(true);
+        a->setChecked(traineeScreen_ && traineeScreenIndex_ == i);
+        connect(a, &QAction::triggered, this, [this, i] { showTraineeScreen(i); });
+    }
+    traineeScreenMenu_->addSeparator();
+    QAction* off = traineeScreenMenu_->addAction(tr("No trainee display"), this, &MainWindow::closeTraineeScreen);
+    off->setEnabled(traineeScreen_ != nullptr);
 }
 
 std::vector<int> MainWindow::traineeSensors() const
@@ -493,19 +629,16 @@ void MainWindow::setTraineeSensors(const std::vector<int>& sensors)
     const char* keys[] = {"sar", "visual", "ir"};
     for (int i : traineeSensors()) names << keys[i];
     QSettings().setValue(settings::kTraineeSensors, names);
+    for (TraineeView* v : traineeViews()) v->setSensors(traineeSensors());
+    updateSensorWork();
 }
 
 bool MainWindow::leaveTraineeViewAsking()
 {
     if (!trainee_) return true;
-    // A question with Yes/No; what leaving does is the detail.
-    QMessageBox box(QMessageBox::Question, tr("Trainee view"), tr("Leave the trainee view?"), QMessageBox::Yes | QMessageBox::No, this);
-    box.setInformativeText(tr("The instructor's map, request and layer values will be shown on this screen."));
-    box.setDefaultButton(QMessageBox::No);
-    const int answer = box.exec();
-    if (answer != QMessageBox::Yes) return false;
-    setTraineeView(false);
-    return true;
+    // The PIN, and nothing about what is behind it. A wrong or empty one keeps the lock.
+    if (!askForInstructorPin(traineeLock_.get())) return false;
+    return setTraineeView(false);
 }
 
 bool MainWindow::saveSession(const QString& given)
@@ -647,6 +780,7 @@ void MainWindow::rebuildRecentMenu()
 void MainWindow::closeEvent(QCloseEvent* e)
 {
     if (trainee_) setTraineeView(false); // the instructor's layout is what is remembered
+    closeTraineeScreen();
     QSettings s;
     s.setValue(settings::kGeometry, saveGeometry());
     s.setValue(settings::kState, saveState());

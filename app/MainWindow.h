@@ -8,9 +8,11 @@
 // correlation, experimenter tuning, exercises); a panel takes the RequestModel (and the
 // SnapshotController's results through snapshotShown) as the SAR panel does.
 //
-// The trainee view shows only what the aircraft's display would: the image, gain, zoom and a
-// range/azimuth cursor; every menu action that changes the request is disabled, and leaving it
-// asks for confirmation.
+// The trainee view is a lock: a window of its own (TraineeView) with only what the aircraft's
+// display would show (the allowed sensors, their display controls, a range/azimuth cursor),
+// full screen while this window is hidden; leaving it needs the instructor's PIN
+// (InstructorPin.h), and it cannot be entered before a PIN is set. The same window can also run
+// beside this one on a second screen (showTraineeScreen), following the snapshots live.
 #include "SessionAutosave.h"
 #include "sar/Snapshot.h"
 #include "sar/SnapshotRequest.h"
@@ -38,6 +40,7 @@ class RequestModel;
 class RequestPanel;
 class SarPanel;
 class SnapshotController;
+class TraineeView;
 
 struct LoadedScene {
     std::shared_ptr<core::Scene> scene;
@@ -66,12 +69,21 @@ public:
     void requestSnapshot();
     void cancelSnapshot();
 
-    /// Enters or leaves the trainee view without asking (the View menu's action asks before
-    /// leaving: see leaveTraineeViewAsking).
-    void setTraineeView(bool on);
+    /// Enters or leaves the locked trainee view without asking. Entering is refused (false)
+    /// while no instructor PIN is set: the lock would have no way out the trainee lacks.
+    bool setTraineeView(bool on);
     bool traineeView() const { return trainee_; }
-    /// Asks the instructor to confirm, then leaves the trainee view; returns whether it left.
+    /// F11's way in: asks the instructor to set a PIN first when none is set.
+    bool enterTraineeViewAsking();
+    /// Asks for the instructor's PIN, then leaves the trainee view; a wrong or empty PIN stays.
     bool leaveTraineeViewAsking();
+    /// The locked trainee view's window while it is on (else nullptr).
+    TraineeView* traineeWindow() const { return traineeLock_.get(); }
+    /// The trainee's display as a second window, full screen on screen `index` (0-based; the
+    /// menu and --trainee-screen count from 1); false when there is no such screen.
+    bool showTraineeScreen(int index);
+    void closeTraineeScreen();
+    TraineeView* traineeScreen() const { return traineeScreen_.get(); }
 
     /// Saves the request as a session file (".json" added when missing).
     bool saveSession(const QString& path);
@@ -101,7 +113,7 @@ public:
     QAction* cancelAction() const { return cancelAct_; }
     QAction* traineeAction() const { return traineeAct_; }
     /// The sensors the trainee view shows (0 SAR, 1 visual, 2 IR), the instructor's choice in
-    /// View > Trainee sees; with more than the SAR the trainee view shows the correlation panel.
+    /// View > Trainee sees; with more than the SAR the trainee's window shows them linked.
     std::vector<int> traineeSensors() const;
     void setTraineeSensors(const std::vector<int>& sensors);
     CorrelationPanel* correlationPanel() const { return correlation_; }
@@ -132,6 +144,10 @@ private:
     void openSceneDialog();
     void openDemDialog();
     void updateActions();
+    std::unique_ptr<TraineeView> makeTraineeView();
+    QList<TraineeView*> traineeViews() const;
+    void updateSensorWork();
+    void rebuildTraineeScreenMenu();
 
     RequestModel* model_ = nullptr;
     SnapshotController* controller_ = nullptr;
@@ -152,7 +168,9 @@ private:
     QString startError_;                  ///< shown once the fallback scene is open
     QString modeError_;                   ///< the mode table could not be read: stands until restart
     bool trainee_ = false;
-    bool historyWasVisible_ = true;
+    std::unique_ptr<TraineeView> traineeLock_, traineeScreen_;
+    int traineeScreenIndex_ = -1;
+    QMenu* traineeScreenMenu_ = nullptr;
     bool wasMaximized_ = false;
     QMenu *fileMenu_ = nullptr, *snapshotMenu_ = nullptr, *recentMenu_ = nullptr;
     QAction *requestAct_ = nullptr, *cancelAct_ = nullptr, *traineeAct_ = nullptr, *historyAct_ = nullptr;

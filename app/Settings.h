@@ -13,6 +13,10 @@ inline const QString kLastGoodScene = QStringLiteral("scene/lastGood"); ///< Sce
 inline const QString kLastRequest = QStringLiteral("request/last");      ///< the whole request JSON, scene included
 /// The sensors the trainee view shows: a list of "sar", "visual", "ir" (default: SAR only).
 inline const QString kTraineeSensors = QStringLiteral("trainee/sensors");
+/// The instructor's PIN (InstructorPin.h): a random salt and the iterated SHA-256 of salt + PIN,
+/// both hex; absent until the instructor sets one (the trainee view cannot be entered before).
+inline const QString kInstructorPinSalt = QStringLiteral("instructor/pinSalt");
+inline const QString kInstructorPinHash = QStringLiteral("instructor/pinHash");
 inline const QString kLanguage = QStringLiteral("ui/language");          ///< "" (system) or "de", "en"
 /// The last folder of each kind of file dialog: kDialogFolder + "scene", "dem", "features",
 /// "session", "export".

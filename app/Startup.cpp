@@ -5,6 +5,8 @@
 #include "SessionAutosave.h"
 #include "Settings.h"
 
+#include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QSettings>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +30,37 @@ std::optional<core::SnapshotRequest> lastRequest()
 }
 
 } // namespace
+
+void addStartOptions(QCommandLineParser& parser)
+{
+    parser.setApplicationDescription(QCoreApplication::translate("main", "SAR snapshot simulation workstation"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption({"lang", QCoreApplication::translate("main", "User interface language (de, en)."), "code"});
+    parser.addOption({"default-scene", QCoreApplication::translate("main", "Open the embedded default scene, not the last session.")});
+    parser.addOption({"trainee-screen",
+                      QCoreApplication::translate("main", "Also show the trainee's display, full screen on screen N (counted from 1, as "
+                                                          "View > Trainee display lists them), beside this instructor station."),
+                      "N"});
+    parser.addPositionalArgument("scene", QCoreApplication::translate("main", "Scene manifest to open"));
+}
+
+std::optional<StartOptions> startOptions(const QCommandLineParser& parser, QString* error)
+{
+    StartOptions o;
+    o.language = parser.value("lang");
+    o.defaultSceneOnly = parser.isSet("default-scene");
+    o.scenes = parser.positionalArguments();
+    if (parser.isSet("trainee-screen")) {
+        bool ok = false;
+        o.traineeScreen = parser.value("trainee-screen").toInt(&ok);
+        if (!ok || o.traineeScreen < 1) {
+            if (error) *error = QCoreApplication::translate("main", "--trainee-screen needs a screen number from 1, not '%1'").arg(parser.value("trainee-screen"));
+            return std::nullopt;
+        }
+    }
+    return o;
+}
 
 QString startSession(MainWindow& w, const QStringList& positional, bool defaultSceneOnly)
 {

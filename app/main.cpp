@@ -1,5 +1,5 @@
 // sarsnap: the workstation. What it opens at start: see Startup.h; --lang de|en overrides the
-// system locale.
+// system locale; --trainee-screen N adds the trainee's display on screen N.
 #include "MainWindow.h"
 #include "base/Error.h"
 #include "base/Memory.h"
@@ -10,6 +10,8 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QGuiApplication>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSurfaceFormat>
@@ -29,25 +31,32 @@ int main(int argc, char** argv)
     // The out-the-window view's OpenGL format for every window, before the first (Qt composes a
     // QOpenGLWidget in its window's context, which must match the widget's).
     QSurfaceFormat::setDefaultFormat(sarsnap::ui::PerspectiveViewGl::surfaceFormat());
-    QApplication app(argc, argv);
-    QApplication::setApplicationName("sarsnap");
-    QApplication::setOrganizationName("sarsnap");
-    QApplication::setApplicationVersion(SARSNAP_VERSION);
+    QCoreApplication::setApplicationName("sarsnap");
+    QCoreApplication::setOrganizationName("sarsnap");
+    QCoreApplication::setApplicationVersion(SARSNAP_VERSION);
+    // The command line first, without an application object: --help, --version and a wrong
+    // option are answered by a QCoreApplication, which needs no display (QApplication aborts
+    // without one).
     QCommandLineParser parser;
-    parser.setApplicationDescription(QApplication::translate("main", "SAR snapshot simulation workstation"));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    QCommandLineOption lang("lang", QApplication::translate("main", "User interface language (de, en)."), "code");
-    QCommandLineOption fresh("default-scene", QApplication::translate("main", "Open the embedded default scene, not the last session."));
-    parser.addOption(lang);
-    parser.addOption(fresh);
-    parser.addPositionalArgument("scene", QApplication::translate("main", "Scene manifest to open"));
-    parser.process(app);
-
-    const QString code = parser.isSet(lang) ? parser.value(lang) : QLocale::system().name().left(2);
+    sarsnap::app::addStartOptions(parser);
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    if (!parser.parse(arguments) || parser.isSet("help") || parser.isSet("help-all") || parser.isSet("version")) {
+        QCoreApplication text(argc, argv);
+        parser.process(text); // prints the help, the version or the error, and exits
+        return 0;
+    }
+    QString optionError;
+    const auto options = sarsnap::app::startOptions(parser, &optionError);
+    if (!options) {
+        std::fprintf(stderr, "sarsnap: %s\n", qPrintable(optionError));
+        return 2;
+    }
+    QApplication app(argc, argv);
+    const QString code = !options->language.isEmpty() ? options->language : QLocale::system().name().left(2);
     QTranslator qt, ours;
     // Numbers follow the interface language (German decimals with --lang de).
-    if (parser.isSet(lang)) QLocale::setDefault(QLocale(code));
+    if (!options->language.isEmpty()) QLocale::setDefault(QLocale(code));
     if (code != "en") {
         if (qt.load(QLocale(code), "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) app.installTranslator(&qt);
         if (ours.load(":/i18n/sarsnap_" + code + ".qm")) app.installTranslator(&ours);
@@ -55,7 +64,12 @@ int main(int argc, char** argv)
 
     sarsnap::app::MainWindow w;
     w.show();
-    const QString autosaveError = sarsnap::app::startSession(w, parser.positionalArguments(), parser.isSet(fresh));
+    const QString autosaveError = sarsnap::app::startSession(w, options->scenes, options->defaultSceneOnly);
     if (!autosaveError.isEmpty()) w.requestPanel()->showMessage(autosaveError, sarsnap::app::RequestPanel::MessageKind::Error);
+    // The trainee's display beside the station; a screen this display lacks is said, not guessed
+    // (the instructor's own screen would be covered).
+    if (options->traineeScreen > 0 && !w.showTraineeScreen(options->traineeScreen - 1))
+        std::fprintf(stderr, "sarsnap: --trainee-screen %d: this display has %d screen(s); no trainee display opened\n",
+                     options->traineeScreen, static_cast<int>(QGuiApplication::screens().size()));
     return app.exec();
 }

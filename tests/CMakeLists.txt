@@ -67,6 +67,10 @@ sarsnap_add_test(test_random_requests SOURCES test_random_requests.cpp LABELS co
 sarsnap_add_test(test_coverage SOURCES test_coverage.cpp LABELS core)
 sarsnap_add_test(test_exercise SOURCES test_exercise.cpp LABELS core)
 sarsnap_add_test(test_exercise_gui SOURCES test_exercise_gui.cpp LIBS sarsnap_app ${GeographicLib_LIBRARIES} LABELS gui)
+# The trainee view as a lock (its own window, the instructor's PIN) and as a second display.
+sarsnap_add_test(test_trainee_lock SOURCES test_trainee_lock.cpp TraineeDialogs.h LIBS sarsnap_app LABELS gui)
+target_compile_definitions(test_trainee_lock PRIVATE SARSNAP_GUI="$<TARGET_FILE:sarsnap>")
+add_dependencies(test_trainee_lock sarsnap)
 sarsnap_add_test(test_workbench_gui SOURCES test_workbench_gui.cpp LIBS sarsnap_app LABELS gui) # issue 12
 
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).

@@ -1,22 +1,27 @@
 // Issue 15 in the real window under Xvfb: the coverage overlay follows the ownship (recomputed
 // off the GUI thread) with the shadow prediction beside Request; the exercise tab driven as the
 // instructor and a scripted trainee use it (record the request as a trial, mark a target with a
-// click on the map, start the trial in the trainee view, click the answer on the image, confirm):
+// click on the map, start the trial in the trainee view (its own window), click the answer on
+// the image there, confirm, leave with the instructor's PIN):
 // the reported error equals the geodesic distance (GeographicLib) between the clicked ground
 // point and the target within half a pixel; the trainee sees no target position and no truth;
 // the trial saved to a file and rendered by sarsnap-cli gives the image bytes the trainee saw.
 // Screenshots for the README: coverage.png, exercise_trainee.png, exercise_score.png.
 #include "CoverageController.h"
 #include "ExerciseController.h"
+#include "InstructorPin.h"
 #include "MainWindow.h"
 #include "MapView.h"
 #include "TargetImageView.h"
 #include "TestSupport.h"
+#include "TraineeDialogs.h"
+#include "TraineeView.h"
 #include "WindowFixture.h"
 #include "exercise/ExerciseResults.h"
 #include "output/SnapshotWriter.h"
 #include "panels/ExercisePanel.h"
 #include "panels/RequestPanel.h"
+#include "panels/TrialAnswerView.h"
 #include "patch/PatchGeometry.h"
 #include "RequestModel.h"
 #include "exercise/Exercise.h"
@@ -138,32 +143,37 @@ void TestExerciseGui::scriptedTrainee()
     // Saved to a file (the results go beside it).
     QVERIFY(panel->saveFile(dir + "/ex.json").isEmpty());
 
-    // Trainee: the trial in the trainee view.
+    // Trainee: the trial in the trainee view (its own window; leaving it needs the PIN).
+    QVERIFY(app::setInstructorPin("2468"));
     panel->traineeEdit()->setText("trainee-7");
     QTest::mouseClick(panel->startButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(w->traineeView(), 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(panel->imageView()->hasImage(), kLoadMs);
-    QTRY_VERIFY(panel->isVisible() && panel->imageView()->isVisible());
+    app::TraineeView* trainee = w->traineeWindow();
+    QVERIFY(trainee && trainee->showingTrial());
+    app::TrialAnswerView* answer = trainee->trialView();
+    QTRY_VERIFY_WITH_TIMEOUT(answer->imageView()->hasImage(), kLoadMs);
+    QTRY_VERIFY(trainee->isVisible() && answer->imageView()->isVisible());
+    QVERIFY(!w->isVisible());                             // the instructor's window is out of reach
     QVERIFY(!panel->instructorSide()->isVisible());       // no target list, no positions
-    QVERIFY(panel->promptLabel()->text().contains("the crossroads"));
-    QVERIFY(!panel->promptLabel()->text().contains(QString::number(target.latDeg, 'f', 3)));
+    QVERIFY(answer->promptLabel()->text().contains("the crossroads"));
+    QVERIFY(!answer->promptLabel()->text().contains(QString::number(target.latDeg, 'f', 3)));
     // The trainee zooms, adjusts the gain and clicks a point (not the target: an error to score).
-    panel->imageView()->setZoom(1.5);
-    panel->gainSlider()->setValue(150);
+    answer->imageView()->setZoom(1.5);
+    answer->gainSlider()->setValue(150);
     QApplication::sendPostedEvents();
     const QPointF aimPx(req.patch.grid * 0.5, req.patch.grid * 0.5); // (col, row): the patch centre
-    const QPoint click = panel->imageView()->toWidget(aimPx).toPoint();
-    QTest::mouseClick(panel->imageView(), Qt::LeftButton, Qt::NoModifier, click);
-    QVERIFY(panel->imageView()->answer().has_value());
+    const QPoint click = answer->imageView()->toWidget(aimPx).toPoint();
+    QTest::mouseClick(answer->imageView(), Qt::LeftButton, Qt::NoModifier, click);
+    QVERIFY(answer->imageView()->answer().has_value());
     QApplication::sendPostedEvents();
-    QVERIFY(w->grab().toImage().save(screenshotDir() + "/exercise_trainee.png"));
+    QVERIFY(trainee->grab().toImage().save(screenshotDir() + "/exercise_trainee.png"));
     QSignalSpy answered(ctl, &app::ExerciseController::answered);
-    QTest::mouseClick(panel->confirmButton(), Qt::LeftButton);
+    QTest::mouseClick(answer->confirmButton(), Qt::LeftButton);
     QCOMPARE(answered.count(), 1);
     const core::TrialResult r = ctl->answers().back();
     // Oracle: the ground point under the clicked widget pixel (the view's own inverse gives the
     // image position; the geometry turns it into WGS84) and GeographicLib's geodesic distance.
-    const QPointF clicked = panel->imageView()->toImage(QPointF(click));
+    const QPointF clicked = answer->imageView()->toImage(QPointF(click));
     const core::LatLon ground = g.pixelToLatLon(clicked.y(), clicked.x());
     double s12 = 0, a1 = 0, a2 = 0;
     GeographicLib::Geodesic::WGS84().Inverse(ground.latDeg, ground.lonDeg, target.latDeg, target.lonDeg, s12, a1, a2);
@@ -180,9 +190,10 @@ void TestExerciseGui::scriptedTrainee()
     QCOMPARE(r.zoom, 1.5);
     QCOMPARE(r.trainee, std::string("trainee-7"));
     QVERIFY(!ctl->running());
-    // Still the trainee view: no truth on the image.
+    // Still the trainee view: no truth on the image, a word to hand back.
     QVERIFY(w->traineeView());
     QVERIFY(!panel->instructorSide()->isVisible());
+    QVERIFY(answer->promptLabel()->text().contains("hand back"));
 
     // The answer is in both results files, read back.
     const auto csv = core::readResults((dir + "/ex.results.csv").toStdString());
@@ -191,8 +202,9 @@ void TestExerciseGui::scriptedTrainee()
     QCOMPARE(jl.size(), std::size_t(1));
     QCOMPARE(jl[0].errorM, r.errorM);
 
-    // The instructor returns: the truth and the answer are shown, and the score table.
-    w->setTraineeView(false);
+    // The instructor returns (the PIN): the truth and the answer are shown, and the score table.
+    test::answerNextPin("2468");
+    QVERIFY(w->leaveTraineeViewAsking());
     QTRY_VERIFY(panel->instructorSide()->isVisible());
     QCOMPARE(panel->resultsTable()->rowCount(), 1);
     QVERIFY(panel->promptLabel()->text().contains("truth"));

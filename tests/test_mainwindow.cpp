@@ -1,8 +1,8 @@
 // The workstation as the instructor and the trainee use it (issues 6, 9 and 10), in a real
 // window under Xvfb: map clicks and range/bearing edits, the 40 nmi refusal in a fixed message
 // line, snapshots off the GUI thread with cancellation that shows at once and names the stage,
-// the operator's gain (right = brighter) never re-simulating, noise re-runs, the trainee view
-// that shows no layer values and changes no request, images tied to their settings (caption,
+// the operator's gain (right = brighter) never re-simulating, noise re-runs (the trainee view,
+// a window of its own, is test_trainee_lock's), images tied to their settings (caption,
 // stale, recall), the history strip, a scene change clearing the old image, the fallback at a
 // bad start, recent scenes with their feature files, sessions with .json, the German UI, and the
 // README screenshots. Expectations are typed or derived independently (GeographicLib, the
@@ -144,8 +144,6 @@ private slots:
     void secondRequestCancelsFirst();
     void gainRightIsBrighterAndNeverResimulates();
     void noiseShowsValueInUseAndRerunsOnlyNoise();
-    void traineeViewShowsNoAnswersAndChangesNothing();
-    void traineeViewShowsOnlyTheAllowedSensors();
     void exportWritesTheSensorViewsOnTheSarGrid();
     void captionStaleAndRecallRestoreTheRequest();
     void historyLabelsDifferAndDuplicatesAreNotAdded();
@@ -381,111 +379,6 @@ void TestMainWindow::noiseShowsValueInUseAndRerunsOnlyNoise()
         QVERIFY2(t.stage == "noise" ? !t.cached : t.cached, t.stage.c_str());
     QCOMPARE(w->currentSnapshot()->sigma, 25.0);
     QCOMPARE(w->currentRequest().params.noise.sigma, 25.0);
-}
-
-void TestMainWindow::traineeViewShowsNoAnswersAndChangesNothing()
-{
-    auto w = windowWithDefaultScene();
-    QVERIFY(w);
-    w->setTraineeSensors({0}); // the SAR alone (the default)
-    QVERIFY(snapshot(*w));
-    const std::string before = core::requestToJson(w->currentRequest()).dump();
-    const int runs = w->controller()->runsCompleted();
-    QTest::keyClick(w.get(), Qt::Key_F11);
-    QVERIFY(w->traineeView());
-    app::SarPanel* sar = w->sarPanel();
-    QVERIFY(!w->requestPanel()->isVisible());
-    QVERIFY(!w->requestPanel()->mapView()->isVisible());
-    QVERIFY(!w->historyDock()->isVisible());
-    QVERIFY(sar->sarView()->isVisible());
-    QVERIFY(sar->gainSlider()->isVisible() && sar->gainSlider()->isEnabled());
-    QVERIFY(!sar->layerCombo()->isVisible());
-    QVERIFY(!sar->simulationRow()->isVisible());
-    QVERIFY(!sar->caption()->isVisible()); // no scene name or coordinates
-    // The cursor gives range and azimuth, never a layer value.
-    QApplication::sendPostedEvents();
-    const QPoint centre = sar->sarView()->imageRect().center().toPoint();
-    hover(sar->sarView(), centre);
-    const QString readout = sar->readout()->text();
-    QVERIFY2(readout.contains("range") && readout.contains("azimuth"), qPrintable(readout));
-    for (const char* answer : {"reflectivity", "elevation", "height", "I.N", "shadow", "lit", "final", "row"})
-        QVERIFY2(!readout.contains(answer), qPrintable(readout));
-    // No menu action that changes the request or the scene; F5 does nothing.
-    const QStringList usable = usableMenuActions(*w);
-    for (const QString& a : usable) QVERIFY2(a.contains("Trainee view") || a.contains("Fit snapshot"), qPrintable(usable.join(", ")));
-    QVERIFY(!w->fileMenu()->menuAction()->isVisible());
-    QVERIFY(!w->snapshotMenu()->menuAction()->isVisible());
-    QVERIFY(!w->requestAction()->isEnabled());
-    QTest::keyClick(w.get(), Qt::Key_F5);
-    QVERIFY(!w->controller()->busy());
-    QCOMPARE(w->controller()->runsCompleted(), runs);
-    QCOMPARE(core::requestToJson(w->currentRequest()).dump(), before);
-    // The look-direction arrow stays, without its true bearing.
-    QCOMPARE(sar->sarView()->lookLabel(), QString("radar look"));
-    // Trainee screenshot for the README.
-    QTRY_VERIFY(w->isFullScreen());
-    QVERIFY(w->grab().toImage().save(screenshotDir() + "/trainee.png"));
-    // Leaving is deliberate: F11 asks (a question); No stays, Yes leaves.
-    QString asked;
-    answerNextMessageBox(QMessageBox::No, &asked);
-    QTest::keyClick(w.get(), Qt::Key_F11);
-    QCOMPARE(asked, QString("Leave the trainee view?"));
-    QVERIFY(w->traineeView());
-    QVERIFY(w->traineeAction()->isChecked());
-    answerNextMessageBox(QMessageBox::Yes);
-    w->traineeAction()->trigger();
-    QVERIFY(!w->traineeView());
-    QVERIFY(w->requestPanel()->mapView()->isVisible());
-    QVERIFY(w->requestAction()->isEnabled());
-    QVERIFY2(sar->sarView()->lookLabel().endsWith("° true"), qPrintable(sar->sarView()->lookLabel())); // the instructor's
-}
-
-void TestMainWindow::traineeViewShowsOnlyTheAllowedSensors()
-{
-    auto w = windowWithDefaultScene();
-    QVERIFY(w);
-    QVERIFY(snapshot(*w));
-    // The instructor allows SAR and infrared, not the visual view.
-    w->setTraineeSensors({0, 2});
-    QCOMPARE(w->traineeSensors(), (std::vector<int>{0, 2}));
-    QCOMPARE(QSettings().value(app::settings::kTraineeSensors).toStringList(), (QStringList{"sar", "ir"}));
-    app::CorrelationPanel* corr = w->correlationPanel();
-    QSignalSpy updated(corr, &app::CorrelationPanel::viewsUpdated);
-    QTest::keyClick(w.get(), Qt::Key_F11);
-    QVERIFY(w->traineeView());
-    QCOMPARE(w->views()->currentWidget(), static_cast<QWidget*>(corr));
-    QVERIFY(corr->trainee());
-    QCOMPARE(corr->views()->shown(), (std::vector<int>{0, 2}));
-    QCOMPARE(corr->views()->viewRects().size(), std::size_t(2));
-    QVERIFY(updated.wait(60000));
-    // Only display controls: no time of day, band or layer readout (material names are answers).
-    QVERIFY(!corr->timeSlider()->isVisible());
-    QVERIFY(!corr->bandBox()->isVisible());
-    QVERIFY(!corr->readout()->isVisible());
-    QVERIFY(corr->paletteBox()->isVisible());
-    for (int i = 0; i < corr->modeBox()->count(); ++i)
-        QVERIFY2(!corr->modeBox()->itemText(i).contains("visual"), qPrintable(corr->modeBox()->itemText(i)));
-    QVERIFY(corr->modeBox()->findText("Swipe SAR | IR") >= 0);
-    // Both shown views hold their images: the SAR and the IR differ from the empty background.
-    QTRY_VERIFY(w->isFullScreen());
-    const QImage shot = corr->views()->grab().toImage();
-    QVERIFY(shot.save(screenshotDir() + "/trainee_sar_ir.png"));
-    for (const QRectF& r : corr->views()->viewRects()) {
-        const QImage part = shot.copy(r.toRect());
-        QVERIFY2(meanGrey(part) > 5.0, "a shown view is empty");
-    }
-    // The menus still offer nothing but leaving and fitting.
-    const QStringList usable = usableMenuActions(*w);
-    for (const QString& a : usable) QVERIFY2(a.contains("Trainee view") || a.contains("Fit snapshot"), qPrintable(usable.join(", ")));
-    answerNextMessageBox(QMessageBox::Yes);
-    w->traineeAction()->trigger();
-    QVERIFY(!w->traineeView());
-    QVERIFY(!corr->trainee());
-    QCOMPARE(corr->views()->shown(), (std::vector<int>{0, 1, 2}));
-    QVERIFY(corr->timeSlider()->isVisible());
-    // Nothing allowed is refused: the SAR stays.
-    w->setTraineeSensors({});
-    QCOMPARE(w->traineeSensors(), std::vector<int>{0});
 }
 
 void TestMainWindow::exportWritesTheSensorViewsOnTheSarGrid()
@@ -985,12 +878,7 @@ void TestMainWindow::screenshotsForReadme()
         for (int x = 0; x < shot.width(); x += 7) colours.insert(shot.pixel(x, y));
     QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
     QVERIFY(shot.save(screenshotDir() + "/mainwindow.png"));
-    // The trainee view, as the README shows it.
-    w->setTraineeView(true);
-    QTRY_VERIFY(w->isFullScreen());
-    QApplication::sendPostedEvents();
-    QVERIFY(w->grab().toImage().save(screenshotDir() + "/trainee.png"));
-    w->setTraineeView(false);
+    // The trainee view (its own window) has its screenshots from test_trainee_lock.
     // A real scene with OpenStreetMap features (light hillshade, many features), when present.
     const QString data = test::sharedDataDir();
     if (!data.isEmpty() && QFileInfo::exists(data + "/monaco/N43E007.hgt.zip")) {

@@ -93,7 +93,6 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     auto* row1 = new QHBoxLayout;
     auto* timeTitle = new QLabel(tr("Time of day"), this);
     auto* bandTitle = new QLabel(tr("Band"), this);
-    instructorOnly_ = {timeTitle, time_, timeLabel_, bandTitle, band_};
     row1->addWidget(timeTitle);
     row1->addWidget(time_, 1);
     row1->addWidget(timeLabel_);
@@ -192,18 +191,10 @@ void CorrelationPanel::applyMode()
     mix_->setEnabled(e.b >= 0);
 }
 
-void CorrelationPanel::setTrainee(bool on, const std::vector<int>& allowed)
+void CorrelationPanel::setComputeWhileHidden(bool on)
 {
-    trainee_ = on;
-    const std::vector<int> shown = on ? allowed : std::vector<int>{0, 1, 2};
-    views_->setShown(shown);
-    fillModes(shown);
-    // The scenario's time and band are the instructor's; the readout names materials and heights
-    // (the answers), so the trainee sees only the images and their display controls.
-    for (QWidget* w : instructorOnly_) w->setVisible(!on);
-    readout_->setVisible(!on);
-    status_->setVisible(!on);
-    if (on) views_->clearCursor();
+    computeWhileHidden_ = on;
+    if (on && snap_ && (!current_ || current_->planView != snap_->planView)) compute();
 }
 
 CorrelationPanel::~CorrelationPanel()
@@ -231,7 +222,7 @@ void CorrelationPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snap)
     const QImage sar = greyImage(snap_->displayed());
     if (current_ && current_->planView == snap_->planView) views_->setImage(0, sar); // same ground: visual and IR stay
     else views_->setImages({sar, QImage(), QImage()}, {tr("SAR"), tr("Visual"), tr("IR")});
-    if (isVisible()) compute();
+    if (isVisible() || computeWhileHidden_) compute();
 }
 
 void CorrelationPanel::showEvent(QShowEvent* e)

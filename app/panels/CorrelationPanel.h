@@ -52,10 +52,9 @@ public:
     /// Local mean solar time of the slider, minutes after midnight.
     int minutesOfDay() const;
     void setMinutesOfDay(int minutes);
-    /// The trainee view: only the allowed views (0 SAR, 1 visual, 2 IR) and their display
-    /// controls (view mode, palette, level and gain); no time, band or layer readout.
-    void setTrainee(bool on, const std::vector<int>& allowed);
-    bool trainee() const { return trainee_; }
+    /// Computes visual and IR for each new snapshot even while the panel is hidden (a trainee
+    /// display shows them); otherwise only when shown.
+    void setComputeWhileHidden(bool on);
 
 signals:
     /// A new pair of visual and IR views is on screen.
@@ -90,8 +89,7 @@ private:
     QFutureWatcher<std::shared_ptr<const core::SensorViews>>* watcher_ = nullptr;
     bool again_ = false; ///< inputs changed while a job ran: run once more when it ends
     QString error_;
-    bool trainee_ = false;
-    QList<QWidget*> instructorOnly_;
+    bool computeWhileHidden_ = false;
 };
 
 } // namespace sarsnap::app

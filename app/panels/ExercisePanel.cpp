@@ -5,6 +5,7 @@
 #include "MapView.h"
 #include "RequestModel.h"
 #include "TargetImageView.h"
+#include "panels/TrialAnswerView.h"
 #include "patch/PatchGeometry.h"
 #include "scene/Scene.h"
 
@@ -173,35 +174,9 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     col->addWidget(message_);
     row->addWidget(instructor_);
 
-    // The trainee's side.
-    auto* traineeSide = new QWidget(this);
-    auto* ts = new QVBoxLayout(traineeSide);
-    ts->setContentsMargins(0, 0, 0, 0);
-    prompt_ = new QLabel(tr("No trial running."), traineeSide);
-    QFont big = prompt_->font();
-    big.setPointSizeF(big.pointSizeF() * 1.5);
-    big.setBold(true);
-    prompt_->setFont(big);
-    prompt_->setWordWrap(true);
-    view_ = new ui::TargetImageView(traineeSide);
-    auto* controls = new QHBoxLayout;
-    gain_ = new QSlider(Qt::Horizontal, traineeSide);
-    gain_->setRange(25, 400);
-    gain_->setValue(100);
-    gain_->setToolTip(tr("Receiver gain (right = brighter)"));
-    auto* zoomOut = new QPushButton(tr("Zoom -"), traineeSide);
-    auto* zoomIn = new QPushButton(tr("Zoom +"), traineeSide);
-    confirm_ = new QPushButton(tr("Confirm answer"), traineeSide);
-    confirm_->setEnabled(false);
-    controls->addWidget(new QLabel(tr("Gain"), traineeSide));
-    controls->addWidget(gain_, 1);
-    controls->addWidget(zoomOut);
-    controls->addWidget(zoomIn);
-    controls->addWidget(confirm_);
-    ts->addWidget(prompt_);
-    ts->addWidget(view_, 1);
-    ts->addLayout(controls);
-    row->addWidget(traineeSide, 1);
+    // The trainee's side, as the trainee's own window has it too (TraineeView).
+    answer_ = new TrialAnswerView(controller_, this);
+    row->addWidget(answer_, 1);
 
     connect(newB, &QPushButton::clicked, this, [this] {
         controller_->newExercise(name_->text().trimmed().isEmpty() ? tr("New exercise") : name_->text().trimmed());
@@ -235,12 +210,16 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
         const int i = trials_->currentRow();
         if (i < 0) { message_->setText(tr("Select a trial first.")); return; }
         if (controller_->exercise().trials[i].targets.empty()) { message_->setText(tr("The trial has no target yet.")); return; }
+        // In front of the trainee first (the trainee's display, or the locked trainee view):
+        // a trial is never run where the instructor's side shows its targets.
+        if (!trialDisplay_ || !trialDisplay_()) {
+            message_->setText(tr("The trial runs on the trainee's display: set the instructor PIN (View > Set instructor PIN…) or open a trainee display."));
+            return;
+        }
         message_->clear();
         markOnMap_->setChecked(false);
-        view_->clear();
-        prompt_->setText(tr("Preparing the image..."));
+        answer_->preparing();
         controller_->startTrial(i, traineeId_->text());
-        emit traineeViewWanted();
     });
     connect(controller_, &ExerciseController::exerciseChanged, this, [this] {
         name_->setText(QString::fromStdString(controller_->exercise().name));
@@ -248,39 +227,19 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
         refreshLists();
         refreshMarks();
     });
-    connect(controller_, &ExerciseController::trialReady, this, [this] {
-        view_->setImage(controller_->snapshot()->image);
-        view_->setGain(gain_->value() / 100.0, 0);
-        controller_->imageShown();
-        showPrompt();
-    });
-    connect(controller_, &ExerciseController::trialFailed, this, [this](const QString& m) {
-        prompt_->setText(m);
-        message_->setText(m);
-    });
+    connect(controller_, &ExerciseController::trialFailed, this, [this](const QString& m) { message_->setText(m); });
     connect(controller_, &ExerciseController::answered, this, [this] { showResults(); });
     connect(controller_, &ExerciseController::trialFinished, this, [this] {
-        prompt_->setText(trainee_ ? tr("Trial complete. Thank you: hand back to the instructor.") : tr("Trial complete."));
-        confirm_->setEnabled(false);
         if (!trainee_) setTrainee(false); // the instructor watching: truth at once
-    });
-    connect(view_, &ui::TargetImageView::answerChanged, this, [this] { confirm_->setEnabled(controller_->running()); });
-    connect(gain_, &QSlider::valueChanged, this, [this](int v) { view_->setGain(v / 100.0, 0); });
-    connect(zoomIn, &QPushButton::clicked, this, [this] { view_->setZoom(view_->zoom() * 1.5); });
-    connect(zoomOut, &QPushButton::clicked, this, [this] { view_->setZoom(view_->zoom() / 1.5); });
-    connect(confirm_, &QPushButton::clicked, this, [this] {
-        const auto a = view_->answer();
-        if (!a) return;
-        QString err;
-        const auto r = controller_->confirm(a->y(), a->x(), view_->gainSlope(), view_->gainIntercept(), view_->zoom(), &err);
-        if (!r) { prompt_->setText(err); return; }
-        view_->clearAnswer();
-        confirm_->setEnabled(false);
-        if (controller_->running()) showPrompt();
     });
     map_->installEventFilter(this);
     name_->setText(QString::fromStdString(controller_->exercise().name));
 }
+
+ui::TargetImageView* ExercisePanel::imageView() const { return answer_->imageView(); }
+QLabel* ExercisePanel::promptLabel() const { return answer_->promptLabel(); }
+QPushButton* ExercisePanel::confirmButton() const { return answer_->confirmButton(); }
+QSlider* ExercisePanel::gainSlider() const { return answer_->gainSlider(); }
 
 QString ExercisePanel::openFile(const QString& path)
 {
@@ -301,8 +260,10 @@ void ExercisePanel::setTrainee(bool on)
 {
     trainee_ = on;
     instructor_->setVisible(!on);
+    answer_->setForTrainee(on);
+    ui::TargetImageView* view = answer_->imageView();
     if (on) {
-        view_->setTruth(std::nullopt); // no answers in front of the trainee
+        view->setTruth(std::nullopt); // no answers in front of the trainee
         return;
     }
     // The instructor again: the truth of the last run's last target on the image, and every
@@ -312,12 +273,12 @@ void ExercisePanel::setTrainee(bool on)
         const auto& last = controller_->answers().back();
         double row = 0, col = 0;
         controller_->snapshot()->geometry->latLonToPixel(last.truth, row, col);
-        view_->setTruth(QPointF(col, row));
+        view->setTruth(QPointF(col, row));
         // The answer too (the view cleared it after confirming).
         double ar = 0, ac = 0;
         controller_->snapshot()->geometry->latLonToPixel(last.answer, ar, ac);
-        view_->setAnswerMark(QPointF(ac, ar));
-        if (!controller_->running()) prompt_->setText(tr("Trial '%1': truth (green) and answer (cyan); error %2 m, %3 px")
+        view->setAnswerMark(QPointF(ac, ar));
+        if (!controller_->running()) answer_->promptLabel()->setText(tr("Trial '%1': truth (green) and answer (cyan); error %2 m, %3 px")
                                                           .arg(QString::fromStdString(last.trial))
                                                           .arg(last.errorM, 0, 'f', 1)
                                                           .arg(last.errorPx, 0, 'f', 2));
@@ -412,17 +373,6 @@ void ExercisePanel::refreshMarks()
     if (!trainee_)
         for (const auto& a : controller_->answers()) marks->answers.push_back({a.answer, a.truth});
     map_->setLayer(ui::kExerciseLayer, marks);
-}
-
-void ExercisePanel::showPrompt()
-{
-    const ExerciseTarget* t = controller_->currentTargetInfo();
-    if (!t) return;
-    const auto& trial = controller_->exercise().trials[controller_->runningTrial()];
-    prompt_->setText(tr("Find %1 (target %2 of %3): click it, zoom or adjust the gain if needed, then Confirm.")
-                         .arg(QString::fromStdString(t->name))
-                         .arg(controller_->currentTarget() + 1)
-                         .arg(trial.targets.size()));
 }
 
 void ExercisePanel::showResults()

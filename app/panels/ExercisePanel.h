@@ -2,15 +2,17 @@
 // The Exercise tab (issue 15): the instructor's side (exercise file, trials recorded from the
 // current request, targets marked by clicking the map, the trainee's id, the results table and
 // summary) beside the trainee's side (the prompt naming the target, the trial's SAR image with
-// gain and zoom, a click to answer and Confirm). In the trainee view only the trainee's side is
-// shown and no target position, truth or score; once the instructor is back, the truth and every
-// answer are drawn on the image and on the map.
+// gain and zoom, a click to answer and Confirm: TrialAnswerView). A trial runs only on the
+// trainee's display (the trainee's own window, TraineeView, with its own TrialAnswerView); while
+// this window is locked in the trainee view no truth is drawn; once the instructor is back, the
+// truth and every answer are drawn on the image and on the map.
 #include "base/Geo.h"
 
 #include <QPointF>
 #include <QString>
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -29,6 +31,7 @@ namespace sarsnap::app {
 
 class ExerciseController;
 class RequestModel;
+class TrialAnswerView;
 
 class ExercisePanel : public QWidget {
     Q_OBJECT
@@ -36,8 +39,10 @@ public:
     ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* parent = nullptr);
 
     ExerciseController* controller() const { return controller_; }
-    ui::TargetImageView* imageView() const { return view_; }
-    QLabel* promptLabel() const { return prompt_; }
+    /// The trainee's side on this tab (the instructor watching; the truth after a run).
+    TrialAnswerView* answerView() const { return answer_; }
+    ui::TargetImageView* imageView() const;
+    QLabel* promptLabel() const;
     QLabel* messageLabel() const { return message_; }
     QLineEdit* trialNameEdit() const { return trialName_; }
     QLineEdit* targetNameEdit() const { return targetName_; }
@@ -46,8 +51,8 @@ public:
     QCheckBox* snapCheck() const { return snap_; }
     QPushButton* recordButton() const { return record_; }
     QPushButton* startButton() const { return start_; }
-    QPushButton* confirmButton() const { return confirm_; }
-    QSlider* gainSlider() const { return gain_; }
+    QPushButton* confirmButton() const;
+    QSlider* gainSlider() const;
     QListWidget* trialList() const { return trials_; }
     QListWidget* targetList() const { return targets_; }
     QTableWidget* resultsTable() const { return results_; }
@@ -64,9 +69,10 @@ public slots:
     /// The window entered or left the trainee view.
     void setTrainee(bool on);
 
-signals:
-    /// A trial was started: the window should show the trainee view with this tab.
-    void traineeViewWanted();
+public:
+    /// Puts the trial in front of the trainee before it starts (the window's trainee display);
+    /// returns false when it cannot, and the trial does not start.
+    void setTrialDisplay(std::function<bool()> show) { trialDisplay_ = std::move(show); }
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -74,7 +80,6 @@ protected:
 private:
     void refreshLists();
     void refreshMarks();
-    void showPrompt();
     void showResults();
     RequestModel* model_;
     ui::MapView* map_;
@@ -83,14 +88,14 @@ private:
     QWidget* instructor_ = nullptr;
     QLineEdit *name_ = nullptr, *trialName_ = nullptr, *targetName_ = nullptr;
     QLineEdit* traineeId_ = nullptr;
-    QLabel *file_ = nullptr, *message_ = nullptr, *prompt_ = nullptr, *summary_ = nullptr;
+    QLabel *file_ = nullptr, *message_ = nullptr, *summary_ = nullptr;
     QListWidget *trials_ = nullptr, *targets_ = nullptr;
     QCheckBox* markOnMap_ = nullptr;
     QCheckBox* snap_ = nullptr;
-    QPushButton *record_ = nullptr, *start_ = nullptr, *confirm_ = nullptr;
-    QSlider* gain_ = nullptr;
+    QPushButton *record_ = nullptr, *start_ = nullptr;
     QTableWidget* results_ = nullptr;
-    ui::TargetImageView* view_ = nullptr;
+    TrialAnswerView* answer_ = nullptr;
+    std::function<bool()> trialDisplay_;
 };
 
 } // namespace sarsnap::app

@@ -345,21 +345,17 @@ void SarPanel::noiseControlsEdited()
 void SarPanel::updateStale()
 {
     stale_ = shown_ && requestKey(model_->request()) != requestKey(shown_->request);
-    sar_->setStale(stale_ && !trainee_);
-    staleLabel_->setVisible(stale_ && !trainee_);
+    sar_->setStale(stale_);
+    staleLabel_->setVisible(stale_);
 }
 
-void SarPanel::setTrainee(bool on)
+QString SarPanel::rangeAzimuthText(const core::Snapshot& s, double row, double col)
 {
-    trainee_ = on;
-    layerLabel_->setVisible(!on);
-    layerCombo_->setVisible(!on);
-    simRow_->setVisible(!on);
-    caption_->setVisible(!on);
-    if (on) setLayer(SarLayer::Final); // the trainee sees the radar image, never a layer
-    sar_->setShowTrueBearing(!on);      // the look arrow stays, its true bearing does not
-    readout_->clear();
-    updateStale();
+    const core::LatLon p = s.geometry->pixelToLatLon(row, col);
+    const auto g = core::geodesicInverse(s.request.patch.ownship.position, p);
+    const double az = core::wrap180(g.azimuth1Deg - s.geometry->bearingFromOwnshipDeg());
+    return tr("range %1  azimuth %2 from the line of sight")
+        .arg(Labels::nmi(std::round(core::mToNmi(g.distanceM) * 1000) / 1000), Labels::degrees(az, 2));
 }
 
 void SarPanel::updateReadout(int row, int col)
@@ -370,15 +366,7 @@ void SarPanel::updateReadout(int row, int col)
     }
     const core::Snapshot& s = *shown_;
     const core::LatLon p = s.geometry->pixelToLatLon(row + 0.5, col + 0.5);
-    const auto g = core::geodesicInverse(s.request.patch.ownship.position, p);
-    const double az = core::wrap180(g.azimuth1Deg - s.geometry->bearingFromOwnshipDeg());
-    const QString rangeAz = tr("range %1  azimuth %2 from the line of sight")
-                                .arg(Labels::nmi(std::round(core::mToNmi(g.distanceM) * 1000) / 1000), Labels::degrees(az, 2));
-    if (trainee_) {
-        // What the aircraft's display would give: a range/azimuth cursor, no simulation values.
-        readout_->setText(rangeAz);
-        return;
-    }
+    const QString rangeAz = rangeAzimuthText(s, row + 0.5, col + 0.5);
     const QString values = tr("final %1  reflectivity %2  elevation %3 m  height %4 m  %5  I.N %6")
                                .arg(s.image.at<std::uint8_t>(row, col))
                                .arg(Labels::num(s.planView->reflectivity.at<float>(row, col), 0))

@@ -3,8 +3,8 @@
 // range, scale, altitude, heading, preset, mode) and a stale mark when the request changed after
 // it; the display controls (layer, the operator's gain with its value, reset and the histogram
 // with the LUT over it); the simulation rows (radar mode, noise sigma and threshold with their
-// "from mode" state, seed) and the readout under the cursor. In the trainee view only the image,
-// the gain and zoom remain, and the readout gives range and azimuth only.
+// "from mode" state, seed) and the readout under the cursor. The instructor's only: the trainee
+// has a window of its own (TraineeView).
 #include "Labels.h"
 #include "sar/Snapshot.h"
 
@@ -41,7 +41,6 @@ public:
     std::shared_ptr<const core::Snapshot> snapshot() const { return shown_; }
     bool stale() const { return stale_; }
 
-    void setTrainee(bool on);
     void setLayer(SarLayer layer);
     SarLayer layer() const;
     /// The operator's gain in grey levels (right = brighter): the LUT's x-intercept negated.
@@ -53,6 +52,9 @@ public:
     static constexpr int kFineGain = 64, kCoarseStep = 3;
     static int gainAtPosition(int position);
     static int positionForGain(int gain);
+    /// "range 9.87 nmi  azimuth +1.23° from the line of sight" of image point (row, col)
+    /// (fractional, pixel centres at +0.5): what an aircraft's display gives, no layer values.
+    static QString rangeAzimuthText(const core::Snapshot& s, double row, double col);
     void resetGain();
     double slope() const;
 
@@ -89,7 +91,7 @@ private:
 
     RequestModel* model_;
     std::shared_ptr<const core::Snapshot> shown_;
-    bool stale_ = false, trainee_ = false;
+    bool stale_ = false;
     ui::SarView* sar_ = nullptr;
     ui::GainHistogram* histogram_ = nullptr;
     QLabel *caption_ = nullptr, *staleLabel_ = nullptr, *readout_ = nullptr, *gainValue_ = nullptr, *layerLabel_ = nullptr;
