@@ -84,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     // A trial runs in front of the trainee: on the trainee's display when one is open, else in
     // the locked trainee view (which needs the instructor's PIN to be set first).
     exercise_->setTrialDisplay([this] {
+        views_->setCurrentWidget(exercise_); // where the instructor follows the answers and the score
         if (traineeScreen_) {
             traineeScreen_->showTrial();
             return true;
@@ -565,7 +566,10 @@ bool MainWindow::setTraineeView(bool on)
 bool MainWindow::enterTraineeViewAsking()
 {
     if (trainee_) return true;
-    if (!instructorPinIsSet() && !askToSetInstructorPin(this)) return false;
+    if (!instructorPinIsSet() && !askToSetInstructorPin(this)) {
+        activateWindow(); // the keys come back here, not to wherever the dialog left them
+        return false;
+    }
     return setTraineeView(true);
 }
 

@@ -45,6 +45,34 @@ void addStartOptions(QCommandLineParser& parser)
     parser.addPositionalArgument("scene", QCoreApplication::translate("main", "Scene manifest to open"));
 }
 
+QStringList withoutQtOptions(const QStringList& arguments)
+{
+    // QGuiApplication's and QApplication's options (see their documentation), with or without a value.
+    static const QStringList withValue{"platform", "platformpluginpath", "platformtheme", "plugin", "qwindowgeometry", "qwindowicon",
+                                       "qwindowtitle", "session", "display", "geometry", "title", "name", "style", "stylesheet",
+                                       "fn", "font", "bg", "background", "fg", "foreground", "btn", "button", "visual", "ncols",
+                                       "cmap", "im", "inputstyle"};
+    static const QStringList flags{"reverse", "dograb", "nograb", "sync", "widgetcount", "testability", "qmljsdebugger"};
+    QStringList out;
+    for (int i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        if (i == 0 || !a.startsWith('-') || a == "-" || a == "--") {
+            out << a;
+            continue;
+        }
+        QString name = a.mid(a.startsWith("--") ? 2 : 1);
+        const bool inlineValue = name.contains('=');
+        name = name.section('=', 0, 0);
+        if (flags.contains(name)) continue;
+        if (withValue.contains(name)) {
+            if (!inlineValue) ++i; // its value is the next argument
+            continue;
+        }
+        out << a;
+    }
+    return out;
+}
+
 std::optional<StartOptions> startOptions(const QCommandLineParser& parser, QString* error)
 {
     StartOptions o;

@@ -27,6 +27,9 @@ struct StartOptions {
 
 /// The options, help and version of the workstation's command line.
 void addStartOptions(QCommandLineParser& parser);
+/// The arguments without Qt's own (-platform xcb, -style Fusion, -reverse, ...), which
+/// QApplication takes when it starts: what addStartOptions' parser reads before that.
+QStringList withoutQtOptions(const QStringList& arguments);
 /// The options of a parsed command line; nothing, with `error` set, for a value that is wrong.
 std::optional<StartOptions> startOptions(const QCommandLineParser& parser, QString* error);
 

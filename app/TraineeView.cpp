@@ -157,7 +157,9 @@ TraineeView::TraineeView(ExerciseController* exercise, QWidget* parent) : QWidge
     mix_->setToolTip(tr("Swipe position or blend weight"));
     vr->addWidget(new QLabel(tr("View"), viewRow_));
     vr->addWidget(mode_);
+    mix_->setMaximumWidth(360);
     vr->addWidget(mix_, 1);
+    vr->addStretch(2);
     col->addWidget(viewRow_);
 
     // Range and azimuth under the cursor: what the aircraft's display would give, no layer values.
@@ -352,7 +354,13 @@ bool TraineeView::showingTrial() const { return pages_->currentWidget() == trial
 
 void TraineeView::askToLeave()
 {
-    if (askForInstructorPin(this)) emit leaveRequested();
+    if (askForInstructorPin(this)) {
+        emit leaveRequested();
+        return;
+    }
+    // Still locked: the keys come back to this window.
+    raise();
+    activateWindow();
 }
 
 void TraineeView::closeEvent(QCloseEvent* e)

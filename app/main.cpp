@@ -41,9 +41,10 @@ int main(int argc, char** argv)
     sarsnap::app::addStartOptions(parser);
     QStringList arguments;
     for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    arguments = sarsnap::app::withoutQtOptions(arguments); // QApplication takes those when it starts
     if (!parser.parse(arguments) || parser.isSet("help") || parser.isSet("help-all") || parser.isSet("version")) {
         QCoreApplication text(argc, argv);
-        parser.process(text); // prints the help, the version or the error, and exits
+        parser.process(arguments); // prints the help, the version or the error, and exits
         return 0;
     }
     QString optionError;

@@ -36,6 +36,7 @@
 #include <QCommandLineParser>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMouseEvent>
@@ -177,6 +178,7 @@ void pressEverywhere(app::MainWindow& w, QWidget* window, const QSet<QWidget*>& 
         }
     }
     QCOMPARE(pinQuestions, f11); // F11 only asks; it never leaves by itself
+    qInfo("%d keys from each of %d places", static_cast<int>(switchingKeys().size()), static_cast<int>(targets.size()));
     // Tab focus cycling: round and round, always inside the trainee's window.
     window->activateWindow();
     window->setFocus();
@@ -186,6 +188,15 @@ void pressEverywhere(app::MainWindow& w, QWidget* window, const QSet<QWidget*>& 
         if (QWidget* f = QApplication::focusWidget()) QVERIFY2(within(f, window), qPrintable("Tab reached " + describe(f)));
     }
     QCOMPARE(visibleWidgets(), expected);
+}
+
+/// F11 in `window` once it is active again (after a dialog, the X server without a window
+/// manager gives the focus back only when asked).
+void pressF11(QWidget* window)
+{
+    window->activateWindow();
+    QTRY_VERIFY(QApplication::activeWindow() == window);
+    QTest::keyClick(window, Qt::Key_F11);
 }
 
 /// Everything visible is the trainee's window or inside it.
@@ -231,21 +242,21 @@ void TestTraineeLock::noPinNoLock()
     // F11 asks the instructor to set one first; cancelled, nothing changes.
     int asked = 0;
     test::cancelNextDialog("setInstructorPinDialog", &asked);
-    QTest::keyClick(w.get(), Qt::Key_F11);
+    pressF11(w.get());
     QCOMPARE(asked, 1);
     QVERIFY(!w->traineeView());
     QVERIFY(!w->traineeAction()->isChecked());
     // Too short, or two entries that differ: refused, still no PIN.
     test::answerNextSetPin("12", "12", {}, &asked);
-    QTest::keyClick(w.get(), Qt::Key_F11);
+    pressF11(w.get());
     test::answerNextSetPin("1234", "1243", {}, &asked);
-    QTest::keyClick(w.get(), Qt::Key_F11);
+    pressF11(w.get());
     QCOMPARE(asked, 3);
     QVERIFY(!app::instructorPinIsSet());
     QVERIFY(!w->traineeView());
     // Set there and then: the lock is entered.
     test::answerNextSetPin(kPin, kPin, {}, &asked);
-    QTest::keyClick(w.get(), Qt::Key_F11);
+    pressF11(w.get());
     QCOMPARE(asked, 4);
     QVERIFY(app::instructorPinIsSet());
     QVERIFY(w->traineeView());
@@ -286,7 +297,13 @@ void TestTraineeLock::sarAloneKeysReachNothingElse()
     w->setTraineeSensors({0});
     const std::string before = core::requestToJson(w->currentRequest()).dump();
     const int runs = w->controller()->runsCompleted();
-    QTest::keyClick(w.get(), Qt::Key_F11);
+    // A control: in the instructor's window the same key events do switch tabs.
+    const int tab = w->views()->currentIndex();
+    QTest::keyClick(w->views(), Qt::Key_Tab, Qt::ControlModifier);
+    QVERIFY(w->views()->currentIndex() != tab);
+    QTest::keyClick(w->views(), Qt::Key_Backtab, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(w->views()->currentIndex(), tab);
+    pressF11(w.get());
     QVERIFY(w->traineeView());
     app::TraineeView* t = w->traineeWindow();
     QVERIFY(t);
@@ -314,15 +331,14 @@ void TestTraineeLock::sarAloneKeysReachNothingElse()
     QVERIFY2(readout.contains("range") && readout.contains("azimuth"), qPrintable(readout));
     for (const char* answer : {"reflectivity", "elevation", "height", "I.N", "shadow", "lit", "final", "row", "lat"})
         QVERIFY2(!readout.contains(answer), qPrintable(readout));
+    QTRY_VERIFY(t->isFullScreen());
+    QApplication::sendPostedEvents();
+    QVERIFY(t->grab().toImage().save(screenshotDir() + "/trainee.png"));
     // The trainee's gain is the trainee's display: brighter on screen, the request untouched.
     const QImage dim = t->sarView()->displayed().copy();
     t->sarGainSlider()->setValue(t->sarGainSlider()->value() + 40);
     QVERIFY(t->sarView()->displayed() != dim);
     QCOMPARE(core::requestToJson(w->currentRequest()).dump(), before);
-
-    QTRY_VERIFY(t->isFullScreen());
-    QApplication::sendPostedEvents();
-    QVERIFY(t->grab().toImage().save(screenshotDir() + "/trainee.png"));
 
     const QSet<QWidget*> expected = visibleWidgets();
     pressEverywhere(*w, t, expected);
@@ -446,13 +462,13 @@ void TestTraineeLock::emptyOrWrongPinKeepsTheLock()
     int asked = 0;
     for (const QString& pin : {QString(), QString("0000"), QString("K4712"), QString("K47111"), QString(" K4711"), QString("k4711")}) {
         test::answerNextPin(pin, &asked);
-        QTest::keyClick(t, Qt::Key_F11);
+        pressF11(t);
         QVERIFY2(w->traineeView(), qPrintable(pin));
         QVERIFY(t->isVisible());
         QVERIFY(!w->isVisible());
     }
     test::cancelNextDialog("instructorPinDialog", &asked);
-    QTest::keyClick(t, Qt::Key_F11);
+    pressF11(t);
     QCOMPARE(asked, 7);
     QVERIFY(w->traineeView());
     QVERIFY(!app::checkInstructorPin(QString()));
@@ -463,13 +479,13 @@ void TestTraineeLock::emptyOrWrongPinKeepsTheLock()
         question += d->windowTitle();
         d->reject();
     });
-    QTest::keyClick(t, Qt::Key_F11);
+    pressF11(t);
     QVERIFY2(question.contains("PIN"), qPrintable(question));
     for (const char* word : {"map", "request", "layer", "instructor's", "scene"}) QVERIFY2(!question.contains(word, Qt::CaseInsensitive), qPrintable(question));
     // The right one leaves.
     QSignalSpy changed(w.get(), &app::MainWindow::traineeViewChanged);
     test::answerNextPin(kPin, &asked);
-    QTest::keyClick(t, Qt::Key_F11);
+    pressF11(t);
     QCOMPARE(asked, 8);
     QVERIFY(!w->traineeView());
     QCOMPARE(changed.count(), 1);
@@ -525,7 +541,7 @@ void TestTraineeLock::secondWindowFollowsTheSnapshots()
     t->close();
     QVERIFY(t->isVisible());
     test::cancelNextDialog("instructorPinDialog");
-    QTest::keyClick(t, Qt::Key_F11);
+    pressF11(t);
     QVERIFY(w->traineeScreen());
     w->closeTraineeScreen();
     QTRY_VERIFY(!w->traineeScreen());
@@ -536,7 +552,7 @@ void TestTraineeLock::commandLine()
     auto parse = [](const QStringList& args, QString* error) {
         QCommandLineParser p;
         app::addStartOptions(p);
-        if (!p.parse(args)) {
+        if (!p.parse(app::withoutQtOptions(args))) {
             *error = p.errorText();
             return std::optional<app::StartOptions>{};
         }
@@ -547,6 +563,11 @@ void TestTraineeLock::commandLine()
     QVERIFY(o);
     QCOMPARE(o->traineeScreen, 2);
     QCOMPARE(o->scenes, QStringList{"scene.json"});
+    // Qt's own options are QApplication's, not errors.
+    o = parse({"sarsnap", "-platform", "xcb", "--trainee-screen", "1", "-style=Fusion", "-reverse", "x.json"}, &error);
+    QVERIFY2(o, qPrintable(error));
+    QCOMPARE(o->traineeScreen, 1);
+    QCOMPARE(o->scenes, QStringList{"x.json"});
     o = parse({"sarsnap"}, &error);
     QVERIFY(o);
     QCOMPARE(o->traineeScreen, 0);
