@@ -171,6 +171,7 @@ TraineeView::TraineeView(ExerciseController* exercise, QWidget* parent) : QWidge
     trial_ = new TrialAnswerView(exercise_, pages_);
     trial_->setObjectName("traineeTrial");
     trial_->setForTrainee(true);
+    trial_->layout()->setContentsMargins(6, 6, 6, 6); // the Exercise tab embeds it flush; a screen of its own does not
     pages_->addWidget(sensorPage_);
     pages_->addWidget(trial_);
     auto* lay = new QVBoxLayout(this);
