@@ -2,7 +2,10 @@
 
 #include "Settings.h"
 
+#include <algorithm>
+
 #include <QCryptographicHash>
+#include <QDeadlineTimer>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -11,6 +14,7 @@
 #include <QPushButton>
 #include <QRandomGenerator>
 #include <QSettings>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace sarsnap::app {
@@ -20,6 +24,10 @@ namespace {
 // Iterated so that trying every 4-to-6-digit PIN against a copied settings file takes a while
 // (about 20 ms per try here), while one check at the station stays unnoticeable.
 constexpr int kRounds = 20000;
+
+// The hold after wrong answers: per run of the program (a restart is the instructor's).
+int gHoldTries = 5, gHoldMs = 60000, gWrongInARow = 0;
+QDeadlineTimer gHold{0};
 
 QByteArray pinHash(const QByteArray& salt, const QString& pin)
 {
@@ -118,6 +126,14 @@ bool askToSetInstructorPin(QWidget* parent)
     return d.exec() == QDialog::Accepted;
 }
 
+void setWrongPinHoldOff(int tries, int holdMs)
+{
+    gHoldTries = std::max(1, tries);
+    gHoldMs = std::max(0, holdMs);
+    gWrongInARow = 0;
+    gHold = QDeadlineTimer(0);
+}
+
 bool askForInstructorPin(QWidget* parent)
 {
     QDialog d(parent);
@@ -128,12 +144,40 @@ bool askForInstructorPin(QWidget* parent)
     QLineEdit* pin = pinEdit(&d, "pin");
     form->addRow(QDialog::tr("Instructor PIN"), pin);
     col->addLayout(form);
+    auto* wait = new QLabel(&d);
+    wait->setObjectName("pinWait");
+    col->addWidget(wait);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
     col->addWidget(buttons);
     QObject::connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
     QObject::connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    // While held, the question stands but takes no PIN; it opens again when the hold is over.
+    QTimer tick;
+    auto showHold = [&] {
+        const bool held = !gHold.hasExpired();
+        pin->setEnabled(!held);
+        buttons->button(QDialogButtonBox::Ok)->setEnabled(!held);
+        wait->setVisible(held);
+        if (held) wait->setText(QDialog::tr("Too many wrong PINs: wait %1 s").arg((gHold.remainingTime() + 999) / 1000));
+        else {
+            tick.stop();
+            pin->setFocus();
+        }
+    };
+    QObject::connect(&tick, &QTimer::timeout, &d, showHold);
+    tick.start(250);
+    showHold();
     pin->setFocus();
-    return d.exec() == QDialog::Accepted && checkInstructorPin(pin->text());
+    if (d.exec() != QDialog::Accepted || !gHold.hasExpired()) return false;
+    if (checkInstructorPin(pin->text())) {
+        gWrongInARow = 0;
+        return true;
+    }
+    if (++gWrongInARow >= gHoldTries) {
+        gWrongInARow = 0;
+        gHold = QDeadlineTimer(gHoldMs);
+    }
+    return false;
 }
 
 } // namespace sarsnap::app

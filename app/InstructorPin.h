@@ -25,7 +25,10 @@ void clearInstructorPin();
 /// twice. Returns whether a new PIN was stored.
 bool askToSetInstructorPin(QWidget* parent);
 /// Asks for the instructor's PIN; true only for the right one. The question says nothing of
-/// what lies behind it.
+/// what lies behind it. After `tries` wrong (or empty) answers in a row it takes no PIN for a
+/// while (setWrongPinHoldOff), so the PIN cannot be found by trying one after another.
 bool askForInstructorPin(QWidget* parent);
+/// Wrong answers in a row before the hold, and how long it lasts (default 5, 60 s).
+void setWrongPinHoldOff(int tries, int holdMs);
 
 } // namespace sarsnap::app

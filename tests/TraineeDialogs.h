@@ -30,12 +30,13 @@ inline void onNextDialog(const char* objectName, std::function<void(QDialog*)> a
     timer->start();
 }
 
-/// Types `pin` into the next "instructor PIN" question and presses OK.
+/// Types `pin` into the next "instructor PIN" question and presses OK (cancels when OK is off).
 inline void answerNextPin(const QString& pin, int* seen = nullptr)
 {
     onNextDialog("instructorPinDialog", [pin](QDialog* d) {
         d->findChild<QLineEdit*>("pin")->setText(pin);
         d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        if (d->isVisible()) d->reject(); // it took no PIN (held after wrong ones)
     }, seen);
 }
 

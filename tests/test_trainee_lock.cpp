@@ -5,7 +5,7 @@
 // trial's answer page in front: the set of visible widgets stays the same, all of it in the
 // trainee's window, and nothing of the instructor's (map, correlation readout, workbench,
 // caption) shows. Leaving needs the instructor's PIN: none set, no lock; empty or wrong, the lock
-// stays; the right one leaves. The trainee's display as a second window beside the station
+// stays (and after a few in a row, no PIN is taken for a while); the right one leaves. The trainee's display as a second window beside the station
 // follows the snapshots. `sarsnap --help` answers without a display.
 // Screenshots for the README: trainee.png, trainee_sar_ir.png, trainee_screen.png.
 #include "ExerciseController.h"
@@ -460,16 +460,40 @@ void TestTraineeLock::emptyOrWrongPinKeepsTheLock()
     QTRY_VERIFY(QApplication::activeWindow() == t);
     // F11 in the trainee's window asks for the PIN; empty, wrong or cancelled: locked.
     int asked = 0;
-    for (const QString& pin : {QString(), QString("0000"), QString("K4712"), QString("K47111"), QString(" K4711"), QString("k4711")}) {
-        test::answerNextPin(pin, &asked);
-        pressF11(t);
-        QVERIFY2(w->traineeView(), qPrintable(pin));
-        QVERIFY(t->isVisible());
-        QVERIFY(!w->isVisible());
-    }
+    app::setWrongPinHoldOff(3, 1500);
+    auto wrong = [&](const QStringList& pins) {
+        for (const QString& pin : pins) {
+            test::answerNextPin(pin, &asked);
+            pressF11(t);
+            QVERIFY2(w->traineeView(), qPrintable(pin));
+            QVERIFY(t->isVisible());
+            QVERIFY(!w->isVisible());
+        }
+    };
+    wrong({QString(), "0000", "K4712"});
+    QCOMPARE(asked, 3);
+    // Three wrong in a row: the question stands but takes no PIN for a while, not even the right one.
+    QString held;
+    bool heldOpen = true;
+    test::onNextDialog("instructorPinDialog", [&](QDialog* d) {
+        held = d->findChild<QLabel*>("pinWait")->text();
+        heldOpen = d->findChild<QLineEdit*>("pin")->isEnabled();
+        d->reject();
+    });
+    pressF11(t);
+    QVERIFY2(held.contains("wait"), qPrintable(held));
+    QVERIFY(!heldOpen);
+    test::answerNextPin(kPin, &asked);
+    pressF11(t);
+    QVERIFY(w->traineeView());
+    QTest::qWait(1700);
+    wrong({"K47111", " K4711", "k4711"});
+    QCOMPARE(asked, 7);
+    QTest::qWait(1700);
+    app::setWrongPinHoldOff(5, 60000);
     test::cancelNextDialog("instructorPinDialog", &asked);
     pressF11(t);
-    QCOMPARE(asked, 7);
+    QCOMPARE(asked, 8);
     QVERIFY(w->traineeView());
     QVERIFY(!app::checkInstructorPin(QString()));
     // What the question says: nothing of what is behind it.
@@ -486,7 +510,7 @@ void TestTraineeLock::emptyOrWrongPinKeepsTheLock()
     QSignalSpy changed(w.get(), &app::MainWindow::traineeViewChanged);
     test::answerNextPin(kPin, &asked);
     pressF11(t);
-    QCOMPARE(asked, 8);
+    QCOMPARE(asked, 9);
     QVERIFY(!w->traineeView());
     QCOMPARE(changed.count(), 1);
     QTRY_VERIFY(w->isVisible());
