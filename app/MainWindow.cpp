@@ -36,6 +36,7 @@
 #include <QGuiApplication>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
@@ -549,10 +550,22 @@ bool MainWindow::setTraineeView(bool on)
         traineeLock_->showFullScreen();
         traineeLock_->raise();
         traineeLock_->activateWindow();
+        // Every other window of the station goes too: hiding this one leaves its own windows
+        // (a floating history strip, a sweep dialog) on screen. The trainee's display stays.
+        hiddenForLock_.clear();
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (top != this && top->isVisible() && top != traineeLock_.get() && top != traineeScreen_.get() &&
+                top->windowType() != Qt::ToolTip) {
+                hiddenForLock_ << top;
+                top->hide();
+            }
         hide();
     } else {
         if (wasMaximized_) showMaximized();
         else showNormal();
+        for (const QPointer<QWidget>& top : std::as_const(hiddenForLock_))
+            if (top) top->show();
+        hiddenForLock_.clear();
         raise();
         activateWindow();
         dropTraineeView(traineeLock_);

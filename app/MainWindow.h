@@ -20,6 +20,7 @@
 #include <QFutureWatcher>
 #include <QList>
 #include <QMainWindow>
+#include <QPointer>
 
 #include <memory>
 #include <optional>
@@ -169,6 +170,7 @@ private:
     QString modeError_;                   ///< the mode table could not be read: stands until restart
     bool trainee_ = false;
     std::unique_ptr<TraineeView> traineeLock_, traineeScreen_;
+    QList<QPointer<QWidget>> hiddenForLock_; ///< the station's other windows, shown again on leaving
     int traineeScreenIndex_ = -1;
     QMenu* traineeScreenMenu_ = nullptr;
     bool wasMaximized_ = false;

@@ -34,6 +34,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
@@ -303,6 +304,10 @@ void TestTraineeLock::sarAloneKeysReachNothingElse()
     QVERIFY(w->views()->currentIndex() != tab);
     QTest::keyClick(w->views(), Qt::Key_Backtab, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(w->views()->currentIndex(), tab);
+    // A window of the station's own that hiding the station would leave: the floating history.
+    w->historyDock()->setFloating(true);
+    w->historyDock()->show();
+    QTRY_VERIFY(w->historyDock()->isVisible());
     pressF11(w.get());
     QVERIFY(w->traineeView());
     app::TraineeView* t = w->traineeWindow();
@@ -350,6 +355,11 @@ void TestTraineeLock::sarAloneKeysReachNothingElse()
     t->close();
     QVERIFY(t->isVisible());
     QVERIFY(w->traineeView());
+    QVERIFY(!w->historyDock()->isVisible());
+    // Back with the PIN: the floating history comes back too.
+    test::answerNextPin(kPin);
+    QVERIFY(w->leaveTraineeViewAsking());
+    QTRY_VERIFY(w->isVisible() && w->historyDock()->isVisible() && w->historyDock()->isFloating());
 }
 
 void TestTraineeLock::sarAndIrKeepTheSarControls()
