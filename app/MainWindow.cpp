@@ -75,12 +75,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
     controller_ = new SnapshotController(this);
 
     requestPanel_ = new RequestPanel(model_, this);
-    new CoverageController(model_, requestPanel_, this); // coverage overlay and shadow prediction (issue 15)
+    new CoverageController(model_, requestPanel_, this); // coverage overlay and shadow prediction
     sarPanel_ = new SarPanel(model_, this);
     views_ = new QTabWidget(this);
     views_->setDocumentMode(true);
     addViewPanel(sarPanel_, tr("SAR"));
-    exercise_ = new ExercisePanel(model_, requestPanel_->mapView(), this); // issue 15: the navigation-update task
+    exercise_ = new ExercisePanel(model_, requestPanel_->mapView(), this); // the navigation-update task
     addViewPanel(exercise_, tr("Exercise"));
     // A trial runs in front of the trainee: on the trainee's display when one is open, else in
     // the locked trainee view (which needs the instructor's PIN to be set first).
@@ -106,7 +106,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& modeTable) : QMainWindow(
         for (TraineeView* v : traineeViews()) v->showSensorViews(correlation_->sensorViews());
     });
     addViewPanel(new PerspectivePanel(model_, this), tr("Out the window"));
-    auto* workbench = new WorkbenchPanel(model_, this); // issue 12: every effect tunable live
+    auto* workbench = new WorkbenchPanel(model_, this); // every effect tunable live
     addViewPanel(workbench, tr("Workbench"));
     connect(workbench, &WorkbenchPanel::edited, this, &MainWindow::requestSnapshot);
     connect(this, &MainWindow::snapshotShown, workbench, [this, workbench] { workbench->showSnapshot(currentSnapshot()); });
