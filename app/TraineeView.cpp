@@ -82,7 +82,7 @@ TraineeView::TraineeView(ExerciseController* exercise, QWidget* parent) : QWidge
     sarRow_->setObjectName("traineeSarControls");
     auto* sr = new QHBoxLayout(sarRow_);
     sr->setContentsMargins(0, 0, 0, 0);
-    const core::FieldRange& ir = core::fieldRange("params.gain.intercept");
+    const core::RequestField& ir = core::requestField("params.gain.intercept");
     sarGain_ = new QSlider(Qt::Horizontal, sarRow_);
     sarGain_->setObjectName("traineeSarGain");
     sarGain_->setRange(SarPanel::positionForGain(static_cast<int>(-ir.max)), SarPanel::positionForGain(static_cast<int>(-ir.min)));
@@ -92,7 +92,7 @@ TraineeView::TraineeView(ExerciseController* exercise, QWidget* parent) : QWidge
     sarGainValue_ = new QLabel(sarRow_);
     sarGainValue_->setMinimumWidth(sarGainValue_->fontMetrics().horizontalAdvance("+255") + 6);
     sarGainValue_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    const core::FieldRange& slr = core::fieldRange("params.gain.slope");
+    const core::RequestField& slr = core::requestField("params.gain.slope");
     contrast_ = new QDoubleSpinBox(sarRow_);
     contrast_->setObjectName("traineeSarContrast");
     contrast_->setRange(slr.min, slr.max);
@@ -284,7 +284,7 @@ void TraineeView::showSensorViews(std::shared_ptr<const core::SensorViews> views
 
 void TraineeView::setSarGain(double slope, double intercept)
 {
-    const core::FieldRange& ir = core::fieldRange("params.gain.intercept");
+    const core::RequestField& ir = core::requestField("params.gain.intercept");
     gain_ = std::clamp(static_cast<int>(std::lround(-intercept)), static_cast<int>(-ir.max), static_cast<int>(-ir.min));
     {
         const QSignalBlocker b1(sarGain_), b2(contrast_);

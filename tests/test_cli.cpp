@@ -1,12 +1,15 @@
 // sarsnap-cli as a user runs it: help, scene info on real and generated data, patch geometry,
 // and clear errors with a non-zero exit for bad input.
 #include "TestSupport.h"
+#include "sar/RequestFields.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QTest>
+
+#include <nlohmann/json.hpp>
 
 using namespace sarsnap::test;
 
@@ -43,6 +46,7 @@ class TestCli : public QObject {
     Q_OBJECT
 private slots:
     void help();
+    void paramsListsEveryField();
     void sceneInfoDefault();
     void sceneInfoRealData();
     void patchGeometry();
@@ -286,6 +290,33 @@ void TestCli::aFullDiskLeavesNoHalfFiles()
     QCOMPARE(listing(), earlier); // no temporaries, no new layers
     QVERIFY(png.open(QIODevice::ReadOnly));
     QCOMPARE(png.readAll(), oldPng);
+}
+
+void TestCli::paramsListsEveryField()
+{
+    // The listing is the table itself: every field once, in order, with its default (a default
+    // request's value), its allowed values and the stage it re-runs; the text form names each.
+    const Run j = cli({"params", "--json"});
+    QCOMPARE(j.code, 0);
+    const nlohmann::json listed = nlohmann::json::parse(j.out.toStdString());
+    const auto& fields = sarsnap::core::requestFields();
+    QCOMPARE(listed.size(), fields.size());
+    const sarsnap::core::SnapshotRequest defaults;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        const auto& f = fields[i];
+        QCOMPARE(listed[i]["path"].get<std::string>(), f.path);
+        QVERIFY2(listed[i]["default"] == f.toJson(defaults), f.path.c_str());
+        QCOMPARE(listed[i]["allowed"].get<std::string>(), sarsnap::core::describeRange(f));
+        QCOMPARE(listed[i]["stage"].get<std::string>(), std::string(sarsnap::core::stageName(f.stage)));
+        QVERIFY2(!listed[i]["description"].get<std::string>().empty(), f.path.c_str());
+        if (f.isNumeric()) QVERIFY2(listed[i]["min"] == f.min && listed[i]["max"] == f.max, f.path.c_str());
+    }
+    const Run t = cli({"params"});
+    QCOMPARE(t.code, 0);
+    for (const auto& f : fields) QVERIFY2(t.out.contains(QString::fromStdString(f.path + " ")), f.path.c_str());
+    const Run bad = cli({"params", "--bogus"});
+    QCOMPARE(bad.code, 1);
+    QVERIFY2(bad.err.contains("--bogus"), qPrintable(bad.err));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
