@@ -10,18 +10,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# The hot loops are written for the compiler to vectorise; with the build machine's own
-# instruction set (AVX-512 here: eight doubles a vector instead of SSE2's two, and gathers) the
-# 1024 incidence and noise stages take about half the CPU time (README, "What changed for
-# speed"). -ffp-contract=off keeps the bytes: no fused multiply-add where the source has a
-# multiply and an add, so the outputs are the same whatever the instruction set (tests/golden
-# passes on both builds). Turn it off for a package meant for other machines (cpack below) and
-# for valgrind, which cannot decode AVX-512.
-option(SARSNAP_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
+# The baseline instruction set is x86-64-v2 (SSE4.2, POPCNT: any x86-64 CPU since about 2009), so
+# the build and the DEB made from it run on other machines; the hot loops are compiled again for
+# x86-64-v3 (AVX2) and x86-64-v4 (AVX-512) and the CPU picks at run time (GCC target_clones,
+# base/CpuDispatch.h; the explicit AVX-512 paths check the CPU once). -ffp-contract=off keeps the
+# bytes: no fused multiply-add where the source has a multiply and an add, so every path gives the
+# same outputs (tests/golden; tests/portability runs them under qemu as older CPUs).
+# SARSNAP_NATIVE_ARCH (opt-in) compiles everything for the build machine alone (-march=native, no
+# clones): for that machine only, never for a package.
+option(SARSNAP_NATIVE_ARCH "Compile for the build machine's instruction set only (-march=native; not portable)" OFF)
 add_compile_options(-ffp-contract=off)
 if(SARSNAP_NATIVE_ARCH)
   add_compile_options(-march=native)
+  add_compile_definitions(SARSNAP_NATIVE_ARCH=1)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=x86-64-v2)
 endif()
+# Every target with the same warnings (system headers, Qt's and VTK's among them, are not ours).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 
 # GeographicLib ships a Find module, not a config file.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
@@ -41,9 +47,13 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore 
              RenderingCore RenderingOpenGL2)
 
 # Default tables (materials, reflectivity, mappings) live in resources/ and are looked up at
-# run time: first $SARSNAP_RESOURCES, then the install location, then this source tree.
-set(SARSNAP_SOURCE_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/resources")
-set(SARSNAP_INSTALL_RESOURCES "${CMAKE_INSTALL_FULL_DATADIR}/sarsnap")
+# run time beside the executable (base/Resources.h): $SARSNAP_RESOURCES, else
+# <exe dir>/../share/sarsnap. The build tree gets the same layout as an install by links, so its
+# executables (build/app, build/tests) find the source tree's tables and ../shared/data with no
+# path compiled in.
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share")
+file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/resources" "${CMAKE_BINARY_DIR}/share/sarsnap" SYMBOLIC)
+file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" "${CMAKE_BINARY_DIR}/share/sarsnap-data" SYMBOLIC)
 
 add_subdirectory(sim_core)
 add_subdirectory(widgets)

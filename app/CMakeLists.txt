@@ -20,8 +20,6 @@ target_sources(sarsnap-cli PRIVATE
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
 target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_otw sarsnap_core GDAL::GDAL)
-target_compile_options(sarsnap-cli PRIVATE -Wall -Wextra)
-target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # The window and its wiring are a library so GUI tests drive the very same code; the German
 # translation is compiled into it (qrc :/i18n/sarsnap_de.qm).

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, then configures and builds sarsnap (Release) in build/.
+# Installs what is missing to build and run (install-deps.sh; test.sh adds the test tools
+# first), then configures and builds sarsnap (Release) in build/.
 # Usage: packaging/build.sh [extra cmake configure arguments]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

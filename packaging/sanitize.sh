@@ -8,7 +8,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 top="$(dirname "$here")"
 what="${1:-all}"
-"$here/install-deps.sh"
+"$here/install-deps.sh" --test
 sup="$here/sanitizers"
 jobs="$(nproc)"
 # ccache: a rebuild after a fix recompiles only what changed (the sanitizer flags are part of

@@ -13,10 +13,6 @@ add_subdirectory(output)
 add_subdirectory(batch)
 add_subdirectory(exercise)
 target_include_directories(sarsnap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(sarsnap_core PRIVATE
-  SARSNAP_SOURCE_RESOURCES="${SARSNAP_SOURCE_RESOURCES}"
-  SARSNAP_INSTALL_RESOURCES="${SARSNAP_INSTALL_RESOURCES}")
-target_compile_options(sarsnap_core PRIVATE -Wall -Wextra)
 target_link_libraries(sarsnap_core
   PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   PRIVATE GDAL::GDAL ${GeographicLib_LIBRARIES})

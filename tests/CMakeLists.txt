@@ -60,6 +60,15 @@ add_test(NAME output_hashes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_ha
          $<TARGET_FILE:sarsnap-cli> ${SARSNAP_DEFAULT_DATA_DIR} check)
 set_tests_properties(layering output_hashes PROPERTIES LABELS "structure" TIMEOUT 300
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+# The golden requests under qemu as CPUs without AVX-512 and without AVX, byte for byte against the
+# native run (skips, 77, without qemu-x86_64). Not for -march=native builds, which are not meant to
+# run elsewhere, nor sanitizer builds, whose runtimes do not run under qemu-user.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT SARSNAP_NATIVE_ARCH AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME cpu_portability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/portability/cpu_portability.sh
+           $<TARGET_FILE:sarsnap-cli> ${SARSNAP_DEFAULT_DATA_DIR})
+  set_tests_properties(cpu_portability PROPERTIES LABELS "portability" TIMEOUT 600 SKIP_RETURN_CODE 77
+    ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+endif()
 sarsnap_add_test(test_request_validation SOURCES test_request_validation.cpp LABELS core)
 sarsnap_add_test(test_cancellation SOURCES test_cancellation.cpp LABELS core)
 sarsnap_add_test(test_support SOURCES test_support.cpp LABELS core)

@@ -26,6 +26,5 @@ target_include_directories(sarsnap_otw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sarsnap_otw PUBLIC sarsnap_core
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
           VTK::RenderingCore VTK::RenderingOpenGL2)
-target_compile_options(sarsnap_otw PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS sarsnap_otw MODULES VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS sarsnap_widgets MODULES VTK::RenderingOpenGL2)

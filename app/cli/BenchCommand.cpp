@@ -9,6 +9,7 @@
 
 #include "base/Error.h"
 #include "base/Geo.h"
+#include "base/Resources.h"
 #include "base/Units.h"
 #include "CliArgs.h"
 #include "referees/Referees.h"
@@ -275,7 +276,7 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
 const char* kHelp =
     "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--profile FILE.md] [--no-profile] [--no-peer]\n"
     "                         [--grids 256,1024,4096] [--ranges 5,20,40] [--scenes default,monaco_osm,...]\n"
-    "                         [--data DIR]\n"
+    "                         [--data DIR]   (default $SARSNAP_DATA, else the build tree's link to ../shared/data)\n"
     "For each scene (the default scene, and São Tomé, Monaco, Mt Hood from ../shared/data where present),\n"
     "each preset (report1989, fast, default, reference), grid 256/1024/4096 and range 5/20/40 nmi where the\n"
     "DEM holds the geometry: median of N runs (default 5) of every stage and of the whole snapshot (scene\n"
@@ -300,7 +301,7 @@ int benchCommand(const std::vector<std::string>& argv)
     const bool quick = args.flag("quick");
     const int runs = static_cast<int>(CliArgs::number("runs", args.value("runs").value_or("5")));
     if (runs < 1 || runs > 100) throw InputError("option --runs: must be 1..100");
-    const std::string data = args.value("data").value_or(SARSNAP_DEFAULT_DATA_DIR);
+    const std::string data = args.value("data").value_or(defaultDataDir());
 
     std::vector<BenchScene> scenes;
     {

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "base/Error.h"
+#include "base/Resources.h"
 #include "CliArgs.h"
 #include "CliRequest.h"
 #include "referees/Referees.h"
@@ -20,7 +21,7 @@ namespace {
 const char* kHelp =
     "usage: sarsnap-cli validate viewshed --dem RASTER [REQUEST] [--fidelity F] [--flat-earth] [--referee gdal|grass]\n"
     "       sarsnap-cli validate hillshade --dem PROJECTED_RASTER --azimuth DEG --altitude DEG [--radar-range NMI]\n"
-    "       sarsnap-cli validate standard [--data DIR]\n"
+    "       sarsnap-cli validate standard [--data DIR]   (default $SARSNAP_DATA, else the build tree's link to ../shared/data)\n"
     "viewshed:  our unsmoothed shadow mask (no features) against GDAL's viewshed from the radar on the same\n"
     "           void-filled DEM warped to azimuthal equidistant on the observer (-cc 0.75 for 4/3 earth),\n"
     "           sampled at our pixel centres; pixels within one DEM post of a boundary in either mask excluded.\n"
@@ -79,7 +80,7 @@ int validateCommand(const std::vector<std::string>& argv)
         return 0;
     }
     if (what == "standard") {
-        const std::string data = args.value("data").value_or(SARSNAP_DEFAULT_DATA_DIR);
+        const std::string data = args.value("data").value_or(defaultDataDir());
         if (!std::filesystem::exists(data)) throw InputError("validate standard: data folder " + data + " not found");
         for (const ViewshedCase& c : standardViewshedCases()) {
             for (Fidelity f : {Fidelity::Reference, Fidelity::Default, Fidelity::Fast, Fidelity::Report1989}) {

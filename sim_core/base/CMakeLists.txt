@@ -2,6 +2,7 @@
 target_sources(sarsnap_core PRIVATE
   AtomicFiles.cpp
   AtomicFiles.h
+  CpuDispatch.h
   Error.h
   Geo.cpp
   Geo.h

@@ -1,10 +1,11 @@
 #include "base/Kernel.h"
 
+#include "base/CpuDispatch.h"
 #include "base/Error.h"
 
 #include <opencv2/imgproc.hpp>
 
-#if defined(__AVX512F__)
+#ifdef SARSNAP_HAVE_AVX512_PATHS
 #include <immintrin.h>
 #endif
 
@@ -34,32 +35,42 @@ cv::Mat normalizedKernel(int rows, int cols, const std::vector<double>& k, const
 
 namespace {
 
-[[gnu::noinline]] void addBytes(std::uint8_t* __restrict to, const std::uint8_t* __restrict from, int n)
+// Cloned for AVX2 and AVX-512 (base/CpuDispatch.h): byte adds, 32 or 64 a vector.
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] void addBytes(std::uint8_t* __restrict to, const std::uint8_t* __restrict from, int n)
 {
     for (int x = 0; x < n; ++x) to[x] = static_cast<std::uint8_t>(to[x] + from[x]);
 }
 
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+/// lookUp's first pixels, sixteen at a time, where the counts reach at most 15: returns how many
+/// it did (a multiple of 16).
+SARSNAP_AVX512_TARGET int lookUp16(const std::uint8_t* __restrict count, const float* __restrict table, float* __restrict o, int n)
+{
+    int x = 0;
+    const __m512 tv = _mm512_loadu_ps(table); // the table holds 256
+    for (; x + 16 <= n; x += 16) {
+        // The zero-masked forms (all lanes kept): the plain ones start from an undefined
+        // register, which GCC 12 warns about inside its own header (GCC bug 105593).
+        const __m512i i = _mm512_maskz_cvtepu8_epi32(0xFFFF, _mm_loadu_si128(reinterpret_cast<const __m128i*>(count + x)));
+        _mm512_storeu_ps(o + x, _mm512_maskz_permutexvar_ps(0xFFFF, i, tv));
+    }
+    return x;
+}
+#endif
+
 /// o[x] = table[count[x]]; where the counts reach at most 15 (`entries` <= 16: a kernel of up
-/// to 15 taps, the preset's 3 x 3 among them), the table's first 16 values sit in one AVX-512
-/// register, sixteen pixels a permute (which reads the low 4 bits of each count).
+/// to 15 taps, the preset's 3 x 3 among them) and the CPU has AVX-512, the table's first 16
+/// values sit in one register, sixteen pixels a permute (which reads the low 4 bits of each count).
 [[gnu::noinline]] void lookUp(const std::uint8_t* __restrict count, const float* __restrict table, int entries, float* __restrict o, int n)
 {
     int x = 0;
-#if defined(__AVX512F__)
-    if (entries <= 16) {
-        const __m512 tv = _mm512_loadu_ps(table); // the table holds 256
-        for (; x + 16 <= n; x += 16) {
-            // The zero-masked forms (all lanes kept): the plain ones start from an undefined
-            // register, which GCC 12 warns about inside its own header (GCC bug 105593).
-            const __m512i i = _mm512_maskz_cvtepu8_epi32(0xFFFF, _mm_loadu_si128(reinterpret_cast<const __m128i*>(count + x)));
-            _mm512_storeu_ps(o + x, _mm512_maskz_permutexvar_ps(0xFFFF, i, tv));
-        }
-    }
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+    if (entries <= 16 && cpuHasAvx512()) x = lookUp16(count, table, o, n);
 #endif
     for (; x < n; ++x) o[x] = table[count[x]];
 }
 
-[[gnu::noinline]] std::uint8_t orOf(const std::uint8_t* __restrict m, int n)
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] std::uint8_t orOf(const std::uint8_t* __restrict m, int n)
 {
     std::uint8_t a = 0;
     for (int x = 0; x < n; ++x) a |= m[x];

@@ -1,5 +1,6 @@
 #include "patch/PatchSampling.h"
 
+#include "base/CpuDispatch.h"
 #include "base/ReleaseOnUnwind.h"
 
 #include <GeographicLib/Geocentric.hpp>
@@ -52,7 +53,7 @@ std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::
 /// One row of a lattice cell's pixels, bilinear between its corner nodes: interpAt in
 /// pixelCoordinates operation for operation (the same values), in a loop the compiler
 /// vectorises (restrict parameters: the outputs do not overlap).
-void interpolateRow(int count, const double* __restrict fxs, double fy, const Node& n00, const Node& n01, const Node& n10, const Node& n11,
+SARSNAP_VECTOR_CLONES void interpolateRow(int count, const double* __restrict fxs, double fy, const Node& n00, const Node& n01, const Node& n10, const Node& n11,
                     double* __restrict col, double* __restrict row, std::array<float, 3>* __restrict ecef)
 {
     const Node a = n00, b = n01, c = n10, d = n11; // locals: the stores cannot alias them

@@ -1,5 +1,6 @@
 #include "patch/PlanView.h"
 
+#include "base/CpuDispatch.h"
 #include "base/Error.h"
 #include "base/ReleaseOnUnwind.h"
 #include "patch/FeatureRaster.h"
@@ -83,7 +84,7 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
 /// The extent of the finite post coordinates of pixels [from, to): lo/hi of columns and rows,
 /// in eight lanes with selects, which GCC vectorises (an `if (!finite) continue` and a running
 /// std::min it does not; the least and greatest values are the same in any order).
-[[gnu::noinline]] void finiteExtent(const double* __restrict col, const double* __restrict row, std::size_t from, std::size_t to,
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] void finiteExtent(const double* __restrict col, const double* __restrict row, std::size_t from, std::size_t to,
                                     double& cLo, double& cHi, double& rLo, double& rHi)
 {
     constexpr int kLanes = 8;
@@ -139,7 +140,7 @@ struct TerrainRow {
     // The pointers as restrict parameters: GCC vectorises the gathers only when it can see that
     // they do not alias the stores, which it takes from parameters, not from restrict locals.
     template <bool kSlope, bool kFallback>
-    static void bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v,
+    SARSNAP_VECTOR_CLONES static void bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v,
                             const float* __restrict gc, const float* __restrict gr, const float* __restrict fp, int W, int H, double col0,
                             double row0, double* __restrict e, double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in,
                             std::uint8_t* __restrict fb)
@@ -177,7 +178,7 @@ struct TerrainRow {
     /// outside the window, and pixels at sea level under the sea rule.
     /// Returns whether any is marked. The same values as the per-pixel rules, in a loop without
     /// branches that the compiler vectorises.
-    static bool commonPixels(int n, const double* __restrict col, const double* __restrict row, const double* __restrict e,
+    SARSNAP_VECTOR_CLONES static bool commonPixels(int n, const double* __restrict col, const double* __restrict row, const double* __restrict e,
                              const std::uint8_t* __restrict in, const std::uint8_t* __restrict postFb, double demW, double demH,
                              double fallbackM, bool all, bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb,
                              std::uint8_t* __restrict sea, std::uint8_t* __restrict fix)
@@ -203,7 +204,7 @@ struct TerrainRow {
     /// the Jacobian of (post col, post row) per metre along x (columns) and y (up the rows) by
     /// central differences of the pixel coordinates (one-sided at the edges), which the lattice
     /// makes locally affine. A neighbour the DEM's CRS cannot place (non-finite): flat.
-    void slope(const PixelCoordinates& pc, int r, int ru, int rd, double inv2pix, cv::Vec2f* out) const
+    SARSNAP_VECTOR_CLONES void slope(const PixelCoordinates& pc, int r, int ru, int rd, double inv2pix, cv::Vec2f* out) const
     {
         const int n = n_;
         const std::size_t o = static_cast<std::size_t>(r) * n, ou = static_cast<std::size_t>(ru) * n, od = static_cast<std::size_t>(rd) * n;
@@ -271,7 +272,7 @@ struct TextureRow {
 
 private:
     // Restrict parameters: the buffers do not overlap, which GCC takes from parameters only.
-    static void noiseRow(int n, const double* __restrict px, const double* __restrict py, const double* __restrict pz,
+    SARSNAP_VECTOR_CLONES static void noiseRow(int n, const double* __restrict px, const double* __restrict py, const double* __restrict pz,
                          const double* __restrict w, double* __restrict out)
     {
         for (int c = 0; c < n; ++c) {
@@ -459,7 +460,7 @@ struct AttributeRow {
     /// where the sea rule holds, else the default material at height 0.
     // Not inlined: inlined into the row loop, GCC turns the gathers into masked ones it cannot
     // vectorise (GCC 12).
-    [[gnu::noinline]] static void materials(int n, const int* __restrict ids, const std::uint8_t* __restrict sea, const int* __restrict featureMat,
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void materials(int n, const int* __restrict ids, const std::uint8_t* __restrict sea, const int* __restrict featureMat,
                           const double* __restrict featureH, int defaultMat, int seaMat, int* __restrict mat, double* __restrict h)
     {
         for (int c = 0; c < n; ++c) {
@@ -487,7 +488,7 @@ struct AttributeRow {
 private:
     // Two loops, by the width of what they gather: in one loop, bytes set the vector length and
     // GCC 12 finds no gather of doubles that long. Not inlined: see materials().
-    [[gnu::noinline]] static bool wideRow(int n, const int* __restrict mat, const double* __restrict h, const float* __restrict ecef,
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static bool wideRow(int n, const int* __restrict mat, const double* __restrict h, const float* __restrict ecef,
                                           double ox, double oy, double oz, const double* __restrict lRefl, const double* __restrict lAmp,
                                           const double* __restrict lWl, float* __restrict height, double* __restrict value,
                                           double* __restrict amplitude, double* __restrict tx, double* __restrict ty,
@@ -508,7 +509,7 @@ private:
         }
         return textured != 0;
     }
-    [[gnu::noinline]] static void narrowRow(int n, const int* __restrict mat, const int* __restrict ids, const std::uint8_t* __restrict sea,
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void narrowRow(int n, const int* __restrict mat, const int* __restrict ids, const std::uint8_t* __restrict sea,
                                             const int* __restrict lIndex, const int* __restrict lWater, std::uint16_t* __restrict matOut,
                                             std::uint8_t* __restrict index, std::uint8_t* __restrict water)
     {

@@ -1,8 +1,12 @@
 #include "patch/RayCrossings.h"
 
+#include "base/CpuDispatch.h"
+
 #include <algorithm>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+// The AVX-512 versions are compiled whatever the build's baseline (SARSNAP_AVX512_TARGET on each
+// function) and taken only where the CPU has AVX-512 (cpuHasAvx512()); elsewhere the plain loops.
+#ifdef SARSNAP_HAVE_AVX512_PATHS
 // GCC 12 warns inside its own AVX-512 headers (the _mm512_undefined_* they start from, GCC bug
 // 105593): nothing of ours is uninitialised.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -13,7 +17,6 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
-#define SARSNAP_RAY_CROSSINGS_AVX512 1
 #endif
 
 namespace sarsnap::core {
@@ -28,9 +31,9 @@ inline void joinHorizon(int k, bool join, double t, const double* T, double* H)
     H[k] = t < before ? t : before;
 }
 
-#ifdef SARSNAP_RAY_CROSSINGS_AVX512
+#ifdef SARSNAP_HAVE_AVX512_PATHS
 /// Eight rays from k: their pixels and fractions (as heightAlong finds them).
-inline __m256i pixelsAt(const RayLine& L, int k, int n, __m512d& f)
+SARSNAP_AVX512_TARGET inline __m256i pixelsAt(const RayLine& L, int k, int n, __m512d& f)
 {
     const __m512d zero = _mm512_setzero_pd(), hi = _mm512_set1_pd(n - 1.0);
     __m512d u = _mm512_add_pd(_mm512_set1_pd(L.uo), _mm512_mul_pd(_mm512_loadu_pd(L.slope + k), _mm512_set1_pd(L.dy)));
@@ -43,7 +46,7 @@ inline __m256i pixelsAt(const RayLine& L, int k, int n, __m512d& f)
 
 /// Where eight pixels i (and i + 1) lie in one window of 16 from `base`: their offsets, or false
 /// when they are spread wider. Needs n >= 16.
-inline bool inWindow(__m256i i, int n, int& base, __m256i& at)
+SARSNAP_AVX512_TARGET inline bool inWindow(__m256i i, int n, int& base, __m256i& at)
 {
     base = std::min(_mm256_cvtsi256_si32(i), n - 16);
     at = _mm256_sub_epi32(i, _mm256_set1_epi32(base));
@@ -51,7 +54,7 @@ inline bool inWindow(__m256i i, int n, int& base, __m256i& at)
 }
 
 /// a[i] + f (a[i + 1] - a[i]) for the eight rays: from the window at `base`, or pixel by pixel.
-inline __m512d alongAt8(const float* a, bool windowed, int base, __m256i at, __m256i i, __m512d f)
+SARSNAP_AVX512_TARGET inline __m512d alongAt8(const float* a, bool windowed, int base, __m256i at, __m256i i, __m512d f)
 {
     __m256 ai, ai1;
     if (windowed) {
@@ -79,14 +82,20 @@ struct Crossing8 {
     __m256i i, at;
     int base = 0;
     bool windowed = false;
-    Crossing8(const RayLine& L, int k, int n) : i(pixelsAt(L, k, n, f)) { windowed = inWindow(i, n, base, at); }
-    __m512d along(const float* a) const { return alongAt8(a, windowed, base, at, i, f); }
+    SARSNAP_AVX512_TARGET Crossing8(const RayLine& L, int k, int n) : i(pixelsAt(L, k, n, f)) { windowed = inWindow(i, n, base, at); }
+    SARSNAP_AVX512_TARGET __m512d along(const float* a) const { return alongAt8(a, windowed, base, at, i, f); }
 };
 
-inline __m512d tangentOf8(const RayLine& L, int k, __m512d h)
+SARSNAP_AVX512_TARGET inline __m512d tangentOf8(const RayLine& L, int k, __m512d h)
 {
     const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_sub_pd(_mm512_set1_pd(L.A), h), _mm512_set1_pd(L.invDy)), _mm512_loadu_pd(L.invLength + k));
     return _mm512_add_pd(t, _mm512_mul_pd(_mm512_set1_pd(L.curve), _mm512_loadu_pd(L.length + k)));
+}
+
+/// Eight of v's values at base + idx (idx 0..15): two loads and a permute.
+SARSNAP_AVX512_TARGET inline __m512d windowOf(const double* v, int base, __m512i idx)
+{
+    return _mm512_permutex2var_pd(_mm512_loadu_pd(v + base), idx, _mm512_loadu_pd(v + base + 8));
 }
 #endif
 
@@ -94,17 +103,19 @@ inline __m512d tangentOf8(const RayLine& L, int k, __m512d h)
 
 namespace exact {
 
-void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
+// Cloned for AVX2 and AVX-512 (base/CpuDispatch.h): the whole loops on a CPU without AVX-512, the
+// tails of the AVX-512 versions on one with it.
+SARSNAP_VECTOR_CLONES void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
 {
     for (int k = ka; k < kb; ++k) T[k] = tangentOf(L, k, heightAlong(a, n, L.uo + L.slope[k] * L.dy));
 }
 
-void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
+SARSNAP_VECTOR_CLONES void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
 {
     for (int k = ka; k < kb; ++k) joinHorizon(k, join, tangentOf(L, k, heightBetween(a, b, n, L.uo + L.slope[k] * L.dy)), T, H);
 }
 
-int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
+SARSNAP_VECTOR_CLONES int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
                  const double* __restrict H, const double* __restrict E, std::uint8_t* __restrict m)
 {
     // Restrict and no branch: GCC vectorises this loop (a byte store could alias the doubles).
@@ -122,11 +133,10 @@ int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int 
 
 } // namespace exact
 
-#ifdef SARSNAP_RAY_CROSSINGS_AVX512
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+namespace avx512 {
 
-bool rayCrossingsVectorised() { return true; }
-
-void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
+SARSNAP_AVX512_TARGET void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
 {
     int k = ka;
     if (n >= 16)
@@ -134,7 +144,7 @@ void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, doub
     exact::tangentsAlong(L, k, kb, a, n, T);
 }
 
-void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
+SARSNAP_AVX512_TARGET void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
 {
     int k = ka;
     if (n >= 16)
@@ -149,7 +159,7 @@ void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a
     exact::horizonsBetween(L, k, kb, join, a, b, n, T, H);
 }
 
-int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
+SARSNAP_AVX512_TARGET int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
                  const double* E, std::uint8_t* m)
 {
     // The windows stay inside ka..kb, the rays of the caller's band that cross this line: the
@@ -171,10 +181,9 @@ int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int 
                 continue;
             }
             const __m512i idx = _mm512_cvtepi32_epi64(at);
-            auto window = [&](const double* v) { return _mm512_permutex2var_pd(_mm512_loadu_pd(v + base), idx, _mm512_loadu_pd(v + base + 8)); };
-            const __m512d t = window(T);
-            const __mmask8 lit = _mm512_cmp_pd_mask(t, _mm512_add_pd(window(H), _mm512_set1_pd(1e-12)), _CMP_LE_OQ);
-            const __mmask8 above = _mm512_cmp_pd_mask(t, window(E), _CMP_GT_OQ);
+            const __m512d t = windowOf(T, base, idx);
+            const __mmask8 lit = _mm512_cmp_pd_mask(t, _mm512_add_pd(windowOf(H, base, idx), _mm512_set1_pd(1e-12)), _CMP_LE_OQ);
+            const __mmask8 above = _mm512_cmp_pd_mask(t, windowOf(E, base, idx), _CMP_GT_OQ);
             _mm_storel_epi64(reinterpret_cast<__m128i*>(m + c), _mm_maskz_set1_epi8(lit, 1));
             hidden += __builtin_popcount(static_cast<unsigned>(above & static_cast<__mmask8>(~lit)));
         }
@@ -182,23 +191,34 @@ int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int 
     return hidden + exact::judgeColumns(c, hi, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
 }
 
-#else
+} // namespace avx512
+#endif
 
-bool rayCrossingsVectorised() { return false; }
+bool rayCrossingsVectorised() { return cpuHasAvx512(); }
 
-void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T) { exact::tangentsAlong(L, ka, kb, a, n, T); }
+void tangentsAlong(const RayLine& L, int ka, int kb, const float* a, int n, double* T)
+{
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+    if (cpuHasAvx512()) return avx512::tangentsAlong(L, ka, kb, a, n, T);
+#endif
+    exact::tangentsAlong(L, ka, kb, a, n, T);
+}
 
 void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
 {
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+    if (cpuHasAvx512()) return avx512::horizonsBetween(L, ka, kb, join, a, b, n, T, H);
+#endif
     exact::horizonsBetween(L, ka, kb, join, a, b, n, T, H);
 }
 
 int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
                  const double* E, std::uint8_t* m)
 {
+#ifdef SARSNAP_HAVE_AVX512_PATHS
+    if (cpuHasAvx512()) return avx512::judgeColumns(lo, hi, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
+#endif
     return exact::judgeColumns(lo, hi, kAt0, kPerColumn, kLast, ka, kb, T, H, E, m);
 }
-
-#endif
 
 } // namespace sarsnap::core

@@ -10,7 +10,7 @@
 // judging of a row's pixels by their rays (eight columns' rays in one window of 16 of the band's
 // own rays). The arithmetic is the plain loops'
 // arithmetic, operation for operation: `exact` holds those loops, as the definition, and the
-// build's version gives the same bits (test_shadow_sweeps checks this on random lines).
+// version the CPU runs gives the same bits (test_shadow_sweeps checks this on random lines).
 
 #include <cstdint>
 
@@ -75,7 +75,7 @@ inline int rayOfColumn(int c, double kAt0, double kPerColumn, int kLast)
 int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
                  const double* E, std::uint8_t* m);
 
-/// True when this build has the AVX-512 versions (the build machine's instruction set).
+/// True when the AVX-512 versions run (this CPU has AVX-512 F, VL and BW; asked once).
 bool rayCrossingsVectorised();
 
 namespace exact {

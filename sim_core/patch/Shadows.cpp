@@ -1,5 +1,6 @@
 #include "patch/Shadows.h"
 
+#include "base/CpuDispatch.h"
 #include "base/Error.h"
 #include "base/Kernel.h"
 #include "base/Knots.h"
@@ -23,7 +24,7 @@ namespace {
 cv::Mat sumOf(const cv::Mat& a, const cv::Mat& b)
 {
     cv::Mat out(a.size(), CV_32F);
-    cv::parallel_for_(cv::Range(0, a.rows), [&](const cv::Range& rr) {
+    cv::parallel_for_(cv::Range(0, a.rows), [&](const cv::Range& rr) SARSNAP_VECTOR_CLONES {
         for (int r = rr.start; r < rr.end; ++r) {
             const float* __restrict x = a.ptr<float>(r);
             const float* __restrict y = b.ptr<float>(r);
@@ -87,7 +88,7 @@ constexpr int kChunk = 128;
 /// the tangents in one loop and their least in eight lanes, both of which GCC vectorises (a running
 /// std::min over doubles it does not: NaN and signed zero make the order matter to it; here there
 /// is no NaN, and the least value is the same in any order).
-[[gnu::noinline]] double lowestDepressionTangent(const ElevationSample* __restrict el, int m, int k0, double step, double altM,
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] double lowestDepressionTangent(const ElevationSample* __restrict el, int m, int k0, double step, double altM,
                                                  double twoRe)
 {
     double tan[kChunk];

@@ -1,5 +1,6 @@
 #include "sar/Incidence.h"
 
+#include "base/CpuDispatch.h"
 #include "base/Error.h"
 #include "base/Horn.h"
 #include "base/Units.h"
@@ -43,7 +44,7 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
     if (cd > 1e-9) { cx = -g.radarX() / cd; cy = -g.radarY() / cd; }
     const double rX = g.radarX(), rY = g.radarY();
     const double ciX = -cx * std::cos(cel), ciY = -cy * std::cos(cel), ciZ = std::sin(cel);
-    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) {
+    cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rows) SARSNAP_VECTOR_CLONES {
         // Rows in two passes: the gradients into buffers, then I.N in a loop without calls or
         // branches that the compiler vectorises (checked with -fopt-info-vec); the arithmetic is
         // the per-pixel one, operation for operation, so the values are the same.
@@ -101,7 +102,7 @@ cv::Mat incidenceDotWith(const PatchGeometry& g, const cv::Mat& surface, const I
 /// Horn's gradient along a row of W columns, given the rows above and below it, edge columns
 /// clamped (as gdaldem does): hornGradient per column, the interior in a loop without clamps
 /// that the compiler vectorises (restrict parameters: the outputs alias nothing).
-void hornRowKernel(int W, const float* __restrict up, const float* __restrict mid, const float* __restrict dn, double inv8,
+SARSNAP_VECTOR_CLONES void hornRowKernel(int W, const float* __restrict up, const float* __restrict mid, const float* __restrict dn, double inv8,
                    double* __restrict gx, double* __restrict gy)
 {
     auto at = [&](int cl, int c, int cr) {
@@ -173,7 +174,7 @@ cv::Mat incidenceLayer(const cv::Mat& reflectivity, const cv::Mat& iDotN, const 
     for (int a = 0; a + 1 < n; ++a) diff[static_cast<std::size_t>(a)] = tlu[static_cast<std::size_t>(a) + 1] - tlu[static_cast<std::size_t>(a)];
     const double scale = n >= 2 ? static_cast<double>(n - 1) : 1.0;
     const double last = n >= 2 ? static_cast<double>(n - 2) : 0.0;
-    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) SARSNAP_VECTOR_CLONES {
         const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
         std::vector<std::int32_t> index(static_cast<std::size_t>(cols));
         std::vector<double> frac(static_cast<std::size_t>(cols)), tl(static_cast<std::size_t>(cols));
@@ -212,7 +213,7 @@ cv::Mat mergeIncidence(const cv::Mat& incidence, const cv::Mat& brightMask, cons
     const int rows = incidence.rows, cols = incidence.cols;
     cv::Mat out(rows, cols, CV_32F);
     const float brightGain = static_cast<float>(1 << brightShift), shoreGain = static_cast<float>(1 << shoreShift);
-    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) SARSNAP_VECTOR_CLONES {
         const int cols = out.cols; // a local: the 32-bit stores below could alias a captured one
         // The masks widened to 32 bits first: selects on 8-bit masks beside 32-bit floats do not
         // vectorise, on 32-bit ones they do.

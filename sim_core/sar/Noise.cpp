@@ -1,5 +1,6 @@
 #include "sar/Noise.h"
 
+#include "base/CpuDispatch.h"
 #include "base/Error.h"
 #include "base/Random.h"
 #include "sar/Stripes.h"
@@ -21,7 +22,7 @@ cv::Mat rayleighUnitField(std::uint64_t seed, int rows, int cols)
     cv::Mat field(rows, cols, CV_32F);
     // Row by row: uniforms from Philox, ln by OpenCV's vectorised cv::log, then the square root;
     // rows are independent, so the bytes do not depend on how they are shared out.
-    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) {
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& rr) SARSNAP_VECTOR_CLONES {
         cv::Mat u(1, cols, CV_32F), l(1, cols, CV_32F);
         for (int r = rr.start; r < rr.end; ++r) {
             philoxUniformRow(seed, r, cols, u.ptr<float>());
@@ -44,7 +45,7 @@ cv::Mat applyNoise(const cv::Mat& image, const cv::Mat& unitField, double sigma,
     cv::Mat out(image.size(), CV_32F);
     const float s = static_cast<float>(sigma), th = static_cast<float>(threshold);
     const int n = image.cols;
-    cv::parallel_for_(cv::Range(0, image.rows), [&](const cv::Range& rows) {
+    cv::parallel_for_(cv::Range(0, image.rows), [&](const cv::Range& rows) SARSNAP_VECTOR_CLONES {
         for (int r = rows.start; r < rows.end; ++r) {
             const float* __restrict in = image.ptr<float>(r);
             const float* __restrict u = unitField.ptr<float>(r);

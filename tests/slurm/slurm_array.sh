@@ -17,7 +17,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 [ "$(id -u)" -eq 0 ] || skip "needs root to run slurmd (job steps as other users)"
 for t in munged slurmctld slurmd sbatch squeue scancel scontrol python3; do
-  command -v "$t" >/dev/null || skip "$t not installed (packaging/install-deps.sh installs slurm-wlm and munge)"
+  command -v "$t" >/dev/null || skip "$t not installed (packaging/install-deps.sh --test installs slurm-wlm and munge)"
 done
 
 T=$(mktemp -d /tmp/sarsnap-slurm.XXXXXX)
