@@ -215,7 +215,7 @@ void TestExercise::resultsSurviveAKilledWriter()
     out += child.readAllStandardOutput();
     confirmed = out.count('\n');
     QVERIFY2(confirmed >= 40, "the child confirmed answers before it was killed");
-    for (const QString& name : {"r.csv", "r.jsonl"}) {
+    for (const QString name : {"r.csv", "r.jsonl"}) {
         const auto back = readResults((dir + "/" + name).toStdString());
         QVERIFY2(static_cast<int>(back.size()) >= confirmed && static_cast<int>(back.size()) <= confirmed + 1,
                  qPrintable(QString("%1: %2 answers read, %3 confirmed").arg(name).arg(back.size()).arg(confirmed)));

@@ -134,7 +134,7 @@ Jumps jumps(const PatchGeometry& g, const Dem& dem, const cv::Mat& dot)
     Jumps j;
     for (int r = 2; r < n - 3; ++r)
         for (int c = 2; c < n - 3; ++c)
-            for (const auto [dr, dc] : {std::pair{0, 1}, std::pair{1, 0}}) {
+            for (const auto& [dr, dc] : {std::pair{0, 1}, std::pair{1, 0}}) {
                 const double d = std::abs(dot.at<float>(r, c) - dot.at<float>(r + dr, c + dc));
                 const double id = cellId.at<double>(r, c);
                 if (id != cellId.at<double>(r + dr, c + dc)) {

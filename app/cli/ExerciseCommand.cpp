@@ -54,7 +54,7 @@ int render(const std::string& file, const std::string& dir)
     int i = 0;
     for (const auto& t : e.trials) {
         ++i;
-        char num[8];
+        char num[16]; // room for any int, so the name is never cut (-Wformat-truncation)
         std::snprintf(num, sizeof num, "%02d", i);
         const std::string prefix = (std::filesystem::path(dir) / (std::string(num) + "_" + slug(t.name))).string();
         const SceneRef& ref = t.request.scene;
