@@ -10,9 +10,11 @@
 // Put SARSNAP_VECTOR_CLONES on the function that holds the loop (a lambda too, after its
 // parameter list): what it calls inline is compiled into each clone; what it calls out of line is
 // not. Without clones (clang, which does not clone lambdas; -march=native builds, whose baseline
-// is already the machine's; other architectures) the macro is empty.
+// is already the machine's; ThreadSanitizer builds, where the clones' resolvers run during
+// relocation, before the TSan runtime they are instrumented for, and crash; other architectures)
+// the macro is empty.
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SARSNAP_NATIVE_ARCH)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SARSNAP_NATIVE_ARCH) && !defined(__SANITIZE_THREAD__)
 #define SARSNAP_VECTOR_CLONES __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 #else
 #define SARSNAP_VECTOR_CLONES
