@@ -48,6 +48,17 @@ target_sources(sarsnap_app PRIVATE
   panels/SarPanel.cpp panels/SarPanel.h
   panels/PerspectivePanel.cpp panels/PerspectivePanel.h
   panels/WorkbenchPanel.cpp panels/WorkbenchPanel.h panels/ThermalEditor.cpp panels/ThermalEditor.h
+  panels/workbench/WorkbenchPage.cpp panels/workbench/WorkbenchPage.h
+  panels/workbench/PresetBar.cpp panels/workbench/PresetBar.h
+  panels/workbench/PresetsPage.cpp panels/workbench/PresetsPage.h
+  panels/workbench/FarShorePage.cpp panels/workbench/FarShorePage.h
+  panels/workbench/BrighteningPage.cpp panels/workbench/BrighteningPage.h
+  panels/workbench/BlurPage.cpp panels/workbench/BlurPage.h
+  panels/workbench/IncidencePage.cpp panels/workbench/IncidencePage.h
+  panels/workbench/NoisePage.cpp panels/workbench/NoisePage.h
+  panels/workbench/RadarModeTableModel.cpp panels/workbench/RadarModeTableModel.h
+  panels/workbench/ShadowPage.cpp panels/workbench/ShadowPage.h
+  panels/workbench/KernelPresets.cpp panels/workbench/KernelPresets.h
   panels/SweepDialog.cpp panels/SweepDialog.h panels/ABComparePanel.cpp panels/ABComparePanel.h
 )
 target_include_directories(sarsnap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -60,6 +71,10 @@ qt_add_translations(sarsnap_app TS_FILES ${PROJECT_SOURCE_DIR}/translations/sars
     panels/CorrelationPanel.cpp panels/ExercisePanel.cpp panels/HistoryModel.cpp panels/HistoryPanel.cpp
     panels/PerspectivePanel.cpp panels/RequestPanel.cpp panels/SarPanel.cpp panels/WorkbenchPanel.cpp panels/ThermalEditor.cpp
     panels/SweepDialog.cpp panels/ABComparePanel.cpp
+    panels/workbench/PresetBar.cpp panels/workbench/PresetsPage.cpp panels/workbench/FarShorePage.cpp
+    panels/workbench/BrighteningPage.cpp panels/workbench/BlurPage.cpp panels/workbench/IncidencePage.cpp
+    panels/workbench/NoisePage.cpp panels/workbench/RadarModeTableModel.cpp panels/workbench/ShadowPage.cpp
+    panels/workbench/KernelPresets.cpp
     ${PROJECT_SOURCE_DIR}/widgets/CurveEditor.cpp ${PROJECT_SOURCE_DIR}/widgets/KernelEditor.cpp
     ${PROJECT_SOURCE_DIR}/widgets/NoiseHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/PsfPreview.cpp ${PROJECT_SOURCE_DIR}/widgets/SquintDial.cpp
     ${PROJECT_SOURCE_DIR}/widgets/GainHistogram.cpp ${PROJECT_SOURCE_DIR}/widgets/LinkedViews.cpp

@@ -16,6 +16,7 @@
 #include "TestSupport.h"
 #include "WindowFixture.h"
 #include "panels/WorkbenchPanel.h"
+#include "panels/workbench/RadarModeTableModel.h"
 #include "panels/ThermalEditor.h"
 #include "panels/ABComparePanel.h"
 #include "panels/HistoryModel.h"
@@ -48,6 +49,8 @@
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QTabWidget>
+#include <QFont>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTest>
 
@@ -133,6 +136,9 @@ private:
     bool snapshotNow();
     /// Waits until the shown snapshot is of the model's current request and nothing runs.
     bool settle();
+    /// Types `text` into a cell of the noise page's radar-mode table (row -1: the selected row,
+    /// the current mode's); returns whether the model took it.
+    bool editModeCell(int row, int column, const QString& text);
     std::unique_ptr<app::MainWindow> w_;
     app::WorkbenchPanel* bench_ = nullptr;
 };
@@ -142,6 +148,13 @@ bool TestWorkbenchGui::snapshotNow()
     QSignalSpy shown(w_.get(), &app::MainWindow::snapshotShown);
     w_->requestSnapshot();
     return shown.wait(test::kLoadMs) && settle();
+}
+
+bool TestWorkbenchGui::editModeCell(int row, int column, const QString& text)
+{
+    app::RadarModeTableModel* m = bench_->modeModel();
+    if (row < 0) row = bench_->modeTable()->currentIndex().row();
+    return m->setData(m->index(row, column), text, Qt::EditRole);
 }
 
 bool TestWorkbenchGui::settle()
@@ -256,8 +269,8 @@ void TestWorkbenchGui::eachEditorChangesOnlyItsField()
         {"params.incidence.collimated", toggle("params.incidence.collimated")},
         {"params.incidence.collimated", toggle("params.incidence.collimated")},
         {"params.incidence.tlu", [this] { bench_->tluEditor()->editValue(7, 0.3); }},
-        {"params.noise.sigma", [this] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("7.5"); }},
-        {"params.noise.threshold", [this] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 2)->setText("20"); }},
+        {"params.noise.sigma", [this] { editModeCell(-1, app::RadarModeTableModel::Sigma, "7.5"); }},
+        {"params.noise.threshold", [this] { editModeCell(-1, app::RadarModeTableModel::Threshold, "20"); }},
         {"seed", [this] { bench_->seedSpin()->setValue(42); }},
         {"params.shadow.rays", spin("params.shadow.rays", 12)},
         {"params.shadow.intrapatchGrid", spin("params.shadow.intrapatchGrid", 64)},
@@ -328,7 +341,7 @@ void TestWorkbenchGui::invalidEntriesAreRefused()
                   [&](core::SnapshotRequest& c) { c.params.blur.narrowBelowDeg = good.params.blur.noneAboveDeg + 5; });
     QCOMPARE(bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->value(), good.params.blur.narrowBelowDeg);
     expectRefused("a negative sigma in the mode table",
-                  [&] { bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("-5"); },
+                  [&] { editModeCell(-1, app::RadarModeTableModel::Sigma, "-5"); },
                   [](core::SnapshotRequest& c) { c.params.noise.sigma = -5; });
     // The spin boxes offer only the validation's range.
     const core::RequestField& r = core::requestField("params.farShore.pixels");
@@ -360,8 +373,7 @@ void TestWorkbenchGui::editsReRunOnlyLaterStages()
             if (!t.cached && t.stage != "brightening" && t.stage != "farShore") ran.insert(t.stage);
         return ran;
     };
-    auto* sigmaItem = [this] { return bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1); }();
-    QCOMPARE(rerun([&] { sigmaItem->setText("9"); }), (std::set<std::string>{"noise"}));
+    QCOMPARE(rerun([&] { editModeCell(-1, app::RadarModeTableModel::Sigma, "9"); }), (std::set<std::string>{"noise"}));
     QCOMPARE(rerun([this] { bench_->smallKernel()->editWeight(0, 0, 0.2); bench_->largeKernel()->editWeight(0, 0, 0.02); }),
              (std::set<std::string>{"blur", "noise"}));
     QCOMPARE(rerun([this] { bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(2); }),
@@ -421,7 +433,7 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     bench_->findChild<QDoubleSpinBox*>("params.blur.noneAboveDeg")->setValue(70);
     bench_->findChild<QDoubleSpinBox*>("params.incidence.k1")->setValue(0.2);
     bench_->tluEditor()->applyPreset("report");
-    bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1)->setText("12.5");
+    editModeCell(-1, app::RadarModeTableModel::Sigma, "12.5");
     bench_->seedSpin()->setValue(77);
     bench_->smoothKernel()->applyPreset(1); // Gaussian 5 x 5
     bench_->findChild<QSpinBox*>("params.shadow.rays")->setValue(15);
@@ -709,28 +721,38 @@ void TestWorkbenchGui::modeTableRows()
     start.params.noise.threshold = -1;
     start.mode = "map";
     QVERIFY(w_->model()->setRequest(start));
-    QTableWidget* t = bench_->modeTable();
+    app::RadarModeTableModel* t = bench_->modeModel();
+    using Col = app::RadarModeTableModel::Column;
+    auto text = [t](int r, int c) { return t->data(t->index(r, c)).toString(); };
     int row = -1;
     for (int r = 0; r < t->rowCount(); ++r)
-        if (t->item(r, 0)->text() == "search") row = r;
+        if (text(r, Col::Mode) == "search") row = r;
     QVERIFY(row >= 0);
+    // A mode without a threshold of its own shows the default one.
+    QCOMPARE(text(row, Col::Threshold), QString::number(core::kDefaultNoiseThreshold, 'g', 6));
     // Another mode's row: the request's copy of the table, nothing else.
-    t->item(row, 1)->setText("33");
+    QVERIFY(editModeCell(row, Col::Sigma, "33"));
     QVERIFY2(bench_->lastRefusal().isEmpty(), qPrintable(bench_->lastRefusal()));
     const core::SnapshotRequest edited = w_->model()->request();
     QCOMPARE(edited.radarModes.size(), std::size_t(1));
     QCOMPARE(edited.radarModes.at("search").sigma, 33.0);
     QCOMPARE(edited.mode, std::string("map"));
     QVERIFY(core::paramsToJson(edited.params) == core::paramsToJson(start.params));
-    QVERIFY(t->item(row, 1)->font().bold());
+    QVERIFY(t->data(t->index(row, Col::Sigma), Qt::FontRole).value<QFont>().bold());
+    // The default threshold entered there is still "the mode has none".
+    QVERIFY(editModeCell(row, Col::Threshold, QString::number(core::kDefaultNoiseThreshold)));
+    QCOMPARE(w_->model()->request().radarModes.at("search").threshold, -1.0);
     // Refused in the validation's words; the request stays.
-    t->item(row, 1)->setText("-4");
+    QVERIFY(!editModeCell(row, Col::Sigma, "-4"));
     QVERIFY2(bench_->lastRefusal().contains("radarModes.search.sigma: -4 is not allowed"), qPrintable(bench_->lastRefusal()));
     QCOMPARE(w_->model()->request().radarModes.at("search").sigma, 33.0);
-    // Choosing the mode uses the request's value for it.
+    QCOMPARE(text(row, Col::Sigma), QString("33"));
+    // Choosing the mode (a click on its row) uses the request's value for it.
     for (int r = 0; r < t->rowCount(); ++r)
-        if (t->item(r, 0)->text() == "search") emit t->cellClicked(r, 0);
+        if (text(r, Col::Mode) == "search") emit bench_->modeTable()->clicked(t->index(r, Col::Mode));
     QCOMPARE(w_->model()->request().mode, std::string("search"));
+    QCOMPARE(bench_->modeTable()->currentIndex().row(), t->currentRow());
+    QCOMPARE(text(t->currentRow(), Col::Mode), QString("search"));
     QVERIFY(snapshotNow());
     QCOMPARE(w_->currentSnapshot()->sigma, 33.0);
     // Reset: the file's values again.
@@ -779,8 +801,7 @@ void TestWorkbenchGui::editToDisplayAt1024()
              bench_->largeKernel()->editWeight(0, 0, 0.02 + 0.001 * k);
          }},
         {"noise (sigma)", "noise", [&](int k) {
-             auto* item = bench_->modeTable()->item(bench_->modeTable()->currentRow(), 1);
-             item->setText(QString::number(13 + k));
+             editModeCell(-1, app::RadarModeTableModel::Sigma, QString::number(13 + k));
          }},
     };
     auto median = [](std::vector<double> v) {

@@ -1,36 +1,38 @@
 #pragma once
 // The experimenter's workbench: every effect parameter of the request tunable live,
-// one section per stage (far shore, vertical-surface brightening, blur, incidence, noise by
-// radar mode, shadow smoothing and fidelity, IR materials), beside a preview of the last
-// snapshot with the touched pixels marked and the re-run timings.
+// one page per stage (far shore, vertical-surface brightening, blur, incidence, noise by
+// radar mode, shadow smoothing and fidelity, IR materials) after the presets, beside a preview
+// of the last snapshot with the touched pixels marked and the re-run timings.
 //
-// Every edit builds a candidate request and goes through the RequestModel (sim_core's request
-// validation, the one table of ranges): an accepted edit emits edited() and the window re-runs
-// the snapshot, where SnapshotPipeline's stage cache re-runs only the stages after the edited
-// one; a refused edit shows the validation's own message (field, value, allowed range) in the
-// panel, the editor goes back to the request's value and the last good image stays. The spin,
-// check and combo boxes are FieldEditors bound by path to sim_core's field table, so they offer
-// only values the core accepts; the free-text tables (kernels, TLU) are where a bad entry can be typed, and refused.
-#include "FieldEditors.h"
+// The panel composes: a list of sections beside the stacked pages (panels/workbench/, one file
+// per page over WorkbenchPage; the IR materials page is ThermalEditor), the preview, the
+// timings and the message. Every edit on a page builds a candidate request and comes here,
+// to commit(), which goes through the RequestModel (sim_core's request validation, the one
+// table of ranges): an accepted edit emits edited() and the window re-runs the snapshot, where
+// SnapshotPipeline's stage cache re-runs only the stages after the edited one; a refused edit
+// shows the validation's own message (field, value, allowed range) in the panel, every page
+// goes back to the request's values and the last good image stays. The spin, check and combo
+// boxes are FieldEditors bound by path to sim_core's field table, so they offer only values
+// the core accepts; the free-text tables (kernels, TLU, mode table) are where a bad entry can
+// be typed, and refused.
 #include "sar/Snapshot.h"
 #include "study/EffectPreset.h"
 
+#include <QImage>
 #include <QString>
 #include <QWidget>
 
-#include <functional>
 #include <memory>
 #include <vector>
 
-class QAbstractSpinBox;
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSpinBox;
-class QListWidget;
 class QStackedWidget;
+class QTableView;
 class QTableWidget;
 
 namespace sarsnap::ui {
@@ -44,8 +46,17 @@ class SquintDial;
 
 namespace sarsnap::app {
 
+class BlurPage;
+class BrighteningPage;
+class FarShorePage;
+class IncidencePage;
+class NoisePage;
+class PresetBar;
+class RadarModeTableModel;
 class RequestModel;
+class ShadowPage;
 class ThermalEditor;
+class WorkbenchPage;
 
 class WorkbenchPanel : public QWidget {
     Q_OBJECT
@@ -62,8 +73,9 @@ public:
     /// `r` with its preset name as core::recordedPresetName() gives for the named preset.
     core::SnapshotRequest withRecordedPreset(core::SnapshotRequest r) const;
 
-    // Presets (study/EffectPreset.h): the built-ins are read-only; files saved or loaded here are
-    // added to the list for this session. Each returns whether it was done (a refusal is shown).
+    // Presets (the preset bar, workbench/PresetBar.h): the built-ins are read-only; files saved
+    // or loaded here are added to the list for this session. Each returns whether it was done
+    // (a refusal is shown).
     /// Applies the listed preset of that name to the request (its effect sections and name).
     bool applyPresetNamed(const QString& name);
     /// Saves the request's effect sections as preset `name` to `path` (refuses built-in names).
@@ -77,8 +89,8 @@ public:
     /// The preset the request came from and whether it has been edited since, with the hash of
     /// the effective parameters ("report 1989 (edited) · params 0123abcd...").
     QString presetLabel() const;
-    const std::vector<core::EffectPreset>& presets() const { return presets_; }
-    QComboBox* presetCombo() const { return presetCombo_; }
+    const std::vector<core::EffectPreset>& presets() const;
+    QComboBox* presetCombo() const;
 
     /// The last refusal shown (empty after an accepted edit).
     QString lastRefusal() const { return lastRefusal_; }
@@ -90,23 +102,25 @@ public:
     QLabel* messageLabel() const { return message_; }
     QLabel* timingsLabel() const { return timings_; }
     ui::LinkedViews* preview() const { return preview_; }
-    ui::KernelEditor* largeKernel() const { return large_; }
-    ui::KernelEditor* smallKernel() const { return small_; }
-    ui::KernelEditor* smoothKernel() const { return smooth_; }
-    ui::CurveEditor* tluEditor() const { return tlu_; }
-    ui::PsfPreview* psfPreview() const { return psf_; }
-    ui::SquintDial* squintDial() const { return dial_; }
-    ui::NoiseHistogram* noiseHistogram() const { return noiseHist_; }
-    QTableWidget* modeTable() const { return modes_; }
+    ui::KernelEditor* largeKernel() const;
+    ui::KernelEditor* smallKernel() const;
+    ui::KernelEditor* smoothKernel() const;
+    ui::CurveEditor* tluEditor() const;
+    ui::PsfPreview* psfPreview() const;
+    ui::SquintDial* squintDial() const;
+    ui::NoiseHistogram* noiseHistogram() const;
+    /// The radar modes: the view (objectName "modeTable") and its model, whose setData is an edit.
+    QTableView* modeTable() const;
+    RadarModeTableModel* modeModel() const;
     QTableWidget* thermalTable() const;
     ThermalEditor* thermalEditor() const { return thermalEditor_; }
-    QCheckBox* shoreOverlay() const { return shoreOverlay_; }
-    QCheckBox* brightOverlay() const { return brightOverlay_; }
-    QComboBox* fidelityCombo() const { return fidelity_; }
-    QComboBox* sweepCombo() const { return sweep_; }
-    QComboBox* waterSourceCombo() const { return waterSource_; }
-    QSpinBox* seedSpin() const { return seed_; }
-    QPushButton* modeValuesButton() const { return modeValues_; }
+    QCheckBox* shoreOverlay() const;
+    QCheckBox* brightOverlay() const;
+    QComboBox* fidelityCombo() const;
+    QComboBox* sweepCombo() const;
+    QComboBox* waterSourceCombo() const;
+    QSpinBox* seedSpin() const;
+    QPushButton* modeValuesButton() const;
     /// The image the preview shows (the snapshot, touched pixels marked when asked).
     QImage previewImage() const;
 
@@ -116,18 +130,10 @@ signals:
     void refused(const QString& message);
 
 private:
-    QWidget* buildPresets();
-    QWidget* buildFarShore();
-    QWidget* buildBrightening();
-    QWidget* buildBlur();
-    QWidget* buildIncidence();
-    QWidget* buildNoise();
-    QWidget* buildShadow();
-    QWidget* buildThermal();
-    void sync();           ///< the request -> every editor
+    void sync(); ///< the request -> every page
     void updatePreview();
-    void updateDerived();  ///< dial, PSF, factor labels from the request
     void refuse(const QString& message);
+    void clearMessage();
 
     RequestModel* model_;
     std::shared_ptr<const core::Snapshot> shown_;
@@ -136,26 +142,17 @@ private:
     QListWidget* sectionList_ = nullptr;
     QLabel *message_ = nullptr, *timings_ = nullptr, *caption_ = nullptr;
     ui::LinkedViews* preview_ = nullptr;
-    ui::KernelEditor *large_ = nullptr, *small_ = nullptr, *smooth_ = nullptr;
-    ui::CurveEditor* tlu_ = nullptr;
-    ui::PsfPreview* psf_ = nullptr;
-    ui::SquintDial* dial_ = nullptr;
-    ui::NoiseHistogram* noiseHist_ = nullptr;
-    QTableWidget* modes_ = nullptr;
-    ThermalEditor* thermalEditor_ = nullptr;
-    QCheckBox *shoreOverlay_ = nullptr, *brightOverlay_ = nullptr;
-    QComboBox *fidelity_ = nullptr, *sweep_ = nullptr, *waterSource_ = nullptr;
-    QSpinBox* seed_ = nullptr;
-    QPushButton* modeValues_ = nullptr;
-    FieldEditors fields_; ///< the spin, check and combo boxes bound to one request field each
-    std::vector<core::EffectPreset> presets_;
-    std::vector<std::vector<core::EffectSection>> pageSections_; ///< per page, the sections it edits
-    const core::EffectPreset& basePreset() const;
-    void fillPresetCombo();
-    QComboBox* presetCombo_ = nullptr;
-    QLabel* presetLabel_ = nullptr;
     QPushButton* resetPage_ = nullptr;
-    QLabel *shoreFactor_ = nullptr, *brightFactor_ = nullptr, *blurNow_ = nullptr;
+    /// The pages in the order of the section list; the IR materials page (ThermalEditor) is last.
+    std::vector<WorkbenchPage*> pages_;
+    PresetBar* presetBar_ = nullptr;
+    FarShorePage* farShore_ = nullptr;
+    BrighteningPage* brightening_ = nullptr;
+    BlurPage* blur_ = nullptr;
+    IncidencePage* incidence_ = nullptr;
+    NoisePage* noise_ = nullptr;
+    ShadowPage* shadow_ = nullptr;
+    ThermalEditor* thermalEditor_ = nullptr;
 };
 
 } // namespace sarsnap::app
