@@ -2,6 +2,54 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>KernelPresets</name>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="31"/>
+        <source>report 1 × 4 (squint 15..60°)</source>
+        <translation>Bericht 1 × 4 (Schielwinkel 15..60°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="32"/>
+        <source>report 4 × 8 (squint below 15°)</source>
+        <translation>Bericht 4 × 8 (Schielwinkel unter 15°)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="33"/>
+        <source>Gaussian 5 × 9 (σ 1 × 2 px)</source>
+        <translation>Gauß 5 × 9 (σ 1 × 2 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="34"/>
+        <source>Gaussian azimuth 1 × 7 (σ 1.5 px)</source>
+        <translation>Gauß in Azimut 1 × 7 (σ 1,5 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="35"/>
+        <source>sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)</source>
+        <translation>sinc-artig in Azimut 1 × 9 (Hann-Fenster, Hauptkeule 4 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="52"/>
+        <source>none (1 × 1)</source>
+        <translation>keiner (1 × 1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="60"/>
+        <source>report 3 × 3 box</source>
+        <translation>Bericht 3 × 3 Mittelwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="61"/>
+        <source>Gaussian 5 × 5 (σ 1 px)</source>
+        <translation>Gauß 5 × 5 (σ 1 px)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/KernelPresets.cpp" line="62"/>
+        <source>none (1 × 1: hard shadow edges)</source>
+        <translation>keiner (1 × 1: harte Schattenkanten)</translation>
+    </message>
+</context>
+<context>
     <name>Labels</name>
     <message>
         <location filename="../app/Labels.cpp" line="12"/>
@@ -302,6 +350,94 @@
         <location filename="../app/panels/ABComparePanel.cpp" line="249"/>
         <source>B − A (red brighter, blue darker; ±%1)</source>
         <translation>B − A (rot heller, blau dunkler; ±%1)</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::BlurPage</name>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="26"/>
+        <source>Large kernel below squint</source>
+        <translation>Großer Kern unter Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="27"/>
+        <source>No blur above squint</source>
+        <translation>Keine Unschärfe über Schielwinkel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="40"/>
+        <source>&lt;b&gt;Large kernel&lt;/b&gt; (squint below the first threshold; report 4 × 8)</source>
+        <translation>&lt;b&gt;Großer Kern&lt;/b&gt; (Schielwinkel unter der ersten Schwelle; Bericht 4 × 8)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="47"/>
+        <source>&lt;b&gt;Small kernel&lt;/b&gt; (squint between the thresholds; report 1 × 4)</source>
+        <translation>&lt;b&gt;Kleiner Kern&lt;/b&gt; (Schielwinkel zwischen den Schwellen; Bericht 1 × 4)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="83"/>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="91"/>
+        <source>large</source>
+        <translation>groß</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="84"/>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="91"/>
+        <source>small</source>
+        <translation>klein</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="88"/>
+        <source>At the current geometry (squint %1°) no blur applies.</source>
+        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt keine Unschärfe.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BlurPage.cpp" line="89"/>
+        <source>At the current geometry (squint %1°) the %2 kernel applies.</source>
+        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt der Kern „%2“.</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::BrighteningPage</name>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="20"/>
+        <source>Brighten beyond the leading edges of features</source>
+        <translation>Hinter den Vorderkanten von Objekten aufhellen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="21"/>
+        <source>Height step</source>
+        <translation>Höhenstufe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="22"/>
+        <source>Pixels</source>
+        <translation>Pixel</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="26"/>
+        <source>2^</source>
+        <translation>2^</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="29"/>
+        <source>Factor</source>
+        <translation>Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="30"/>
+        <source>Mark the pixels it touched (magenta)</source>
+        <translation>Betroffene Pixel markieren (magenta)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="35"/>
+        <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
+        <translation>Ein Anstieg der Objekthöhe um mindestens die Stufe, vom Radar aus gesehen, ist eine Vorderkante (eine dem Radar zugewandte Wand); die Pixel dahinter werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/BrighteningPage.cpp" line="42"/>
+        <source>= × %1</source>
+        <translation>= × %1</translation>
     </message>
 </context>
 <context>
@@ -835,6 +971,69 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
+    <name>sarsnap::app::FarShorePage</name>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="20"/>
+        <source>Enhance land behind water-to-land transitions</source>
+        <translation>Land hinter Wasser-Land-Übergängen verstärken</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="24"/>
+        <source>2^</source>
+        <translation>2^</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="27"/>
+        <source>Factor</source>
+        <translation>Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="28"/>
+        <source>Pixels behind the transition</source>
+        <translation>Pixel hinter dem Übergang</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="29"/>
+        <source>water flag or reflectivity test</source>
+        <translation>Wasser-Kennzeichen oder Reflektivitätstest</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="29"/>
+        <source>water flag only (features, sea rule)</source>
+        <translation>nur Wasser-Kennzeichen (Objekte, Meeresregel)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="30"/>
+        <source>pre-shadow reflectivity only (the report&apos;s test)</source>
+        <translation>nur Reflektivität vor dem Schatten (Test des Berichts)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="31"/>
+        <source>Water source</source>
+        <translation>Wasserquelle</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="32"/>
+        <source>Water threshold (pre-shadow reflectivity)</source>
+        <translation>Wasserschwelle (Reflektivität vor Schatten)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="33"/>
+        <source>Mark the pixels it touched (cyan)</source>
+        <translation>Betroffene Pixel markieren (cyan)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="38"/>
+        <source>Water is, by the source chosen, where the plan view&apos;s water flag is set (water features, the sea rule) and/or where the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3: dark land such as asphalt counts too); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
+        <translation>Wasser ist, je nach gewählter Quelle, wo das Wasser-Kennzeichen der Draufsicht gesetzt ist (Wasserobjekte, Meeresregel) und/oder wo die Reflektivität vor dem Schatten höchstens die Schwelle erreicht (die 0..3 des Berichts: auch dunkles Land wie Asphalt zählt); die Landpixel hinter einem Übergang, vom Radar weg, werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/FarShorePage.cpp" line="47"/>
+        <source>= × %1</source>
+        <translation>= × %1</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::app::FileDialogs</name>
     <message>
         <location filename="../app/FileDialogs.cpp" line="70"/>
@@ -939,6 +1138,29 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <location filename="../app/panels/HistoryPanel.cpp" line="33"/>
         <source>Noise and mode variants of the selected geometry</source>
         <translation>Rausch- und Modusvarianten der gewählten Geometrie</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::IncidencePage</name>
+    <message>
+        <location filename="../app/panels/workbench/IncidencePage.cpp" line="19"/>
+        <source>k1 (ambient)</source>
+        <translation>k1 (Umgebung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/IncidencePage.cpp" line="20"/>
+        <source>k2 (multiplicative)</source>
+        <translation>k2 (multiplikativ)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/IncidencePage.cpp" line="21"/>
+        <source>Collimated illumination (one direction for the patch, as gdaldem)</source>
+        <translation>Parallele Beleuchtung (eine Richtung für den Ausschnitt, wie gdaldem)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/IncidencePage.cpp" line="23"/>
+        <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
+        <translation>Ro = Ri (k1 + TLU(k2 I.N)); I.N ist der Kosinus des Winkels zwischen Flächennormale und Richtung zur Antenne (auf ebenem Grund der Sinus des Streifwinkels).</translation>
     </message>
 </context>
 <context>
@@ -1355,6 +1577,44 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
+    <name>sarsnap::app::NoisePage</name>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="25"/>
+        <source>Rayleigh speckle by radar mode. Pick a mode by its row. Every row&apos;s sigma and threshold can be edited: the current mode&apos;s become the request&apos;s own noise values (%1 and %2); another row&apos;s become the request&apos;s copy of the mode table (radarModes, bold), used when that mode is chosen and saved with the session.</source>
+        <translation>Rayleigh-Speckle je Radarmodus. Einen Modus über seine Zeile wählen. Sigma und Schwelle jeder Zeile sind änderbar: die des aktuellen Modus werden die eigenen Rauschwerte der Anforderung (%1 und %2); die einer anderen Zeile werden die Kopie der Modustabelle in der Anforderung (radarModes, fett), verwendet, sobald dieser Modus gewählt wird, und mit der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="41"/>
+        <source>Use the mode&apos;s values</source>
+        <translation>Werte des Modus verwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="42"/>
+        <source>Sigma and threshold back to the radar mode&apos;s (-1 in the request)</source>
+        <translation>Sigma und Schwelle zurück auf die des Radarmodus (-1 in der Anforderung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="50"/>
+        <source>Reset the other modes</source>
+        <translation>Andere Modi zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="52"/>
+        <source>The other rows back to the radar-mode file&apos;s values (no radarModes in the request)</source>
+        <translation>Die anderen Zeilen zurück auf die Werte der Radarmodus-Datei (keine radarModes in der Anforderung)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="60"/>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/NoisePage.cpp" line="72"/>
+        <source>Noise added (last snapshot) against the Rayleigh density</source>
+        <translation>Hinzugefügtes Rauschen (letzter Schnappschuss) gegen die Rayleigh-Dichte</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::app::PerspectivePanel</name>
     <message>
         <location filename="../app/panels/PerspectivePanel.cpp" line="37"/>
@@ -1410,6 +1670,143 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
         <location filename="../app/panels/PerspectivePanel.cpp" line="171"/>
         <source>%1 terrain triangles (budget %2), %3 buildings; terrain error against the DEM: max %4 m, RMS %5 m (in the patch %6 / %7 m); prepared in %8 ms</source>
         <translation>%1 Geländedreiecke (Budget %2), %3 Gebäude; Geländefehler gegenüber dem DGM: max. %4 m, RMS %5 m (im Patch %6 / %7 m); vorbereitet in %8 ms</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::PresetBar</name>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="28"/>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="34"/>
+        <source>Load…</source>
+        <translation>Laden…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="36"/>
+        <source>Load preset</source>
+        <translation>Voreinstellung laden</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="36"/>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="44"/>
+        <source>Preset JSON (*.json)</source>
+        <translation>Voreinstellung JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="39"/>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="42"/>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="44"/>
+        <source>Save preset</source>
+        <translation>Voreinstellung speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="42"/>
+        <source>Preset name:</source>
+        <translation>Name der Voreinstellung:</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="47"/>
+        <source>Reset all sections</source>
+        <translation>Alle Abschnitte zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="69"/>
+        <source>%1 (built-in, read-only)</source>
+        <translation>%1 (eingebaut, schreibgeschützt)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="111"/>
+        <source>no preset named %1</source>
+        <translation>keine Voreinstellung namens %1</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="168"/>
+        <source>no preset (based on %1)</source>
+        <translation>keine Voreinstellung (auf Basis von %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="170"/>
+        <source>Preset: %1%2 · params %3</source>
+        <translation>Voreinstellung: %1%2 · Parameter %3</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetBar.cpp" line="171"/>
+        <source> (edited)</source>
+        <translation> (bearbeitet)</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::PresetsPage</name>
+    <message>
+        <location filename="../app/panels/workbench/PresetsPage.cpp" line="16"/>
+        <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
+        <translation>Eine Vorgabe ist ein benannter Satz der Effektabschnitte der Anforderung (Draufsicht, Schatten, Einfall, Aufhellung, fernes Ufer, Unschärfe, Rauschen) als JSON-Datei. Die eingebauten Vorgaben sind schreibgeschützt.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetsPage.cpp" line="20"/>
+        <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
+        <translation>Der Name der Vorgabe und der Hash der wirksamen Parameter (Rauschen für den Modus aufgelöst) werden mit jeder Aufnahme (ihrer JSON-Zusammenfassung) gespeichert und in der Variantenliste des Verlaufs gezeigt; gleiche Hashes bedeuten gleiche Simulationsparameter. Eine mit Datei &gt; Sitzung speichern gesicherte Sitzung erzeugt mit sarsnap-cli snapshot --params DATEI dasselbe Bild Byte für Byte.</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/PresetsPage.cpp" line="24"/>
+        <source>Parameter sweep…</source>
+        <translation>Parameterstudie…</translation>
+    </message>
+</context>
+<context>
+    <name>sarsnap::app::RadarModeTableModel</name>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="31"/>
+        <source>(not in the mode table)</source>
+        <translation>(nicht in der Modustabelle)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="85"/>
+        <source>mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="86"/>
+        <source>sigma</source>
+        <translation>Sigma</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="87"/>
+        <source>threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="88"/>
+        <source>description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="131"/>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="132"/>
+        <source>the mode&apos;s value</source>
+        <translation>der Wert des Modus</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="131"/>
+        <source>the request&apos;s own value (the mode&apos;s is %1)</source>
+        <translation>der eigene Wert der Anforderung (der des Modus ist %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="132"/>
+        <source>the request&apos;s own value</source>
+        <translation>der eigene Wert der Anforderung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/RadarModeTableModel.cpp" line="134"/>
+        <source>the request&apos;s value for this mode (radarModes)</source>
+        <translation>der Wert der Anforderung für diesen Modus (radarModes)</translation>
     </message>
 </context>
 <context>
@@ -1807,6 +2204,89 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
     </message>
 </context>
 <context>
+    <name>sarsnap::app::ShadowPage</name>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="28"/>
+        <source>A preset of the accuracy knobs below, as a starting point</source>
+        <translation>Eine Vorgabe der Genauigkeitsregler unten, als Ausgangspunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="35"/>
+        <source>Start from preset</source>
+        <translation>Ausgehend von Vorgabe</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="36"/>
+        <source>Intervening rays</source>
+        <translation>Strahlen über Zwischengelände</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="37"/>
+        <source>Intrapatch grid</source>
+        <translation>Raster im Ausschnitt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="38"/>
+        <source>parallel (the report&apos;s columns)</source>
+        <translation>parallel (die Spalten des Berichts)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="38"/>
+        <source>radial (rays from the radar)</source>
+        <translation>radial (Strahlen vom Radar)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="39"/>
+        <source>radial in row order (fast, the default)</source>
+        <translation>radial zeilenweise (schnell, Vorgabe)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="40"/>
+        <source>Sweep</source>
+        <translation>Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="41"/>
+        <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
+        <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="42"/>
+        <source>Earth curvature with refraction</source>
+        <translation>Erdkrümmung mit Refraktion</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="43"/>
+        <source>k-factor</source>
+        <translation>k-Faktor</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="44"/>
+        <source>Ray samples per DEM post</source>
+        <translation>Strahlproben je DEM-Stützpunkt</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="45"/>
+        <source>Plan-view supersampling</source>
+        <translation>Überabtastung der Draufsicht</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="46"/>
+        <source>Material texture (SAR only)</source>
+        <translation>Materialtextur (nur SAR)</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="47"/>
+        <source>Terrain normals continuous across DEM post lines</source>
+        <translation>Geländenormalen stetig über DEM-Stützpunktlinien</translation>
+    </message>
+    <message>
+        <location filename="../app/panels/workbench/ShadowPage.cpp" line="49"/>
+        <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
+        <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
+    </message>
+</context>
+<context>
     <name>sarsnap::app::SnapshotController</name>
     <message>
         <location filename="../app/SnapshotController.cpp" line="44"/>
@@ -1999,542 +2479,99 @@ Sicht RGB %1,%2,%3  %4  IR %5 K (%6 C)  Strahldichte %7 W/(m2 sr)</translation>
 <context>
     <name>sarsnap::app::WorkbenchPanel</name>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="53"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="91"/>
-        <source>report 1 × 4 (squint 15..60°)</source>
-        <translation>Bericht 1 × 4 (Schielwinkel 15..60°)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="92"/>
-        <source>report 4 × 8 (squint below 15°)</source>
-        <translation>Bericht 4 × 8 (Schielwinkel unter 15°)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="93"/>
-        <source>Gaussian 5 × 9 (σ 1 × 2 px)</source>
-        <translation>Gauß 5 × 9 (σ 1 × 2 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="94"/>
-        <source>Gaussian azimuth 1 × 7 (σ 1.5 px)</source>
-        <translation>Gauß in Azimut 1 × 7 (σ 1,5 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="95"/>
-        <source>sinc-like azimuth 1 × 9 (Hann-windowed, main lobe 4 px)</source>
-        <translation>sinc-artig in Azimut 1 × 9 (Hann-Fenster, Hauptkeule 4 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="112"/>
-        <source>none (1 × 1)</source>
-        <translation>keiner (1 × 1)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="120"/>
-        <source>report 3 × 3 box</source>
-        <translation>Bericht 3 × 3 Mittelwert</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="121"/>
-        <source>Gaussian 5 × 5 (σ 1 px)</source>
-        <translation>Gauß 5 × 5 (σ 1 px)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="122"/>
-        <source>none (1 × 1: hard shadow edges)</source>
-        <translation>keiner (1 × 1: harte Schattenkanten)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="151"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="74"/>
         <source>Presets</source>
         <translation>Voreinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="153"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="74"/>
         <source>Far shore</source>
         <translation>Fernes Ufer</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="155"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="74"/>
         <source>Brightening</source>
         <translation>Aufhellung</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="157"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="75"/>
         <source>Blur</source>
         <translation>Unschärfe</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="159"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="75"/>
         <source>Incidence</source>
         <translation>Einfall</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="161"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="75"/>
         <source>Noise</source>
         <translation>Rauschen</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="163"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="76"/>
         <source>Shadows, fidelity</source>
         <translation>Schatten, Genauigkeit</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="165"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="85"/>
         <source>IR materials</source>
         <translation>IR-Materialien</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="173"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="95"/>
         <source>Reset section</source>
         <translation>Abschnitt zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="175"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="97"/>
         <source>This section&apos;s parameters back to the base preset&apos;s values</source>
         <translation>Die Parameter dieses Abschnitts auf die Werte der Basis-Voreinstellung zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="195"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="118"/>
         <source>No snapshot yet: request one (F5); every edit here re-runs it.</source>
         <translation>Noch kein Schnappschuss: einen anfordern (F5); jede Änderung hier rechnet ihn neu.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="246"/>
-        <source> px</source>
-        <translation> px</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="275"/>
-        <source>A preset is a named set of the request&apos;s effect sections (plan view, shadows, incidence, brightening, far shore, blur, noise) as a JSON file. The built-in presets are read-only.</source>
-        <translation>Eine Vorgabe ist ein benannter Satz der Effektabschnitte der Anforderung (Draufsicht, Schatten, Einfall, Aufhellung, fernes Ufer, Unschärfe, Rauschen) als JSON-Datei. Die eingebauten Vorgaben sind schreibgeschützt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="281"/>
-        <source>Apply</source>
-        <translation>Anwenden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="287"/>
-        <source>Load…</source>
-        <translation>Laden…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
-        <source>Load preset</source>
-        <translation>Voreinstellung laden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="289"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
-        <source>Preset JSON (*.json)</source>
-        <translation>Voreinstellung JSON (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="292"/>
-        <source>Save as…</source>
-        <translation>Speichern unter…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="295"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="297"/>
-        <source>Save preset</source>
-        <translation>Voreinstellung speichern</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="295"/>
-        <source>Preset name:</source>
-        <translation>Name der Voreinstellung:</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="300"/>
-        <source>Reset all sections</source>
-        <translation>Alle Abschnitte zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="313"/>
-        <source>The preset&apos;s name and the hash of the effective parameters (noise resolved for the mode) are stored with each snapshot (its JSON summary) and shown in the history&apos;s variant list; equal hashes mean equal simulation parameters. A session saved with File &gt; Save session reproduces the image byte for byte with sarsnap-cli snapshot --params FILE.</source>
-        <translation>Der Name der Vorgabe und der Hash der wirksamen Parameter (Rauschen für den Modus aufgelöst) werden mit jeder Aufnahme (ihrer JSON-Zusammenfassung) gespeichert und in der Variantenliste des Verlaufs gezeigt; gleiche Hashes bedeuten gleiche Simulationsparameter. Eine mit Datei &gt; Sitzung speichern gesicherte Sitzung erzeugt mit sarsnap-cli snapshot --params DATEI dasselbe Bild Byte für Byte.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="317"/>
-        <source>Parameter sweep…</source>
-        <translation>Parameterstudie…</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="336"/>
-        <source>%1 (built-in, read-only)</source>
-        <translation>%1 (eingebaut, schreibgeschützt)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="358"/>
-        <source>no preset named %1</source>
-        <translation>keine Voreinstellung namens %1</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="432"/>
-        <source>no preset (based on %1)</source>
-        <translation>keine Voreinstellung (auf Basis von %1)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="434"/>
-        <source>Preset: %1%2 · params %3</source>
-        <translation>Voreinstellung: %1%2 · Parameter %3</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="435"/>
-        <source> (edited)</source>
-        <translation> (bearbeitet)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="443"/>
-        <source>Enhance land behind water-to-land transitions</source>
-        <translation>Land hinter Wasser-Land-Übergängen verstärken</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="450"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="498"/>
-        <source>2^</source>
-        <translation>2^</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="453"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="501"/>
-        <source>Factor</source>
-        <translation>Faktor</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="454"/>
-        <source>Pixels behind the transition</source>
-        <translation>Pixel hinter dem Übergang</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="459"/>
-        <source>water flag or reflectivity test</source>
-        <translation>Wasser-Kennzeichen oder Reflektivitätstest</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="460"/>
-        <source>water flag only (features, sea rule)</source>
-        <translation>nur Wasser-Kennzeichen (Objekte, Meeresregel)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="461"/>
-        <source>pre-shadow reflectivity only (the report&apos;s test)</source>
-        <translation>nur Reflektivität vor dem Schatten (Test des Berichts)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="467"/>
-        <source>Water source</source>
-        <translation>Wasserquelle</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="468"/>
-        <source>Water threshold (pre-shadow reflectivity)</source>
-        <translation>Wasserschwelle (Reflektivität vor Schatten)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="471"/>
-        <source>Mark the pixels it touched (cyan)</source>
-        <translation>Betroffene Pixel markieren (cyan)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="476"/>
-        <source>Water is, by the source chosen, where the plan view&apos;s water flag is set (water features, the sea rule) and/or where the pre-shadow reflectivity is at most the threshold (the report&apos;s 0..3: dark land such as asphalt counts too); the land pixels behind a transition, away from the radar, are multiplied by the factor and limited to 255.</source>
-        <translation>Wasser ist, je nach gewählter Quelle, wo das Wasser-Kennzeichen der Draufsicht gesetzt ist (Wasserobjekte, Meeresregel) und/oder wo die Reflektivität vor dem Schatten höchstens die Schwelle erreicht (die 0..3 des Berichts: auch dunkles Land wie Asphalt zählt); die Landpixel hinter einem Übergang, vom Radar weg, werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="600"/>
-        <source>Rayleigh speckle by radar mode. Pick a mode by its row. Every row&apos;s sigma and threshold can be edited: the current mode&apos;s become the request&apos;s own noise values (%1 and %2); another row&apos;s become the request&apos;s copy of the mode table (radarModes, bold), used when that mode is chosen and saved with the session.</source>
-        <translation>Rayleigh-Speckle je Radarmodus. Einen Modus über seine Zeile wählen. Sigma und Schwelle jeder Zeile sind änderbar: die des aktuellen Modus werden die eigenen Rauschwerte der Anforderung (%1 und %2); die einer anderen Zeile werden die Kopie der Modustabelle in der Anforderung (radarModes, fett), verwendet, sobald dieser Modus gewählt wird, und mit der Sitzung gespeichert.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="487"/>
-        <source>Brighten beyond the leading edges of features</source>
-        <translation>Hinter den Vorderkanten von Objekten aufhellen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="490"/>
-        <source>Height step</source>
-        <translation>Höhenstufe</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="492"/>
-        <source>Pixels</source>
-        <translation>Pixel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="502"/>
-        <source>Mark the pixels it touched (magenta)</source>
-        <translation>Betroffene Pixel markieren (magenta)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="507"/>
-        <source>A rise of the feature height of at least the step, seen from the radar, is a leading edge (a wall facing the radar); the pixels beyond it are multiplied by the factor and limited to 255.</source>
-        <translation>Ein Anstieg der Objekthöhe um mindestens die Stufe, vom Radar aus gesehen, ist eine Vorderkante (eine dem Radar zugewandte Wand); die Pixel dahinter werden mit dem Faktor multipliziert und auf 255 begrenzt.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="517"/>
-        <source>Large kernel below squint</source>
-        <translation>Großer Kern unter Schielwinkel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="520"/>
-        <source>No blur above squint</source>
-        <translation>Keine Unschärfe über Schielwinkel</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="535"/>
-        <source>&lt;b&gt;Large kernel&lt;/b&gt; (squint below the first threshold; report 4 × 8)</source>
-        <translation>&lt;b&gt;Großer Kern&lt;/b&gt; (Schielwinkel unter der ersten Schwelle; Bericht 4 × 8)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="542"/>
-        <source>&lt;b&gt;Small kernel&lt;/b&gt; (squint between the thresholds; report 1 × 4)</source>
-        <translation>&lt;b&gt;Kleiner Kern&lt;/b&gt; (Schielwinkel zwischen den Schwellen; Bericht 1 × 4)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="573"/>
-        <source>k1 (ambient)</source>
-        <translation>k1 (Umgebung)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="575"/>
-        <source>k2 (multiplicative)</source>
-        <translation>k2 (multiplikativ)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="578"/>
-        <source>Collimated illumination (one direction for the patch, as gdaldem)</source>
-        <translation>Parallele Beleuchtung (eine Richtung für den Ausschnitt, wie gdaldem)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="582"/>
-        <source>Ro = Ri (k1 + TLU(k2 I.N)); I.N is the cosine of the angle between the surface normal and the direction to the antenna (on flat ground the sine of the grazing angle).</source>
-        <translation>Ro = Ri (k1 + TLU(k2 I.N)); I.N ist der Kosinus des Winkels zwischen Flächennormale und Richtung zur Antenne (auf ebenem Grund der Sinus des Streifwinkels).</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
-        <source>mode</source>
-        <translation>Modus</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
-        <source>sigma</source>
-        <translation>Sigma</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
-        <source>threshold</source>
-        <translation>Schwelle</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="606"/>
-        <source>description</source>
-        <translation>Beschreibung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="644"/>
-        <source>Use the mode&apos;s values</source>
-        <translation>Werte des Modus verwenden</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="645"/>
-        <source>Sigma and threshold back to the radar mode&apos;s (-1 in the request)</source>
-        <translation>Sigma und Schwelle zurück auf die des Radarmodus (-1 in der Anforderung)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="653"/>
-        <source>Reset the other modes</source>
-        <translation>Andere Modi zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="655"/>
-        <source>The other rows back to the radar-mode file&apos;s values (no radarModes in the request)</source>
-        <translation>Die anderen Zeilen zurück auf die Werte der Radarmodus-Datei (keine radarModes in der Anforderung)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="663"/>
-        <source>Seed</source>
-        <translation>Startwert</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="675"/>
-        <source>Noise added (last snapshot) against the Rayleigh density</source>
-        <translation>Hinzugefügtes Rauschen (letzter Schnappschuss) gegen die Rayleigh-Dichte</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="691"/>
-        <source>A preset of the accuracy knobs below, as a starting point</source>
-        <translation>Eine Vorgabe der Genauigkeitsregler unten, als Ausgangspunkt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="698"/>
-        <source>Start from preset</source>
-        <translation>Ausgehend von Vorgabe</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="699"/>
-        <source>Intervening rays</source>
-        <translation>Strahlen über Zwischengelände</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="701"/>
-        <source>Intrapatch grid</source>
-        <translation>Raster im Ausschnitt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="706"/>
-        <source>parallel (the report&apos;s columns)</source>
-        <translation>parallel (die Spalten des Berichts)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="707"/>
-        <source>radial (rays from the radar)</source>
-        <translation>radial (Strahlen vom Radar)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="708"/>
-        <source>radial in row order (fast, the default)</source>
-        <translation>radial zeilenweise (schnell, Vorgabe)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="714"/>
-        <source>Sweep</source>
-        <translation>Abtastung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="715"/>
-        <source>The report&apos;s range-only distance in the sweep&apos;s tangent</source>
-        <translation>Die reine Entfernungsdistanz des Berichts im Tangens der Abtastung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="718"/>
-        <source>Earth curvature with refraction</source>
-        <translation>Erdkrümmung mit Refraktion</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="721"/>
-        <source>k-factor</source>
-        <translation>k-Faktor</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="723"/>
-        <source>Ray samples per DEM post</source>
-        <translation>Strahlproben je DEM-Stützpunkt</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="726"/>
-        <source>Plan-view supersampling</source>
-        <translation>Überabtastung der Draufsicht</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="729"/>
-        <source>Material texture (SAR only)</source>
-        <translation>Materialtextur (nur SAR)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="733"/>
-        <source>&lt;b&gt;Shadow smoothing kernel&lt;/b&gt; (low-pass on the shadow mask before it is merged)</source>
-        <translation>&lt;b&gt;Schattenglättungskern&lt;/b&gt; (Tiefpass auf der Schattenmaske vor dem Zusammenführen)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="798"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="206"/>
         <source>Not applied (the last good image stays): %1</source>
         <translation>Nicht übernommen (das letzte gültige Bild bleibt): %1</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="846"/>
-        <source>(not in the mode table)</source>
-        <translation>(nicht in der Modustabelle)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="870"/>
-        <source>the request&apos;s value for this mode (radarModes)</source>
-        <translation>der Wert der Anforderung für diesen Modus (radarModes)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="878"/>
-        <source>the mode&apos;s value</source>
-        <translation>der Wert des Modus</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="877"/>
-        <source>the request&apos;s own value (the mode&apos;s is %1)</source>
-        <translation>der eigene Wert der Anforderung (der des Modus ist %1)</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="878"/>
-        <source>the request&apos;s own value</source>
-        <translation>der eigene Wert der Anforderung</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="899"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="900"/>
-        <source>= × %1</source>
-        <translation>= × %1</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="906"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="914"/>
-        <source>large</source>
-        <translation>groß</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="907"/>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="914"/>
-        <source>small</source>
-        <translation>klein</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="911"/>
-        <source>At the current geometry (squint %1°) no blur applies.</source>
-        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt keine Unschärfe.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="912"/>
-        <source>At the current geometry (squint %1°) the %2 kernel applies.</source>
-        <translation>Bei der aktuellen Geometrie (Schielwinkel %1°) wirkt der Kern „%2“.</translation>
-    </message>
-    <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="932"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="245"/>
         <source>%1 %2 ms</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="934"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="247"/>
         <source>Re-ran: %1. Reused: %2. Total %3 ms.</source>
         <translation>Neu berechnet: %1. Wiederverwendet: %2. Gesamt %3 ms.</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="935"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="248"/>
         <source>nothing</source>
         <translation>nichts</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="938"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="251"/>
         <source>Preset %6 · params %7
 Mode %1, seed %2, %3 px, blur kernel %4, sigma %5</source>
         <translation>Voreinstellung %6 · Parameter %7
 Modus %1, Startwert %2, %3 px, Unschärfekern %4, Sigma %5</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="944"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="257"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="977"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="290"/>
         <source>IR (white hot, automatic gain)</source>
         <translation>IR (weiß heiß, automatische Verstärkung)</translation>
     </message>
     <message>
-        <location filename="../app/panels/WorkbenchPanel.cpp" line="980"/>
+        <location filename="../app/panels/WorkbenchPanel.cpp" line="293"/>
         <source>current</source>
         <translation>aktuell</translation>
     </message>
