@@ -47,6 +47,9 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QListWidget>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QFont>
@@ -117,6 +120,7 @@ class TestWorkbenchGui : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase();
+    void everyPageFitsBesideThePreview();
     void everyScalarFieldHasAnEditorWithItsRange();
     void eachEditorChangesOnlyItsField();
     void invalidEntriesAreRefused();
@@ -180,6 +184,23 @@ void TestWorkbenchGui::initTestCase()
     w_->views()->setCurrentWidget(bench_);
     QVERIFY(snapshotNow());
     QVERIFY(bench_->snapshot());
+}
+
+void TestWorkbenchGui::everyPageFitsBesideThePreview()
+{
+    // At the window's first layout every page is as narrow as the space beside the preview: no
+    // horizontal scroll bar, no note cut off at the right (combo boxes are sized by a short text,
+    // their popups show whole items).
+    for (int i = 0; i < bench_->sections()->count(); ++i) {
+        bench_->sections()->setCurrentIndex(i);
+        QTest::qWait(50);
+        auto* area = qobject_cast<QScrollArea*>(bench_->sections()->widget(i));
+        QVERIFY(area && area->widget());
+        const int need = area->widget()->minimumSizeHint().width(), have = area->viewport()->width();
+        QVERIFY2(need <= have, qPrintable(QString("page %1 (%2) needs %3 px, has %4").arg(i).arg(bench_->sectionList()->item(i)->text()).arg(need).arg(have)));
+        QVERIFY2(!area->horizontalScrollBar()->isVisible(), qPrintable(bench_->sectionList()->item(i)->text()));
+    }
+    bench_->sections()->setCurrentIndex(0);
 }
 
 void TestWorkbenchGui::everyScalarFieldHasAnEditorWithItsRange()

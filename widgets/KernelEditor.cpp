@@ -34,6 +34,10 @@ KernelEditor::KernelEditor(QWidget* parent) : QWidget(parent)
     top->addWidget(colsSpin_);
     presets_ = new QComboBox(this);
     presets_->setToolTip(tr("Replace the kernel by a preset"));
+    // It shows "Presets…" when closed; the popup is as wide as its longest name, so the box need
+    // not be, and the editor fits a narrow page.
+    presets_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    presets_->setMinimumContentsLength(10);
     top->addWidget(presets_, 1);
     normalise_ = new QPushButton(tr("Normalise"), this);
     normalise_->setToolTip(tr("Scale the weights so that they sum to 1"));

@@ -57,6 +57,9 @@ NoisePage::NoisePage(RequestModel* model, Commit offer, QWidget* parent)
     });
     row->addWidget(tableValues);
     row->addStretch(1);
+    v->addLayout(row);
+    // The seed on a line of its own: beside the buttons the page would not fit beside the preview.
+    row = new QHBoxLayout;
     row->addWidget(new QLabel(tr("Seed")));
     seed_ = new QSpinBox;
     seed_->setObjectName("seed");
@@ -68,8 +71,9 @@ NoisePage::NoisePage(RequestModel* model, Commit offer, QWidget* parent)
         commit(c);
     });
     row->addWidget(seed_);
+    row->addStretch(1);
     v->addLayout(row);
-    v->addWidget(new QLabel(tr("Noise added (last snapshot) against the Rayleigh density")));
+    v->addWidget(note(tr("Noise added (last snapshot) against the Rayleigh density")));
     histogram_ = new ui::NoiseHistogram;
     histogram_->setMinimumHeight(150);
     v->addWidget(histogram_, 1);

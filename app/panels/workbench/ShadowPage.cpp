@@ -21,7 +21,7 @@ ShadowPage::ShadowPage(RequestModel* model, Commit offer, QWidget* parent)
 {
     auto* v = new QVBoxLayout(this);
     auto* f = new QFormLayout;
-    fidelity_ = new QComboBox;
+    fidelity_ = narrow(new QComboBox);
     fidelity_->setObjectName("fidelity");
     for (auto fi : {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference})
         fidelity_->addItem(QString::fromStdString(core::fidelityName(fi)), static_cast<int>(fi));
@@ -35,8 +35,8 @@ ShadowPage::ShadowPage(RequestModel* model, Commit offer, QWidget* parent)
     f->addRow(tr("Start from preset"), fidelity_);
     f->addRow(tr("Intervening rays"), fields().integer("params.shadow.rays"));
     f->addRow(tr("Intrapatch grid"), fields().integer("params.shadow.intrapatchGrid"));
-    sweep_ = fields().choice("params.shadow.sweep", {tr("parallel (the report's columns)"), tr("radial (rays from the radar)"),
-                                                     tr("radial in row order (fast, the default)")});
+    sweep_ = narrow(fields().choice("params.shadow.sweep", {tr("parallel (the report's columns)"), tr("radial (rays from the radar)"),
+                                                     tr("radial in row order (fast, the default)")}));
     f->addRow(tr("Sweep"), sweep_);
     f->addRow(fields().check("params.shadow.reportDistance", tr("The report's range-only distance in the sweep's tangent")));
     f->addRow(fields().check("params.shadow.curvature", tr("Earth curvature with refraction")));

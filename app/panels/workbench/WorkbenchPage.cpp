@@ -3,6 +3,7 @@
 #include "RequestModel.h"
 #include "sar/RequestFields.h"
 
+#include <QComboBox>
 #include <QLabel>
 
 namespace sarsnap::app {
@@ -23,6 +24,13 @@ QLabel* WorkbenchPage::note(const QString& text)
     auto* l = new QLabel(text);
     l->setWordWrap(true);
     return l;
+}
+
+QComboBox* WorkbenchPage::narrow(QComboBox* box)
+{
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(12);
+    return box;
 }
 
 QString WorkbenchPage::rangeTip(const char* path)

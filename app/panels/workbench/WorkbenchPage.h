@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 
 namespace sarsnap::app {
@@ -47,6 +48,9 @@ protected:
     FieldEditors& fields() { return fields_; }
     /// A word-wrapped explanatory label.
     static QLabel* note(const QString& text);
+    /// `box` sized by a short text rather than its longest item (the popup still shows whole
+    /// items), so that the page fits beside the preview; returns it.
+    static QComboBox* narrow(QComboBox* box);
     /// "path: allowed range" of a request field, for a note.
     static QString rangeTip(const char* path);
 
