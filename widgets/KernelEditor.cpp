@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -167,9 +169,23 @@ void KernelEditor::fillTable()
         }
     // Columns as wide as their numbers, the table as tall as its rows (no empty area under it).
     table_->resizeColumnsToContents();
-    table_->setFixedHeight(table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() +
-                           2 * table_->frameWidth() + (cols_ > 8 ? 16 : 4));
+    fitHeight();
     sum_->setText(tr("%1 × %2 weights, sum %3").arg(rows_).arg(cols_).arg(QString::number(sum, 'g', 6)));
+}
+
+void KernelEditor::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    fitHeight();
+}
+
+void KernelEditor::fitHeight()
+{
+    // The table spans the editor's width (no margins).
+    const int columns = table_->horizontalHeader()->length() + table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth();
+    const int bar = columns > width() ? table_->horizontalScrollBar()->sizeHint().height() : 4;
+    const int h = table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth() + bar;
+    if (table_->height() != h) table_->setFixedHeight(h);
 }
 
 } // namespace sarsnap::ui

@@ -60,8 +60,14 @@ public:
 signals:
     void kernelEdited(int rows, int cols, const std::vector<double>& weights);
 
+protected:
+    void resizeEvent(QResizeEvent* e) override;
+
 private:
     void fillTable();
+    /// The table as tall as its rows, with room for the horizontal scroll bar only when the
+    /// columns are wider than the table (which depends on the width the editor is given).
+    void fitHeight();
     void offer(int rows, int cols, std::vector<double> w);
 
     int rows_ = 1, cols_ = 1;
