@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -34,6 +36,10 @@ KernelEditor::KernelEditor(QWidget* parent) : QWidget(parent)
     top->addWidget(colsSpin_);
     presets_ = new QComboBox(this);
     presets_->setToolTip(tr("Replace the kernel by a preset"));
+    // It shows "Presets…" when closed; the popup is as wide as its longest name, so the box need
+    // not be, and the editor fits a narrow page.
+    presets_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    presets_->setMinimumContentsLength(10);
     top->addWidget(presets_, 1);
     normalise_ = new QPushButton(tr("Normalise"), this);
     normalise_->setToolTip(tr("Scale the weights so that they sum to 1"));
@@ -163,9 +169,23 @@ void KernelEditor::fillTable()
         }
     // Columns as wide as their numbers, the table as tall as its rows (no empty area under it).
     table_->resizeColumnsToContents();
-    table_->setFixedHeight(table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() +
-                           2 * table_->frameWidth() + (cols_ > 8 ? 16 : 4));
+    fitHeight();
     sum_->setText(tr("%1 × %2 weights, sum %3").arg(rows_).arg(cols_).arg(QString::number(sum, 'g', 6)));
+}
+
+void KernelEditor::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    fitHeight();
+}
+
+void KernelEditor::fitHeight()
+{
+    // The table spans the editor's width (no margins).
+    const int columns = table_->horizontalHeader()->length() + table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth();
+    const int bar = columns > width() ? table_->horizontalScrollBar()->sizeHint().height() : 4;
+    const int h = table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth() + bar;
+    if (table_->height() != h) table_->setFixedHeight(h);
 }
 
 } // namespace sarsnap::ui
