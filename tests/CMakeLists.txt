@@ -56,9 +56,15 @@ endif()
 # The layering rule (sim_core folders include only downward; no Qt/VTK; the GUI never links the
 # referees) and the CLI's output bytes against the record taken before the restructuring.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh)
+# Hashed: decoded pixels and georeference (golden/raster_digest.cpp), not encoded bytes. The
+# real-data cases are their own test, Skipped (77) where ../shared/data is absent.
+add_executable(sarsnap_raster_digest golden/raster_digest.cpp)
+target_link_libraries(sarsnap_raster_digest PRIVATE GDAL::GDAL)
 add_test(NAME output_hashes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_hashes.sh
-         $<TARGET_FILE:sarsnap-cli> ${SARSNAP_DEFAULT_DATA_DIR} check)
-set_tests_properties(layering output_hashes PROPERTIES LABELS "structure" TIMEOUT 300
+         $<TARGET_FILE:sarsnap-cli> $<TARGET_FILE:sarsnap_raster_digest> ${SARSNAP_DEFAULT_DATA_DIR} check default)
+add_test(NAME output_hashes_data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_hashes.sh
+         $<TARGET_FILE:sarsnap-cli> $<TARGET_FILE:sarsnap_raster_digest> ${SARSNAP_DEFAULT_DATA_DIR} check data)
+set_tests_properties(layering output_hashes output_hashes_data PROPERTIES LABELS "structure" TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 sarsnap_add_test(test_request_validation SOURCES test_request_validation.cpp LABELS core)
 sarsnap_add_test(test_cancellation SOURCES test_cancellation.cpp LABELS core)
