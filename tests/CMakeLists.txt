@@ -29,6 +29,16 @@ function(sarsnap_add_test name)
     LABELS "${T_LABELS}"
     TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+  # Exit 77 is CTest's Skipped for a test whose main is SARSNAP_TEST_MAIN (TestSupport.h: none of
+  # its functions passed, some skipped for absent ../shared/data). Not for a plain QTEST_MAIN,
+  # whose exit code is its failure count: 77 failures must not read as a skip.
+  foreach(src ${T_SOURCES})
+    get_filename_component(src "${src}" ABSOLUTE)
+    file(STRINGS "${src}" main REGEX "^SARSNAP_TEST_MAIN\\(")
+    if(main)
+      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
 endfunction()
 
 sarsnap_add_test(test_dem SOURCES test_dem.cpp LABELS core)
@@ -83,16 +93,18 @@ sarsnap_add_test(test_batch SOURCES test_batch.cpp LABELS cli)
 target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A real single-node Slurm (slurm-wlm + munge, started by the script on localhost): a job array
 # over a 200-job file, byte-identical to one process, and a killed task resumed. Skips (77) where
-# Slurm cannot start. Run alone: its four tasks on two cores would otherwise slow the timed
-# bounds of a test running beside it (test_cancellation's 100 ms stop).
+# Slurm cannot start. Run alone: its four tasks on two cores would otherwise slow a test running
+# beside it (and its kill of a task mid-run needs the task still running).
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:sarsnap-cli>)
 set_tests_properties(slurm_array PROPERTIES LABELS "cli;slurm" TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
 sarsnap_add_test(test_sensors SOURCES test_sensors.cpp LABELS core)
 sarsnap_add_test(test_correlation SOURCES test_correlation.cpp LIBS sarsnap_app LABELS gui)
-# Tests that bound a latency (cancellation within 100 ms, the GUI thread free while a snapshot
-# runs) run alone: beside another test's worker threads on this 2-core machine they measure the
-# neighbour, not the code (test_cancellation took 122 to 292 ms at a load of 7 to 11).
+# These two print latencies (cancellation, the GUI thread while a snapshot runs) rather than
+# bound them (a wall-clock bound measures the neighbour on this 2-core machine: test_cancellation
+# took 122 to 292 ms at a load of 7 to 11; the bound is sarsnap-cli bench's). Still run alone so
+# that the printed figures mean something, and each makes 4096 `reference` runs (test_cancellation
+# peaks at 3.9 GB resident).
 set_tests_properties(test_cancellation test_mainwindow PROPERTIES RUN_SERIAL TRUE)
 
 # The visual database's terrain mesh and the correlated vs high-density modes (no VTK), and the

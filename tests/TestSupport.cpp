@@ -1,5 +1,7 @@
 #include "TestSupport.h"
 
+#include <QCoreApplication>
+#include <QFile>
 #include <QProcess>
 
 #include <QDir>
@@ -16,6 +18,7 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -44,6 +47,56 @@ QString sharedDataDir()
     QString d = qEnvironmentVariable("SARSNAP_DATA");
     if (d.isEmpty()) d = QStringLiteral(SARSNAP_DEFAULT_DATA_DIR);
     return QFileInfo::exists(d) ? QDir(d).absolutePath() : QString();
+}
+
+namespace {
+constexpr const char* kNoDataStart = "real data absent: ";
+}
+
+QString noDataMessage(const QString& what)
+{
+    return QString("%1%2 (../shared/data, or $SARSNAP_DATA; see ../shared/data/README.md)").arg(kNoDataStart, what);
+}
+
+int runTests(QObject* test, int argc, char** argv)
+{
+    std::vector<std::string> args(argv, argv + argc);
+    // A logger the caller chose (-o, or a format option) is left alone: no TAP log, no skip code.
+    static const std::set<std::string> loggerOptions = {"-o", "-txt", "-csv", "-xml", "-lightxml", "-junitxml", "-teamcity", "-tap"};
+    const bool ownLogger = std::any_of(args.begin() + 1, args.end(), [](const std::string& a) { return loggerOptions.count(a) > 0; });
+    const std::string tap = (std::filesystem::temp_directory_path() / ("sarsnap_test_" + std::to_string(QCoreApplication::applicationPid()) + ".tap")).string();
+    if (!ownLogger) {
+        for (const char* a : {"-o", "-,txt", "-o"}) args.push_back(a);
+        args.push_back(tap + ",tap");
+    }
+    std::vector<char*> av;
+    for (std::string& a : args) av.push_back(a.data());
+    av.push_back(nullptr);
+    const int rc = QTest::qExec(test, static_cast<int>(args.size()), av.data());
+    if (ownLogger) return rc == kSkipExitCode ? 1 : rc;
+    // TAP: "ok N - function(row)", "ok N - function() # SKIP reason", "not ok N - ...".
+    int passed = 0, dataSkips = 0, failed = 0;
+    QFile f(QString::fromStdString(tap));
+    if (f.open(QIODevice::ReadOnly)) {
+        for (const QByteArray& line : f.readAll().split('\n')) {
+            const bool ok = line.startsWith("ok "), notOk = line.startsWith("not ok ");
+            if (!ok && !notOk) continue;
+            const qsizetype dash = line.indexOf(" - ");
+            const QByteArray what = dash >= 0 ? line.mid(dash + 3) : line;
+            if (notOk && !what.contains("# TODO")) ++failed;
+            else if (what.contains("# SKIP")) dataSkips += what.contains(QByteArray("# SKIP ") + kNoDataStart) ? 1 : 0;
+            else if (!what.startsWith("initTestCase()") && !what.startsWith("cleanupTestCase()")) ++passed;
+        }
+        f.close();
+    }
+    f.remove();
+    if (rc != 0) return rc == kSkipExitCode ? 1 : rc;
+    if (failed == 0 && passed == 0 && dataSkips > 0) {
+        std::printf("%d test functions or rows skipped for absent real data and none passed: exit %d (CTest: Skipped)\n", dataSkips,
+                    kSkipExitCode);
+        return kSkipExitCode;
+    }
+    return 0;
 }
 
 void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg,

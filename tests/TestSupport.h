@@ -11,14 +11,44 @@
 
 namespace sarsnap::test {
 
-/// ../shared/data (or $SARSNAP_DATA); empty when absent.
+/// ../shared/data (or $SARSNAP_DATA: an empty folder there hides the data, to see the skips);
+/// empty when absent.
 QString sharedDataDir();
+
+/// The message of a skip for absent real data: "real data absent: <what> (...)". runTests()
+/// tells these skips from others by its start.
+QString noDataMessage(const QString& what);
+
+/// Skips the current test function (or data row) because the real data `what` is absent.
+#define SARSNAP_SKIP_NO_DATA(what) QSKIP(qPrintable(sarsnap::test::noDataMessage(what)))
 
 /// Skips the current test with a clear message when ../shared/data/<sub> is absent.
 #define SARSNAP_REQUIRE_DATA(sub)                                                                            \
     const QString dataDir_ = sarsnap::test::sharedDataDir();                                                 \
     if (dataDir_.isEmpty() || !QFileInfo::exists(dataDir_ + "/" sub))                                       \
-        QSKIP(qPrintable(QString("real data %1/%2 absent (see ../shared/data/README.md)").arg(dataDir_, sub)));
+        SARSNAP_SKIP_NO_DATA(QString("%1/%2").arg(dataDir_.isEmpty() ? QString("../shared/data") : dataDir_, sub));
+
+/// CTest's code for a skipped test (SKIP_RETURN_CODE, set by sarsnap_add_test).
+constexpr int kSkipExitCode = 77;
+
+/// QTest::qExec, then kSkipExitCode when nothing failed, no test function or data row passed
+/// and at least one skipped for absent real data (SARSNAP_SKIP_NO_DATA): Qt Test itself exits 0
+/// then, and CTest would print "Passed" for a test that tested nothing. The count comes from a
+/// TAP log Qt Test writes beside the usual text on stdout (only when the command line names no
+/// logger of its own). A real failure count of 77 is returned as 1, not as a skip.
+int runTests(QObject* test, int argc, char** argv);
+
+/// main() for a test with functions that need ../shared/data: as QTEST_MAIN (App QApplication)
+/// or QTEST_GUILESS_MAIN (App QCoreApplication), with runTests()'s exit code.
+#define SARSNAP_TEST_MAIN(TestObject, App)                                                                   \
+    int main(int argc, char* argv[])                                                                         \
+    {                                                                                                        \
+        App app(argc, argv);                                                                                 \
+        app.setAttribute(Qt::AA_Use96Dpi, true);                                                             \
+        TestObject tc;                                                                                       \
+        QTEST_SET_MAIN_SOURCE_PATH                                                                           \
+        return sarsnap::test::runTests(&tc, argc, argv);                                                     \
+    }
 
 /// Writes a single-band Float32 GeoTIFF. `epsg` 4326 for lat/lon; gt is GDAL's geotransform.
 void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg,

@@ -92,11 +92,15 @@ void TestCli::sceneInfoRealData()
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("mapping 'osm'"));
         QVERIFY(r.out.contains("building_concrete"));
+    } else {
+        qInfo("%s: the Monaco part not run", qPrintable(noDataMessage("monaco/N43E007.hgt.zip")));
     }
     if (QFileInfo::exists(dataDir_ + "/mt_hood/lf_elev_220_mt_hood_utm.tif")) {
         r = cli({"scene", "info", dataDir_ + "/mt_hood/lf_elev_220_mt_hood_utm.tif"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("UTM zone 10N"));
+    } else {
+        qInfo("%s: the Mt Hood part not run", qPrintable(noDataMessage("mt_hood/lf_elev_220_mt_hood_utm.tif")));
     }
 }
 
@@ -169,6 +173,8 @@ void TestCli::snapshotRealData()
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("features drawn"), qPrintable(r.out));
         QVERIFY(!r.out.contains(" 0 features drawn"));
+    } else {
+        qInfo("%s: the Monaco part not run", qPrintable(noDataMessage("monaco/monaco.osm.gz")));
     }
 }
 
@@ -288,5 +294,5 @@ void TestCli::aFullDiskLeavesNoHalfFiles()
     QCOMPARE(png.readAll(), oldPng);
 }
 
-QTEST_GUILESS_MAIN(TestCli)
+SARSNAP_TEST_MAIN(TestCli, QCoreApplication)
 #include "test_cli.moc"

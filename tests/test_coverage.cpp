@@ -208,7 +208,7 @@ void TestCoverage::againstGdalViewshed()
     QString demPath = dem;
     demPath.replace("{DATA}", data);
     const QString plain = QString(demPath).remove("/vsizip/").section(".zip", 0, 0) + (demPath.contains(".zip") ? ".zip" : "");
-    if (data.isEmpty() || !QFileInfo::exists(plain)) QSKIP(qPrintable("real data absent: " + plain));
+    if (data.isEmpty() || !QFileInfo::exists(plain)) SARSNAP_SKIP_NO_DATA(plain);
     if (QStandardPaths::findExecutable("gdal_viewshed").isEmpty() || QStandardPaths::findExecutable("gdalwarp").isEmpty()) QSKIP("gdal_viewshed not installed (gdal-bin)");
     const QString cli = qEnvironmentVariable("SARSNAP_CLI");
     QVERIFY2(!cli.isEmpty(), "SARSNAP_CLI names sarsnap-cli");
@@ -299,5 +299,5 @@ void TestCoverage::cliWritesAtomicallyAndRefusesInputs()
     QCOMPARE(r.w, 128);
 }
 
-QTEST_GUILESS_MAIN(TestCoverage)
+SARSNAP_TEST_MAIN(TestCoverage, QCoreApplication)
 #include "test_coverage.moc"

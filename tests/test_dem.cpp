@@ -372,5 +372,5 @@ void TestDem::boundAheadCoversWhatLiesAhead()
     }
 }
 
-QTEST_GUILESS_MAIN(TestDem)
+SARSNAP_TEST_MAIN(TestDem, QCoreApplication)
 #include "test_dem.moc"

@@ -162,7 +162,7 @@ bool TestEffects::scene(Case& c)
 
 #define SCENE_OR_SKIP(c)                                                                                      \
     Case c;                                                                                                   \
-    if (!scene(c)) QSKIP("real data monaco absent (../shared/data/monaco, see ../shared/data/README.md)");
+    if (!scene(c)) SARSNAP_SKIP_NO_DATA("monaco/N43E007.hgt.zip");
 
 void TestEffects::farShoreWaterSource_data() { addScenes(); }
 void TestEffects::farShoreWaterSource()
@@ -370,5 +370,5 @@ void TestEffects::tluChangesLitPixelsOnly()
     QCOMPARE(missed, 0);
 }
 
-QTEST_GUILESS_MAIN(TestEffects)
+SARSNAP_TEST_MAIN(TestEffects, QCoreApplication)
 #include "test_effects.moc"

@@ -180,5 +180,5 @@ void TestFeatures::badMappingNamesFileAndField()
     }
 }
 
-QTEST_GUILESS_MAIN(TestFeatures)
+SARSNAP_TEST_MAIN(TestFeatures, QCoreApplication)
 #include "test_features.moc"

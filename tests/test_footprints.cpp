@@ -182,5 +182,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestFootprints)
+SARSNAP_TEST_MAIN(TestFootprints, QCoreApplication)
 #include "test_footprints.moc"

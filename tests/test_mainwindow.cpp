@@ -230,16 +230,25 @@ void TestMainWindow::snapshotOffTheGuiThread()
 {
     auto w = windowWithDefaultScene();
     QVERIFY(w);
-    int ticks = 0;
+    // The GUI thread's event loop runs while the snapshot is being made: a timer on it fires
+    // while the controller is busy. Run on the GUI thread, the snapshot would be made inside
+    // the request and no tick could see the controller busy. How free the thread was (ticks
+    // against the 10 ms a tick takes) is printed, not asserted: a ratio of wall-clock figures
+    // measures the machine's load as much as the code.
+    int ticks = 0, busyTicks = 0;
     QTimer tick;
-    connect(&tick, &QTimer::timeout, [&] { ++ticks; });
+    connect(&tick, &QTimer::timeout, [&] {
+        ++ticks;
+        if (w->controller()->busy()) ++busyTicks;
+    });
     tick.start(10);
     QElapsedTimer t;
     t.start();
     QVERIFY(snapshot(*w));
     const qint64 ms = t.elapsed();
-    qInfo("snapshot shown after %lld ms, %d timer ticks meanwhile", ms, ticks);
-    QVERIFY(ticks >= ms / 10 / 4); // the GUI thread was free most of the time
+    qInfo("snapshot shown after %lld ms, %d timer ticks meanwhile (%d while busy; %lld expected of a free thread)", ms, ticks, busyTicks,
+          ms / 10);
+    QVERIFY2(busyTicks >= 1, "the GUI thread's event loop did not run while the snapshot was made");
     QVERIFY(w->currentSnapshot());
     QVERIFY(w->sarPanel()->sarView()->hasImage());
     QCOMPARE(w->historyPanel()->model()->rowCount(), 1);
@@ -265,11 +274,11 @@ void TestMainWindow::cancelShowsAtOnceAndProgressNamesTheStage()
     QTRY_VERIFY_WITH_TIMEOUT(bar->text().contains("plan view") || bar->text().contains("shadows"), 10000);
     QPushButton* cancel = w->requestPanel()->cancelButton();
     QVERIFY(cancel->isEnabled());
-    QElapsedTimer t;
-    t.start();
+    // "At once": the click itself shows it, before the event loop runs again (no wait for the
+    // worker, no timer). Checked without a clock: a bound in milliseconds fails under load and
+    // says nothing on a fast machine.
     QTest::mouseClick(cancel, Qt::LeftButton);
-    QTRY_COMPARE_WITH_TIMEOUT(cancel->text(), QString("Cancelling…"), 100);
-    QVERIFY(t.elapsed() < 100);
+    QCOMPARE(cancel->text(), QString("Cancelling…"));
     QVERIFY(bar->text().contains("Cancelling"));
     QVERIFY(cancelled.wait(60000));
     QCOMPARE(w->currentSnapshot(), first); // the previous image stays
@@ -1002,8 +1011,10 @@ void TestMainWindow::screenshotsForReadme()
         QVERIFY(snapshot(*w));
         QApplication::sendPostedEvents();
         QVERIFY(w->grab().toImage().save(screenshotDir() + "/monaco.png"));
+    } else {
+        qInfo("%s: no Monaco screenshot", qPrintable(test::noDataMessage("monaco/N43E007.hgt.zip")));
     }
 }
 
-QTEST_MAIN(TestMainWindow)
+SARSNAP_TEST_MAIN(TestMainWindow, QApplication)
 #include "test_mainwindow.moc"

@@ -140,5 +140,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestRandomRequests)
+SARSNAP_TEST_MAIN(TestRandomRequests, QCoreApplication)
 #include "test_random_requests.moc"

@@ -203,5 +203,5 @@ void TestScene::landCoverManifestDrivesMaterials()
     QVERIFY(hmax >= 20.0); // timber classes: 20 m canopy
 }
 
-QTEST_GUILESS_MAIN(TestScene)
+SARSNAP_TEST_MAIN(TestScene, QCoreApplication)
 #include "test_scene.moc"

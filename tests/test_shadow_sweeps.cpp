@@ -572,5 +572,5 @@ void TestShadowSweeps::maskFilterMatchesFilter2D()
             }
 }
 
-QTEST_GUILESS_MAIN(TestShadowSweeps)
+SARSNAP_TEST_MAIN(TestShadowSweeps, QCoreApplication)
 #include "test_shadow_sweeps.moc"

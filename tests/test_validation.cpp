@@ -34,7 +34,7 @@ void TestValidation::viewshedAgreement()
     const QString data = sharedDataDir();
     const QString local = QString::fromStdString(c.demPath(data.toStdString())).remove("/vsizip/");
     const QString file = local.contains(".zip") ? local.left(local.indexOf(".zip") + 4) : local;
-    if (data.isEmpty() || !QFileInfo::exists(file)) QSKIP(qPrintable("real data absent: " + file));
+    if (data.isEmpty() || !QFileInfo::exists(file)) SARSNAP_SKIP_NO_DATA(file);
     const std::string dem = c.demPath(data.toStdString());
     // The reference path: at least 99.5 % of patch pixels (boundary bands of one DEM post
     // excluded) agree with gdal_viewshed.
@@ -59,7 +59,7 @@ void TestValidation::grassAgreement()
     if (!grassAvailable()) QSKIP("GRASS GIS not installed (packaging/install-deps.sh installs grass-core)");
     const ViewshedCase& c = standardViewshedCases().front();
     const QString data = sharedDataDir();
-    if (data.isEmpty() || !QFileInfo::exists(data + "/" + QString::fromStdString(c.dem))) QSKIP("real data absent");
+    if (data.isEmpty() || !QFileInfo::exists(data + "/" + QString::fromStdString(c.dem))) SARSNAP_SKIP_NO_DATA(QString::fromStdString(c.dem));
     const ViewshedComparison g = compareWithViewshed(c.demPath(data.toStdString()), c.request(Fidelity::Reference), Referee::GrassViewshed);
     qInfo("%s vs GRASS r.viewshed: %.3f %%", c.name.c_str(), 100 * g.agreement);
     QVERIFY2(g.agreement >= 0.995, qPrintable(QString::number(100 * g.agreement)));
@@ -84,5 +84,5 @@ void TestValidation::hillshadeAgreement()
     QVERIFY_THROWS_EXCEPTION(InputError, compareWithHillshade(dem, 45.0, 30.0, 40.0)); // not on the grid
 }
 
-QTEST_GUILESS_MAIN(TestValidation)
+SARSNAP_TEST_MAIN(TestValidation, QCoreApplication)
 #include "test_validation.moc"

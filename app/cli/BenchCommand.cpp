@@ -25,6 +25,7 @@
 #include <ogr_spatialref.h>
 
 #include <algorithm>
+#include <atomic>
 #include <malloc.h>
 #include <unistd.h>
 #include <chrono>
@@ -62,6 +63,39 @@ long readProcKb(const char* key)
     return 0;
 }
 void resetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+/// Asks a run to stop from inside one stage (a percentage strictly inside its band) or as soon
+/// as that stage is named (`atStart`), and notes when: the cancellation latency is the time from
+/// that request to the run's end (as tests/test_cancellation.cpp stops a run, which asserts
+/// only that it does end, with Cancelled, in that stage).
+class StopInside : public Progress {
+public:
+    StopInside(double from, double to, const char* atStart) : from_(from), to_(to), atStart_(atStart) {}
+    void update(double percent) const override
+    {
+        if (!atStart_ && percent > from_ && percent < to_) stopNow();
+    }
+    bool isCancelRequested() const override { return stop_.load(); }
+    void stage(const char* name) const override
+    {
+        if (atStart_ && std::string(name) == atStart_) stopNow();
+    }
+    /// Milliseconds since the stop was asked for; negative when it never was.
+    double msSinceStop() const { return stop_.load() ? msSince(at_.load()) : -1; }
+
+private:
+    void stopNow() const
+    {
+        if (claimed_.exchange(true)) return; // several worker threads may report at once
+        at_.store(Clock::now());
+        stop_.store(true);
+    }
+    double from_, to_;
+    const char* atStart_;
+    mutable std::atomic<bool> claimed_{false};
+    mutable std::atomic<Clock::time_point> at_{};
+    mutable std::atomic<bool> stop_{false};
+};
 
 struct BenchScene {
     std::string name;
@@ -275,7 +309,7 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
 const char* kHelp =
     "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--profile FILE.md] [--no-profile] [--no-peer]\n"
     "                         [--grids 256,1024,4096] [--ranges 5,20,40] [--scenes default,monaco_osm,...]\n"
-    "                         [--data DIR]\n"
+    "                         [--data DIR] [--no-cancel]\n"
     "For each scene (the default scene, and São Tomé, Monaco, Mt Hood from ../shared/data where present),\n"
     "each preset (report1989, fast, default, reference), grid 256/1024/4096 and range 5/20/40 nmi where the\n"
     "DEM holds the geometry: median of N runs (default 5) of every stage and of the whole snapshot (scene\n"
@@ -286,13 +320,16 @@ const char* kHelp =
     "when the data is present. Per case: the stages skipped and why; the peer: gdal_viewshed on as many cells\n"
     "as the patch has pixels, our shadow stage's cells/s over its own; the profile: perf record on one more\n"
     "run per default-preset case, top 5 symbols per stage (also written to --profile). CSV: the columns\n"
-    "skipped_stages and peer_ratio are appended at the end. --quick: 256 and 1024, 20 nmi (12 for Monaco).\n";
+    "skipped_stages and peer_ratio are appended at the end. --quick: 256 and 1024, 20 nmi (12 for Monaco).\n"
+    "Last, the cancellation latency (not with --no-cancel): a 4096 reference run on the default scene stopped\n"
+    "at its plan view's start, inside its plan view and inside its shadows, N times each: the median and the\n"
+    "worst time from the stop to the run's end, beside the 100 ms bound (printed, never an exit status).\n";
 
 } // namespace
 
 int benchCommand(const std::vector<std::string>& argv)
 {
-    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile", "grids", "ranges", "scenes"}, {"help", "quick", "no-profile", "no-peer"});
+    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile", "grids", "ranges", "scenes"}, {"help", "quick", "no-profile", "no-peer", "no-cancel"});
     if (args.flag("help")) {
         std::cout << kHelp;
         return 0;
@@ -540,6 +577,49 @@ int benchCommand(const std::vector<std::string>& argv)
         }
         std::printf("\nre-run from a late stage at 1024 x 1024 (default): noise %.1f ms, far shore %.1f ms, blur %.1f ms (geometry change: full run); gain LUT %.2f ms\n",
                     median(t["noise"]), median(t["farShore"]), median(t["blur"]), median(gain));
+    }
+
+    // Cancellation latency: a 4096 x 4096 `reference` run on the default scene stopped inside its
+    // long stages, the time from the stop to the run's end. The bound (100 ms) is held
+    // here, printed beside the figures, not in a test: a wall-clock bound in the suite fails on
+    // a loaded machine and proves nothing on a fast one.
+    if (!args.flag("no-cancel")) {
+        const BenchScene& s = scenes.front();
+        // The test's request: the scene's own patch centre and ownship, 2.6 nmi.
+        SnapshotRequest req;
+        req.patch.center = s.scene->defaults().patchCenter;
+        req.patch.ownship = s.scene->defaults().ownship;
+        req.patch.scaleNmi = 2.6;
+        req.patch.grid = 4096;
+        req.fidelity = Fidelity::Reference;
+        req.params = paramsFor(req.fidelity);
+        struct Where {
+            const char* name;
+            double from, to;
+            const char* atStart;
+        };
+        // The pipeline's bands: plan view 5..30 %, shadows 30..60 % (as the test stops them).
+        const Where where[] = {{"plan view start", 5, 5, "planView"}, {"plan view", 5.5, 29.5, nullptr}, {"radial shadows", 30.5, 59.5, nullptr}};
+        constexpr double kBoundMs = 100;
+        std::printf("\ncancellation latency, 4096 x 4096 reference, default scene (from the stop to the run's end: median of %d runs, worst; bound %.0f ms):\n",
+                    runs, kBoundMs);
+        for (const Where& w : where) {
+            std::vector<double> ms;
+            int unstopped = 0;
+            for (int i = 0; i < runs; ++i) {
+                SnapshotPipeline pipe(s.scene); // fresh: nothing cached, the stage runs in full
+                const StopInside stop(w.from, w.to, w.atStart);
+                try {
+                    pipe.run(req, &stop);
+                    ++unstopped;
+                } catch (const Cancelled&) {
+                    ms.push_back(stop.msSinceStop());
+                }
+            }
+            const double med = median(ms), worst = ms.empty() ? 0 : *std::max_element(ms.begin(), ms.end());
+            std::printf("  %s: %.1f ms, max %.1f ms%s%s\n", w.name, med, worst, med > kBoundMs ? " (OVER THE BOUND)" : "",
+                        unstopped ? (" (" + std::to_string(unstopped) + " runs not stopped)").c_str() : "");
+        }
     }
 
     if (auto csv = args.value("csv")) {
