@@ -25,10 +25,12 @@ function(sarsnap_add_test name)
   else()
     set(platform offscreen)
   endif()
+  # One hang guard: Qt Test's per-function watchdog (300 s by default, which the 1,000-cycle GUI
+  # soak outlasted at a load of 10) fires just before CTest's TIMEOUT, with its stack trace.
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
     TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=590000;QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
   # Exit 77 is CTest's Skipped for a test whose main is SARSNAP_TEST_MAIN (TestSupport.h: none of
   # its functions passed, some skipped for absent ../shared/data). Not for a plain QTEST_MAIN,
   # whose exit code is its failure count: 77 failures must not read as a skip.
@@ -64,7 +66,7 @@ if(benchmark_FOUND)
 endif()
 
 # The layering rule (sim_core folders include only downward; no Qt/VTK; the GUI never links the
-# referees) and the CLI's output bytes against the record taken before the restructuring.
+# referees) and the CLI's outputs (decoded pixels and georeference) against the record.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh)
 # Hashed: decoded pixels and georeference (golden/raster_digest.cpp), not encoded bytes. The
 # real-data cases are their own test, Skipped (77) where ../shared/data is absent.
@@ -74,8 +76,9 @@ add_test(NAME output_hashes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_ha
          $<TARGET_FILE:sarsnap-cli> $<TARGET_FILE:sarsnap_raster_digest> ${SARSNAP_DEFAULT_DATA_DIR} check default)
 add_test(NAME output_hashes_data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/output_hashes.sh
          $<TARGET_FILE:sarsnap-cli> $<TARGET_FILE:sarsnap_raster_digest> ${SARSNAP_DEFAULT_DATA_DIR} check data)
-set_tests_properties(layering output_hashes output_hashes_data PROPERTIES LABELS "structure" TIMEOUT 300 SKIP_RETURN_CODE 77
+set_tests_properties(layering output_hashes output_hashes_data PROPERTIES LABELS "structure" TIMEOUT 300
   ENVIRONMENT "SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+set_tests_properties(output_hashes_data PROPERTIES SKIP_RETURN_CODE 77)
 sarsnap_add_test(test_request_validation SOURCES test_request_validation.cpp LABELS core)
 sarsnap_add_test(test_cancellation SOURCES test_cancellation.cpp LABELS core)
 sarsnap_add_test(test_support SOURCES test_support.cpp LABELS core)
