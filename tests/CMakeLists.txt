@@ -12,7 +12,11 @@ target_compile_definitions(sarsnap_test_support PUBLIC
 target_link_libraries(sarsnap_test_support PUBLIC Qt6::Test GDAL::GDAL sarsnap_core)
 
 function(sarsnap_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  math(EXPR qt_timeout_ms "(${T_TIMEOUT} - 10) * 1000")
   # OpenCvThreadsAtStart: OPENCV_FOR_THREADS_NUM applied before main (base/OpenCvThreads.h).
   add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/OpenCvThreadsAtStart.cpp)
   target_link_libraries(${name} PRIVATE sarsnap_test_support sarsnap_core ${T_LIBS})
@@ -26,11 +30,12 @@ function(sarsnap_add_test name)
     set(platform offscreen)
   endif()
   # One hang guard: Qt Test's per-function watchdog (300 s by default, which the 1,000-cycle GUI
-  # soak outlasted at a load of 10) fires just before CTest's TIMEOUT, with its stack trace.
+  # soak outlasted at a load of 10) fires just before CTest's TIMEOUT (600 s unless TIMEOUT says),
+  # with its stack trace.
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
-    TIMEOUT 600
-    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=590000;QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
+    TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=${qt_timeout_ms};QT_QPA_PLATFORM=${platform};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data/${name};SARSNAP_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache;SARSNAP_CLI=$<TARGET_FILE:sarsnap-cli>;SARSNAP_RESOURCES=${PROJECT_SOURCE_DIR}/resources")
   # Exit 77 is CTest's Skipped for a test whose main is SARSNAP_TEST_MAIN (TestSupport.h: none of
   # its functions passed, some skipped for absent ../shared/data). Not for a plain QTEST_MAIN,
   # whose exit code is its failure count: 77 failures must not read as a skip.
@@ -91,7 +96,8 @@ sarsnap_add_test(test_workbench_gui SOURCES test_workbench_gui.cpp LIBS sarsnap_
 # Fuzz targets and the replay of their kept inputs (tests/fuzz/).
 add_subdirectory(fuzz)
 sarsnap_add_test(test_session_restore SOURCES test_session_restore.cpp LIBS sarsnap_app LABELS app)
-sarsnap_add_test(test_soak_gui SOURCES test_soak_gui.cpp LIBS sarsnap_app LABELS app)
+# A hang guard, not a bound: 1,000 cycles took 560 s and over 600 s beside the suite at a load of 8 to 10.
+sarsnap_add_test(test_soak_gui SOURCES test_soak_gui.cpp LIBS sarsnap_app LABELS app TIMEOUT 1800)
 sarsnap_add_test(test_batch SOURCES test_batch.cpp LABELS cli)
 target_compile_definitions(test_batch PRIVATE SARSNAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A real single-node Slurm (slurm-wlm + munge, started by the script on localhost): a job array
