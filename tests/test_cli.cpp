@@ -96,11 +96,15 @@ void TestCli::sceneInfoRealData()
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("mapping 'osm'"));
         QVERIFY(r.out.contains("building_concrete"));
+    } else {
+        qInfo("%s: the Monaco part not run", qPrintable(noDataMessage("monaco/N43E007.hgt.zip")));
     }
     if (QFileInfo::exists(dataDir_ + "/mt_hood/lf_elev_220_mt_hood_utm.tif")) {
         r = cli({"scene", "info", dataDir_ + "/mt_hood/lf_elev_220_mt_hood_utm.tif"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY(r.out.contains("UTM zone 10N"));
+    } else {
+        qInfo("%s: the Mt Hood part not run", qPrintable(noDataMessage("mt_hood/lf_elev_220_mt_hood_utm.tif")));
     }
 }
 
@@ -173,6 +177,8 @@ void TestCli::snapshotRealData()
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("features drawn"), qPrintable(r.out));
         QVERIFY(!r.out.contains(" 0 features drawn"));
+    } else {
+        qInfo("%s: the Monaco part not run", qPrintable(noDataMessage("monaco/monaco.osm.gz")));
     }
 }
 
@@ -319,5 +325,5 @@ void TestCli::paramsListsEveryField()
     QVERIFY2(bad.err.contains("--bogus"), qPrintable(bad.err));
 }
 
-QTEST_GUILESS_MAIN(TestCli)
+SARSNAP_TEST_MAIN(TestCli, QCoreApplication)
 #include "test_cli.moc"
