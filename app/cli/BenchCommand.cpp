@@ -310,8 +310,7 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
 const char* kHelp =
     "usage: sarsnap-cli bench [--quick] [--runs N] [--csv FILE] [--plot FILE.png] [--profile FILE.md] [--no-profile] [--no-peer]\n"
     "                         [--grids 256,1024,4096] [--ranges 5,20,40] [--scenes default,monaco_osm,...]\n"
-    "                         [--data DIR] [--no-cancel]   (--data: default $SARSNAP_DATA, else the build tree's link to ../shared/data)
-"
+    "                         [--data DIR] [--no-cancel]   (--data: default $SARSNAP_DATA, else the build tree's link to ../shared/data)\n"
     "For each scene (the default scene, and São Tomé, Monaco, Mt Hood from ../shared/data where present),\n"
     "each preset (report1989, fast, default, reference), grid 256/1024/4096 and range 5/20/40 nmi where the\n"
     "DEM holds the geometry: median of N runs (default 5) of every stage and of the whole snapshot (scene\n"
