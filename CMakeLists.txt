@@ -37,14 +37,19 @@ find_package(GDAL CONFIG REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
-qt_standard_project_setup()
-# VTK for the out-the-window view (widgets/OtwScene, shown by PerspectiveView; sarsnap-cli render),
-# never for sim_core. Debian's VTK 9.1 config needs MPI::MPI_C first; its Qt module is Qt 5, so
-# only the rendering modules are used (see widgets/PerspectiveView.h for how VTK gets into Qt).
-find_package(MPI COMPONENTS C)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources
-             RenderingCore RenderingOpenGL2)
+# SARSNAP_GUI OFF builds sim_core and sarsnap-cli alone, with neither Qt nor VTK (a batch or
+# cluster node): no workstation, no out-the-window view (so no `render` command), no test suite.
+option(SARSNAP_GUI "Build the workstation (Qt 6), the out-the-window view (VTK) and the test suite" ON)
+if(SARSNAP_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
+  qt_standard_project_setup()
+  # VTK for the out-the-window view (otw/OtwScene, shown by widgets/PerspectiveView; sarsnap-cli
+  # render), never for sim_core. Debian's VTK 9.1 config needs MPI::MPI_C first; its Qt module is
+  # Qt 5, so only the rendering modules are used (see widgets/PerspectiveView.h).
+  find_package(MPI COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources
+               RenderingCore RenderingOpenGL2)
+endif()
 
 # Default tables (materials, reflectivity, mappings) live in resources/ and are looked up at
 # run time beside the executable (base/Resources.h): $SARSNAP_RESOURCES, else
@@ -56,7 +61,10 @@ file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/resources" "${CMAKE_BINARY_DIR}/sh
 file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" "${CMAKE_BINARY_DIR}/share/sarsnap-data" SYMBOLIC)
 
 add_subdirectory(sim_core)
-add_subdirectory(widgets)
+if(SARSNAP_GUI)
+  add_subdirectory(otw)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 add_subdirectory(resources)
 
@@ -73,6 +81,6 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)
 
 include(CTest)
-if(BUILD_TESTING)
+if(BUILD_TESTING AND SARSNAP_GUI)
   add_subdirectory(tests)
 endif()

@@ -11,7 +11,6 @@ target_sources(sarsnap-cli PRIVATE
   cli/ExerciseCommand.cpp
   cli/ParamsCommand.cpp
   cli/PatchCommand.cpp
-  cli/RenderCommand.cpp
   cli/SceneInfoCommand.cpp
   cli/SensorBenchCommand.cpp
   cli/SnapshotCommand.cpp
@@ -20,7 +19,19 @@ target_sources(sarsnap-cli PRIVATE
   cli/WorkbenchBenchCommand.cpp
 )
 target_include_directories(sarsnap-cli PRIVATE cli)
-target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_otw sarsnap_core GDAL::GDAL)
+target_link_libraries(sarsnap-cli PRIVATE sarsnap_referees sarsnap_core GDAL::GDAL)
+# `render` needs the out-the-window scene (VTK); a CLI built without the GUI says so instead.
+if(SARSNAP_GUI)
+  target_sources(sarsnap-cli PRIVATE cli/RenderCommand.cpp)
+  target_link_libraries(sarsnap-cli PRIVATE sarsnap_otw)
+  target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_WITH_OTW=1)
+else()
+  target_compile_definitions(sarsnap-cli PRIVATE SARSNAP_WITH_OTW=0)
+endif()
+install(TARGETS sarsnap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(NOT SARSNAP_GUI)
+  return()
+endif()
 
 # The window and its wiring are a library so GUI tests drive the very same code; the German
 # translation is compiled into it (qrc :/i18n/sarsnap_de.qm).
@@ -87,4 +98,4 @@ target_sources(sarsnap PRIVATE main.cpp)
 target_compile_definitions(sarsnap PRIVATE SARSNAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sarsnap PRIVATE sarsnap_app)
 
-install(TARGETS sarsnap sarsnap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sarsnap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,12 +19,4 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS OpenGLWidgets)
 target_link_libraries(sarsnap_widgets PUBLIC sarsnap_core sarsnap_otw Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
 
-# sarsnap_otw: the out-the-window scene in VTK without Qt, so sarsnap-cli renders it offscreen
-# and the PerspectiveView widget shows it; links sim_core (sim_core never links VTK).
-add_library(sarsnap_otw STATIC OtwScene.cpp OtwScene.h)
-target_include_directories(sarsnap_otw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sarsnap_otw PUBLIC sarsnap_core
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
-          VTK::RenderingCore VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS sarsnap_otw MODULES VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS sarsnap_widgets MODULES VTK::RenderingOpenGL2)

@@ -66,7 +66,13 @@ int main(int argc, char** argv)
         if (cmd == "bench-sensors") return sarsnap::cli::sensorBenchCommand(args);
         if (cmd == "bench-workbench") return sarsnap::cli::workbenchBenchCommand(args);
         if (cmd == "sweep") return sarsnap::cli::sweepCommand(args);
+#if SARSNAP_WITH_OTW
         if (cmd == "render") return sarsnap::cli::renderCommand(args);
+#else
+        if (cmd == "render")
+            throw sarsnap::core::InputError("render: this sarsnap-cli was built without the out-the-window view (VTK); "
+                                            "configure with -DSARSNAP_GUI=ON");
+#endif
         if (cmd == "params") return sarsnap::cli::paramsCommand(args);
         std::cerr << "sarsnap-cli: unknown command '" << cmd << "'\n" << kUsage;
         return 2;
