@@ -44,10 +44,13 @@ void lowerOpenCvWorkerPriority()
         // Enough short stripes that every worker of the pool takes some: each lowers its own
         // thread (the pool's threads live as long as the process).
         const int stripes = 16 * std::max(1, cv::getNumThreads());
-        cv::parallel_for_(cv::Range(0, stripes), [](const cv::Range&) {
-            lowerThisThreadPriority();
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        }, stripes);
+        cv::parallel_for_(
+            cv::Range(0, stripes),
+            [](const cv::Range&) {
+                lowerThisThreadPriority();
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            },
+            stripes);
     });
 }
 

@@ -38,8 +38,8 @@ std::string coverageKey(const SnapshotRequest& r, const Scene* scene, int cells)
 {
     std::ostringstream s;
     s.precision(10);
-    s << scene << ' ' << r.patch.ownship.position.latDeg << ' ' << r.patch.ownship.position.lonDeg << ' ' << r.patch.ownship.altFt
-      << ' ' << r.params.shadow.curvature << ' ' << r.params.shadow.kFactor << ' ' << cells;
+    s << scene << ' ' << r.patch.ownship.position.latDeg << ' ' << r.patch.ownship.position.lonDeg << ' ' << r.patch.ownship.altFt << ' '
+      << r.params.shadow.curvature << ' ' << r.params.shadow.kFactor << ' ' << cells;
     return s.str();
 }
 
@@ -52,7 +52,7 @@ CoveragePrediction predictPatch(const Scene& scene, const SnapshotRequest& reque
     pr.grid = grid;
     const PatchGeometry g(pr, request.limits);
     PlanViewParams pv = request.params.planView;
-    pv.supersample = 1;  // reflectivity anti-aliasing does not move a shadow
+    pv.supersample = 1; // reflectivity anti-aliasing does not move a shadow
     pv.texture = false;
     const PlanView view = buildPlanView(scene, g, pv);
     const ShadowResult sh = computeShadows(scene, g, view, request.params.shadow);
@@ -173,7 +173,8 @@ void CoverageController::start()
 
 void CoverageController::finished()
 {
-    QElapsedTimer tt; tt.start();
+    QElapsedTimer tt;
+    tt.start();
     const CoveragePrediction r = watcher_.result();
     ++finishedJobs_;
     if (pending_) { // superseded: run the newest request
@@ -200,8 +201,7 @@ void CoverageController::showOverlay()
 {
     if (check_->isChecked() && last_.coverage)
         panel_->mapView()->setLayer(ui::kCoverageLayer, std::make_shared<const ui::CoverageOverlay>(last_.coverage));
-    else
-        panel_->mapView()->setLayer(ui::kCoverageLayer, nullptr);
+    else panel_->mapView()->setLayer(ui::kCoverageLayer, nullptr);
 }
 
 } // namespace sarsnap::app

@@ -22,7 +22,9 @@
 class QCheckBox;
 class QLabel;
 
-namespace sarsnap::core { class Scene; }
+namespace sarsnap::core {
+class Scene;
+}
 
 namespace sarsnap::app {
 

@@ -125,7 +125,10 @@ QString ExerciseController::addTarget(int trial, const QString& name, LatLon pos
     if (trial < 0 || trial >= static_cast<int>(exercise_.trials.size())) return tr("Select a trial first.");
     auto& t = exercise_.trials[trial];
     if (!targetInPatch(t.request, position))
-        return tr("%1, %2 is outside the patch of trial '%3'.").arg(position.latDeg, 0, 'f', 5).arg(position.lonDeg, 0, 'f', 5).arg(QString::fromStdString(t.name));
+        return tr("%1, %2 is outside the patch of trial '%3'.")
+            .arg(position.latDeg, 0, 'f', 5)
+            .arg(position.lonDeg, 0, 'f', 5)
+            .arg(QString::fromStdString(t.name));
     const QString n = name.trimmed().isEmpty() ? tr("target %1").arg(t.targets.size() + 1) : name.trimmed();
     t.targets.push_back({n.toStdString(), position});
     emit exerciseChanged();

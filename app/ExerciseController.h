@@ -17,7 +17,9 @@
 #include <memory>
 #include <optional>
 
-namespace sarsnap::core { class Scene; }
+namespace sarsnap::core {
+class Scene;
+}
 
 namespace sarsnap::app {
 
@@ -77,7 +79,7 @@ public:
 
 signals:
     void exerciseChanged();
-    void trialReady();          ///< the trial's image is ready (snapshot())
+    void trialReady(); ///< the trial's image is ready (snapshot())
     void trialFailed(const QString& message);
     void answered(const sarsnap::core::TrialResult& result);
     void trialFinished();

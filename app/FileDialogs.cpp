@@ -75,7 +75,8 @@ QString demFileProblem(const QString& path)
     const QByteArray head = f.read(16);
     const QString ext = fi.suffix().toLower();
     bool looks = true;
-    if (ext == "tif" || ext == "tiff") looks = head.startsWith("II*") || head.startsWith("MM\0*") || head.startsWith("II+") || head.startsWith("MM\0+");
+    if (ext == "tif" || ext == "tiff")
+        looks = head.startsWith("II*") || head.startsWith("MM\0*") || head.startsWith("II+") || head.startsWith("MM\0+");
     else if (ext == "zip") looks = head.startsWith("PK");
     else if (ext == "vrt") looks = head.trimmed().startsWith("<VRTDataset");
     else if (ext == "dt0" || ext == "dt1" || ext == "dt2") looks = head.startsWith("UHL");

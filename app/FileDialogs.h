@@ -22,8 +22,7 @@ void rememberFolder(FileKind kind, const QString& path);
 
 QString openFileDialog(QWidget* parent, FileKind kind, const QString& title, const QString& filter);
 /// `startFolder` (when given) instead of the kind's last folder.
-QStringList openFilesDialog(QWidget* parent, FileKind kind, const QString& title, const QString& filter,
-                            const QString& startFolder = {});
+QStringList openFilesDialog(QWidget* parent, FileKind kind, const QString& title, const QString& filter, const QString& startFolder = {});
 QString saveFileDialog(QWidget* parent, FileKind kind, const QString& title, const QString& filter);
 
 /// A quick check of a file chosen as a DEM, before anything else is asked: it must exist, be a

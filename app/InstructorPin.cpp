@@ -119,7 +119,8 @@ bool askToSetInstructorPin(QWidget* parent)
     QObject::connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
     QObject::connect(buttons, &QDialogButtonBox::accepted, &d, [&] {
         if (current && !checkInstructorPin(current->text())) error->setText(QDialog::tr("The current PIN is not right."));
-        else if (pin->text().size() < kMinPinLength) error->setText(QDialog::tr("The PIN needs at least %1 characters.").arg(kMinPinLength));
+        else if (pin->text().size() < kMinPinLength)
+            error->setText(QDialog::tr("The PIN needs at least %1 characters.").arg(kMinPinLength));
         else if (pin->text() != again->text()) error->setText(QDialog::tr("The two entries differ."));
         else if (setInstructorPin(pin->text())) d.accept();
     });

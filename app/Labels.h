@@ -13,8 +13,8 @@ namespace sarsnap::app {
 
 /// The layers of a snapshot the SAR display can show.
 enum class SarLayer { Final, Reflectivity, Elevation, ShadowMask, Incidence };
-inline constexpr SarLayer kSarLayers[] = {SarLayer::Final, SarLayer::Reflectivity, SarLayer::Elevation,
-                                          SarLayer::ShadowMask, SarLayer::Incidence};
+inline constexpr SarLayer kSarLayers[] = {SarLayer::Final, SarLayer::Reflectivity, SarLayer::Elevation, SarLayer::ShadowMask,
+                                          SarLayer::Incidence};
 
 struct Labels {
     Q_DECLARE_TR_FUNCTIONS(Labels)

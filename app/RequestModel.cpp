@@ -20,8 +20,7 @@ void RequestModel::setModeTable(const core::RadarModeTable* modes)
     else modes_.reset();
 }
 
-void RequestModel::setScene(std::shared_ptr<const core::Scene> scene, const core::SceneRef& ref,
-                            const core::SnapshotRequest& request)
+void RequestModel::setScene(std::shared_ptr<const core::Scene> scene, const core::SceneRef& ref, const core::SnapshotRequest& request)
 {
     scene_ = std::move(scene);
     request_ = request;

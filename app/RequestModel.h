@@ -16,7 +16,9 @@
 #include <optional>
 #include <string>
 
-namespace sarsnap::core { class Scene; }
+namespace sarsnap::core {
+class Scene;
+}
 
 namespace sarsnap::app {
 

@@ -91,8 +91,10 @@ nlohmann::json SessionAutosave::toJson(bool clean) const
         nlohmann::json trials = nlohmann::json::array();
         for (const core::ExerciseTrial& t : ex->exercise().trials) {
             nlohmann::json targets = nlohmann::json::array();
-            for (const core::ExerciseTarget& g : t.targets) targets.push_back({{"name", g.name}, {"lat", g.position.latDeg}, {"lon", g.position.lonDeg}});
-            trials.push_back({{"name", t.name}, {"request", core::requestToJson(t.request)}, {"targets", targets}, {"correlation", t.correlation}});
+            for (const core::ExerciseTarget& g : t.targets)
+                targets.push_back({{"name", g.name}, {"lat", g.position.latDeg}, {"lon", g.position.lonDeg}});
+            trials.push_back(
+                {{"name", t.name}, {"request", core::requestToJson(t.request)}, {"targets", targets}, {"correlation", t.correlation}});
         }
         j["exercise"] = {{"name", ex->exercise().name},
                          {"file", ex->file().toStdString()},
@@ -125,8 +127,8 @@ void SessionAutosave::writeQueued()
         }
         QDir().mkpath(QFileInfo(path_).absolutePath());
         QSaveFile f(path_);
-        const bool ok = f.open(QIODevice::WriteOnly) && f.write(text.data(), static_cast<qint64>(text.size())) == static_cast<qint64>(text.size()) &&
-                        f.commit();
+        const bool ok = f.open(QIODevice::WriteOnly) &&
+                        f.write(text.data(), static_cast<qint64>(text.size())) == static_cast<qint64>(text.size()) && f.commit();
         QMutexLocker lock(&mutex_);
         if (ok) {
             ++writes_;

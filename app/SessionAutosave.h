@@ -92,7 +92,7 @@ private:
     MainWindow* window_;
     QString path_;
     QTimer timer_;
-    QThreadPool writer_; ///< one thread
+    QThreadPool writer_;   ///< one thread
     mutable QMutex mutex_; ///< guards the three below
     std::optional<std::string> queued_;
     int writes_ = 0;

@@ -2,7 +2,6 @@
 
 #include "BackgroundJobs.h"
 
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -71,11 +70,21 @@ QString SnapshotController::currentStage() const
 QString SnapshotController::stageLabel(const std::string& stage)
 {
     static const std::map<std::string, const char*> labels = {
-        {"geometry", QT_TR_NOOP("geometry")},   {"terrainMesh", QT_TR_NOOP("terrain mesh")}, {"planView", QT_TR_NOOP("plan view")},
-        {"shadows", QT_TR_NOOP("shadows")}, {"intrapatchSweep", QT_TR_NOOP("intrapatch sweep")},     {"incidence", QT_TR_NOOP("incidence")},      {"blur", QT_TR_NOOP("blur")},
-        {"noise", QT_TR_NOOP("noise")},         {"brightening", QT_TR_NOOP("brightening")}, {"farShore", QT_TR_NOOP("far shore")},         {"sensorSurface", QT_TR_NOOP("sensor surface")},
-        {"sunShadows", QT_TR_NOOP("sun shadows")}, {"visual", QT_TR_NOOP("visual view")},
-        {"thermalTables", QT_TR_NOOP("thermal tables")}, {"ir", QT_TR_NOOP("infrared view")},
+        {"geometry", QT_TR_NOOP("geometry")},
+        {"terrainMesh", QT_TR_NOOP("terrain mesh")},
+        {"planView", QT_TR_NOOP("plan view")},
+        {"shadows", QT_TR_NOOP("shadows")},
+        {"intrapatchSweep", QT_TR_NOOP("intrapatch sweep")},
+        {"incidence", QT_TR_NOOP("incidence")},
+        {"blur", QT_TR_NOOP("blur")},
+        {"noise", QT_TR_NOOP("noise")},
+        {"brightening", QT_TR_NOOP("brightening")},
+        {"farShore", QT_TR_NOOP("far shore")},
+        {"sensorSurface", QT_TR_NOOP("sensor surface")},
+        {"sunShadows", QT_TR_NOOP("sun shadows")},
+        {"visual", QT_TR_NOOP("visual view")},
+        {"thermalTables", QT_TR_NOOP("thermal tables")},
+        {"ir", QT_TR_NOOP("infrared view")},
     };
     const auto it = labels.find(stage);
     return it == labels.end() ? QString::fromStdString(stage) : tr(it->second);
@@ -139,9 +148,8 @@ void SnapshotController::recordRun(const core::Snapshot& s)
 {
     // Only a run that built its plan view counts: a late-stage re-run (gain, noise, blur) reuses
     // the early stages and says nothing about what a new snapshot costs.
-    const bool full = std::any_of(s.timings.begin(), s.timings.end(), [](const core::StageTiming& t) {
-        return t.stage == "planView" && !t.cached;
-    });
+    const bool full =
+        std::any_of(s.timings.begin(), s.timings.end(), [](const core::StageTiming& t) { return t.stage == "planView" && !t.cached; });
     const double bench = benchEstimate(s.request).ms;
     if (!full || !(s.totalMs > 0) || !(bench > 0)) return;
     Calibration& c = calibration();

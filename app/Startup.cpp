@@ -48,10 +48,33 @@ void addStartOptions(QCommandLineParser& parser)
 QStringList withoutQtOptions(const QStringList& arguments)
 {
     // QGuiApplication's and QApplication's options (see their documentation), with or without a value.
-    static const QStringList withValue{"platform", "platformpluginpath", "platformtheme", "plugin", "qwindowgeometry", "qwindowicon",
-                                       "qwindowtitle", "session", "display", "geometry", "title", "name", "style", "stylesheet",
-                                       "fn", "font", "bg", "background", "fg", "foreground", "btn", "button", "visual", "ncols",
-                                       "cmap", "im", "inputstyle"};
+    static const QStringList withValue{"platform",
+                                       "platformpluginpath",
+                                       "platformtheme",
+                                       "plugin",
+                                       "qwindowgeometry",
+                                       "qwindowicon",
+                                       "qwindowtitle",
+                                       "session",
+                                       "display",
+                                       "geometry",
+                                       "title",
+                                       "name",
+                                       "style",
+                                       "stylesheet",
+                                       "fn",
+                                       "font",
+                                       "bg",
+                                       "background",
+                                       "fg",
+                                       "foreground",
+                                       "btn",
+                                       "button",
+                                       "visual",
+                                       "ncols",
+                                       "cmap",
+                                       "im",
+                                       "inputstyle"};
     static const QStringList flags{"reverse", "dograb", "nograb", "sync", "widgetcount", "testability", "qmljsdebugger"};
     QStringList out;
     for (int i = 0; i < arguments.size(); ++i) {
@@ -83,7 +106,9 @@ std::optional<StartOptions> startOptions(const QCommandLineParser& parser, QStri
         bool ok = false;
         o.traineeScreen = parser.value("trainee-screen").toInt(&ok);
         if (!ok || o.traineeScreen < 1) {
-            if (error) *error = QCoreApplication::translate("main", "--trainee-screen needs a screen number from 1, not '%1'").arg(parser.value("trainee-screen"));
+            if (error)
+                *error = QCoreApplication::translate("main", "--trainee-screen needs a screen number from 1, not '%1'")
+                             .arg(parser.value("trainee-screen"));
             return std::nullopt;
         }
     }

@@ -45,7 +45,8 @@ QImage bgrImage(const cv::Mat& m)
 
 QString signedGain(int g) { return g > 0 ? QString("+%1").arg(g) : (g < 0 ? QString(QChar(0x2212)) + QString::number(-g) : QString("0")); }
 
-const char* const kSensorNames[] = {QT_TRANSLATE_NOOP("sarsnap::app::TraineeView", "SAR"), QT_TRANSLATE_NOOP("sarsnap::app::TraineeView", "Visual"),
+const char* const kSensorNames[] = {QT_TRANSLATE_NOOP("sarsnap::app::TraineeView", "SAR"),
+                                    QT_TRANSLATE_NOOP("sarsnap::app::TraineeView", "Visual"),
                                     QT_TRANSLATE_NOOP("sarsnap::app::TraineeView", "IR")};
 
 /// A view-mode entry: the mode and its views (a alone, or a over b).
@@ -190,8 +191,12 @@ TraineeView::TraineeView(ExerciseController* exercise, QWidget* parent) : QWidge
         irGain_->setEnabled(!on);
         refreshImages();
     });
-    connect(irLevel_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshImages(); });
-    connect(irGain_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshImages(); });
+    connect(irLevel_, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!autoGain_->isChecked()) refreshImages();
+    });
+    connect(irGain_, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!autoGain_->isChecked()) refreshImages();
+    });
     connect(mode_, &QComboBox::currentIndexChanged, this, &TraineeView::applyMode);
     connect(mix_, &QSlider::valueChanged, this, [this](int v) { linked_->setMix(v / 100.0); });
     connect(sar_, &ui::SarView::cursorOverPixel, this, [this](int row, int col) {
@@ -235,9 +240,7 @@ void TraineeView::fillModes()
     const QSignalBlocker block(mode_);
     mode_->clear();
     const auto name = [](int i) { return tr(kSensorNames[i]); };
-    auto add = [this](const QString& label, ModeEntry e) {
-        mode_->addItem(label, QVariantList{static_cast<int>(e.mode), e.a, e.b});
-    };
+    auto add = [this](const QString& label, ModeEntry e) { mode_->addItem(label, QVariantList{static_cast<int>(e.mode), e.a, e.b}); };
     if (sensors_.size() > 1) add(tr("Side by side"), {ui::LinkedViews::Mode::SideBySide});
     for (int i : sensors_) add(tr("Single: %1").arg(name(i)), {ui::LinkedViews::Mode::Single, i});
     for (std::size_t x = 0; x < sensors_.size(); ++x)

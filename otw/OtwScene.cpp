@@ -183,7 +183,10 @@ OtwInputs prepareOtw(const Scene& scene, const PatchGeometry& g, std::shared_ptr
         for (const LatLon& p : f.rings.front()) {
             double x = 0, y = 0;
             g.latLonToXY(p, x, y);
-            if (std::abs(x) > half || std::abs(y) > half) { inside = false; break; }
+            if (std::abs(x) > half || std::abs(y) > half) {
+                inside = false;
+                break;
+            }
             b.ring.push_back({x, y});
             lo = std::min(lo, mesh->elevationAt(x, y));
         }
@@ -212,10 +215,7 @@ struct OtwScene::Impl {
     double markerRadiusM = 100;
     bool built = false;
 
-    std::array<double, 3> world(double x, double y, double z) const
-    {
-        return {x, y, z - (x * x + y * y) / (2 * kEarthRadiusM)};
-    }
+    std::array<double, 3> world(double x, double y, double z) const { return {x, y, z - (x * x + y * y) / (2 * kEarthRadiusM)}; }
 };
 
 OtwScene::OtwScene() : d_(std::make_unique<Impl>())
@@ -283,8 +283,8 @@ void OtwScene::build(const OtwInputs& in, const DrapeImage* drape)
     setTexCoords(terrain, -half, -half, 2 * half, 2 * half);
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(terrain);
-    normals->SplittingOff();     // smooth shading across the mesh; the triangles stay as they are
-    normals->ConsistencyOff();   // already counter-clockwise from above
+    normals->SplittingOff();   // smooth shading across the mesh; the triangles stay as they are
+    normals->ConsistencyOff(); // already counter-clockwise from above
     normals->ComputePointNormalsOn();
     normals->Update();
     vtkSmartPointer<vtkPolyData> ground = normals->GetOutput();

@@ -29,7 +29,7 @@ namespace sarsnap::ui {
 /// (row, col) covers x in [leftM + col p, leftM + (col + 1) p], y in [topM - (row + 1) p, topM - row p]
 /// (axis-aligned with the patch, row 0 farthest from the radar, as every plan view of the patch).
 struct DrapeImage {
-    cv::Mat rgb;          ///< CV_8UC3, R, G, B
+    cv::Mat rgb; ///< CV_8UC3, R, G, B
     double leftM = 0, topM = 0, pixelSizeM = 1;
 };
 

@@ -34,14 +34,12 @@ std::string writeGeoJson(const std::string& path, const std::vector<std::string>
 std::string boxFeature(double s, double w, double n, double e, const std::string& properties)
 {
     std::ostringstream o;
-    o << std::setprecision(12) << R"({"type":"Feature","properties":)" << properties
-      << R"(,"geometry":{"type":"Polygon","coordinates":[[[)" << w << "," << s << "],[" << e << "," << s << "],[" << e << ","
-      << n << "],[" << w << "," << n << "],[" << w << "," << s << "]]]}}";
+    o << std::setprecision(12) << R"({"type":"Feature","properties":)" << properties << R"(,"geometry":{"type":"Polygon","coordinates":[[[)"
+      << w << "," << s << "],[" << e << "," << s << "],[" << e << "," << n << "],[" << w << "," << n << "],[" << w << "," << s << "]]]}}";
     return o.str();
 }
 
-core::SnapshotRequest analyticRequest(core::LatLon centre, double rangeNmi, double bearingDeg, double altFt, double scaleNmi,
-                                      int grid)
+core::SnapshotRequest analyticRequest(core::LatLon centre, double rangeNmi, double bearingDeg, double altFt, double scaleNmi, int grid)
 {
     core::SnapshotRequest r;
     r.patch = core::patchAtRangeBearing(centre, scaleNmi, grid, rangeNmi, bearingDeg, altFt, bearingDeg - 90); // broadside: no blur

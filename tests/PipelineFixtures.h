@@ -22,7 +22,6 @@ std::string boxFeature(double south, double west, double north, double east, con
 
 /// A request on the scene: patch centre, ownship placed by range (nmi) and bearing (ownship to
 /// centre), altitude ft; noise off unless asked; texture off (analytic tests want flat tones).
-core::SnapshotRequest analyticRequest(core::LatLon centre, double rangeNmi, double bearingDeg, double altFt,
-                                      double scaleNmi, int grid);
+core::SnapshotRequest analyticRequest(core::LatLon centre, double rangeNmi, double bearingDeg, double altFt, double scaleNmi, int grid);
 
 } // namespace sarsnap::test

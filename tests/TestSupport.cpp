@@ -64,7 +64,8 @@ int runTests(QObject* test, int argc, char** argv)
     // A logger the caller chose (-o, or a format option) is left alone: no TAP log, no skip code.
     static const std::set<std::string> loggerOptions = {"-o", "-txt", "-csv", "-xml", "-lightxml", "-junitxml", "-teamcity", "-tap"};
     const bool ownLogger = std::any_of(args.begin() + 1, args.end(), [](const std::string& a) { return loggerOptions.count(a) > 0; });
-    const std::string tap = (std::filesystem::temp_directory_path() / ("sarsnap_test_" + std::to_string(QCoreApplication::applicationPid()) + ".tap")).string();
+    const std::string tap =
+        (std::filesystem::temp_directory_path() / ("sarsnap_test_" + std::to_string(QCoreApplication::applicationPid()) + ".tap")).string();
     if (!ownLogger) {
         for (const char* a : {"-o", "-,txt", "-o"}) args.push_back(a);
         args.push_back(tap + ",tap");
@@ -99,8 +100,8 @@ int runTests(QObject* test, int argc, char** argv)
     return 0;
 }
 
-void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg,
-                 const std::vector<float>& values, const double* noData)
+void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg, const std::vector<float>& values,
+                 const double* noData)
 {
     GDALAllRegister();
     GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
@@ -201,8 +202,8 @@ void CPL_STDCALL gdalErrorHandler(CPLErr cls, CPLErrorNum num, const char* msg)
             return;
         }
         const char* fn = QTest::currentTestFunction();
-        entry = "unexpected GDAL " + std::string(cls == CE_Fatal ? "CE_Fatal" : "CE_Failure") + " " + std::to_string(num) + ": " +
-                msg + (fn ? std::string(" (during ") + fn + ")" : std::string(" (outside any test function)"));
+        entry = "unexpected GDAL " + std::string(cls == CE_Fatal ? "CE_Fatal" : "CE_Failure") + " " + std::to_string(num) + ": " + msg +
+                (fn ? std::string(" (during ") + fn + ")" : std::string(" (outside any test function)"));
         std::fprintf(stderr, "%s\n", entry.c_str());
         if (std::this_thread::get_id() != st.testThread || !fn) {
             st.pending.push_back(entry);
@@ -240,8 +241,7 @@ void installGdalErrorHandler()
 
 void checkGdalErrors() { GdalErrorState::get().flushPending(); }
 
-ExpectGdalFailure::ExpectGdalFailure(const QString& pattern, Occurs occurs)
-    : pattern_(pattern), occurs_(occurs)
+ExpectGdalFailure::ExpectGdalFailure(const QString& pattern, Occurs occurs) : pattern_(pattern), occurs_(occurs)
 {
     GdalErrorState& st = GdalErrorState::get();
     st.flushPending();

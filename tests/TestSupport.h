@@ -23,9 +23,9 @@ QString noDataMessage(const QString& what);
 #define SARSNAP_SKIP_NO_DATA(what) QSKIP(qPrintable(sarsnap::test::noDataMessage(what)))
 
 /// Skips the current test with a clear message when ../shared/data/<sub> is absent.
-#define SARSNAP_REQUIRE_DATA(sub)                                                                            \
-    const QString dataDir_ = sarsnap::test::sharedDataDir();                                                 \
-    if (dataDir_.isEmpty() || !QFileInfo::exists(dataDir_ + "/" sub))                                       \
+#define SARSNAP_REQUIRE_DATA(sub)                                                                                                          \
+    const QString dataDir_ = sarsnap::test::sharedDataDir();                                                                               \
+    if (dataDir_.isEmpty() || !QFileInfo::exists(dataDir_ + "/" sub))                                                                      \
         SARSNAP_SKIP_NO_DATA(QString("%1/%2").arg(dataDir_.isEmpty() ? QString("../shared/data") : dataDir_, sub));
 
 /// CTest's code for a skipped test (SKIP_RETURN_CODE, set by sarsnap_add_test).
@@ -40,19 +40,19 @@ int runTests(QObject* test, int argc, char** argv);
 
 /// main() for a test with functions that need ../shared/data: as QTEST_MAIN (App QApplication)
 /// or QTEST_GUILESS_MAIN (App QCoreApplication), with runTests()'s exit code.
-#define SARSNAP_TEST_MAIN(TestObject, App)                                                                   \
-    int main(int argc, char* argv[])                                                                         \
-    {                                                                                                        \
-        App app(argc, argv);                                                                                 \
-        app.setAttribute(Qt::AA_Use96Dpi, true);                                                             \
-        TestObject tc;                                                                                       \
-        QTEST_SET_MAIN_SOURCE_PATH                                                                           \
-        return sarsnap::test::runTests(&tc, argc, argv);                                                     \
+#define SARSNAP_TEST_MAIN(TestObject, App)                                                                                                 \
+    int main(int argc, char* argv[])                                                                                                       \
+    {                                                                                                                                      \
+        App app(argc, argv);                                                                                                               \
+        app.setAttribute(Qt::AA_Use96Dpi, true);                                                                                           \
+        TestObject tc;                                                                                                                     \
+        QTEST_SET_MAIN_SOURCE_PATH                                                                                                         \
+        return sarsnap::test::runTests(&tc, argc, argv);                                                                                   \
     }
 
 /// Writes a single-band Float32 GeoTIFF. `epsg` 4326 for lat/lon; gt is GDAL's geotransform.
-void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg,
-                 const std::vector<float>& values, const double* noData = nullptr);
+void writeRaster(const std::string& path, int width, int height, const double gt[6], int epsg, const std::vector<float>& values,
+                 const double* noData = nullptr);
 
 /// A VRT mosaic of 4 x 4 geographic tiles of 600 x 600 posts at 3" (2400 x 2400 posts, 10 x 10
 /// DEM blocks) over 0..2 degrees; value(tileRow, tileCol, postRow, postCol) in metres.

@@ -89,7 +89,8 @@ void BM_IntrapatchCanShadow(benchmark::State& s)
     const cv::Mat surface = f.plan.elevation + f.plan.height;
     const double twoRe = f.geometry.twoEffectiveRadiusM(EarthModel{});
     for (auto _ : s)
-        benchmark::DoNotOptimize(intrapatchCanShadow(f.geometry, surface, f.geometry.radarX(), f.geometry.radarY(), f.geometry.radarAltM(), twoRe));
+        benchmark::DoNotOptimize(
+            intrapatchCanShadow(f.geometry, surface, f.geometry.radarX(), f.geometry.radarY(), f.geometry.radarAltM(), twoRe));
 }
 
 void BM_InterveningOnly(benchmark::State& s) // the rays over the DEM, the patch judged against their horizon alone

@@ -36,8 +36,7 @@ struct Run {
     QString out, err;
 };
 
-Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(),
-        const QString& workingDir = {})
+Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(), const QString& workingDir = {})
 {
     QProcess p;
     p.setProcessEnvironment(env);
@@ -137,7 +136,8 @@ void TestBatch::shardArithmetic()
                 largest = std::max(largest, mine);
                 smallest = std::min(smallest, mine);
             }
-            for (std::size_t j = 0; j < jobs; ++j) QVERIFY2(owners[j] == 1, qPrintable(QString("job %1 of %2, N=%3: %4 shards").arg(j).arg(jobs).arg(n).arg(owners[j])));
+            for (std::size_t j = 0; j < jobs; ++j)
+                QVERIFY2(owners[j] == 1, qPrintable(QString("job %1 of %2, N=%3: %4 shards").arg(j).arg(jobs).arg(n).arg(owners[j])));
             QVERIFY(largest - smallest <= 1); // balanced to one job
         }
     for (const char* bad : {"", "3", "1/0", "4/4", "-1/4", "a/b", "1/4/2", " 1/4", "1.5/4", "0/99999999"}) {
@@ -162,11 +162,12 @@ void TestBatch::shardFromEnvironment()
     auto s = sarsnap::core::shardFromEnvironment(env({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}));
     QVERIFY(s && s->index == 2 && s->count == 4);
     // --array=1-4: the first task is shard 0.
-    s = sarsnap::core::shardFromEnvironment(env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_MIN", "1"}}));
+    s = sarsnap::core::shardFromEnvironment(
+        env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_MIN", "1"}}));
     QVERIFY(s && s->index == 0 && s->count == 4);
     // --array=0-6:2 is 4 tasks 0, 2, 4, 6.
-    s = sarsnap::core::shardFromEnvironment(env({{"SLURM_ARRAY_TASK_ID", "6"}, {"SLURM_ARRAY_TASK_COUNT", "4"},
-                                                 {"SLURM_ARRAY_TASK_MIN", "0"}, {"SLURM_ARRAY_TASK_STEP", "2"}}));
+    s = sarsnap::core::shardFromEnvironment(env(
+        {{"SLURM_ARRAY_TASK_ID", "6"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_MIN", "0"}, {"SLURM_ARRAY_TASK_STEP", "2"}}));
     QVERIFY(s && s->index == 3 && s->count == 4);
     s = sarsnap::core::shardFromEnvironment(env({{"JOB_COMPLETION_INDEX", "0"}, {"SARSNAP_SHARD_COUNT", "3"}}));
     QVERIFY(s && s->index == 0 && s->count == 3);
@@ -268,7 +269,8 @@ void TestBatch::generatorOrderIsTheDocumentedProduct()
                         }
     // Without headingsDeg the ownship flies broadside: bearing + 90.
     const auto broadside = generateJobs(Json::parse(R"({"generate": {"scene": "default", "centers": [[47, -40]],
-        "scalesNmi": [1.3], "rangesNmi": [10], "bearingsDeg": [300], "altitudesFt": [3000]}})"), "s.json", "");
+        "scalesNmi": [1.3], "rangesNmi": [10], "bearingsDeg": [300], "altitudesFt": [3000]}})"),
+                                        "s.json", "");
     QCOMPARE(broadside.size(), std::size_t(1));
     QCOMPARE(broadside[0].generated->headingDeg, 30.0);
 }
@@ -278,11 +280,16 @@ void TestBatch::generatorRefusesBadSpecs()
     const std::vector<std::pair<const char*, QString>> bad = {
         {R"({"generate": {"centers": [[47, -40]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})", "scene"},
         {R"({"generate": {"scene": "default", "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})", "area"},
-        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})", "generate.scalesNmi"},
-        {R"({"generate": {"scene": "default", "centers": [[47]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})", "generate.centers[0]"},
-        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1], "sensors": ["sar", "lidar"]}})", "generate.sensors[1]"},
-        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1], "seed": [1]}})", "unknown field 'seed'"},
-        {R"({"generate": {"scene": "default", "area": {"south": 0, "west": 0, "north": 80, "east": 100, "stepNmi": 0.05}, "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})", "stepNmi"},
+        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})",
+         "generate.scalesNmi"},
+        {R"({"generate": {"scene": "default", "centers": [[47]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})",
+         "generate.centers[0]"},
+        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1], "sensors": ["sar", "lidar"]}})",
+         "generate.sensors[1]"},
+        {R"({"generate": {"scene": "default", "centers": [[47, -40]], "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1], "seed": [1]}})",
+         "unknown field 'seed'"},
+        {R"({"generate": {"scene": "default", "area": {"south": 0, "west": 0, "north": 80, "east": 100, "stepNmi": 0.05}, "scalesNmi": [1], "rangesNmi": [1], "bearingsDeg": [1], "altitudesFt": [1]}})",
+         "stepNmi"},
     };
     for (const auto& [text, named] : bad) {
         try {
@@ -308,7 +315,8 @@ void TestBatch::localityOrderKeepsShards()
     std::string group;
     for (std::size_t p = 0; p < order.size(); ++p) {
         const auto& k = keys[order[p]];
-        const std::string g = k.scene + "/" + std::to_string(std::floor(k.latDeg / 0.125)) + "/" + std::to_string(std::floor(k.lonDeg / 0.125));
+        const std::string g =
+            k.scene + "/" + std::to_string(std::floor(k.latDeg / 0.125)) + "/" + std::to_string(std::floor(k.lonDeg / 0.125));
         if (g != group) {
             QVERIFY2(!groupsSeen.count(g), qPrintable(QString::fromStdString("block visited twice: " + g)));
             groupsSeen.insert(g);
@@ -329,7 +337,12 @@ void TestBatch::runsInTerrainOrderWithinItsShard()
         const double lat = (i % 2 == (i / 2) % 2) ? 47.05 : 47.55, lon = -40.0 + 0.01 * (i % 3);
         t += QString(R"({"id": "p%1", "scene": "default", "patch": {"lat": %2, "lon": %3, "grid": 128, "scaleNmi": 1.3},)"
                      R"( "ownship": {"lat": %4, "lon": %3, "altFt": 9000, "headingDeg": 90}})")
-                 .arg(i, 2, 10, QChar('0')).arg(lat, 0, 'f', 3).arg(lon, 0, 'f', 3).arg(lat - 0.2, 0, 'f', 3).toUtf8() + "\n";
+                 .arg(i, 2, 10, QChar('0'))
+                 .arg(lat, 0, 'f', 3)
+                 .arg(lon, 0, 'f', 3)
+                 .arg(lat - 0.2, 0, 'f', 3)
+                 .toUtf8() +
+             "\n";
     }
     writeText(jobs, t);
     const Run r = cli({"batch", jobs, "--out", out, "--shard", "1/2"});
@@ -361,7 +374,12 @@ void TestBatch::vrtMosaicScene()
     for (int i = 0; i < 4; ++i)
         t += QString(R"({"id": "v%1", "scene": {"dem": "mosaic.vrt"}, "patch": {"lat": %2, "lon": %3, "grid": 128, "scaleNmi": 1.3},)"
                      R"( "ownship": {"lat": %4, "lon": %3, "altFt": 9000, "headingDeg": 90}})")
-                 .arg(i).arg(centres[i][0]).arg(centres[i][1]).arg(centres[i][0] - 0.15).toUtf8() + "\n";
+                 .arg(i)
+                 .arg(centres[i][0])
+                 .arg(centres[i][1])
+                 .arg(centres[i][0] - 0.15)
+                 .toUtf8() +
+             "\n";
     writeText(dir + "/jobs.jsonl", t);
     const Run r = cli({"batch", dir + "/jobs.jsonl", "--out", dir + "/out"});
     QCOMPARE(r.code, 0);
@@ -499,11 +517,10 @@ void TestBatch::badLinesFailAloneAndNameLineAndField()
     QCOMPARE(r.code, 4);
     QVERIFY2(r.out.contains("2 done") && r.out.contains("6 failed"), qPrintable(r.out));
     const QString file = QFileInfo(jobs).filePath();
-    for (const QString& expected : {file + ":2: patch.scaleNm: unknown field (did you mean 'scaleNmi'?)",
-                                    file + ":4: request: params.noise.sigma: 1e+308 is not allowed",
-                                    file + ":6: id: missing", file + ":7: not valid JSON",
-                                    file + ":8: id: 'good1' is already the id of the job at " + file + ":1",
-                                    file + ":9: " })
+    for (const QString& expected :
+         {file + ":2: patch.scaleNm: unknown field (did you mean 'scaleNmi'?)",
+          file + ":4: request: params.noise.sigma: 1e+308 is not allowed", file + ":6: id: missing", file + ":7: not valid JSON",
+          file + ":8: id: 'good1' is already the id of the job at " + file + ":1", file + ":9: "})
         QVERIFY2(r.err.contains(expected), qPrintable("no '" + expected + "' in:\n" + r.err));
     QVERIFY2(r.err.contains("missing/scene.json"), qPrintable(r.err));
     for (const char* ok : {"good1", "good2"}) QVERIFY(readDoneRecord((out + "/" + ok + "/done.json").toStdString())->ok);
@@ -518,7 +535,8 @@ void TestBatch::report()
     const QString dir = QString::fromStdString(tempDir("batch_report"));
     const QString jobs = dir + "/jobs.jsonl", out = dir + "/out";
     QByteArray lines = jobLines(4, 128);
-    lines += R"({"id": "bad", "scene": "default", "patch": {"grid": 7}})" "\n";
+    lines += R"({"id": "bad", "scene": "default", "patch": {"grid": 7}})"
+             "\n";
     writeText(jobs, lines);
     QCOMPARE(cli({"batch", jobs, "--out", out}).code, 4);
     QDir().mkpath(out + "/j999"); // a job folder without a record: started, never finished

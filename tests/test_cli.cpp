@@ -72,8 +72,7 @@ void TestCli::sceneInfoDefault()
 {
     const Run r = cli({"scene", "info", "default"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
-    for (const char* s : {"EPSG:4326", "2401 x 1681 posts", "3.000 x 3.000 arc-seconds", "building_concrete", "water",
-                          "default patch"})
+    for (const char* s : {"EPSG:4326", "2401 x 1681 posts", "3.000 x 3.000 arc-seconds", "building_concrete", "water", "default patch"})
         QVERIFY2(r.out.contains(s), s);
 }
 
@@ -115,8 +114,8 @@ void TestCli::patchGeometry()
     for (const char* s : {"radar in patch", "squint", "depression", "near edge", "corner far-left"}) QVERIFY2(r.out.contains(s), s);
     // Broadside by construction of the default scene.
     QVERIFY2(r.out.contains("squint           90.0"), qPrintable(r.out));
-    r = cli({"patch", "--center", "10,10", "--range", "20", "--bearing", "45", "--alt", "15000", "--heading", "0",
-             "--scale", "2.6", "--grid", "512"});
+    r = cli({"patch", "--center", "10,10", "--range", "20", "--bearing", "45", "--alt", "15000", "--heading", "0", "--scale", "2.6",
+             "--grid", "512"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY2(r.out.contains("37040.00 m (20.0000 nmi)"), qPrintable(r.out));
     QVERIFY(r.out.contains("squint           45.000"));
@@ -124,11 +123,13 @@ void TestCli::patchGeometry()
 
 void TestCli::errorsAreClear()
 {
-    struct Case { QStringList args; const char* mustSay; };
+    struct Case {
+        QStringList args;
+        const char* mustSay;
+    };
     const QList<Case> cases = {
         {{"patch", "--scene", "default", "--range", "41", "--bearing", "60", "--alt", "5000"}, "40 nmi"},
-        {{"patch", "--scene", "default", "--center", "47.2,-39.5", "--range", "5", "--bearing", "90", "--alt", "50"},
-         "below the terrain"},
+        {{"patch", "--scene", "default", "--center", "47.2,-39.5", "--range", "5", "--bearing", "90", "--alt", "50"}, "below the terrain"},
         {{"patch", "--scene", "default", "--grid", "12"}, "grid"},
         {{"patch", "--scene", "default", "--frobnicate", "1"}, "unknown option --frobnicate"},
         {{"patch", "--center", "abc,1", "--ownship", "1,1,1000"}, "--center"},
@@ -148,14 +149,14 @@ void TestCli::snapshotDefaultScene()
     const QString out = QString::fromStdString(tempDir("cli_snapshot_default"));
     const Run r = cli({"snapshot", "--scene", "default", "--out", out + "/snap", "--layers", "--gain", "1.5,10"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
-    for (const char* f : {".png", ".tif", ".json", "_elevation.tif", "_height.tif", "_reflectivity.tif", "_shadow.tif",
-                          "_incidence.tif", "_prenoise.tif"})
+    for (const char* f :
+         {".png", ".tif", ".json", "_elevation.tif", "_height.tif", "_reflectivity.tif", "_shadow.tif", "_incidence.tif", "_prenoise.tif"})
         QVERIFY2(QFileInfo(out + "/snap" + f).size() > 0, f);
     QFile json(out + "/snap.json");
     QVERIFY(json.open(QIODevice::ReadOnly));
     const QByteArray j = json.readAll();
-    for (const char* k : {"\"squintDeg\"", "\"depressionDeg\"", "\"fallbackFraction\"", "\"timingsMs\"", "\"skippedStages\"",
-                          "\"radar\"", "\"request\""})
+    for (const char* k :
+         {"\"squintDeg\"", "\"depressionDeg\"", "\"fallbackFraction\"", "\"timingsMs\"", "\"skippedStages\"", "\"radar\"", "\"request\""})
         QVERIFY2(j.contains(k), k);
     QVERIFY(r.out.contains("planView"));
 }
@@ -165,15 +166,32 @@ void TestCli::snapshotRealData()
     SARSNAP_REQUIRE_DATA("sao_tome/n00_e006_3arc_v2.dt1");
     const QString out = QString::fromStdString(tempDir("cli_snapshot_real"));
     // São Tomé from the north at 20 nmi: DTED alone, the island in the sea.
-    Run r = cli({"snapshot", "--dem", dataDir_ + "/sao_tome/n00_e006_3arc_v2.dt1", "--center", "0.25,6.6", "--scale", "2.6",
-                 "--range", "20", "--bearing", "180", "--alt", "15000", "--heading", "90", "--out", out + "/saotome"});
+    Run r = cli({"snapshot", "--dem", dataDir_ + "/sao_tome/n00_e006_3arc_v2.dt1", "--center", "0.25,6.6", "--scale", "2.6", "--range",
+                 "20", "--bearing", "180", "--alt", "15000", "--heading", "90", "--out", out + "/saotome"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(QFileInfo(out + "/saotome.png").size() > 0);
     if (QFileInfo::exists(dataDir_ + "/monaco/monaco.osm.gz")) {
         // Monaco: SRTM through /vsizip/ with the OSM buildings, from the sea to the south.
-        r = cli({"snapshot", "--dem", "/vsizip/" + dataDir_ + "/monaco/N43E007.hgt.zip/N43E007.hgt", "--features",
-                 dataDir_ + "/monaco/monaco.osm.gz", "--center", "43.737,7.423", "--scale", "0.65", "--range", "12",
-                 "--bearing", "0", "--alt", "8000", "--heading", "60", "--out", out + "/monaco", "--layers"});
+        r = cli({"snapshot",
+                 "--dem",
+                 "/vsizip/" + dataDir_ + "/monaco/N43E007.hgt.zip/N43E007.hgt",
+                 "--features",
+                 dataDir_ + "/monaco/monaco.osm.gz",
+                 "--center",
+                 "43.737,7.423",
+                 "--scale",
+                 "0.65",
+                 "--range",
+                 "12",
+                 "--bearing",
+                 "0",
+                 "--alt",
+                 "8000",
+                 "--heading",
+                 "60",
+                 "--out",
+                 out + "/monaco",
+                 "--layers"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("features drawn"), qPrintable(r.out));
         QVERIFY(!r.out.contains(" 0 features drawn"));
@@ -185,8 +203,8 @@ void TestCli::snapshotRealData()
 void TestCli::snapshotParamsRoundTrip()
 {
     const QString out = QString::fromStdString(tempDir("cli_snapshot_params"));
-    Run r = cli({"snapshot", "--scene", "default", "--grid", "128", "--seed", "9", "--mode", "search", "--fidelity", "fast",
-                 "--out", out + "/a", "--save-request", out + "/request.json"});
+    Run r = cli({"snapshot", "--scene", "default", "--grid", "128", "--seed", "9", "--mode", "search", "--fidelity", "fast", "--out",
+                 out + "/a", "--save-request", out + "/request.json"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     r = cli({"snapshot", "--params", out + "/request.json", "--out", out + "/b"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -212,14 +230,18 @@ void TestCli::snapshotParamsRoundTrip()
 void TestCli::snapshotBadRequests()
 {
     const QString out = QString::fromStdString(tempDir("cli_snapshot_bad"));
-    struct Case { QStringList args; const char* mustSay; };
+    struct Case {
+        QStringList args;
+        const char* mustSay;
+    };
     QList<Case> cases = {
         {{"snapshot", "--scene", "default", "--range", "41", "--bearing", "60", "--alt", "5000", "--out", out + "/x"}, "40 nmi"},
         {{"snapshot", "--scene", "default", "--center", "47.2,-39.5", "--range", "5", "--bearing", "90", "--alt", "50", "--out",
-          out + "/x"}, "below the terrain"},
+          out + "/x"},
+         "below the terrain"},
         {{"snapshot", "--scene", "default", "--mode", "warp", "--out", out + "/x"}, "unknown radar mode 'warp'"},
-        {{"snapshot", "--scene", "default", "--center", "10,10", "--range", "10", "--bearing", "0", "--alt", "9000", "--out",
-          out + "/x"}, "entirely off the DEM"},
+        {{"snapshot", "--scene", "default", "--center", "10,10", "--range", "10", "--bearing", "0", "--alt", "9000", "--out", out + "/x"},
+         "entirely off the DEM"},
         {{"snapshot", "--scene", "default", "--fidelity", "perfect", "--out", out + "/x"}, "perfect"},
         {{"snapshot", "--scene", "default"}, "--out"},
         {{"snapshot", "--scene", "default", "--out", "/nonexistent/dir/x"}, "/nonexistent/dir"},
@@ -227,12 +249,12 @@ void TestCli::snapshotBadRequests()
         {{"snapshot", "--scene", "default", "--params", writeFile(out + "/overflow.json", R"({"params":{"noise":{"sigma":1e309}}})"),
           "--out", out + "/x"},
          "overflow.json: not valid JSON: number overflow parsing '1e309'"},
-        {{"snapshot", "--scene", "default", "--params", writeFile(out + "/typo.json", R"({"params":{"nosie":{"sigma":3}}})"),
-          "--out", out + "/x"},
+        {{"snapshot", "--scene", "default", "--params", writeFile(out + "/typo.json", R"({"params":{"nosie":{"sigma":3}}})"), "--out",
+          out + "/x"},
          "typo.json: params.nosie: unknown field (did you mean 'noise'?)"},
         {{"snapshot", "--dem", "/nonexistent/terrain.dt1", "--out", out + "/x"}, "/nonexistent/terrain.dt1: file not found"},
-        {{"snapshot", "--scene", "default", "--params", writeFile(out + "/sigma.json", R"({"params":{"noise":{"sigma":1e308}}})"),
-          "--out", out + "/x"},
+        {{"snapshot", "--scene", "default", "--params", writeFile(out + "/sigma.json", R"({"params":{"noise":{"sigma":1e308}}})"), "--out",
+          out + "/x"},
          "params.noise.sigma: 1e+308 is not allowed: must be 0..255"},
         {{"snapshot", "--scene", "default", "--params",
           writeFile(out + "/kernel.json", R"({"params":{"blur":{"largeRows":1000000,"largeCols":1000000}}})"), "--out", out + "/x"},
@@ -287,8 +309,8 @@ void TestCli::aFullDiskLeavesNoHalfFiles()
     const QByteArray oldPng = png.readAll();
     png.close();
     QProcess p;
-    p.start("prlimit", {"--fsize=20000", qEnvironmentVariable("SARSNAP_CLI"), "snapshot", "--scene", "default", "--grid", "1024",
-                        "--seed", "7", "--layers", "--out", dir + "/s"});
+    p.start("prlimit", {"--fsize=20000", qEnvironmentVariable("SARSNAP_CLI"), "snapshot", "--scene", "default", "--grid", "1024", "--seed",
+                        "7", "--layers", "--out", dir + "/s"});
     QVERIFY(p.waitForFinished(300000));
     const QString err = QString::fromUtf8(p.readAllStandardError());
     QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 1, qPrintable(QString::number(p.exitCode()) + " " + err));

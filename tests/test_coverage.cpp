@@ -69,7 +69,11 @@ double wgs84GaussianRadiusM(double latDeg)
 class TestCoverage : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { installGdalErrorHandler(); GDALAllRegister(); }
+    void initTestCase()
+    {
+        installGdalErrorHandler();
+        GDALAllRegister();
+    }
     void flatSeaRadioHorizon_data();
     void flatSeaRadioHorizon();
     void flatEarthSeesEverything();
@@ -130,8 +134,13 @@ void TestCoverage::flatSeaRadioHorizon()
                 continue;
             }
             QVERIFY(v == 0 || v == 1);
-            if (v == 1) { ++seen; lastSeen = std::max(lastSeen, d); }
-            else { ++hidden; firstHidden = std::min(firstHidden, d); }
+            if (v == 1) {
+                ++seen;
+                lastSeen = std::max(lastSeen, d);
+            } else {
+                ++hidden;
+                firstHidden = std::min(firstHidden, d);
+            }
         }
     QCOMPARE(wrong, 0L);
     QVERIFY(seen > 0 && hidden > 0);
@@ -191,7 +200,8 @@ void TestCoverage::againstGdalViewshed_data()
     QTest::addColumn<double>("altFt");
     QTest::addColumn<double>("radiusNmi");
     QTest::addColumn<int>("cells");
-    QTest::newRow("monaco from the sea 8000 ft") << "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt" << 43.60 << 7.45 << 8000.0 << 20.0 << 512;
+    QTest::newRow("monaco from the sea 8000 ft")
+        << "/vsizip/{DATA}/monaco/N43E007.hgt.zip/N43E007.hgt" << 43.60 << 7.45 << 8000.0 << 20.0 << 512;
     QTest::newRow("sao_tome 3000 ft") << "{DATA}/sao_tome/n00_e006_3arc_v2.dt1" << 0.10 << 6.40 << 3000.0 << 30.0 << 512;
     QTest::newRow("mt_hood 12000 ft") << "{DATA}/mt_hood/lf_elev_220_mt_hood_utm.tif" << 45.37 << -121.70 << 12000.0 << 6.0 << 400;
 }
@@ -209,15 +219,19 @@ void TestCoverage::againstGdalViewshed()
     demPath.replace("{DATA}", data);
     const QString plain = QString(demPath).remove("/vsizip/").section(".zip", 0, 0) + (demPath.contains(".zip") ? ".zip" : "");
     if (data.isEmpty() || !QFileInfo::exists(plain)) SARSNAP_SKIP_NO_DATA(plain);
-    if (QStandardPaths::findExecutable("gdal_viewshed").isEmpty() || QStandardPaths::findExecutable("gdalwarp").isEmpty()) QSKIP("gdal_viewshed not installed (gdal-bin)");
+    if (QStandardPaths::findExecutable("gdal_viewshed").isEmpty() || QStandardPaths::findExecutable("gdalwarp").isEmpty())
+        QSKIP("gdal_viewshed not installed (gdal-bin)");
     const QString cli = qEnvironmentVariable("SARSNAP_CLI");
     QVERIFY2(!cli.isEmpty(), "SARSNAP_CLI names sarsnap-cli");
     const QString dir = QString::fromStdString(tempDir("coverage_viewshed"));
     const QString cov = dir + "/cov.tif";
     QString log;
     const QString own = QString("%1,%2,%3").arg(lat, 0, 'f', 6).arg(lon, 0, 'f', 6).arg(altFt);
-    QCOMPARE(runProcess(cli, {"coverage", "--dem", demPath, "--ownship", own, "--radius", QString::number(radiusNmi), "--cells",
-                       QString::number(cells), "--out", cov}, &log), 0);
+    QCOMPARE(runProcess(cli,
+                        {"coverage", "--dem", demPath, "--ownship", own, "--radius", QString::number(radiusNmi), "--cells",
+                         QString::number(cells), "--out", cov},
+                        &log),
+             0);
     const QString seenLine = log.section("seen", 1, 1).section("\n", 0, 0).trimmed();
     const Raster ours = readRaster(cov.toStdString());
     QCOMPARE(ours.w, cells);
@@ -229,18 +243,40 @@ void TestCoverage::againstGdalViewshed()
     std::ofstream(wkt.toStdString()) << ours.wkt;
     const double x0 = ours.gt[0], y1 = ours.gt[3], x1 = x0 + cells * ours.gt[1], y0 = y1 + cells * ours.gt[5];
     const QString warped = dir + "/ground.tif", vis = dir + "/vis.tif";
-    QCOMPARE(runProcess("gdalwarp", {"-q", "-overwrite", "-t_srs", wkt, "-te", QString::number(x0, 'f', 6), QString::number(y0, 'f', 6),
-                              QString::number(x1, 'f', 6), QString::number(y1, 'f', 6), "-ts", QString::number(cells),
-                              QString::number(cells), "-r", "bilinear", "-ot", "Float32", "-dstnodata", "None", demPath, warped},
-                 &log), 0);
+    QCOMPARE(runProcess("gdalwarp",
+                        {"-q",
+                         "-overwrite",
+                         "-t_srs",
+                         wkt,
+                         "-te",
+                         QString::number(x0, 'f', 6),
+                         QString::number(y0, 'f', 6),
+                         QString::number(x1, 'f', 6),
+                         QString::number(y1, 'f', 6),
+                         "-ts",
+                         QString::number(cells),
+                         QString::number(cells),
+                         "-r",
+                         "bilinear",
+                         "-ot",
+                         "Float32",
+                         "-dstnodata",
+                         "None",
+                         demPath,
+                         warped},
+                        &log),
+             0);
     const Raster ground = readRaster(warped.toStdString());
     QCOMPARE(ground.w, cells);
     // gdal_viewshed puts the observer on the cell holding (0, 0) and adds -oz to that cell's height.
     const int oc = static_cast<int>(std::floor((0 - x0) / ours.gt[1])), orow = static_cast<int>(std::floor((0 - y1) / ours.gt[5]));
     const double zObs = ground.v[static_cast<std::size_t>(orow) * cells + oc];
     const double oz = altFt * 0.3048 - zObs;
-    QCOMPARE(runProcess("gdal_viewshed", {"-q", "-ox", "0", "-oy", "0", "-oz", QString::number(oz, 'f', 3), "-tz", "0", "-cc", "0.75",
-                                   "-md", QString::number(radiusNmi * 1852.0, 'f', 1), warped, vis}, &log), 0);
+    QCOMPARE(runProcess("gdal_viewshed",
+                        {"-q", "-ox", "0", "-oy", "0", "-oz", QString::number(oz, 'f', 3), "-tz", "0", "-cc", "0.75", "-md",
+                         QString::number(radiusNmi * 1852.0, 'f', 1), warped, vis},
+                        &log),
+             0);
     const Raster ref = readRaster(vis.toStdString());
     QCOMPARE(ref.w, cells);
 
@@ -267,8 +303,8 @@ void TestCoverage::againstGdalViewshed()
             agree += same;
         }
     const double agreement = static_cast<double>(agree) / counted;
-    qInfo("agreement with gdal_viewshed %.3f %% of %ld cells away from boundaries (%.3f %% of all %ld); ours seen %s",
-          100 * agreement, counted, 100.0 * allAgree / all, all, qPrintable(seenLine));
+    qInfo("agreement with gdal_viewshed %.3f %% of %ld cells away from boundaries (%.3f %% of all %ld); ours seen %s", 100 * agreement,
+          counted, 100.0 * allAgree / all, all, qPrintable(seenLine));
     QVERIFY2(counted > all / 2, "most cells are away from a boundary");
     QVERIFY2(agreement >= 0.995, qPrintable(QString("agreement %1 %").arg(100 * agreement)));
 }
@@ -281,7 +317,11 @@ void TestCoverage::cliWritesAtomicallyAndRefusesInputs()
     const QString dem = QString::fromStdString(flatSea(dir.toStdString(), 10, 10));
     QString log;
     // The DEM itself as the output: refused, the DEM untouched.
-    const QByteArray before = [&] { QFile f(dem); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+    const QByteArray before = [&] {
+        QFile f(dem);
+        f.open(QIODevice::ReadOnly);
+        return f.readAll();
+    }();
     QVERIFY(runProcess(cli, {"coverage", "--dem", dem, "--ownship", "10,10,500", "--out", dem}, &log) != 0);
     QVERIFY2(log.contains("sea.tif"), qPrintable(log));
     QFile f(dem);

@@ -45,7 +45,7 @@ void TestDem::saoTomeDtedOpens()
     QCOMPARE(dem->width(), 1201);
     QCOMPARE(dem->height(), 1201);
     QVERIFY(dem->geographic());
-    QVERIFY(std::abs(dem->geoTransform()[1] * 3600 - 3.0) < 1e-9);  // 3 arc-seconds
+    QVERIFY(std::abs(dem->geoTransform()[1] * 3600 - 3.0) < 1e-9); // 3 arc-seconds
     QVERIFY(std::abs(-dem->geoTransform()[5] * 3600 - 3.0) < 1e-9);
     const DemScan scan = scanDem(path);
     // The data README: 0.28 % voids in the mountains.
@@ -75,9 +75,9 @@ void TestDem::saoTomeIsAnIslandInTheSea()
 {
     SARSNAP_REQUIRE_DATA("sao_tome/n00_e006_3arc_v2.dt1");
     const auto dem = Dem::open((dataDir_ + "/sao_tome/n00_e006_3arc_v2.dt1").toStdString());
-    QVERIFY(!dem->isSea({0.25, 6.6}));  // Pico de São Tomé area
-    QVERIFY(dem->isSea({0.9, 6.1}));    // open ocean, north-west
-    QVERIFY(dem->isSea({0.02, 6.98}));  // near the south-east corner
+    QVERIFY(!dem->isSea({0.25, 6.6})); // Pico de São Tomé area
+    QVERIFY(dem->isSea({0.9, 6.1}));   // open ocean, north-west
+    QVERIFY(dem->isSea({0.02, 6.98})); // near the south-east corner
     // The island's land: elevation > 0 somewhere, sea covers most of the tile.
     int sea = 0, n = 0;
     for (double lat = 0.01; lat < 1; lat += 0.02)
@@ -91,8 +91,8 @@ void TestDem::monacoHgtThroughVsizip()
     const auto dem = Dem::open(("/vsizip/" + dataDir_ + "/monaco/N43E007.hgt.zip/N43E007.hgt").toStdString());
     QCOMPARE(dem->width(), 1201);
     QCOMPARE(dem->height(), 1201);
-    QVERIFY(dem->isSea({43.5, 7.5}));                 // Ligurian Sea
-    QVERIFY(!dem->isSea({43.95, 7.3}));               // Maritime Alps
+    QVERIFY(dem->isSea({43.5, 7.5}));   // Ligurian Sea
+    QVERIFY(!dem->isSea({43.95, 7.3})); // Maritime Alps
     const auto alps = dem->sample({43.95, 7.3});
     QVERIFY(alps.onDem && alps.elevationM > 200);
 }
@@ -308,11 +308,16 @@ void TestDem::samplerRunsMatchPointSamples()
         if (ray % 7 == 3) col[ray] = std::nan("");
         many.atMany(300, col.data(), row.data(), got.data());
         for (int k = 0; k < 300; ++k) {
-            const ElevationSample want = std::isfinite(col[k]) ? one.at(col[k], row[k])
-                                                               : ElevationSample{pol.fallbackElevationM, false, true};
+            const ElevationSample want =
+                std::isfinite(col[k]) ? one.at(col[k], row[k]) : ElevationSample{pol.fallbackElevationM, false, true};
             QVERIFY2(got[k].elevationM == want.elevationM && got[k].onDem == want.onDem && got[k].fallback == want.fallback,
-                     qPrintable(QString("ray %1 sample %2 at (%3, %4): %5 against %6").arg(ray).arg(k).arg(col[k]).arg(row[k])
-                                    .arg(got[k].elevationM, 0, 'g', 17).arg(want.elevationM, 0, 'g', 17)));
+                     qPrintable(QString("ray %1 sample %2 at (%3, %4): %5 against %6")
+                                    .arg(ray)
+                                    .arg(k)
+                                    .arg(col[k])
+                                    .arg(row[k])
+                                    .arg(got[k].elevationM, 0, 'g', 17)
+                                    .arg(want.elevationM, 0, 'g', 17)));
             fallback += want.fallback && want.onDem;
             off += !want.onDem;
         }
@@ -350,7 +355,8 @@ void TestDem::boundAheadCoversWhatLiesAhead()
     const double gt[6] = {0.0, 0.001, 0, 1.0, 0, -0.001};
     std::vector<float> v(W * H);
     for (int r = 0; r < H; ++r)
-        for (int c = 0; c < W; ++c) v[r * W + c] = static_cast<float>(100 + 50 * std::sin(c / 11.0) * std::sin(r / 7.0) + (c == 197 && r == 148) * 900);
+        for (int c = 0; c < W; ++c)
+            v[r * W + c] = static_cast<float>(100 + 50 * std::sin(c / 11.0) * std::sin(r / 7.0) + (c == 197 && r == 148) * 900);
     writeRaster(dir + "/ahead.tif", W, H, gt, 4326, v);
     const auto dem = Dem::open(dir + "/ahead.tif");
     for (const auto& [c0, r0, c1, r1] : {std::array<double, 4>{5, 7, 390, 290}, std::array<double, 4>{390.5, 12, 3, 250.2}}) {

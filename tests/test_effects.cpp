@@ -160,8 +160,8 @@ bool TestEffects::scene(Case& c)
     return true;
 }
 
-#define SCENE_OR_SKIP(c)                                                                                      \
-    Case c;                                                                                                   \
+#define SCENE_OR_SKIP(c)                                                                                                                   \
+    Case c;                                                                                                                                \
     if (!scene(c)) SARSNAP_SKIP_NO_DATA("monaco/N43E007.hgt.zip");
 
 void TestEffects::farShoreWaterSource_data() { addScenes(); }
@@ -184,8 +184,8 @@ void TestEffects::farShoreWaterSource()
         const cv::Mat& got = snap.incidence->shoreMask;
         cv::Mat diff;
         cv::bitwise_xor(got != 0, want != 0, diff);
-        qInfo("water source %s: %d pixels enhanced, %d differ from the column walk%s", waterSourceName(s).c_str(), count(got),
-              count(diff), snap.incidence->farShoreSkipped ? " (stage skipped)" : "");
+        qInfo("water source %s: %d pixels enhanced, %d differ from the column walk%s", waterSourceName(s).c_str(), count(got), count(diff),
+              snap.incidence->farShoreSkipped ? " (stage skipped)" : "");
         QCOMPARE(count(diff), 0);
         masks[s] = got != 0;
         // Round trip of the field through the request JSON.
@@ -227,7 +227,8 @@ void TestEffects::farShore()
         for (int col = 0; col < acts.cols; ++col) {
             const float va = sa.incidence->image.at<float>(r, col);
             // Fully lit only: under a partial shadow a saturated value would look unsaturated.
-            if (!acts.at<std::uint8_t>(r, col) || sa.shadows->smoothed.at<float>(r, col) < 1.0f || va <= 0.01f || va * 2 >= 255.0f) continue;
+            if (!acts.at<std::uint8_t>(r, col) || sa.shadows->smoothed.at<float>(r, col) < 1.0f || va <= 0.01f || va * 2 >= 255.0f)
+                continue;
             ++mustChange;
             missed += !incChange.at<std::uint8_t>(r, col);
         }
@@ -258,7 +259,8 @@ void TestEffects::brightening()
     const cv::Mat incChange = changed(sa.incidence->image, sb.incidence->image, 1e-4);
     const cv::Mat imgChange = changed(sa.image, sb.image, 0);
     const int outsideInc = count(minus(incChange, acts)), outsideImg = count(minus(imgChange, acts));
-    qInfo("brightening 1 -> 4 px: %d pixels beyond leading edges, %d changed in the incidence image (%d outside), %d in the image (%d outside)",
+    qInfo("brightening 1 -> 4 px: %d pixels beyond leading edges, %d changed in the incidence image (%d outside), %d in the image (%d "
+          "outside)",
           count(acts), count(incChange), outsideInc, count(imgChange), outsideImg);
     QCOMPARE(outsideInc, 0);
     QCOMPARE(outsideImg, 0);

@@ -41,10 +41,11 @@ Json goodExercise()
     Json req = requestToJson(r);
     req.erase("params"); // the preset's parameters
     return {{"exercise", "test exercise"},
-            {"trials", Json::array({{{"name", "town"},
-                                      {"request", req},
-                                      {"targets", Json::array({{{"name", "patch centre"}, {"lat", r.patch.center.latDeg},
-                                                                {"lon", r.patch.center.lonDeg}}})}}})}};
+            {"trials",
+             Json::array({{{"name", "town"},
+                           {"request", req},
+                           {"targets",
+                            Json::array({{{"name", "patch centre"}, {"lat", r.patch.center.latDeg}, {"lon", r.patch.center.lonDeg}}})}}})}};
 }
 
 QString refusal(const Json& j)
@@ -166,7 +167,9 @@ void TestExercise::resultsRoundTrip()
     QVERIFY(text.startsWith(QByteArray::fromStdString(resultsCsvHeader()) + "\n"));
     QCOMPARE(text.count('\n'), 4);
     // A mangled line is refused naming the file and the line.
-    { std::ofstream(dir + "/bad.jsonl") << "{\"trainee\": \"x\"}\n"; }
+    {
+        std::ofstream(dir + "/bad.jsonl") << "{\"trainee\": \"x\"}\n";
+    }
     try {
         readResults(dir + "/bad.jsonl");
         QFAIL("a line without its fields was read");
@@ -229,8 +232,12 @@ void TestExercise::renderGivesTheSnapshotsBytes()
     QVERIFY(!cli.isEmpty());
     const std::string dir = tempDir("exercise_render");
     const Json ex = goodExercise();
-    { std::ofstream(dir + "/ex.json") << ex.dump(2); }
-    { std::ofstream(dir + "/req.json") << ex["trials"][0]["request"].dump(2); }
+    {
+        std::ofstream(dir + "/ex.json") << ex.dump(2);
+    }
+    {
+        std::ofstream(dir + "/req.json") << ex["trials"][0]["request"].dump(2);
+    }
     const QString d = QString::fromStdString(dir);
     QString log;
     QCOMPARE(runProcess(cli, {"exercise", "check", d + "/ex.json"}, &log), 0);
@@ -245,7 +252,9 @@ void TestExercise::renderGivesTheSnapshotsBytes()
     // A bad file is refused naming the field, and nothing is rendered.
     Json bad = ex;
     bad["trials"][0].erase("targets");
-    { std::ofstream(dir + "/bad.json") << bad.dump(2); }
+    {
+        std::ofstream(dir + "/bad.json") << bad.dump(2);
+    }
     QVERIFY(runProcess(cli, {"exercise", "render", d + "/bad.json", "--out", d + "/out2"}, &log) != 0);
     QVERIFY2(log.contains("targets") && log.contains("missing target"), qPrintable(log));
     QVERIFY(!QFileInfo::exists(d + "/out2/01_town.png"));

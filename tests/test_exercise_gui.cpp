@@ -96,8 +96,8 @@ void TestExerciseGui::coverageFollowsTheOwnship()
     // Lower the aircraft: the coverage is recomputed for the new altitude (the GUI keeps running).
     const int before = cov->jobsFinished();
     w->requestPanel()->altitudeSpin()->setValue(3000);
-    QTRY_VERIFY_WITH_TIMEOUT(cov->jobsFinished() > before && !cov->busy() && cov->last().coverage &&
-                                 cov->last().coverage->request.altFt == 3000, kLoadMs);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        cov->jobsFinished() > before && !cov->busy() && cov->last().coverage && cov->last().coverage->request.altFt == 3000, kLoadMs);
     // Lower means less seen (same ground, same radius).
     QVERIFY(cov->last().coverage->seenFraction > 0);
     // The documentation's picture: low over the sea, where the ridges hide whole valleys; the map zoomed
@@ -153,8 +153,8 @@ void TestExerciseGui::scriptedTrainee()
     app::TrialAnswerView* answer = trainee->trialView();
     QTRY_VERIFY_WITH_TIMEOUT(answer->imageView()->hasImage(), kLoadMs);
     QTRY_VERIFY(trainee->isVisible() && answer->imageView()->isVisible());
-    QVERIFY(!w->isVisible());                             // the instructor's window is out of reach
-    QVERIFY(!panel->instructorSide()->isVisible());       // no target list, no positions
+    QVERIFY(!w->isVisible());                       // the instructor's window is out of reach
+    QVERIFY(!panel->instructorSide()->isVisible()); // no target list, no positions
     QVERIFY(answer->promptLabel()->text().contains("the crossroads"));
     QVERIFY(!answer->promptLabel()->text().contains(QString::number(target.latDeg, 'f', 3)));
     // The trainee zooms, adjusts the gain and clicks a point (not the target: an error to score).
@@ -239,7 +239,10 @@ void TestExerciseGui::marksSnapToFeatures()
     const auto scene = w->findChild<app::RequestModel*>()->scene();
     std::optional<core::LatLon> corner;
     for (const auto& f : scene->features())
-        if (f.code == "building" && !f.rings.empty() && core::targetInPatch(req, f.rings[0][0])) { corner = f.rings[0][0]; break; }
+        if (f.code == "building" && !f.rings.empty() && core::targetInPatch(req, f.rings[0][0])) {
+            corner = f.rings[0][0];
+            break;
+        }
     QVERIFY2(corner, "the default patch holds buildings");
     auto* map = w->requestPanel()->mapView();
     map->frameRequest();

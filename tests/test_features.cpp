@@ -68,10 +68,10 @@ void TestFeatures::heightRule()
     QCOMPARE(rep.read, std::int64_t(7));
     QCOMPARE(rep.unmapped, std::int64_t(1)); // the bench
     QCOMPARE(fs.size(), std::size_t(6));
-    QCOMPARE(fs[0].heightM, 15.0);      // explicit height
-    QCOMPARE(fs[1].heightM, 12.0);      // 4 levels x 3 m
-    QCOMPARE(fs[2].heightM, 6.0);       // class default for a house
-    QCOMPARE(fs[3].heightM, 8.0);       // rule default
+    QCOMPARE(fs[0].heightM, 15.0);                    // explicit height
+    QCOMPARE(fs[1].heightM, 12.0);                    // 4 levels x 3 m
+    QCOMPARE(fs[2].heightM, 6.0);                     // class default for a house
+    QCOMPARE(fs[3].heightM, 8.0);                     // rule default
     QVERIFY(std::abs(fs[4].heightM - 12.192) < 1e-9); // 40 ft
     QCOMPARE(fs[5].kind, GeometryKind::Line);
     QCOMPARE(fs[5].widthM, 12.0);
@@ -127,7 +127,11 @@ void TestFeatures::delftBgt()
 {
     SARSNAP_REQUIRE_DATA("delft/bgt_pand.sqlite");
     const MaterialTable m = MaterialTable::loadDefault();
-    struct Case { const char* file; const char* material; int minCount; };
+    struct Case {
+        const char* file;
+        const char* material;
+        int minCount;
+    };
     for (const Case c : {Case{"bgt_pand.sqlite", "building_brick", 150}, Case{"bgt_waterdeel.sqlite", "water", 3},
                          Case{"bgt_wegdeel.sqlite", "concrete", 100}, Case{"bgt_begroeidterreindeel.sqlite", "grass", 90},
                          Case{"bgt_onbegroeidterreindeel.sqlite", "bare_soil", 40}}) {

@@ -30,8 +30,7 @@ std::vector<int> drawingOrder(const Scene& scene)
 {
     std::vector<int> order(scene.features().size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return scene.features()[a].priority < scene.features()[b].priority; });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scene.features()[a].priority < scene.features()[b].priority; });
     return order;
 }
 
@@ -66,8 +65,9 @@ cv::Mat gdalFeatureIds(const Scene& scene, const PatchGeometry& g, const std::st
     }
     const QString n = QString::number(g.grid());
     QString log;
-    const int rc = runProcess("gdal_rasterize", {"-q", "-a", "id", "-ot", "Int32", "-init", "0", "-te", "0", "-" + n, n, "0", "-ts", n, n,
-                                                 QString::fromStdString(json), QString::fromStdString(tif)},
+    const int rc = runProcess("gdal_rasterize",
+                              {"-q", "-a", "id", "-ot", "Int32", "-init", "0", "-te", "0", "-" + n, n, "0", "-ts", n, n,
+                               QString::fromStdString(json), QString::fromStdString(tif)},
                               &log);
     if (rc != 0) qFatal("gdal_rasterize failed (%d): %s", rc, qPrintable(log));
     GDALDatasetUniquePtr ds(GDALDataset::Open(tif.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
@@ -91,7 +91,8 @@ cv::Mat touchedFeatureIds(const Scene& scene, const PatchGeometry& g)
             for (const LatLon& p : ring) {
                 double row = 0, col = 0;
                 g.latLonToPixel(p, row, col);
-                rings.back().emplace_back(static_cast<int>(std::lround((col - 0.5) * 256)), static_cast<int>(std::lround((row - 0.5) * 256)));
+                rings.back().emplace_back(static_cast<int>(std::lround((col - 0.5) * 256)),
+                                          static_cast<int>(std::lround((row - 0.5) * 256)));
             }
         }
         cv::fillPoly(ids, rings, cv::Scalar(idx + 1), cv::LINE_8, 8);

@@ -26,14 +26,16 @@ double dms(double d, double m, double s) { return d < 0 ? d - m / 60 - s / 3600 
 // Flinders Peak to Buninyong. GRS80 and WGS84 differ in f by 1.6e-11, under a micrometre here.
 const LatLon kFlinders{dms(-37, 57, 3.72030), dms(144, 25, 29.52440)};
 const LatLon kBuninyong{dms(-37, 39, 10.15610), dms(143, 55, 35.38390)};
-constexpr double kFlindersBuninyongM = 54972.271;                  // published to the millimetre
-const double kFlindersAzDeg = dms(306, 52, 5.37);                  // at Flinders Peak, to Buninyong
-const double kBuninyongReverseAzDeg = dms(127, 10, 25.07);         // at Buninyong, back to Flinders Peak
-constexpr double kHalfCentisecondDeg = 0.005 / 3600;               // half the published last digit
+constexpr double kFlindersBuninyongM = 54972.271;          // published to the millimetre
+const double kFlindersAzDeg = dms(306, 52, 5.37);          // at Flinders Peak, to Buninyong
+const double kBuninyongReverseAzDeg = dms(127, 10, 25.07); // at Buninyong, back to Flinders Peak
+constexpr double kHalfCentisecondDeg = 0.005 / 3600;       // half the published last digit
 
 // GeographicLib's tests/geodtest.cpp: lines in the GeodTest.dat format, WGS84 (lat1 lon1 azi1
 // lat2 lon2 azi2 s12; lon2 unrolled, azimuths in degrees, s12 in metres).
-struct GeodLine { double lat1, lon1, azi1, lat2, lon2, azi2, s12; };
+struct GeodLine {
+    double lat1, lon1, azi1, lat2, lon2, azi2, s12;
+};
 constexpr GeodLine kGeodTest[] = {
     {35.60777, -139.44815, 111.098748429560326, -11.17491, -69.95921, 129.289270889708762, 8935244.5604818305},
     {-19.79938, -174.47484, 71.167275780171533, -11.99349, -154.35109, 65.589099775199228, 2319004.8601169389},
@@ -104,12 +106,14 @@ void TestGeometry::geodesicsMatchPublishedLines()
 {
     for (const GeodLine& l : kGeodTest) {
         const GeodesicInverse inv = geodesicInverse({l.lat1, l.lon1}, {l.lat2, l.lon2});
-        QVERIFY2(std::abs(inv.distanceM - l.s12) < 1e-6, qPrintable(QString("s12 %1 vs %2").arg(inv.distanceM, 0, 'f', 7).arg(l.s12, 0, 'f', 7)));
+        QVERIFY2(std::abs(inv.distanceM - l.s12) < 1e-6,
+                 qPrintable(QString("s12 %1 vs %2").arg(inv.distanceM, 0, 'f', 7).arg(l.s12, 0, 'f', 7)));
         QVERIFY(std::abs(wrap180(inv.azimuth1Deg - l.azi1)) < 1e-9);
         QVERIFY(std::abs(wrap180(inv.azimuth2Deg - l.azi2)) < 1e-9);
         const LatLon p2 = geodesicDirect({l.lat1, l.lon1}, l.azi1, l.s12);
-        QVERIFY2(std::abs(p2.latDeg - l.lat2) < 1e-9 && std::abs(wrap180(p2.lonDeg - l.lon2)) < 1e-9,
-                 qPrintable(QString("direct: %1, %2 vs %3, %4").arg(p2.latDeg, 0, 'f', 10).arg(p2.lonDeg, 0, 'f', 10).arg(l.lat2).arg(l.lon2)));
+        QVERIFY2(
+            std::abs(p2.latDeg - l.lat2) < 1e-9 && std::abs(wrap180(p2.lonDeg - l.lon2)) < 1e-9,
+            qPrintable(QString("direct: %1, %2 vs %3, %4").arg(p2.latDeg, 0, 'f', 10).arg(p2.lonDeg, 0, 'f', 10).arg(l.lat2).arg(l.lon2)));
     }
     // The short published line, in both directions, and the placement the requests use.
     const GeodesicInverse fb = geodesicInverse(kFlinders, kBuninyong);
@@ -167,8 +171,10 @@ void TestGeometry::groundRangePathsAgree()
     QFETCH(double, bearing);
     const PatchGeometry g(requestAt({lat, lon}, 20, bearing, 2.6, 1025));
     for (int row : {0, 1, 333, 512, 1024})
-        QVERIFY2(std::abs(g.groundRangeOfRowM(row) - g.groundRangeM(row, 512)) < 1e-3,
-                 qPrintable(QString("row %1: %2 vs %3").arg(row).arg(g.groundRangeOfRowM(row), 0, 'f', 4).arg(g.groundRangeM(row, 512), 0, 'f', 4)));
+        QVERIFY2(
+            std::abs(g.groundRangeOfRowM(row) - g.groundRangeM(row, 512)) < 1e-3,
+            qPrintable(
+                QString("row %1: %2 vs %3").arg(row).arg(g.groundRangeOfRowM(row), 0, 'f', 4).arg(g.groundRangeM(row, 512), 0, 'f', 4)));
     QVERIFY(std::abs(g.centerRangeM() - nmiToM(20)) < 1e-6);
 }
 
@@ -185,13 +191,15 @@ void TestGeometry::gaussianRadiusClosedForm()
     // Spot values: at the equator sqrt(M N) = a sqrt(1 - e2) = b = 6356752.3142 m, at the pole
     // M = N = a^2 / b = 6399593.6258 m (both listed in TR8350.2); between, the closed form
     // evaluated in 40-digit decimal arithmetic.
-    const std::pair<double, double> spots[] = {{0, 6356752.3142}, {10, 6358035.7490}, {30, 6367408.7777}, {45, 6378101.0302},
+    const std::pair<double, double> spots[] = {{0, 6356752.3142},  {10, 6358035.7490}, {30, 6367408.7777}, {45, 6378101.0302},
                                                {60, 6388829.2523}, {80, 6398293.3601}, {90, 6399593.6258}, {-45, 6378101.0302}};
     for (auto [lat, R] : spots)
-        QVERIFY2(std::abs(gaussianRadiusM(lat) - R) < 1e-3, qPrintable(QString("lat %1: %2 vs %3").arg(lat).arg(gaussianRadiusM(lat), 0, 'f', 4).arg(R, 0, 'f', 4)));
+        QVERIFY2(std::abs(gaussianRadiusM(lat) - R) < 1e-3,
+                 qPrintable(QString("lat %1: %2 vs %3").arg(lat).arg(gaussianRadiusM(lat), 0, 'f', 4).arg(R, 0, 'f', 4)));
     // The patch's effective radius is k R at its centre's latitude: 4/3 b on the equator.
     const PatchGeometry g(requestAt({0, 0}, 20, 0));
-    QVERIFY2(std::abs(g.effectiveRadiusM(EarthModel{}) - 8475669.7523) < 1e-3, qPrintable(QString::number(g.effectiveRadiusM(EarthModel{}), 'f', 4)));
+    QVERIFY2(std::abs(g.effectiveRadiusM(EarthModel{}) - 8475669.7523) < 1e-3,
+             qPrintable(QString::number(g.effectiveRadiusM(EarthModel{}), 'f', 4)));
     EarthModel k1;
     k1.kFactor = 1.0;
     QVERIFY(std::abs(g.effectiveRadiusM(k1) - 6356752.3142) < 1e-3);
@@ -232,9 +240,9 @@ void TestGeometry::squintFolding()
 {
     QCOMPARE(foldSquintDeg(90, 0), 90.0);
     QCOMPARE(foldSquintDeg(10, 0), 10.0);
-    QCOMPARE(foldSquintDeg(170, 0), 10.0);   // looking aft mirrors looking forward
+    QCOMPARE(foldSquintDeg(170, 0), 10.0); // looking aft mirrors looking forward
     QCOMPARE(foldSquintDeg(-100, 0), 80.0);
-    QCOMPARE(foldSquintDeg(5, 355), 10.0);   // across north
+    QCOMPARE(foldSquintDeg(5, 355), 10.0); // across north
     QCOMPARE(foldSquintDeg(180, 0), 0.0);
 }
 
@@ -296,12 +304,19 @@ void TestGeometry::depressionAngles()
 
 void TestGeometry::badValuesNamed()
 {
-    struct Case { const char* field; PatchRequest r; };
+    struct Case {
+        const char* field;
+        PatchRequest r;
+    };
     PatchRequest base = requestAt({10, 10}, 10, 0, 1.3, 256);
-    PatchRequest a = base; a.grid = 32;
-    PatchRequest b = base; b.scaleNmi = -1;
-    PatchRequest c = base; c.ownship.altFt = 0;
-    PatchRequest d = base; d.center.latDeg = 91;
+    PatchRequest a = base;
+    a.grid = 32;
+    PatchRequest b = base;
+    b.scaleNmi = -1;
+    PatchRequest c = base;
+    c.ownship.altFt = 0;
+    PatchRequest d = base;
+    d.center.latDeg = 91;
     for (const Case& k : {Case{"grid", a}, Case{"scaleNmi", b}, Case{"altFt", c}, Case{"center", d}}) {
         try {
             PatchGeometry g(k.r);

@@ -20,9 +20,15 @@ namespace {
 void expectFinite(const Snapshot& s)
 {
     const std::pair<const char*, cv::Mat> layers[] = {
-        {"elevation", s.planView->elevation}, {"height", s.planView->height}, {"reflectivity", s.planView->reflectivity},
-        {"smoothed shadow", s.shadows->smoothed}, {"I.N", s.incidence->iDotN}, {"incidence", s.incidence->incidence},
-        {"image", s.incidence->image}, {"prenoise", s.prenoise}, {"noisy", s.noisy},
+        {"elevation", s.planView->elevation},
+        {"height", s.planView->height},
+        {"reflectivity", s.planView->reflectivity},
+        {"smoothed shadow", s.shadows->smoothed},
+        {"I.N", s.incidence->iDotN},
+        {"incidence", s.incidence->incidence},
+        {"image", s.incidence->image},
+        {"prenoise", s.prenoise},
+        {"noisy", s.noisy},
     };
     for (const auto& [name, m] : layers) QVERIFY2(cv::checkRange(m, true, nullptr, -1e7, 1e7), name);
     QVERIFY(std::isfinite(s.depressionMinDeg) && std::isfinite(s.depressionMaxDeg));
@@ -104,11 +110,11 @@ void TestHardCases::grazingIncidenceOverTheSea()
         SnapshotPipeline pipe(scene);
         const Snapshot s = pipe.run(withFidelity(r, f));
         expectFinite(s);
-        qInfo("%s: depression %.3f .. %.3f deg, %.1f %% shadow", fidelityName(f).c_str(), s.depressionMinDeg,
-              s.depressionMaxDeg, 100.0 * s.shadows->shadowedPixels / (256 * 256));
+        qInfo("%s: depression %.3f .. %.3f deg, %.1f %% shadow", fidelityName(f).c_str(), s.depressionMinDeg, s.depressionMaxDeg,
+              100.0 * s.shadows->shadowedPixels / (256 * 256));
         QVERIFY(s.depressionMinDeg < 0.3);
         QVERIFY(s.shadows->shadowedPixels > 0.2 * 256 * 256); // valleys below the horizon
-        QVERIFY(s.shadows->shadowedPixels < 256 * 256);      // peaks above it
+        QVERIFY(s.shadows->shadowedPixels < 256 * 256);       // peaks above it
     }
 }
 
@@ -127,7 +133,10 @@ void TestHardCases::patchBeyondTheRadioHorizon()
         const double dh = std::sqrt(2 * g.effectiveRadiusM(EarthModel{}) * (g.radarAltM() - 10));
         int firstShadow = -1;
         for (int row = 255; row >= 0; --row)
-            if (!s.shadows->mask.at<std::uint8_t>(row, 128)) { firstShadow = row; break; }
+            if (!s.shadows->mask.at<std::uint8_t>(row, 128)) {
+                firstShadow = row;
+                break;
+            }
         QVERIFY(firstShadow > 0 && firstShadow < 255);
         const double d = g.groundRangeOfRowM(firstShadow);
         qInfo("%s: horizon %.1f m, first shadowed row at %.1f m", fidelityName(f).c_str(), dh, d);
@@ -257,8 +266,13 @@ void TestHardCases::verticalCliff()
         // Shadow beyond the cliff edge: about 1000 D / (A - 1100) metres on flat earth.
         int edge = -1, end = -1;
         for (int r = 255; r > 0; --r) {
-            if (edge < 0 && s.planView->elevation.at<float>(r, 128) < 1099 && s.planView->elevation.at<float>(r + 1 < 256 ? r + 1 : r, 128) >= 1099) edge = r;
-            if (edge >= 0 && r < edge && s.shadows->mask.at<std::uint8_t>(r, 128)) { end = r; break; }
+            if (edge < 0 && s.planView->elevation.at<float>(r, 128) < 1099 &&
+                s.planView->elevation.at<float>(r + 1 < 256 ? r + 1 : r, 128) >= 1099)
+                edge = r;
+            if (edge >= 0 && r < edge && s.shadows->mask.at<std::uint8_t>(r, 128)) {
+                end = r;
+                break;
+            }
         }
         QVERIFY(edge > 0 && end > 0);
         const double D = g.groundRangeOfRowM(edge), A = g.radarAltM();
@@ -276,8 +290,8 @@ void TestHardCases::featureTallerThanTheRadar()
     const LatLon c{5, 5};
     const std::string dem = writeDemFunction(dir + "/flat.tif", c.latDeg, c.lonDeg, 0.5, 0.002, [](double, double) { return 50.0; });
     const auto scene = Scene::fromFiles(
-        dem, {writeGeoJson(dir + "/tower.geojson", {boxFeature(c.latDeg - 0.0005, c.lonDeg - 0.0005, c.latDeg + 0.0005,
-                                                               c.lonDeg + 0.0005, R"({"building":"yes","height":"1500"})")})});
+        dem, {writeGeoJson(dir + "/tower.geojson", {boxFeature(c.latDeg - 0.0005, c.lonDeg - 0.0005, c.latDeg + 0.0005, c.lonDeg + 0.0005,
+                                                               R"({"building":"yes","height":"1500"})")})});
     for (Fidelity f : {Fidelity::Default, Fidelity::Reference, Fidelity::Report1989}) {
         SnapshotPipeline pipe(scene);
         const Snapshot s = pipe.run(withFidelity(analyticRequest(c, 8, 0, 2000, 1.3, 256), f)); // 610 m radar
@@ -317,9 +331,8 @@ void TestHardCases::raysStopWhenTheyCanNoLongerRise()
     const std::string dir = tempDir("hard_earlystop");
     const LatLon c{20, 20};
     const double ridgeLat = c.latDeg - (10 * 1852.0 - 2000.0) / 110700.0;
-    const std::string dem = writeDemFunction(dir + "/ridge.tif", c.latDeg, c.lonDeg, 0.4, 0.001, [&](double lat, double) {
-        return std::abs(lat - ridgeLat) < 0.002 ? 900.0 : 100.0;
-    });
+    const std::string dem = writeDemFunction(dir + "/ridge.tif", c.latDeg, c.lonDeg, 0.4, 0.001,
+                                             [&](double lat, double) { return std::abs(lat - ridgeLat) < 0.002 ? 900.0 : 100.0; });
     const auto scene = Scene::fromFiles(dem, {});
     for (Fidelity f : {Fidelity::Default, Fidelity::Fast}) {
         SnapshotPipeline pipe(scene);
@@ -336,8 +349,7 @@ void TestHardCases::onlyBlocksUnderTheRaysAreRead()
 {
     // A 10 x 10-block mosaic (4 x 4 tiles); the radar 40 nmi south-west of a patch near the
     // north-east corner: the fan of rays crosses a diagonal band of blocks, not the whole mosaic.
-    const std::string vrt =
-        writeTileMosaic(tempDir("hard_blocks"), [](int, int, int, int c) { return static_cast<float>(100 + c * 0.1); });
+    const std::string vrt = writeTileMosaic(tempDir("hard_blocks"), [](int, int, int, int c) { return static_cast<float>(100 + c * 0.1); });
     const auto scene = Scene::fromFiles(vrt, {});
     const LatLon c{1.75, 1.75};
     SnapshotPipeline pipe(scene);
@@ -414,7 +426,7 @@ void TestHardCases::determinismAcrossRunsAndThreads()
     }
     cv::setNumThreads(-1);
     for (std::size_t i = 2; i < runs.size(); ++i) {
-        const cv::Mat& a = runs[i % 2], &b = runs[i];
+        const cv::Mat &a = runs[i % 2], &b = runs[i];
         QVERIFY(std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0);
     }
 }

@@ -216,7 +216,7 @@ void TestMainWindow::rangeOverLimitIsRefusedInAFixedPlace()
     QVERIFY2(msg->text().contains("41") && msg->text().contains("40 nmi"), qPrintable(msg->text()));
     QVERIFY(msg->isVisible());
     QCOMPARE(w->currentRequest().patch.center.latDeg, before.latDeg); // not moved, not clamped
-    QVERIFY(w->requestPanel()->rangeSpin()->value() < 40.0);        // the box shows what stands
+    QVERIFY(w->requestPanel()->rangeSpin()->value() < 40.0);          // the box shows what stands
     QApplication::sendPostedEvents();
     QCOMPARE(w->requestPanel()->mapView()->size(), mapBefore); // the message did not resize the map
     // An accepted change clears the refusal.
@@ -317,15 +317,13 @@ void TestMainWindow::gainRightIsBrighterAndNeverResimulates()
     QCOMPARE(sar->gainValue()->text(), QString("+40"));
     const QImage shown = sar->sarView()->displayed();
     for (int r = 0; r < img.rows; r += 13)
-        for (int c = 0; c < img.cols; c += 11)
-            QCOMPARE(qGray(shown.pixel(c, r)), std::min(255, img.at<std::uint8_t>(r, c) + 40));
+        for (int c = 0; c < img.cols; c += 11) QCOMPARE(qGray(shown.pixel(c, r)), std::min(255, img.at<std::uint8_t>(r, c) + 40));
     QVERIFY(meanGrey(shown) > before);
     // Slope 2 at gain +40: out = 2 (in + 40), clipped.
     sar->slopeSpin()->setValue(2.0);
     const QImage twice = sar->sarView()->displayed();
     for (int r = 0; r < img.rows; r += 17)
-        for (int c = 0; c < img.cols; c += 7)
-            QCOMPARE(qGray(twice.pixel(c, r)), std::min(255, 2 * (img.at<std::uint8_t>(r, c) + 40)));
+        for (int c = 0; c < img.cols; c += 7) QCOMPARE(qGray(twice.pixel(c, r)), std::min(255, 2 * (img.at<std::uint8_t>(r, c) + 40)));
     // Left is darker; reset gives the image as simulated.
     gain->setValue(-60);
     QVERIFY(meanGrey(sar->sarView()->displayed()) < before);
@@ -384,8 +382,7 @@ void TestMainWindow::noiseShowsValueInUseAndRerunsOnlyNoise()
     again.clear();
     sar->sigmaSpin()->setValue(25.0);
     QVERIFY(again.wait(60000));
-    for (const auto& t : w->currentSnapshot()->timings)
-        QVERIFY2(t.stage == "noise" ? !t.cached : t.cached, t.stage.c_str());
+    for (const auto& t : w->currentSnapshot()->timings) QVERIFY2(t.stage == "noise" ? !t.cached : t.cached, t.stage.c_str());
     QCOMPARE(w->currentSnapshot()->sigma, 25.0);
     QCOMPARE(w->currentRequest().params.noise.sigma, 25.0);
 }
@@ -417,7 +414,8 @@ void TestMainWindow::exportWritesTheSensorViewsOnTheSarGrid()
         return gt;
     };
     int sarBands = 0, visBands = 0, irBands = 0;
-    const auto sarGt = geo(dir + "/all.tif", sarBands), visGt = geo(dir + "/all_visual.tif", visBands), irGt = geo(dir + "/all_ir.tif", irBands);
+    const auto sarGt = geo(dir + "/all.tif", sarBands), visGt = geo(dir + "/all_visual.tif", visBands),
+               irGt = geo(dir + "/all_ir.tif", irBands);
     QCOMPARE(visBands, 3);
     QCOMPARE(irBands, 2);
     for (int i = 0; i < 6; ++i) {
@@ -451,8 +449,10 @@ void TestMainWindow::captionStaleAndRecallRestoreTheRequest()
     QLabel* staleMark = sar->staleLabel();
     QCOMPARE(staleMark->text(), QString("Stale — request changed"));
     QVERIFY(!staleMark->wordWrap());
-    QVERIFY2(staleMark->contentsRect().width() >= staleMark->fontMetrics().horizontalAdvance(staleMark->text()),
-             qPrintable(QString("%1 < %2").arg(staleMark->contentsRect().width()).arg(staleMark->fontMetrics().horizontalAdvance(staleMark->text()))));
+    QVERIFY2(
+        staleMark->contentsRect().width() >= staleMark->fontMetrics().horizontalAdvance(staleMark->text()),
+        qPrintable(
+            QString("%1 < %2").arg(staleMark->contentsRect().width()).arg(staleMark->fontMetrics().horizontalAdvance(staleMark->text()))));
     QVERIFY(staleMark->contentsRect().height() >= staleMark->fontMetrics().height());
     QVERIFY(staleMark->toolTip().contains("F5"));
     QVERIFY(sar->grab().toImage().save(screenshotDir() + "/stale.png")); // to look at
@@ -680,7 +680,8 @@ void TestMainWindow::germanTranslation()
         QStringList presets, modes;
         for (int i = 0; i < w->requestPanel()->fidelityCombo()->count(); ++i) presets << w->requestPanel()->fidelityCombo()->itemText(i);
         for (int i = 0; i < w->sarPanel()->modeCombo()->count(); ++i) modes << w->sarPanel()->modeCombo()->itemText(i);
-        QVERIFY2(presets.contains("Bericht 1989") && presets.contains("Schnell") && presets.contains("Referenz (langsam)"), qPrintable(presets.join(",")));
+        QVERIFY2(presets.contains("Bericht 1989") && presets.contains("Schnell") && presets.contains("Referenz (langsam)"),
+                 qPrintable(presets.join(",")));
         QVERIFY2(modes.contains("Bodenkarte") && modes.contains("Suche") && !modes.contains("map"), qPrintable(modes.join(",")));
         QCOMPARE(w->requestPanel()->fidelityCombo()->currentData().toString(), QString("default"));
         // German decimals: "10,00 NM", not "10.00 nmi".
@@ -691,7 +692,8 @@ void TestMainWindow::germanTranslation()
         const QString caption = w->sarPanel()->caption()->text();
         QVERIFY2(caption.contains("Standardszene") && caption.contains("12,5") && caption.contains("Bodenkarte"), qPrintable(caption));
         w->requestPanel()->rangeSpin()->setValue(41.0);
-        QVERIFY2(w->requestPanel()->messageLabel()->text().startsWith("Nicht übernommen"), qPrintable(w->requestPanel()->messageLabel()->text()));
+        QVERIFY2(w->requestPanel()->messageLabel()->text().startsWith("Nicht übernommen"),
+                 qPrintable(w->requestPanel()->messageLabel()->text()));
         QCOMPARE(w->sarPanel()->sigmaFromMode()->text(), QString("vom Modus"));
     }
 }
@@ -892,7 +894,8 @@ void TestMainWindow::screenshotsForReadme()
     const QString data = test::sharedDataDir();
     if (!data.isEmpty() && QFileInfo::exists(data + "/monaco/N43E007.hgt.zip")) {
         QSignalSpy loaded(w.get(), &app::MainWindow::sceneLoaded);
-        w->openScene(core::SceneRef{"", (data + "/monaco/N43E007.hgt.zip").toStdString(), {(data + "/monaco/monaco.osm.gz").toStdString()}});
+        w->openScene(
+            core::SceneRef{"", (data + "/monaco/N43E007.hgt.zip").toStdString(), {(data + "/monaco/monaco.osm.gz").toStdString()}});
         QVERIFY(loaded.wait(kLoadMs));
         QVERIFY(w->model()->setPatchCentre({43.7365, 7.4210})); // Monaco harbour, 24 nmi from the ownship
         w->requestPanel()->mapView()->frameRequest();

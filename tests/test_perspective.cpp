@@ -348,8 +348,7 @@ void TestPerspective::depthOrder()
             if (sp.x() < 3 || sp.y() < 3 || sp.x() > w - 4 || sp.y() > h - 4) continue;
             const double c = clearanceM(s, *mesh, eye, p, 0.97);
             auto isEdge = [&](const QColor& q) {
-                return e == 0 ? (q.red() > 170 && q.green() < 100 && q.blue() < 100)
-                              : (q.red() > 190 && q.green() > 160 && q.blue() < 100);
+                return e == 0 ? (q.red() > 170 && q.green() < 100 && q.blue() < 100) : (q.red() > 190 && q.green() > 160 && q.blue() < 100);
             };
             auto near = [&](int r) {
                 for (int dy = -r; dy <= r; ++dy)

@@ -30,13 +30,13 @@ using namespace sarsnap::test;
 namespace {
 
 const LatLon kCentre{10.0, 20.0};
-constexpr double kGround = 100.0; // flat terrain, metres (above 0 so the sea rule stays out)
+constexpr double kGround = 100.0;        // flat terrain, metres (above 0 so the sea rule stays out)
 constexpr double kMPerDegLat = 110608.0; // at 10 N, close enough to place features
 
 std::shared_ptr<Scene> flatScene(const std::string& dir, const std::vector<std::string>& features)
 {
-    const std::string dem = writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001,
-                                             [](double, double) { return kGround; });
+    const std::string dem =
+        writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001, [](double, double) { return kGround; });
     if (features.empty()) return Scene::fromFiles(dem, {});
     return Scene::fromFiles(dem, {writeGeoJson(dir + "/features.geojson", features)});
 }
@@ -111,8 +111,8 @@ void TestPipeline::wallShadowFlatAndCurved()
     const std::string dir = tempDir("pipeline_wall");
     const double wallS = kCentre.latDeg - 300.0 / kMPerDegLat, wallN = wallS + 6.0 / kMPerDegLat;
     const double h = 20.0;
-    const auto scene = flatScene(dir, {boxFeature(wallS, kCentre.lonDeg - 0.004, wallN, kCentre.lonDeg + 0.004,
-                                                  R"({"building":"yes","height":"20"})")});
+    const auto scene =
+        flatScene(dir, {boxFeature(wallS, kCentre.lonDeg - 0.004, wallN, kCentre.lonDeg + 0.004, R"({"building":"yes","height":"20"})")});
     for (bool curved : {false, true}) {
         SnapshotRequest req = exactShadows(analyticRequest(kCentre, 20, 0.0, 6000, 0.65, 1024), curved);
         SnapshotPipeline pipe(scene);
@@ -138,7 +138,8 @@ void TestPipeline::wallShadowFlatAndCurved()
         // which puts the curved shadow's end 0.10 m short of the exact circle here; 0.15 m.
         const double expectedPx = expectedM / g.pixelSizeM(), slackPx = 0.15 / g.pixelSizeM();
         QVERIFY2(shadow > expectedPx - 1 - slackPx && shadow <= expectedPx + slackPx,
-                 qPrintable(QString("%1 earth: shadow %2 px, expected floor(%3) px").arg(curved ? "curved" : "flat").arg(shadow).arg(expectedPx)));
+                 qPrintable(
+                     QString("%1 earth: shadow %2 px, expected floor(%3) px").arg(curved ? "curved" : "flat").arg(shadow).arg(expectedPx)));
     }
 }
 
@@ -175,16 +176,15 @@ void TestPipeline::ridgeShadowsTheColumnsItsRaysCross()
     // x_end east of the centre line. Patch 2.6 nmi, grid 256.
     const double side = 2.6 * 1852, half = side / 2, D = 5 * 1852.0;
     const double ridgeY = -half - 2000.0;
-    const double xEndNear = side / 16;                 // where the ridge's end projects on the near edge
+    const double xEndNear = side / 16;                        // where the ridge's end projects on the near edge
     const double xEnd = xEndNear * (D + ridgeY) / (D - half); // rays converge on the radar
     const double mPerDegLon = kMPerDegLat * std::cos(kCentre.latDeg * kDegToRad) * 1.0034; // WGS84 at 10 N
     const double ridgeLat = kCentre.latDeg + ridgeY / kMPerDegLat;
     const double endLon = kCentre.lonDeg + xEnd / mPerDegLon;
-    const std::string dem = writeDemFunction(dir + "/ridge.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.0005,
-                                             [&](double lat, double lon) {
-                                                 const bool on = std::abs(lat - ridgeLat) < 0.00075 && lon < endLon;
-                                                 return on ? kGround + 300.0 : kGround;
-                                             });
+    const std::string dem = writeDemFunction(dir + "/ridge.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.0005, [&](double lat, double lon) {
+        const bool on = std::abs(lat - ridgeLat) < 0.00075 && lon < endLon;
+        return on ? kGround + 300.0 : kGround;
+    });
     const auto scene = Scene::fromFiles(dem, {});
     // The report's parallel sweeps: intervening rays per column against 9 interpolated rays.
     SnapshotRequest perColumn = exactShadows(analyticRequest(kCentre, 5, 0.0, 3000, 2.6, 256), false);
@@ -227,10 +227,9 @@ void TestPipeline::tiltedPlaneIncidenceAndTlu()
     const std::string dir = tempDir("pipeline_tilt");
     for (double slopeSign : {1.0, -1.0}) {
         // Plane rising (facing the radar, which is south) or falling to the north.
-        const std::string dem = writeDemFunction(dir + "/tilt.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001,
-                                                 [&](double lat, double) {
-                                                     return 500.0 + slopeSign * 0.2 * (lat - kCentre.latDeg) * kMPerDegLat;
-                                                 });
+        const std::string dem = writeDemFunction(dir + "/tilt.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001, [&](double lat, double) {
+            return 500.0 + slopeSign * 0.2 * (lat - kCentre.latDeg) * kMPerDegLat;
+        });
         const auto scene = Scene::fromFiles(dem, {});
         SnapshotRequest req = exactShadows(analyticRequest(kCentre, 10, 0.0, 25000, 1.3, 256), true);
         req.params.incidence.k1 = 0.1;
@@ -336,7 +335,10 @@ void TestPipeline::farShoreEnhancement()
             for (int c = 0; c < 256; c += 5) {
                 int t = -1; // first land row beyond the water (far side of the shore)
                 for (int r = 255; r > 0; --r)
-                    if (water.at<std::uint8_t>(r, c) && !water.at<std::uint8_t>(r - 1, c)) { t = r - 1; break; }
+                    if (water.at<std::uint8_t>(r, c) && !water.at<std::uint8_t>(r - 1, c)) {
+                        t = r - 1;
+                        break;
+                    }
                 QVERIFY(t > 100 && t < 156);
                 for (int r = 0; r < 256; ++r) {
                     const bool expected = r <= t && r > t - 3;
@@ -405,21 +407,28 @@ void TestPipeline::rayleighNoiseLaw()
 void TestPipeline::gainLutSpotValues()
 {
     // out = clip(round(slope (in - intercept)), 0, 255), worked by hand (halves round away from 0).
-    struct Spot { double slope, intercept; int in, out; };
+    struct Spot {
+        double slope, intercept;
+        int in, out;
+    };
     const Spot spots[] = {
-        {1.0, 0.0, 0, 0},      {1.0, 0.0, 128, 128},   {1.0, 0.0, 255, 255},   // identity
-        {0.5, -20.0, 0, 10},   {0.5, -20.0, 1, 11},    {0.5, -20.0, 3, 12},    // 10.5 -> 11, 11.5 -> 12
-        {0.5, -20.0, 100, 60}, {0.5, -20.0, 255, 138},                         // 137.5 -> 138
-        {1.0, 40.0, 0, 0},     {1.0, 40.0, 39, 0},     {1.0, 40.0, 40, 0},     {1.0, 40.0, 41, 1}, {1.0, 40.0, 255, 215},
-        {2.5, 40.0, 41, 3},    {2.5, 40.0, 42, 5},     {2.5, 40.0, 100, 150},  // 2.5 -> 3
-        {2.5, 40.0, 141, 253}, {2.5, 40.0, 142, 255},  {2.5, 40.0, 143, 255},  // 252.5 -> 253; 257.5 clipped
+        {1.0, 0.0, 0, 0},      {1.0, 0.0, 128, 128},   {1.0, 0.0, 255, 255}, // identity
+        {0.5, -20.0, 0, 10},   {0.5, -20.0, 1, 11},    {0.5, -20.0, 3, 12},  // 10.5 -> 11, 11.5 -> 12
+        {0.5, -20.0, 100, 60}, {0.5, -20.0, 255, 138},                       // 137.5 -> 138
+        {1.0, 40.0, 0, 0},     {1.0, 40.0, 39, 0},     {1.0, 40.0, 40, 0},     {1.0, 40.0, 41, 1},
+        {1.0, 40.0, 255, 215}, {2.5, 40.0, 41, 3},     {2.5, 40.0, 42, 5},     {2.5, 40.0, 100, 150}, // 2.5 -> 3
+        {2.5, 40.0, 141, 253}, {2.5, 40.0, 142, 255},  {2.5, 40.0, 143, 255},                         // 252.5 -> 253; 257.5 clipped
         {2.0, -20.0, 0, 40},   {2.0, -20.0, 107, 254}, {2.0, -20.0, 108, 255}, {2.0, -20.0, 200, 255},
-        {2.5, 300.0, 255, 0},  {0.5, 300.0, 255, 0},   {2.5, 300.0, 0, 0},     // intercept beyond the input range
+        {2.5, 300.0, 255, 0},  {0.5, 300.0, 255, 0},   {2.5, 300.0, 0, 0}, // intercept beyond the input range
     };
     for (const Spot& p : spots) {
         const auto lut = gainLut(p.slope, p.intercept);
         QVERIFY2(lut[p.in] == p.out, qPrintable(QString("slope %1 intercept %2: LUT[%3] = %4, expected %5")
-                                                    .arg(p.slope).arg(p.intercept).arg(p.in).arg(lut[p.in]).arg(p.out)));
+                                                    .arg(p.slope)
+                                                    .arg(p.intercept)
+                                                    .arg(p.in)
+                                                    .arg(lut[p.in])
+                                                    .arg(p.out)));
     }
     const auto identity = gainLut(1.0, 0.0);
     for (int i = 0; i < 256; ++i) QCOMPARE(static_cast<int>(identity[i]), i);
@@ -497,8 +506,7 @@ void TestPipeline::deterministicAcrossThreads()
         cv::setNumThreads(i == 0 ? 1 : many);
         SnapshotPipeline pipe(scene);
         const Snapshot s = pipe.run(req);
-        layers[i] = {s.image, s.noisy, s.prenoise, s.planView->elevation, s.planView->reflectivity, s.shadows->mask,
-                     s.incidence->iDotN};
+        layers[i] = {s.image, s.noisy, s.prenoise, s.planView->elevation, s.planView->reflectivity, s.shadows->mask, s.incidence->iDotN};
     }
     // Back to the count the test found (not OpenCV's default: under TSan the later functions
     // must stay on one thread too).
@@ -521,8 +529,7 @@ void TestPipeline::lateStageChangesReuseEarlierLayers()
     const Snapshot a = pipe.run(req);
     req.params.noise.sigma = 25;
     const Snapshot b = pipe.run(req);
-    for (const auto& t : b.timings)
-        QVERIFY2(t.stage == "noise" ? !t.cached : t.cached, qPrintable(QString::fromStdString(t.stage)));
+    for (const auto& t : b.timings) QVERIFY2(t.stage == "noise" ? !t.cached : t.cached, qPrintable(QString::fromStdString(t.stage)));
     QVERIFY(a.shadows.get() == b.shadows.get());
     req.params.farShore.pixels = 5;
     const Snapshot c = pipe.run(req);
@@ -545,21 +552,27 @@ void TestPipeline::lateStageEditsGiveTheBytesOfAFreshRun()
     req.patch.center = scene->defaults().patchCenter;
     req.patch.ownship = scene->defaults().ownship;
     req.patch.scaleNmi = scene->defaults().scaleNmi; // the scene's own patch, with its lake
-    req.patch.grid = 384; // not a multiple of the mask bands (128) nor of the vector widths
+    req.patch.grid = 384;                            // not a multiple of the mask bands (128) nor of the vector widths
     req.seed = 11;
     std::vector<std::pair<const char*, std::function<void(SnapshotRequest&)>>> edits = {
         {"base", [](SnapshotRequest&) {}},
         {"farShore.pixels", [](SnapshotRequest& r) { r.params.farShore.pixels += 3; }},
         {"farShore.shift", [](SnapshotRequest& r) { r.params.farShore.shift = 2; }},
-        {"farShore.waterThreshold", [](SnapshotRequest& r) { r.params.farShore.waterThreshold = 60; }}, // dark land as water: transitions on the default scene
+        {"farShore.waterThreshold",
+         [](SnapshotRequest& r) { r.params.farShore.waterThreshold = 60; }}, // dark land as water: transitions on the default scene
         {"brightening.stepM", [](SnapshotRequest& r) { r.params.brightening.stepM = 1.5; }},
         {"brightening.pixels", [](SnapshotRequest& r) { r.params.brightening.pixels += 2; }},
         {"incidence.tlu", [](SnapshotRequest& r) { r.params.incidence.tlu[3] *= 0.5; }},
         {"incidence.k1", [](SnapshotRequest& r) { r.params.incidence.k1 += 0.1; }},
         {"incidence.k2", [](SnapshotRequest& r) { r.params.incidence.k2 *= 0.9; }},
-        {"blur small", [](SnapshotRequest& r) { r.params.blur.noneAboveDeg = 90; r.params.blur.narrowBelowDeg = 0; }},
+        {"blur small",
+         [](SnapshotRequest& r) {
+             r.params.blur.noneAboveDeg = 90;
+             r.params.blur.narrowBelowDeg = 0;
+         }},
         {"blur large", [](SnapshotRequest& r) { r.params.blur.narrowBelowDeg = 90; }},
-        {"blur 9 x 15", [](SnapshotRequest& r) {
+        {"blur 9 x 15",
+         [](SnapshotRequest& r) {
              r.params.blur.largeRows = 9;
              r.params.blur.largeCols = 15;
              r.params.blur.largeKernel.assign(135, 0.0);

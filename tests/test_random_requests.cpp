@@ -108,11 +108,13 @@ void soak(const std::shared_ptr<Scene>& scene, std::uint64_t seed)
         const SnapshotRequest r = randomRequest(rng, *scene, modes);
         try {
             const Snapshot s = pipe.run(r);
-            QVERIFY2(s.image.type() == CV_8U && s.image.rows == r.patch.grid && s.image.cols == r.patch.grid, qPrintable(QString::number(i)));
+            QVERIFY2(s.image.type() == CV_8U && s.image.rows == r.patch.grid && s.image.cols == r.patch.grid,
+                     qPrintable(QString::number(i)));
             for (const cv::Mat* m : {&s.planView->elevation, &s.planView->height, &s.planView->reflectivity, &s.incidence->iDotN,
                                      &s.incidence->image, &s.prenoise, &s.noisy})
-                QVERIFY2(allFinite(*m), qPrintable(QString("request %1: a layer is not finite: %2").arg(i).arg(
-                                            QString::fromStdString(requestToJson(r).dump()))));
+                QVERIFY2(allFinite(*m),
+                         qPrintable(
+                             QString("request %1: a layer is not finite: %2").arg(i).arg(QString::fromStdString(requestToJson(r).dump()))));
             ++ok;
         } catch (const InputError& e) {
             const std::string m = e.what();

@@ -66,7 +66,9 @@ bool changeField(const RequestField& f, SnapshotRequest& r)
         {"mode", "search"},
         {"sensors", "sar,ir"},
         {"environment.time", "2026-12-24T03:00Z"},
-        {"environment.thermal", Json::parse(R"({"asphalt": {"albedo": 0.2, "emissivity": 0.95, "conductivityWmK": 0.75, "heatCapacityMJm3K": 1.94, "evaporativeFraction": 0.0}})")},
+        {"environment.thermal",
+         Json::parse(
+             R"({"asphalt": {"albedo": 0.2, "emissivity": 0.95, "conductivityWmK": 0.75, "heatCapacityMJm3K": 1.94, "evaporativeFraction": 0.0}})")},
         {"preset", "report 1989"},
         {"radarModes", Json{{"search", {{"sigma", 11.0}, {"threshold", 20.0}}}}},
     };
@@ -136,8 +138,8 @@ void TestRequestFields::everyFieldRoundTripsJson()
         // Through the text of a request file, as a saved session takes it.
         const Json text = Json::parse(requestToJson(r).dump(2));
         const SnapshotRequest back = requestFromJson(text, "roundtrip.json");
-        QVERIFY2(f.toJson(back) == changed, qPrintable(QString("%1: wrote %2, read %3").arg(f.path.c_str(), changed.dump().c_str(),
-                                                                                           f.toJson(back).dump().c_str())));
+        QVERIFY2(f.toJson(back) == changed,
+                 qPrintable(QString("%1: wrote %2, read %3").arg(f.path.c_str(), changed.dump().c_str(), f.toJson(back).dump().c_str())));
         QVERIFY2(requestToJson(back) == requestToJson(r), f.path.c_str());
     }
 }
@@ -169,7 +171,8 @@ void TestRequestFields::choicesOutsideTheirNamesAreRefused()
 
 void TestRequestFields::stageKeysFollowTheDeclaredStage()
 {
-    const Stage sarStages[] = {Stage::Geometry, Stage::TerrainMesh, Stage::PlanView, Stage::Shadows, Stage::Incidence, Stage::Blur, Stage::Noise};
+    const Stage sarStages[] = {Stage::Geometry,  Stage::TerrainMesh, Stage::PlanView, Stage::Shadows,
+                               Stage::Incidence, Stage::Blur,        Stage::Noise};
     for (const RequestField& f : requestFields()) {
         for (Correlation c : {Correlation::HighDensity, Correlation::Correlated}) {
             SnapshotRequest r = baseRequest(*scene_);
@@ -181,7 +184,8 @@ void TestRequestFields::stageKeysFollowTheDeclaredStage()
                 // A mesh field reaches the later keys only when the plan view samples the mesh.
                 const bool feeds = f.stage <= s && f.stage < Stage::Display &&
                                    (f.stage != Stage::TerrainMesh || c == Correlation::Correlated || s == Stage::TerrainMesh);
-                QVERIFY2(differs == feeds, qPrintable(QString("%1 at stage %2 (%3)").arg(f.path.c_str(), stageName(s), correlationName(c))));
+                QVERIFY2(differs == feeds,
+                         qPrintable(QString("%1 at stage %2 (%3)").arg(f.path.c_str(), stageName(s), correlationName(c))));
             }
         }
     }

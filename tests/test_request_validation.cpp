@@ -35,10 +35,7 @@ nlohmann::json::json_pointer pointerOf(const std::string& field)
 }
 
 /// A request that passes: the default scene's request at 10 nmi.
-SnapshotRequest validRequest()
-{
-    return analyticRequest({47.3, -40.0}, 10, 60, 15000, 1.3, 256);
-}
+SnapshotRequest validRequest() { return analyticRequest({47.3, -40.0}, 10, 60, 15000, 1.3, 256); }
 
 bool anyMentions(const std::vector<std::string>& problems, const std::string& what)
 {
@@ -132,8 +129,9 @@ void TestRequestValidation::eachFieldJustOutsideItsRangeIsRefused()
     // be refused naming the field; the bounds themselves must not.
     for (const RequestField& r : requestFields()) {
         if (!r.isNumeric()) continue;
-        const double outside[] = {r.max + ((r.type == FieldType::Integer) ? std::max(1.0, std::abs(r.max) * 1e-9) : std::max(1.0, std::abs(r.max) * 0.01)),
-                                  r.min - ((r.type == FieldType::Integer) ? 1 : std::max(1.0, std::abs(r.min) * 0.01)), 1e308, -1e308};
+        const double outside[] = {
+            r.max + ((r.type == FieldType::Integer) ? std::max(1.0, std::abs(r.max) * 1e-9) : std::max(1.0, std::abs(r.max) * 0.01)),
+            r.min - ((r.type == FieldType::Integer) ? 1 : std::max(1.0, std::abs(r.min) * 0.01)), 1e308, -1e308};
         for (double v : outside) {
             if (r.special && v == *r.special) continue;
             nlohmann::json j = requestToJson(validRequest());
@@ -169,7 +167,8 @@ void TestRequestValidation::casesFoundByHandAreRefused()
         {"params.incidence.tlu", [](SnapshotRequest& r) { r.params.incidence.tlu = {}; }},
         {"params.incidence.tlu[3]", [&](SnapshotRequest& r) { r.params.incidence.tlu[3] = huge; }},
         {"params.incidence.tlu[0]", [&](SnapshotRequest& r) { r.params.incidence.tlu[0] = -huge; }},
-        {"params.blur.largeRows", [](SnapshotRequest& r) { // at broadside, where the large kernel is never used
+        {"params.blur.largeRows",
+         [](SnapshotRequest& r) { // at broadside, where the large kernel is never used
              r.params.blur.largeRows = r.params.blur.largeCols = 1000000;
              r.params.blur.largeKernel.assign(1, 1.0);
          }},
@@ -185,7 +184,10 @@ void TestRequestValidation::casesFoundByHandAreRefused()
         {"params.noise.threshold", [](SnapshotRequest& r) { r.params.noise.threshold = -0.5; }},
         {"params.blur", [](SnapshotRequest& r) { r.params.blur.narrowBelowDeg = 70; }}, // above noneAboveDeg 60
         {"ownship.altFt", [](SnapshotRequest& r) { r.patch.ownship.altFt = std::numeric_limits<double>::quiet_NaN(); }},
-        {"range", [](SnapshotRequest& r) { r = analyticRequest({47.3, -40.0}, 41, 60, 15000, 1.3, 256); }},
+        {"range",
+         [](SnapshotRequest& r) {
+             r = analyticRequest({47.3, -40.0}, 41, 60, 15000, 1.3, 256);
+         }},
         {"mode", [](SnapshotRequest& r) { r.mode = "warp"; }},
     };
     const RadarModeTable modes = RadarModeTable::loadDefault();
@@ -242,8 +244,7 @@ void TestRequestValidation::refusedBeforeAnyStageRuns()
         pipe.run(r, &rec);
         QFAIL("a shift of 12 was accepted");
     } catch (const InputError& e) {
-        QVERIFY2(std::string(e.what()).find("params.brightening.shift: 12 is not allowed: must be 0..8") != std::string::npos,
-                 e.what());
+        QVERIFY2(std::string(e.what()).find("params.brightening.shift: 12 is not allowed: must be 0..8") != std::string::npos, e.what());
     }
     QCOMPARE(rec.stages.load(), 0);
     // 1e6 ray samples per post: refused at once instead of running for minutes.
@@ -313,7 +314,8 @@ void TestRequestValidation::misspeltFieldsAreRefused()
         }
     }
     // Notes are the user's: "comment" and keys starting with "_" are allowed anywhere.
-    const SnapshotRequest r = requestFromJson(nlohmann::json::parse(R"({"comment":"x","params":{"_why":"y","noise":{"sigma":3}}})"), "q.json");
+    const SnapshotRequest r =
+        requestFromJson(nlohmann::json::parse(R"({"comment":"x","params":{"_why":"y","noise":{"sigma":3}}})"), "q.json");
     QCOMPARE(r.params.noise.sigma, 3.0);
     // Everything requestToJson writes reads back (the session file and --save-request).
     SnapshotRequest full = validRequest();

@@ -90,7 +90,7 @@ void TestRequestModel::rangeOverLimitRefusedAndValueStays()
     QCOMPARE(m.request().patch.center.latDeg, before.latDeg); // not moved, not clamped
     QCOMPARE(m.request().patch.center.lonDeg, before.lonDeg);
     // The same rule for a map click and for the ownship dragged away from the patch.
-    QVERIFY(!m.setPatchCentre({0.0, 0.7})); // 0.7 deg of longitude at the equator: 42 nmi
+    QVERIFY(!m.setPatchCentre({0.0, 0.7}));      // 0.7 deg of longitude at the equator: 42 nmi
     QVERIFY(!m.setOwnshipPosition({-0.6, 0.0})); // 46 nmi south of the patch
     QCOMPARE(refused.count(), 3);
     QCOMPARE(m.request().patch.ownship.position.latDeg, 0.0);
@@ -182,9 +182,9 @@ void TestRequestModel::sceneDefaultsBreakingARuleDoNotBlockEdits()
     app::RequestModel m;
     QSignalSpy refused(&m, &app::RequestModel::refused);
     m.setScene(nullptr, {"default", "", {}}, r);
-    QCOMPARE(refused.count(), 1); // told at once
-    QVERIFY(m.setAltitude(25000)); // an edit that leaves the problem as it is
-    QVERIFY(m.setRangeBearing(20, 0)); // and one that fixes it
+    QCOMPARE(refused.count(), 1);       // told at once
+    QVERIFY(m.setAltitude(25000));      // an edit that leaves the problem as it is
+    QVERIFY(m.setRangeBearing(20, 0));  // and one that fixes it
     QVERIFY(!m.setRangeBearing(45, 0)); // once fixed, it cannot come back
 }
 
@@ -302,7 +302,8 @@ void TestRequestModel::estimateFromBench()
     core::SnapshotRequest gain = again;
     gain.params.noise.sigma = 20; // a late-stage change: the plan view is reused
     const core::Snapshot rerun = pipe.run(gain);
-    QVERIFY(std::any_of(rerun.timings.begin(), rerun.timings.end(), [](const core::StageTiming& t) { return t.stage == "planView" && t.cached; }));
+    QVERIFY(std::any_of(rerun.timings.begin(), rerun.timings.end(),
+                        [](const core::StageTiming& t) { return t.stage == "planView" && t.cached; }));
     app::SnapshotController::recordRun(rerun);
     QVERIFY(std::abs(app::SnapshotController::calibrationFactor(core::Fidelity::Default) - factor) < 1e-9 * factor);
     // A second full run moves the factor a quarter of the way, in logarithms.
@@ -338,9 +339,9 @@ void TestRequestModel::newestRequestWinsInTheResultGap()
         r.seed = 100 + 3 * round;
         c.request(r); // A: runs
         r.seed += 1;
-        c.request(r); // B: pending behind A
+        c.request(r);                         // B: pending behind A
         app::backgroundPool()->waitForDone(); // A has returned; its result is not handled yet
-        QVERIFY(c.busy()); // until its result is handled
+        QVERIFY(c.busy());                    // until its result is handled
         r.seed += 1;
         c.request(r); // C: the newest, in the gap
         QTRY_VERIFY_WITH_TIMEOUT(!c.busy(), 60000);
@@ -418,7 +419,8 @@ void TestRequestModel::estimateTableIsTheBench()
         while (!f.atEnd()) {
             const QStringList v = QString::fromUtf8(f.readLine()).trimmed().split(',');
             if (v.size() < head.size() || v[iScene] != "default" || v[iRange] != "20") continue;
-            const int k = static_cast<int>(std::find(std::begin(presets), std::end(presets), v[iPreset].toStdString()) - std::begin(presets));
+            const int k =
+                static_cast<int>(std::find(std::begin(presets), std::end(presets), v[iPreset].toStdString()) - std::begin(presets));
             if (k == 4) continue;
             core::SnapshotRequest r = equatorRequest();
             r.patch.grid = v[iGrid].toInt();
@@ -426,9 +428,13 @@ void TestRequestModel::estimateTableIsTheBench()
             const auto e = app::SnapshotController::benchEstimate(r);
             const double ms = v[iMs].toDouble(), bpp = v[iBpp].toDouble();
             // The table keeps a tenth of a millisecond and whole bytes.
-            QVERIFY2(std::abs(e.ms - ms) <= 0.051, qPrintable(QString("%1 %2 %3: table %4 ms, bench %5 ms").arg(name, v[iPreset], v[iGrid]).arg(e.ms).arg(ms)));
+            QVERIFY2(std::abs(e.ms - ms) <= 0.051,
+                     qPrintable(QString("%1 %2 %3: table %4 ms, bench %5 ms").arg(name, v[iPreset], v[iGrid]).arg(e.ms).arg(ms)));
             QVERIFY2(std::abs(e.bytes / (double(r.patch.grid) * r.patch.grid) - bpp) <= 0.51,
-                     qPrintable(QString("%1 %2 %3: table %4 B/px, bench %5").arg(name, v[iPreset], v[iGrid]).arg(e.bytes / (double(r.patch.grid) * r.patch.grid)).arg(bpp)));
+                     qPrintable(QString("%1 %2 %3: table %4 B/px, bench %5")
+                                    .arg(name, v[iPreset], v[iGrid])
+                                    .arg(e.bytes / (double(r.patch.grid) * r.patch.grid))
+                                    .arg(bpp)));
             ++checked;
         }
     }

@@ -78,8 +78,7 @@ void TestScene::defaultSceneContents()
         codes.insert(f.code);
         if (f.code == "building") buildingHeights.insert(f.heightM);
     }
-    for (const char* c : {"building", "lake", "river", "road", "main_road", "forest", "field"})
-        QVERIFY2(codes.count(c), c);
+    for (const char* c : {"building", "lake", "river", "road", "main_road", "forest", "field"}) QVERIFY2(codes.count(c), c);
     QVERIFY2(buildingHeights.size() >= 10, "buildings of several heights");
     QVERIFY(*buildingHeights.rbegin() >= 40);
     // Coast: the west is sea by the sea rule, the town is land, the lake is water but not sea.
@@ -142,8 +141,8 @@ void TestScene::patchDefaultsWithoutOwnship()
     QCOMPARE(d.scaleNmi, 2.6);
     const GeodesicInverse g = geodesicInverse(d.ownship.position, d.patchCenter);
     QVERIFY2(std::abs(g.distanceM - 18520.0) < 0.01, qPrintable(QString::number(g.distanceM))); // 10 nmi
-    QVERIFY(std::abs(g.azimuth1Deg) < 1e-6);                                                      // patch due north
-    QVERIFY(d.ownship.altFt * 0.3048 > s->dems().front()->overviewMaxM());                        // above every ridge
+    QVERIFY(std::abs(g.azimuth1Deg) < 1e-6);                                                    // patch due north
+    QVERIFY(d.ownship.altFt * 0.3048 > s->dems().front()->overviewMaxM());                      // above every ridge
     QCOMPARE(s->notes().size(), std::size_t(1));
     QVERIFY2(QString::fromStdString(s->notes().front()).contains("defaults.ownship"), s->notes().front().c_str());
 }
@@ -153,8 +152,8 @@ void TestScene::bareDemWithFeaturesCentresOnThem()
     // Monaco's SRTM tile is 73 % sea; its centre (43.5 N, 7.5 E) is open water. With the OSM
     // features the default patch goes where they are: Monaco, 43.73 N 7.42 E.
     SARSNAP_REQUIRE_DATA("monaco/monaco.osm.gz");
-    const auto s = Scene::fromFiles((dataDir_ + "/monaco/N43E007.hgt.zip").toStdString(),
-                                    {(dataDir_ + "/monaco/monaco.osm.gz").toStdString()});
+    const auto s =
+        Scene::fromFiles((dataDir_ + "/monaco/N43E007.hgt.zip").toStdString(), {(dataDir_ + "/monaco/monaco.osm.gz").toStdString()});
     const auto& d = s->defaults();
     QVERIFY2(std::abs(d.patchCenter.latDeg - 43.735) < 0.03 && std::abs(d.patchCenter.lonDeg - 7.42) < 0.03,
              qPrintable(QString("%1, %2").arg(d.patchCenter.latDeg).arg(d.patchCenter.lonDeg)));
@@ -177,8 +176,8 @@ void TestScene::landCoverManifestDrivesMaterials()
     SARSNAP_REQUIRE_DATA("mt_hood/lf_fbfm40_220_mt_hood_utm.tif");
     const std::string dir = tempDir("scene_landcover");
     std::ofstream(dir + "/hood.json") << R"({"name": "Mt Hood", "dems": [{"path": ")" << dataDir_.toStdString()
-                                      << R"(/mt_hood/lf_elev_220_mt_hood_utm.tif"}], "landCover": [{"path": ")"
-                                      << dataDir_.toStdString() << R"(/mt_hood/lf_fbfm40_220_mt_hood_utm.tif", "mapping": "landfire_fbfm40"}],
+                                      << R"(/mt_hood/lf_elev_220_mt_hood_utm.tif"}], "landCover": [{"path": ")" << dataDir_.toStdString()
+                                      << R"(/mt_hood/lf_fbfm40_220_mt_hood_utm.tif", "mapping": "landfire_fbfm40"}],
         "terrain": {"seaRule": false},
         "defaults": {"patch": {"lat": 45.3736, "lon": -121.6959, "scaleNmi": 2.6, "grid": 128},
                      "ownship": {"lat": 45.45, "lon": -121.6959, "altFt": 20000, "headingDeg": 90}}})";
@@ -196,7 +195,8 @@ void TestScene::landCoverManifestDrivesMaterials()
     QVERIFY2(summit == "snow_ice" || summit == "barren", summit.c_str());
     std::set<std::string> seen;
     for (int row = 0; row < 128; row += 4)
-        for (int col = 0; col < 128; col += 4) seen.insert(s->materials().material(snap.planView->material.at<std::uint16_t>(row, col)).name);
+        for (int col = 0; col < 128; col += 4)
+            seen.insert(s->materials().material(snap.planView->material.at<std::uint16_t>(row, col)).name);
     QVERIFY2(seen.size() >= 3, qPrintable(QString::number(seen.size())));
     double hmax = 0;
     cv::minMaxLoc(snap.planView->height, nullptr, &hmax);

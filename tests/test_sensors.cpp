@@ -39,8 +39,8 @@ constexpr double kMPerDegLat = 110950.0; // at 35 N, to place features
 
 std::shared_ptr<Scene> flatScene(const std::string& dir, const std::vector<std::string>& features)
 {
-    const std::string dem = writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.3, 0.001,
-                                             [](double, double) { return kGround; });
+    const std::string dem =
+        writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.3, 0.001, [](double, double) { return kGround; });
     if (features.empty()) return Scene::fromFiles(dem, {});
     return Scene::fromFiles(dem, {writeGeoJson(dir + "/features.geojson", features)});
 }
@@ -178,7 +178,8 @@ void TestSensors::steadyStateEqualsClosedForm()
         const double dz = dz0 * std::pow(p.stretch, i);
         const double zc = top + dz / 2;
         const double expect = closed + (f.deepK - closed) * (zc - dz0 / 2) / L;
-        QVERIFY2(std::abs(run.finalProfileK[i] - expect) < 0.01, qPrintable(QString("layer %1: %2 vs %3").arg(i).arg(run.finalProfileK[i]).arg(expect)));
+        QVERIFY2(std::abs(run.finalProfileK[i] - expect) < 0.01,
+                 qPrintable(QString("layer %1: %2 vs %3").arg(i).arg(run.finalProfileK[i]).arg(expect)));
         top += dz;
     }
 }
@@ -273,8 +274,8 @@ void TestSensors::sunShadowOfAWall()
     // 20 / tan 30 = 34.64 m north of the wall, on flat ground (no curvature).
     const std::string dir = tempDir("sensors_wall");
     const double wallS = kCentre.latDeg - 150.0 / kMPerDegLat, wallN = wallS + 6.0 / kMPerDegLat;
-    const auto scene = flatScene(dir, {boxFeature(wallS, kCentre.lonDeg - 0.004, wallN, kCentre.lonDeg + 0.004,
-                                                  R"({"building":"yes","height":"20"})")});
+    const auto scene =
+        flatScene(dir, {boxFeature(wallS, kCentre.lonDeg - 0.004, wallN, kCentre.lonDeg + 0.004, R"({"building":"yes","height":"20"})")});
     for (double bearing : {0.0, 37.0}) { // patch north-up, and turned
         const SnapshotRequest req = analyticRequest(kCentre, 15, bearing, 20000, 1.3, 512);
         SnapshotPipeline pipe(scene);
@@ -505,10 +506,19 @@ void TestSensors::visualLambertOnATiltedPlane()
     const double cosI = (-slope * sN + sU) / len, sky = 0.5 * (1 + 1 / len);
     (void)sE;
     const double e = (sun.irradiance.directNormalWm2 * cosI + sun.irradiance.diffuseHorizontalWm2 * sky +
-                      0.2 * sun.irradiance.globalHorizontalWm2 * (1 - sky)) / 1000.0 + 0.01;
-    const auto colour = ColourTable::loadDefault().forMaterial(scene->materials().material(s.planView->material.at<std::uint16_t>(128, 128)).name);
-    auto lin = [](double c) { c /= 255; return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
-    auto enc = [](double l) { l = std::min(1.0, l); return 255 * (l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055); };
+                      0.2 * sun.irradiance.globalHorizontalWm2 * (1 - sky)) /
+                         1000.0 +
+                     0.01;
+    const auto colour =
+        ColourTable::loadDefault().forMaterial(scene->materials().material(s.planView->material.at<std::uint16_t>(128, 128)).name);
+    auto lin = [](double c) {
+        c /= 255;
+        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    auto enc = [](double l) {
+        l = std::min(1.0, l);
+        return 255 * (l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055);
+    };
     const cv::Vec3b px = v.visual.at<cv::Vec3b>(128, 128);
     for (int k = 0; k < 3; ++k) {
         const double expect = enc(lin(colour[k]) * e);

@@ -119,7 +119,11 @@ int runRestore()
     nlohmann::json out{{"request", core::requestToJson(w.model()->request())},
                        {"history", entries},
                        {"error", err.toStdString()},
-                       {"exercise", {{"name", ex->exercise().name}, {"file", ex->file().toStdString()}, {"resultsBase", ex->resultsBase().toStdString()}, {"trials", trials}}}};
+                       {"exercise",
+                        {{"name", ex->exercise().name},
+                         {"file", ex->file().toStdString()},
+                         {"resultsBase", ex->resultsBase().toStdString()},
+                         {"trials", trials}}}};
     // Recall the first entry's first variant: not held, so it is re-made.
     QSignalSpy shown(&w, &app::MainWindow::snapshotShown);
     emit w.historyPanel()->recallRequested(0, 0);

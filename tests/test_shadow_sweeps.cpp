@@ -37,8 +37,8 @@ constexpr double kGround = 100.0;
 
 std::shared_ptr<Scene> flatScene(const std::string& dir, const std::vector<std::string>& features)
 {
-    const std::string dem = writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001,
-                                             [](double, double) { return kGround; });
+    const std::string dem =
+        writeDemFunction(dir + "/flat.tif", kCentre.latDeg, kCentre.lonDeg, 0.4, 0.001, [](double, double) { return kGround; });
     return Scene::fromFiles(dem, {writeGeoJson(dir + "/features.geojson", features)});
 }
 
@@ -118,8 +118,8 @@ void TestShadowSweeps::rowJustOutsideTheNearEdge()
     const double Dw = wallFarY - g.radarY(), A = g.radarAltM() - kGround;
     const double endY = g.radarY() + Dw * A / (A - h);
     const double expectedPx = (endY - (-half)) / g.pixelSizeM();
-    qInfo("shadow from the row outside: %d px into the patch, analytic %.2f px (pixel %.2f m, %d features outside, frame %d px)", shadowRows,
-          expectedPx, g.pixelSizeM(), s.shadows->outerFeatures, s.shadows->outerMarginPx);
+    qInfo("shadow from the row outside: %d px into the patch, analytic %.2f px (pixel %.2f m, %d features outside, frame %d px)",
+          shadowRows, expectedPx, g.pixelSizeM(), s.shadows->outerFeatures, s.shadows->outerMarginPx);
     QVERIFY(expectedPx > 10);
     QVERIFY2(std::abs(shadowRows - expectedPx) <= 1.0, qPrintable(QString("%1 vs %2").arg(shadowRows).arg(expectedPx)));
     QVERIFY(s.shadows->outerFeatures >= 1);
@@ -136,9 +136,9 @@ void TestShadowSweeps::featuresOutsideAgreeWithALargerPatch()
     SnapshotRequest small = flatEarthDefault(analyticRequest(kCentre, 4, 0.0, 2000, 0.65, 256));
     const PatchGeometry g0(small.patch);
     const double half = g0.sideM() / 2;
-    const auto scene = flatScene(dir, {boxAt(g0, -half - 30, -half + 40, -half - 60, -half - 40, 30),
-                                       boxAt(g0, half - 80, half - 50, -half - 25, -half - 5, 25),
-                                       boxAt(g0, -half - 60, -half - 20, -50, 50, 40)});
+    const auto scene =
+        flatScene(dir, {boxAt(g0, -half - 30, -half + 40, -half - 60, -half - 40, 30),
+                        boxAt(g0, half - 80, half - 50, -half - 25, -half - 5, 25), boxAt(g0, -half - 60, -half - 20, -50, 50, 40)});
     SnapshotRequest big = small;
     big.patch.scaleNmi *= 2;
     big.patch.grid *= 2;
@@ -187,7 +187,8 @@ void TestShadowSweeps::intrapatchSkipChangesNothing()
         always.alwaysSweep = true;
         const RadialShadowResult fast = radialShadows(*scene, g, surface, req.params.shadow);
         const RadialShadowResult full = radialShadows(*scene, g, surface, req.params.shadow, nullptr, 0, 100, always);
-        qInfo("%.0f ft: sweep %s, %d shadow px", altFt, fast.intrapatchSkipped ? "skipped" : "run", g.grid() * g.grid() - cv::countNonZero(full.mask));
+        qInfo("%.0f ft: sweep %s, %d shadow px", altFt, fast.intrapatchSkipped ? "skipped" : "run",
+              g.grid() * g.grid() - cv::countNonZero(full.mask));
         QCOMPARE(fast.intrapatchSkipped, altFt > 10000);
         QCOMPARE(cv::countNonZero(fast.mask != full.mask), 0);
         if (altFt < 10000) QVERIFY(cv::countNonZero(full.mask) < g.grid() * g.grid()); // the low radar sees the hill shade itself
@@ -220,7 +221,8 @@ void TestShadowSweeps::raysSpacedToTheDem()
         const RadialShadowResult all = radialShadows(*scene, g, surface, every);
         const double N2 = static_cast<double>(g.grid()) * g.grid();
         const double pct = 100.0 * cv::countNonZero(spaced.mask != all.mask) / N2;
-        qInfo("%s ridges: stride %d, %d of %d rays traced over the DEM: %.4f %% of pixels differ from every ray traced (%.1f %% shadow, %d px hidden by the intervening terrain)",
+        qInfo("%s ridges: stride %d, %d of %d rays traced over the DEM: %.4f %% of pixels differ from every ray traced (%.1f %% shadow, %d "
+              "px hidden by the intervening terrain)",
               broken ? "broken" : "long", spaced.rayStride, spaced.interveningRays, all.interveningRays, pct,
               100.0 * (N2 - cv::countNonZero(all.mask)) / N2, all.hiddenByIntervening);
         QVERIFY(spaced.rayStride > 4);
@@ -236,13 +238,15 @@ void TestShadowSweeps::fanLatticeWithinItsTolerance()
     // The intervening rays' knots from the fan's lattice (patch/RayFanLattice.h) against the exact
     // projection, at points all over the fan from the radar to the near edge: 40 nmi at 10 N on a
     // 3" DEM, and 75 N (meridians converging fast) at 25 nmi, squinted.
-    struct Case { double lat, rangeNmi, bearingDeg; };
+    struct Case {
+        double lat, rangeNmi, bearingDeg;
+    };
     for (const Case c : {Case{10.0, 40, 20.0}, Case{75.0, 25, 60.0}}) {
         const LatLon centre{c.lat, 20.0};
         const std::string dir = tempDir("fan_lattice");
         const double halfDeg = c.lat > 45 ? 1.2 : 0.8;
-        const std::string demPath = writeDemFunction(dir + "/dem.tif", centre.latDeg, centre.lonDeg, halfDeg, 1.0 / 1200,
-                                                     [](double, double) { return 100.0; });
+        const std::string demPath =
+            writeDemFunction(dir + "/dem.tif", centre.latDeg, centre.lonDeg, halfDeg, 1.0 / 1200, [](double, double) { return 100.0; });
         const auto scene = Scene::fromFiles(demPath, {});
         const PatchGeometry g(analyticRequest(centre, c.rangeNmi, c.bearingDeg, 15000, 2.6, 256).patch);
         const Dem& dem = *scene->dems().front();
@@ -261,8 +265,8 @@ void TestShadowSweeps::fanLatticeWithinItsTolerance()
             ++held;
             worst = std::max({worst, std::abs(lc - ec), std::abs(lr - er)});
         }
-        qInfo("%.0f N, %.0f nmi: %d cells (%d projected exactly), %d of 4000 points from the lattice, worst %.2e posts",
-              c.lat, c.rangeNmi, fan.cells(), fan.failedCells(), held, worst);
+        qInfo("%.0f N, %.0f nmi: %d cells (%d projected exactly), %d of 4000 points from the lattice, worst %.2e posts", c.lat, c.rangeNmi,
+              fan.cells(), fan.failedCells(), held, worst);
         QVERIFY(held > 3000);
         QVERIFY2(worst < RayFanLattice::kTolerancePosts, qPrintable(QString::number(worst)));
         double col = 0, row = 0;
@@ -308,9 +312,9 @@ struct SweepCase {
 /// surface: pixels that differ, and those of them more than a pixel from the bins' shadow edges;
 /// and each against the reference preset's sweep settings on that surface.
 struct SweepComparison {
-    double differPct = 0;       ///< rows against bins
-    int far = 0;                ///< of those, more than a pixel from the bins' shadow edges
-    int shadowPx = 0;           ///< bins
+    double differPct = 0;                        ///< rows against bins
+    int far = 0;                                 ///< of those, more than a pixel from the bins' shadow edges
+    int shadowPx = 0;                            ///< bins
     double rowsVsFinePct = 0, binsVsFinePct = 0; ///< each against the fine sweep (every ray, quarter-pixel steps)
 };
 
@@ -348,7 +352,8 @@ SweepComparison compareSweeps(const Scene& scene, LatLon centre, const SweepCase
 /// and at most twice the bins' disagreement plus 0.02 %.
 void checkSweepBounds(const QString& name, const SweepComparison& r, int grid, double maxDifferPct)
 {
-    qInfo("%s: %d shadow px (bins); %.4f %% of pixels differ, %d more than a pixel from a shadow edge; against the fine sweep: rows %.4f %%, bins %.4f %%",
+    qInfo("%s: %d shadow px (bins); %.4f %% of pixels differ, %d more than a pixel from a shadow edge; against the fine sweep: rows %.4f "
+          "%%, bins %.4f %%",
           qPrintable(name), r.shadowPx, r.differPct, r.far, r.rowsVsFinePct, r.binsVsFinePct);
     QVERIFY2(r.differPct <= maxDifferPct, qPrintable(name + ": " + QString::number(r.differPct)));
     QVERIFY2(r.far <= static_cast<double>(grid) * grid / 10000, qPrintable(name + ": " + QString::number(r.far)));
@@ -505,7 +510,12 @@ void TestShadowSweeps::rayCrossingsMatchTheirDefinition()
                 horizonsBetween(line, ka, kb, join, a.data(), b.data(), n, T0.data(), H1.data());
                 exact::horizonsBetween(line, ka, kb, join, a.data(), b.data(), n, T0.data(), H2.data());
                 QVERIFY2(std::memcmp(H1.data(), H2.data(), H1.size() * sizeof(double)) == 0,
-                         qPrintable(QString("horizonsBetween differs: n %1, spread %2, rays %3..%4, join %5").arg(n).arg(spread).arg(ka).arg(kb).arg(join)));
+                         qPrintable(QString("horizonsBetween differs: n %1, spread %2, rays %3..%4, join %5")
+                                        .arg(n)
+                                        .arg(spread)
+                                        .arg(ka)
+                                        .arg(kb)
+                                        .arg(join)));
                 compared += std::max(0, kb - ka);
             }
         }
@@ -529,7 +539,10 @@ void TestShadowSweeps::rayCrossingsMatchTheirDefinition()
             const int h1 = judgeColumns(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb, T.data(), H.data(), E.data(), m1.data());
             const int h2 = exact::judgeColumns(lo, hi, kAt0, kPerColumn, rays - 1, ka, kb, T.data(), H.data(), E.data(), m2.data());
             QCOMPARE(h1, h2);
-            QVERIFY2(m1 == m2, qPrintable(QString("judgeColumns differs: %1 rays, columns %2..%3, %4 rays a column").arg(rays).arg(lo).arg(hi).arg(kPerColumn)));
+            QVERIFY2(
+                m1 == m2,
+                qPrintable(
+                    QString("judgeColumns differs: %1 rays, columns %2..%3, %4 rays a column").arg(rays).arg(lo).arg(hi).arg(kPerColumn)));
             judged += hi - lo;
         }
     }
@@ -547,7 +560,8 @@ void TestShadowSweeps::maskFilterMatchesFilter2D()
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     auto box = [](int r, int c, double v) { return normalizedKernel(r, c, std::vector<double>(static_cast<std::size_t>(r * c), v), "k"); };
-    std::vector<cv::Mat> kernels = {box(3, 3, 1.0), box(9, 15, 1.0), box(1, 5, 2.0), box(4, 2, 0.3), box(1, 1, 1.0), box(7, 3, 1.0), box(7, 7, 1.0)};
+    std::vector<cv::Mat> kernels = {box(3, 3, 1.0), box(9, 15, 1.0), box(1, 5, 2.0), box(4, 2, 0.3),
+                                    box(1, 1, 1.0), box(7, 3, 1.0),  box(7, 7, 1.0)};
     kernels.push_back(normalizedKernel(3, 3, {1, 2, 1, 2, 4, 2, 1, 2, 1}, "k")); // unequal taps: filter2D
     for (const cv::Size size : {cv::Size(1024, 1024), cv::Size(37, 19), cv::Size(1, 40), cv::Size(40, 1), cv::Size(2, 2)})
         for (double density : {0.0, 0.03, 0.5, 0.97, 1.0})
@@ -566,7 +580,11 @@ void TestShadowSweeps::maskFilterMatchesFilter2D()
                     bool same = true;
                     for (int r = 0; r < want.rows && same; ++r) same = std::memcmp(got.ptr(r), want.ptr(r), want.cols * sizeof(float)) == 0;
                     QVERIFY2(same, qPrintable(QString("differs from filter2D: %1 x %2 mask, density %3, kernel %4 x %5%6")
-                                                  .arg(size.height).arg(size.width).arg(density).arg(k.rows).arg(k.cols)
+                                                  .arg(size.height)
+                                                  .arg(size.width)
+                                                  .arg(density)
+                                                  .arg(k.rows)
+                                                  .arg(k.cols)
                                                   .arg(other ? ", a value of 2" : "")));
                 }
             }

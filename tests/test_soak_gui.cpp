@@ -81,7 +81,10 @@ public:
     const char* worstCall() const { return callWorst_; }
     double worstMs() const { return worst_ / 1e6; }
     const char* worstAction() const { return worstAction_; }
-    int over(double ms) const { return static_cast<int>(std::count_if(gaps_.begin(), gaps_.end(), [ms](qint64 g) { return g > ms * 1e6; })); }
+    int over(double ms) const
+    {
+        return static_cast<int>(std::count_if(gaps_.begin(), gaps_.end(), [ms](qint64 g) { return g > ms * 1e6; }));
+    }
 
 private:
     void tick()
@@ -171,8 +174,7 @@ private slots:
         const QString data = test::sharedDataDir();
         if (!data.isEmpty() && QFileInfo::exists(data + "/monaco/N43E007.hgt.zip"))
             scenes.push_back({"", (data + "/monaco/N43E007.hgt.zip").toStdString(), {(data + "/monaco/monaco.osm.gz").toStdString()}});
-        else
-            qInfo("Monaco (../shared/data/monaco) absent: scene opens alternate the default scene only");
+        else qInfo("Monaco (../shared/data/monaco) absent: scene opens alternate the default scene only");
 
         auto idle = [&w] { return !w.controller()->busy() && w.scene(); };
         StallMonitor mon;
@@ -180,7 +182,8 @@ private slots:
         auto pick = [&rng](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
         const int grids[] = {128, 256, 512, 1024};
         const double scales[] = {0.65, 1.3, 2.6};
-        const core::Fidelity presets[] = {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default, core::Fidelity::Reference};
+        const core::Fidelity presets[] = {core::Fidelity::Report1989, core::Fidelity::Fast, core::Fidelity::Default,
+                                          core::Fidelity::Reference};
         app::SarPanel* sar = w.sarPanel();
         const int n = cycles();
         double rssFirst = 0;
@@ -213,13 +216,13 @@ private slots:
             QSlider* gain = sar->gainSlider();
             const int from = gain->value();
             for (int k = 1; k <= 5; ++k) {
-                mon.timed("gain drag", [&] { gain->setValue(std::clamp(from + (pick(2) ? 7 : -7) * k, gain->minimum(), gain->maximum())); });
+                mon.timed("gain drag",
+                          [&] { gain->setValue(std::clamp(from + (pick(2) ? 7 : -7) * k, gain->minimum(), gain->maximum())); });
                 mon.setAction("event loop in gain drag");
                 QTest::qWait(1);
             }
             mon.timed("layer switch", [&] { sar->layerCombo()->setCurrentIndex(pick(sar->layerCombo()->count())); });
-            if (c % 100 == 50)
-                mon.timed("scene open", [&] { w.openScene(scenes[static_cast<std::size_t>(opens++) % scenes.size()]); });
+            if (c % 100 == 50) mon.timed("scene open", [&] { w.openScene(scenes[static_cast<std::size_t>(opens++) % scenes.size()]); });
             mon.setAction("event loop");
             QTest::qWait(1 + pick(10));
             if (c % 25 == 0) {
@@ -257,7 +260,8 @@ private slots:
         // default's 51 B/px), and the freed heap the workstation keeps on purpose
         // (base/Memory.h; at most what the largest snapshot freed, about 230 MiB).
         constexpr double kBoundMiB = kHistoryMiB + 230 + 230;
-        QVERIFY2(rssEnd - rssFirst <= kBoundMiB, qPrintable(QString("resident memory grew by %1 MiB (bound %2)").arg(rssEnd - rssFirst).arg(kBoundMiB)));
+        QVERIFY2(rssEnd - rssFirst <= kBoundMiB,
+                 qPrintable(QString("resident memory grew by %1 MiB (bound %2)").arg(rssEnd - rssFirst).arg(kBoundMiB)));
     }
 };
 

@@ -190,7 +190,8 @@ void TestStudy::invalidEntriesRefused()
         {R"({"preset":"z","params":{"farShore":{"pixels":100}}})",
          "params.farShore.pixels: 100 is not allowed: must be 0..64 px (whole numbers)"},
         {R"({"preset":"z","params":{"incidence":{"tlu":[0,5]}}})", "params.incidence.tlu[1]: 5 is not allowed: entries must be 0..4"},
-        {R"({"preset":"z","params":{"shadow":{"smoothRows":2}}})", "params.shadow.smoothKernel: needs rows x cols = 2 x 3 = 6 weights, got 9"},
+        {R"({"preset":"z","params":{"shadow":{"smoothRows":2}}})",
+         "params.shadow.smoothKernel: needs rows x cols = 2 x 3 = 6 weights, got 9"},
         {R"({"preset":"z","params":{"incidence":{"k1":null}}})", "params.incidence.k1"},
         {R"({"preset":"z","params":{"gain":{"slope":2}}})", "params.gain: the display gain is not part of a preset"},
         {R"({"preset":"z","params":{"farShore":{"pixel":2}}})", "params.farShore.pixel: unknown field (did you mean 'pixels'?)"},
@@ -217,7 +218,8 @@ void TestStudy::invalidEntriesRefused()
     p.params.blur.largeKernel.assign(32, 0.0);
     p.params.noise.sigma = 300;
     e = errorOf([&] { savePreset(p, path); });
-    QVERIFY2(e.contains("params.blur.largeKernel: weights sum to 0") && e.contains("params.noise.sigma: 300 is not allowed: must be 0..255"),
+    QVERIFY2(e.contains("params.blur.largeKernel: weights sum to 0") &&
+                 e.contains("params.noise.sigma: 300 is not allowed: must be 0..255"),
              qPrintable(e));
     // The same messages as the request validation gives for the same request.
     SnapshotRequest r = defaultRequest();
@@ -346,8 +348,8 @@ void TestStudy::differenceByHand()
     QCOMPARE(c.at<cv::Vec3b>(0, 1), cv::Vec3b(255, 255, 255)); // 0: white
     QCOMPARE(c.at<cv::Vec3b>(1, 2), cv::Vec3b(255, 128, 128)); // -20 = -0.5: half blue (255 * 0.5 rounded)
     const cv::Mat c20 = differenceImage(a, b, 20.0);
-    QCOMPARE(c20.at<cv::Vec3b>(1, 2), cv::Vec3b(255, 0, 0));   // -20 at limit 20: pure blue
-    QCOMPARE(c20.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));   // +40 saturates at red
+    QCOMPARE(c20.at<cv::Vec3b>(1, 2), cv::Vec3b(255, 0, 0)); // -20 at limit 20: pure blue
+    QCOMPARE(c20.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255)); // +40 saturates at red
     for (double t : {0.1, 0.37, 0.8}) {
         const cv::Vec3b p = divergingColour(t), n = divergingColour(-t);
         QCOMPARE(p[2], n[0]); // the saturated channel

@@ -167,11 +167,14 @@ void TestSupport::openCvLoopsOnOneThread_child()
     std::mutex m;
     std::set<std::thread::id> ran;
     // 64 stripes of 2 ms each: with two threads allowed TBB spreads them over both.
-    cv::parallel_for_(cv::Range(0, 64), [&](const cv::Range&) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        const std::lock_guard lock(m);
-        ran.insert(std::this_thread::get_id());
-    }, 64);
+    cv::parallel_for_(
+        cv::Range(0, 64),
+        [&](const cv::Range&) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            const std::lock_guard lock(m);
+            ran.insert(std::this_thread::get_id());
+        },
+        64);
     QCOMPARE(ran.size(), size_t(1));
     QVERIFY(*ran.begin() == std::this_thread::get_id());
 }

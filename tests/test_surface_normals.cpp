@@ -25,8 +25,8 @@ namespace {
 
 const LatLon kCentre{10.0, 20.0};
 constexpr double kMPerDegLat = 110608.0, kMPerDegLon = 109640.0; // at 10 N (any constants do: the oracle uses the same)
-constexpr double kPostDeg = 0.0008;                               // about 88 m posts, as 3" DTED
-constexpr int kGrid = 512;                                        // 1.3 nmi: 4.7 m pixels, about 19 per post
+constexpr double kPostDeg = 0.0008;                              // about 88 m posts, as 3" DTED
+constexpr int kGrid = 512;                                       // 1.3 nmi: 4.7 m pixels, about 19 per post
 
 using Surface = std::function<double(double eastM, double northM)>;
 

@@ -60,10 +60,7 @@ std::string writeRequest(const SnapshotRequest& r, const std::string& path)
     return path;
 }
 
-int cli(const QStringList& args, QString* log)
-{
-    return runProcess(qEnvironmentVariable("SARSNAP_CLI"), args, log);
-}
+int cli(const QStringList& args, QString* log) { return runProcess(qEnvironmentVariable("SARSNAP_CLI"), args, log); }
 
 std::string readBytes(const std::string& path)
 {
@@ -210,7 +207,8 @@ void TestSweep::cliSweepEveryCombinationAndStatistics()
     QVERIFY(readBytes(dir + "/snap.png") == readBytes(out + "/base.png"));
     // ...and so is a run's: the row with sigma 12, 8 px, no blur, as a request file.
     const auto row = std::find_if(rows.begin(), rows.end(), [](const Row& r) {
-        return r.count("noise.sigma") && r.at("noise.sigma") == "12" && r.at("farShore.pixels") == "8" && r.at("params.blur.noneAboveDeg") == "20";
+        return r.count("noise.sigma") && r.at("noise.sigma") == "12" && r.at("farShore.pixels") == "8" &&
+               r.at("params.blur.noneAboveDeg") == "20";
     });
     QVERIFY(row != rows.end());
     SnapshotRequest one = baseRequest();
@@ -218,21 +216,23 @@ void TestSweep::cliSweepEveryCombinationAndStatistics()
     one.params.farShore.pixels = 8;
     one.params.blur.noneAboveDeg = 20;
     writeRequest(one, dir + "/one.json");
-    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(dir + "/one.json"), "--out", QString::fromStdString(dir + "/one_snap")}, &log) == 0, qPrintable(log));
+    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(dir + "/one.json"), "--out", QString::fromStdString(dir + "/one_snap")},
+                 &log) == 0,
+             qPrintable(log));
     QVERIFY(readBytes(dir + "/one_snap.png") == readBytes(out + "/" + row->at("file")));
     QVERIFY(readBytes(dir + "/one_snap.png") != readBytes(out + "/base.png"));
     // The noise-only steps reuse incidence and blur too: noise is the fastest axis, so every
     // second run (sigma 0 -> 12) differs from the one before it in noise only.
     int noiseOnly = 0;
-    for (std::size_t i = 2; i < rows.size(); i += 2)
-        noiseOnly += rows[i].at("cached_stages") == "geometry;planView;shadows;incidence;blur";
+    for (std::size_t i = 2; i < rows.size(); i += 2) noiseOnly += rows[i].at("cached_stages") == "geometry;planView;shadows;incidence;blur";
     QCOMPARE(noiseOnly, 6);
 
     // From scratch (--no-cache): nothing cached, the very same images.
     const std::string fresh = dir + "/fresh";
-    QCOMPARE(cli(QStringList{"sweep", "--no-cache", "--params", QString::fromStdString(base), "--out", QString::fromStdString(fresh)} + vary,
-                 &log),
-             0);
+    QCOMPARE(
+        cli(QStringList{"sweep", "--no-cache", "--params", QString::fromStdString(base), "--out", QString::fromStdString(fresh)} + vary,
+            &log),
+        0);
     const std::vector<Row> freshRows = readCsv(fresh + "/sweep.csv");
     QCOMPARE(freshRows.size(), rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -272,14 +272,16 @@ void TestSweep::badValuesRefusedBeforeAnyWork()
         const char* expect;
     };
     const Case cases[] = {
-        {{"farShore.pixels=1,99"}, "--vary farShore.pixels=99: params.farShore.pixels: 99 is not allowed: must be 0..64 px (whole numbers)"},
+        {{"farShore.pixels=1,99"},
+         "--vary farShore.pixels=99: params.farShore.pixels: 99 is not allowed: must be 0..64 px (whole numbers)"},
         {{"noise.sigma=5,-3"}, "params.noise.sigma: -3 is not allowed: must be 0..255 grey levels, or -1"},
         {{"farShore.pixel=1"}, "params.farShore.pixel: unknown field (did you mean 'pixels'?)"},
         {{"blur.smallKernel=[0,0,0,0]"}, "params.blur.smallKernel: weights sum to 0"},
         {{"blur.smallCols=3"}, "params.blur.smallKernel: needs rows x cols = 1 x 3 = 3 weights, got 4"},
         {{"incidence.k1=abc"}, "params.incidence.k1"},
         // Each value alone is valid; the combination is not (narrow below 50 > none above 40).
-        {{"blur.narrowBelowDeg=10,50", "blur.noneAboveDeg=40"}, "--vary blur.narrowBelowDeg=50, blur.noneAboveDeg=40: params.blur: narrowBelowDeg (50)"},
+        {{"blur.narrowBelowDeg=10,50", "blur.noneAboveDeg=40"},
+         "--vary blur.narrowBelowDeg=50, blur.noneAboveDeg=40: params.blur: narrowBelowDeg (50)"},
         {{"farShore.pixels=1", "params.farShore.pixels=2"}, "varied twice"},
         {{"scene=x"}, "the scene cannot be swept"},
         {{"farShore.pixels"}, "needs FIELD=V1,V2"},
@@ -305,7 +307,9 @@ void TestSweep::outputsThatAreInputsRefused()
     // The base request where the sweep would write its own request copy.
     const std::string base = writeRequest(baseRequest(), out + "/sweep_request.json");
     QString log;
-    QCOMPARE(cli({"sweep", "--params", QString::fromStdString(base), "--vary", "noise.sigma=1,2", "--out", QString::fromStdString(out)}, &log), 1);
+    QCOMPARE(
+        cli({"sweep", "--params", QString::fromStdString(base), "--vary", "noise.sigma=1,2", "--out", QString::fromStdString(out)}, &log),
+        1);
     QVERIFY2(log.contains("sweep_request.json"), qPrintable(log));
     QCOMPARE(requestFromJson(readJsonFile(base), base).seed, std::uint64_t(7)); // untouched
     QVERIFY(!std::filesystem::exists(out + "/base.png"));
@@ -350,8 +354,10 @@ void TestSweep::snapshotPresetInTheSummary()
     const std::string base = writeRequest(baseRequest(), dir + "/base.json");
     QString log;
     // A built-in preset by name: its name and the hash of its parameters (noise as the mode's).
-    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", "report 1989", "--out",
-                  QString::fromStdString(dir + "/r")}, &log) == 0, qPrintable(log));
+    QVERIFY2(
+        cli({"snapshot", "--params", QString::fromStdString(base), "--preset", "report 1989", "--out", QString::fromStdString(dir + "/r")},
+            &log) == 0,
+        qPrintable(log));
     const Json j = readJsonFile(dir + "/r.json");
     QCOMPARE(j["preset"].get<std::string>(), std::string("report 1989"));
     const RadarModeTable modes = RadarModeTable::loadDefault();
@@ -363,10 +369,13 @@ void TestSweep::snapshotPresetInTheSummary()
     edited.params.noise.sigma = 4;
     savePreset(presetFromRequest(edited, "seven"), dir + "/seven.json");
     QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/seven.json"), "--out",
-                  QString::fromStdString(dir + "/p")}, &log) == 0, qPrintable(log));
-    writeRequest(edited, dir + "/edited.json");
-    QVERIFY2(cli({"snapshot", "--params", QString::fromStdString(dir + "/edited.json"), "--out", QString::fromStdString(dir + "/e")}, &log) == 0,
+                  QString::fromStdString(dir + "/p")},
+                 &log) == 0,
              qPrintable(log));
+    writeRequest(edited, dir + "/edited.json");
+    QVERIFY2(
+        cli({"snapshot", "--params", QString::fromStdString(dir + "/edited.json"), "--out", QString::fromStdString(dir + "/e")}, &log) == 0,
+        qPrintable(log));
     QVERIFY(readBytes(dir + "/p.png") == readBytes(dir + "/e.png"));
     const Json p = readJsonFile(dir + "/p.json"), e = readJsonFile(dir + "/e.json");
     QCOMPARE(p["preset"].get<std::string>(), std::string("seven"));
@@ -375,10 +384,14 @@ void TestSweep::snapshotPresetInTheSummary()
     // A bad preset file is refused naming it and the field; a preset output over its input too.
     std::ofstream(dir + "/bad.json") << R"({"preset":"b","params":{"blur":{"smallKernel":[0,0,0,0]}}})";
     QCOMPARE(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/bad.json"), "--out",
-                  QString::fromStdString(dir + "/x")}, &log), 1);
+                  QString::fromStdString(dir + "/x")},
+                 &log),
+             1);
     QVERIFY2(log.contains("bad.json: params.blur.smallKernel: weights sum to 0"), qPrintable(log));
     QCOMPARE(cli({"snapshot", "--params", QString::fromStdString(base), "--preset", QString::fromStdString(dir + "/seven.json"), "--out",
-                  QString::fromStdString(dir + "/seven")}, &log), 1);
+                  QString::fromStdString(dir + "/seven")},
+                 &log),
+             1);
     QVERIFY2(log.contains("seven.json") && log.contains("input"), qPrintable(log));
 }
 

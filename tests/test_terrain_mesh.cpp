@@ -41,8 +41,10 @@ public:
             double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
             for (int k = 0; k < 3; ++k) {
                 const auto& v = m.vertices[m.triangles[t][k]];
-                x0 = std::min<double>(x0, v[0]); x1 = std::max<double>(x1, v[0]);
-                y0 = std::min<double>(y0, v[1]); y1 = std::max<double>(y1, v[1]);
+                x0 = std::min<double>(x0, v[0]);
+                x1 = std::max<double>(x1, v[0]);
+                y0 = std::min<double>(y0, v[1]);
+                y1 = std::max<double>(y1, v[1]);
             }
             for (int j = bucket(y0); j <= bucket(y1); ++j)
                 for (int i = bucket(x0); i <= bucket(x1); ++i) buckets_[j * kB + i].push_back(static_cast<int>(t));
@@ -120,8 +122,8 @@ void TestTerrainMesh::budgetHoldsAndMeshIsCrackFree()
         const auto t0 = std::chrono::steady_clock::now();
         const TerrainMesh m = buildTerrainMesh(*scene, g, budget);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        qInfo("budget %7d: %7zu triangles, %7zu vertices, error max %.3f m RMS %.3f m (patch %.3f / %.3f m), built in %.0f ms",
-              budget, m.triangles.size(), m.vertices.size(), m.maxErrorM, m.rmsErrorM, m.patchMaxErrorM, m.patchRmsErrorM, ms);
+        qInfo("budget %7d: %7zu triangles, %7zu vertices, error max %.3f m RMS %.3f m (patch %.3f / %.3f m), built in %.0f ms", budget,
+              m.triangles.size(), m.vertices.size(), m.maxErrorM, m.rmsErrorM, m.patchMaxErrorM, m.patchRmsErrorM, ms);
         QVERIFY2(static_cast<long>(m.triangles.size()) <= budget, qPrintable(QString("budget %1 exceeded").arg(budget)));
         QVERIFY(m.triangles.size() >= 2);
         // More triangles never fit the DEM worse (the threshold only falls).
@@ -280,10 +282,10 @@ void TestTerrainMesh::sarOnlyFeaturesLeftOutWhenCorrelated()
     const std::string dir = test::tempDir("mesh_saronly");
     const double lat = 0.5, lon = 0.5;
     test::writeDemFunction(dir + "/flat.tif", lat, lon, 0.5, 1.0 / 1200, [](double, double) { return 100.0; });
-    test::writeGeoJson(dir + "/visual.geojson", {test::boxFeature(lat - 0.002, lon - 0.006, lat + 0.002, lon - 0.002,
-                                                                  R"({"building":"yes","height":"30"})")});
-    test::writeGeoJson(dir + "/sar.geojson", {test::boxFeature(lat - 0.002, lon + 0.002, lat + 0.002, lon + 0.006,
-                                                               R"({"building":"yes","height":"20"})")});
+    test::writeGeoJson(dir + "/visual.geojson",
+                       {test::boxFeature(lat - 0.002, lon - 0.006, lat + 0.002, lon - 0.002, R"({"building":"yes","height":"30"})")});
+    test::writeGeoJson(dir + "/sar.geojson",
+                       {test::boxFeature(lat - 0.002, lon + 0.002, lat + 0.002, lon + 0.006, R"({"building":"yes","height":"20"})")});
     {
         std::ofstream m(dir + "/scene.json");
         m << R"({"name":"sar-only","dems":[{"path":"flat.tif"}],"features":[{"path":"visual.geojson"},{"path":"sar.geojson","sarOnly":true}]})";

@@ -92,16 +92,21 @@ bool within(const QWidget* w, const QWidget* window)
     return false;
 }
 
-QString describe(QWidget* w)
-{
-    return QString("%1 '%2'").arg(w->metaObject()->className(), w->objectName());
-}
+QString describe(QWidget* w) { return QString("%1 '%2'").arg(w->metaObject()->className(), w->objectName()); }
 
 /// The instructor's widgets that hold the answers or change the scenario.
 QList<QWidget*> instructorWidgets(app::MainWindow& w)
 {
-    QList<QWidget*> out{&w, w.requestPanel(), w.requestPanel()->mapView(), w.correlationPanel(), w.correlationPanel()->readout(),
-                        w.sarPanel(), w.sarPanel()->caption(), w.sarPanel()->readout(), w.views(), w.exercisePanel()->instructorSide()};
+    QList<QWidget*> out{&w,
+                        w.requestPanel(),
+                        w.requestPanel()->mapView(),
+                        w.correlationPanel(),
+                        w.correlationPanel()->readout(),
+                        w.sarPanel(),
+                        w.sarPanel()->caption(),
+                        w.sarPanel()->readout(),
+                        w.views(),
+                        w.exercisePanel()->instructorSide()};
     for (auto* wb : w.findChildren<app::WorkbenchPanel*>()) out << wb;
     return out;
 }
@@ -132,10 +137,13 @@ QList<Key> switchingKeys()
     }
     for (char c = 'A'; c <= 'Z'; ++c) keys.push_back({Qt::Key_A + (c - 'A'), Qt::AltModifier, QString("Alt+%1").arg(c)});
     // The instructor's own shortcuts: request, history, open, save, export, fit, quit.
-    for (auto [k, m, n] : std::initializer_list<std::tuple<int, Qt::KeyboardModifiers, const char*>>{
-             {Qt::Key_H, Qt::ControlModifier, "Ctrl+H"}, {Qt::Key_O, Qt::ControlModifier, "Ctrl+O"},
-             {Qt::Key_S, Qt::ControlModifier, "Ctrl+S"}, {Qt::Key_E, Qt::ControlModifier, "Ctrl+E"},
-             {Qt::Key_Q, Qt::ControlModifier, "Ctrl+Q"}, {Qt::Key_W, Qt::ControlModifier, "Ctrl+W"}})
+    for (auto [k, m, n] :
+         std::initializer_list<std::tuple<int, Qt::KeyboardModifiers, const char*>>{{Qt::Key_H, Qt::ControlModifier, "Ctrl+H"},
+                                                                                    {Qt::Key_O, Qt::ControlModifier, "Ctrl+O"},
+                                                                                    {Qt::Key_S, Qt::ControlModifier, "Ctrl+S"},
+                                                                                    {Qt::Key_E, Qt::ControlModifier, "Ctrl+E"},
+                                                                                    {Qt::Key_Q, Qt::ControlModifier, "Ctrl+Q"},
+                                                                                    {Qt::Key_W, Qt::ControlModifier, "Ctrl+W"}})
         keys.push_back({k, m, n});
     return keys;
 }
@@ -330,7 +338,8 @@ void TestTraineeLock::sarAloneKeysReachNothingElse()
     // The cursor gives range and azimuth, never a layer value.
     QApplication::sendPostedEvents();
     const QPoint centre = t->sarView()->imageRect().center().toPoint();
-    QMouseEvent move(QEvent::MouseMove, QPointF(centre), t->sarView()->mapToGlobal(QPointF(centre)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, QPointF(centre), t->sarView()->mapToGlobal(QPointF(centre)), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(t->sarView(), &move);
     const QString readout = t->readout()->text();
     QVERIFY2(readout.contains("range") && readout.contains("azimuth"), qPrintable(readout));
@@ -515,7 +524,8 @@ void TestTraineeLock::emptyOrWrongPinKeepsTheLock()
     });
     pressF11(t);
     QVERIFY2(question.contains("PIN"), qPrintable(question));
-    for (const char* word : {"map", "request", "layer", "instructor's", "scene"}) QVERIFY2(!question.contains(word, Qt::CaseInsensitive), qPrintable(question));
+    for (const char* word : {"map", "request", "layer", "instructor's", "scene"})
+        QVERIFY2(!question.contains(word, Qt::CaseInsensitive), qPrintable(question));
     // The right one leaves.
     QSignalSpy changed(w.get(), &app::MainWindow::traineeViewChanged);
     test::answerNextPin(kPin, &asked);
@@ -615,9 +625,11 @@ void TestTraineeLock::commandLine()
     env.remove("DISPLAY");
     env.remove("WAYLAND_DISPLAY");
     env.remove("QT_QPA_PLATFORM");
-    for (const auto& [args, code, wanted] : std::initializer_list<std::tuple<QStringList, int, const char*>>{
-             {{"--help"}, 0, "--trainee-screen"}, {{"--version"}, 0, "sarsnap"}, {{"--no-such-option"}, 1, "no-such-option"},
-             {{"--trainee-screen", "x"}, 2, "trainee-screen"}}) {
+    for (const auto& [args, code, wanted] :
+         std::initializer_list<std::tuple<QStringList, int, const char*>>{{{"--help"}, 0, "--trainee-screen"},
+                                                                          {{"--version"}, 0, "sarsnap"},
+                                                                          {{"--no-such-option"}, 1, "no-such-option"},
+                                                                          {{"--trainee-screen", "x"}, 2, "trainee-screen"}}) {
         QProcess p;
         p.setProcessEnvironment(env);
         p.start(SARSNAP_GUI, args);

@@ -49,8 +49,7 @@ void TestValidation::viewshedAgreement()
         const ViewshedComparison v = compareWithViewshed(dem, c.request(f));
         qInfo("%s: %s %.3f %% (all pixels %.2f %%)", c.name.c_str(), fidelityName(f).c_str(), 100 * v.agreement, 100 * v.rawAgreement);
         QVERIFY(v.counted > 0.25 * 256 * 256);
-        if (f == Fidelity::Default)
-            QVERIFY2(v.agreement >= 0.995, qPrintable(QString("default agreement %1 %").arg(100 * v.agreement)));
+        if (f == Fidelity::Default) QVERIFY2(v.agreement >= 0.995, qPrintable(QString("default agreement %1 %").arg(100 * v.agreement)));
     }
 }
 
@@ -59,7 +58,8 @@ void TestValidation::grassAgreement()
     if (!grassAvailable()) QSKIP("GRASS GIS not installed (packaging/install-deps.sh installs grass-core)");
     const ViewshedCase& c = standardViewshedCases().front();
     const QString data = sharedDataDir();
-    if (data.isEmpty() || !QFileInfo::exists(data + "/" + QString::fromStdString(c.dem))) SARSNAP_SKIP_NO_DATA(QString::fromStdString(c.dem));
+    if (data.isEmpty() || !QFileInfo::exists(data + "/" + QString::fromStdString(c.dem)))
+        SARSNAP_SKIP_NO_DATA(QString::fromStdString(c.dem));
     const ViewshedComparison g = compareWithViewshed(c.demPath(data.toStdString()), c.request(Fidelity::Reference), Referee::GrassViewshed);
     qInfo("%s vs GRASS r.viewshed: %.3f %%", c.name.c_str(), 100 * g.agreement);
     QVERIFY2(g.agreement >= 0.995, qPrintable(QString::number(100 * g.agreement)));
@@ -72,7 +72,8 @@ void TestValidation::hillshadeAgreement()
     // Every quarter turn of the grid (the light from each edge), low to high sun.
     for (auto [az, alt] : {std::pair{270.0, 10.0}, {0.0, 30.0}, {180.0, 3.0}, {90.0, 45.0}}) {
         const HillshadeComparison h = compareWithHillshade(dem, az, alt, 40.0);
-        qInfo("az %.0f alt %.0f: max %.3f grey, RMS %.3f; per-pixel radar at 40 nmi vs collimated over a 2.6 nmi patch: max %.2f, RMS %.2f grey",
+        qInfo("az %.0f alt %.0f: max %.3f grey, RMS %.3f; per-pixel radar at 40 nmi vs collimated over a 2.6 nmi patch: max %.2f, RMS %.2f "
+              "grey",
               az, alt, h.maxDiffGrey, h.rmsGrey, h.perPixelVsCollimatedMaxGrey, h.perPixelVsCollimatedRmsGrey);
         // gdaldem rounds to whole grey levels and we compare unrounded values: half a level, and
         // a little for float I.N against gdaldem's double.

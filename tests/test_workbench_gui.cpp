@@ -197,7 +197,9 @@ void TestWorkbenchGui::everyPageFitsBesideThePreview()
         auto* area = qobject_cast<QScrollArea*>(bench_->sections()->widget(i));
         QVERIFY(area && area->widget());
         const int need = area->widget()->minimumSizeHint().width(), have = area->viewport()->width();
-        QVERIFY2(need <= have, qPrintable(QString("page %1 (%2) needs %3 px, has %4").arg(i).arg(bench_->sectionList()->item(i)->text()).arg(need).arg(have)));
+        QVERIFY2(
+            need <= have,
+            qPrintable(QString("page %1 (%2) needs %3 px, has %4").arg(i).arg(bench_->sectionList()->item(i)->text()).arg(need).arg(have)));
         QVERIFY2(!area->horizontalScrollBar()->isVisible(), qPrintable(bench_->sectionList()->item(i)->text()));
     }
     bench_->sections()->setCurrentIndex(0);
@@ -329,7 +331,8 @@ void TestWorkbenchGui::eachEditorChangesOnlyItsField()
         e.act();
         const std::set<std::string> changed = changedFields(before, w_->model()->request());
         QVERIFY2(changed == std::set<std::string>{e.field},
-                 qPrintable(QString("editing %1 changed: %2 (refusal: %3)").arg(QString::fromStdString(e.field), show(changed), bench_->lastRefusal())));
+                 qPrintable(QString("editing %1 changed: %2 (refusal: %3)")
+                                .arg(QString::fromStdString(e.field), show(changed), bench_->lastRefusal())));
     }
     // A resized kernel changes its size and weights only.
     const core::SnapshotRequest before = w_->model()->request();
@@ -356,30 +359,36 @@ void TestWorkbenchGui::invalidEntriesAreRefused()
         const std::vector<std::string> problems = core::requestProblems(candidate, w_->model()->modeTable());
         QVERIFY2(!problems.empty(), what);
         act();
-        QVERIFY2(bench_->lastRefusal().contains(QString::fromStdString(problems.front())),
-                 qPrintable(QString("%1: refusal '%2' lacks '%3'").arg(what, bench_->lastRefusal(), QString::fromStdString(problems.front()))));
+        QVERIFY2(
+            bench_->lastRefusal().contains(QString::fromStdString(problems.front())),
+            qPrintable(QString("%1: refusal '%2' lacks '%3'").arg(what, bench_->lastRefusal(), QString::fromStdString(problems.front()))));
         QVERIFY(bench_->messageLabel()->isVisible());
         QCOMPARE(core::requestToJson(w_->model()->request()).dump(), core::requestToJson(good).dump());
     };
-    expectRefused("a kernel of zeros", [&] { bench_->smallKernel()->editWeight(0, 0, 0.0); },
-                  [](core::SnapshotRequest& c) { c.params.blur.smallKernel = {0.0}; });
+    expectRefused(
+        "a kernel of zeros", [&] { bench_->smallKernel()->editWeight(0, 0, 0.0); },
+        [](core::SnapshotRequest& c) { c.params.blur.smallKernel = {0.0}; });
     QCOMPARE(bench_->smallKernel()->weights(), good.params.blur.smallKernel);
     QCOMPARE(bench_->smallKernel()->table()->item(0, 0)->text(), QString::number(good.params.blur.smallKernel[0], 'g', 4));
-    expectRefused("text in a kernel cell", [&] { bench_->largeKernel()->table()->item(0, 0)->setText("abc"); },
-                  [&](core::SnapshotRequest& c) { c.params.blur.largeKernel[0] = nan; });
+    expectRefused(
+        "text in a kernel cell", [&] { bench_->largeKernel()->table()->item(0, 0)->setText("abc"); },
+        [&](core::SnapshotRequest& c) { c.params.blur.largeKernel[0] = nan; });
     QCOMPARE(bench_->largeKernel()->weights(), good.params.blur.largeKernel);
-    expectRefused("a TLU entry out of range", [&] { bench_->tluEditor()->editValue(3, 5.0); },
-                  [](core::SnapshotRequest& c) { c.params.incidence.tlu[3] = 5.0; });
+    expectRefused(
+        "a TLU entry out of range", [&] { bench_->tluEditor()->editValue(3, 5.0); },
+        [](core::SnapshotRequest& c) { c.params.incidence.tlu[3] = 5.0; });
     QCOMPARE(bench_->tluEditor()->curve(), good.params.incidence.tlu);
-    expectRefused("NaN in the TLU table", [&] { bench_->tluEditor()->table()->item(4, 1)->setText("nan"); },
-                  [&](core::SnapshotRequest& c) { c.params.incidence.tlu[4] = nan; });
-    expectRefused("crossed blur thresholds",
-                  [&] { bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->setValue(good.params.blur.noneAboveDeg + 5); },
-                  [&](core::SnapshotRequest& c) { c.params.blur.narrowBelowDeg = good.params.blur.noneAboveDeg + 5; });
+    expectRefused(
+        "NaN in the TLU table", [&] { bench_->tluEditor()->table()->item(4, 1)->setText("nan"); },
+        [&](core::SnapshotRequest& c) { c.params.incidence.tlu[4] = nan; });
+    expectRefused(
+        "crossed blur thresholds",
+        [&] { bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->setValue(good.params.blur.noneAboveDeg + 5); },
+        [&](core::SnapshotRequest& c) { c.params.blur.narrowBelowDeg = good.params.blur.noneAboveDeg + 5; });
     QCOMPARE(bench_->findChild<QDoubleSpinBox*>("params.blur.narrowBelowDeg")->value(), good.params.blur.narrowBelowDeg);
-    expectRefused("a negative sigma in the mode table",
-                  [&] { editModeCell(-1, app::RadarModeTableModel::Sigma, "-5"); },
-                  [](core::SnapshotRequest& c) { c.params.noise.sigma = -5; });
+    expectRefused(
+        "a negative sigma in the mode table", [&] { editModeCell(-1, app::RadarModeTableModel::Sigma, "-5"); },
+        [](core::SnapshotRequest& c) { c.params.noise.sigma = -5; });
     // The spin boxes offer only the validation's range.
     const core::RequestField& r = core::requestField("params.farShore.pixels");
     auto* pixels = bench_->findChild<QSpinBox*>("params.farShore.pixels");
@@ -411,13 +420,17 @@ void TestWorkbenchGui::editsReRunOnlyLaterStages()
         return ran;
     };
     QCOMPARE(rerun([&] { editModeCell(-1, app::RadarModeTableModel::Sigma, "9"); }), (std::set<std::string>{"noise"}));
-    QCOMPARE(rerun([this] { bench_->smallKernel()->editWeight(0, 0, 0.2); bench_->largeKernel()->editWeight(0, 0, 0.02); }),
+    QCOMPARE(rerun([this] {
+                 bench_->smallKernel()->editWeight(0, 0, 0.2);
+                 bench_->largeKernel()->editWeight(0, 0, 0.02);
+             }),
              (std::set<std::string>{"blur", "noise"}));
     QCOMPARE(rerun([this] { bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(2); }),
              (std::set<std::string>{"incidence", "blur", "noise"}));
     QCOMPARE(rerun([this] { bench_->tluEditor()->applyPreset("lambert"); }), (std::set<std::string>{"incidence", "blur", "noise"}));
     // intrapatchSweep: the shadow stage's sub-stage (run or skipped, never cached alone)
-    QCOMPARE(rerun([this] { bench_->smoothKernel()->applyPreset(1); }), (std::set<std::string>{"shadows", "intrapatchSweep", "incidence", "blur", "noise"}));
+    QCOMPARE(rerun([this] { bench_->smoothKernel()->applyPreset(1); }),
+             (std::set<std::string>{"shadows", "intrapatchSweep", "incidence", "blur", "noise"}));
 }
 
 void TestWorkbenchGui::effectsActOnlyWhereTheyShould()
@@ -465,8 +478,8 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     // An edit in every panel.
     bench_->findChild<QSpinBox*>("params.farShore.pixels")->setValue(4);
     bench_->findChild<QDoubleSpinBox*>("params.brightening.stepM")->setValue(1.5);
-    bench_->smallKernel()->applyPreset(4);  // sinc-like azimuth
-    bench_->largeKernel()->applyPreset(2);  // Gaussian 5 x 9
+    bench_->smallKernel()->applyPreset(4); // sinc-like azimuth
+    bench_->largeKernel()->applyPreset(2); // Gaussian 5 x 9
     bench_->findChild<QDoubleSpinBox*>("params.blur.noneAboveDeg")->setValue(70);
     bench_->findChild<QDoubleSpinBox*>("params.incidence.k1")->setValue(0.2);
     bench_->tluEditor()->applyPreset("report");
@@ -491,8 +504,8 @@ void TestWorkbenchGui::guiSessionMatchesCliBytes()
     const QString dir = QString::fromStdString(test::tempDir("workbench_cli"));
     QVERIFY(w_->saveSession(dir + "/session.json"));
     QString log;
-    const int rc = test::runProcess(qEnvironmentVariable("SARSNAP_CLI"),
-                                    {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
+    const int rc =
+        test::runProcess(qEnvironmentVariable("SARSNAP_CLI"), {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
     QVERIFY2(rc == 0, qPrintable(log));
     const cv::Mat cli = cv::imread((dir + "/cli.png").toStdString(), cv::IMREAD_UNCHANGED);
     const cv::Mat gui = w_->currentSnapshot()->displayed();
@@ -695,9 +708,9 @@ void TestWorkbenchGui::irMaterials()
     QVERIFY(t->item(row, app::ThermalEditor::Albedo)->font().bold());
     // Bad entries: the validation's words, the request stays, the cell shows the good value.
     const core::SnapshotRequest good = w_->model()->request();
-    for (const auto& [text, words] : std::vector<std::pair<QString, QString>>{
-             {"1.5", "environment.thermal.asphalt.albedo: 1.5 is not allowed: must be 0..1"},
-             {"abc", "environment.thermal.asphalt.albedo: nan is not allowed"}}) {
+    for (const auto& [text, words] :
+         std::vector<std::pair<QString, QString>>{{"1.5", "environment.thermal.asphalt.albedo: 1.5 is not allowed: must be 0..1"},
+                                                  {"abc", "environment.thermal.asphalt.albedo: nan is not allowed"}}) {
         t->item(row, app::ThermalEditor::Albedo)->setText(text);
         QVERIFY2(bench_->lastRefusal().contains(words), qPrintable(bench_->lastRefusal()));
         QCOMPARE(core::requestToJson(w_->model()->request()).dump(), core::requestToJson(good).dump());
@@ -722,8 +735,8 @@ void TestWorkbenchGui::irMaterials()
     QTest::qWait(100);
     QVERIFY(w_->grab().save(screenshotDir() + "/ir_materials.png")); // for looking at
     QCOMPARE(k005.size(), k05.size());
-    QVERIFY(cv::countNonZero(k005 > k05 + 0.5) > 0); // the default scene's town has asphalt
-    QCOMPARE(cv::countNonZero(k005 < k05 - 1e-3), 0);  // and nothing got cooler
+    QVERIFY(cv::countNonZero(k005 > k05 + 0.5) > 0);  // the default scene's town has asphalt
+    QCOMPARE(cv::countNonZero(k005 < k05 - 1e-3), 0); // and nothing got cooler
 
     // The session reproduces the IR view with sarsnap-cli (the same surface temperature).
     core::SnapshotRequest withIr = w_->model()->request();
@@ -733,12 +746,14 @@ void TestWorkbenchGui::irMaterials()
     const QString dir = QString::fromStdString(test::tempDir("workbench_ir"));
     QVERIFY(w_->saveSession(dir + "/session.json"));
     QString log;
-    const int rc = test::runProcess(qEnvironmentVariable("SARSNAP_CLI"), {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
+    const int rc =
+        test::runProcess(qEnvironmentVariable("SARSNAP_CLI"), {"snapshot", "--params", dir + "/session.json", "--out", dir + "/cli"}, &log);
     QVERIFY2(rc == 0, qPrintable(log));
     GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen((dir + "/cli_ir.tif").toStdString().c_str(), GA_ReadOnly));
     QVERIFY2(ds, qPrintable(log));
     cv::Mat cliK(ds->GetRasterYSize(), ds->GetRasterXSize(), CV_32F);
-    QCOMPARE(ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, cliK.cols, cliK.rows, cliK.data, cliK.cols, cliK.rows, GDT_Float32, 0, 0), CE_None);
+    QCOMPARE(ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, cliK.cols, cliK.rows, cliK.data, cliK.cols, cliK.rows, GDT_Float32, 0, 0),
+             CE_None);
     GDALClose(ds);
     QCOMPARE(cliK.size(), k005.size());
     double worst = 0;
@@ -833,13 +848,12 @@ void TestWorkbenchGui::editToDisplayAt1024()
         {"brightening (step)", "incidence", [&](int k) { dspin("params.brightening.stepM")->setValue(2.5 + 0.25 * k); }},
         {"incidence (TLU)", "incidence", [&](int k) { bench_->tluEditor()->editValue(7, 0.3 + 0.01 * k); }},
         {"incidence (k1)", "incidence", [&](int k) { dspin("params.incidence.k1")->setValue(0.1 + 0.01 * k); }},
-        {"blur (kernel)", "blur", [&](int k) {
+        {"blur (kernel)", "blur",
+         [&](int k) {
              bench_->smallKernel()->editWeight(0, 0, 0.2 + 0.01 * k);
              bench_->largeKernel()->editWeight(0, 0, 0.02 + 0.001 * k);
          }},
-        {"noise (sigma)", "noise", [&](int k) {
-             editModeCell(-1, app::RadarModeTableModel::Sigma, QString::number(13 + k));
-         }},
+        {"noise (sigma)", "noise", [&](int k) { editModeCell(-1, app::RadarModeTableModel::Sigma, QString::number(13 + k)); }},
     };
     auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
@@ -847,8 +861,10 @@ void TestWorkbenchGui::editToDisplayAt1024()
     };
     const int runs = 7;
     std::printf("edit to display at 1024 x 1024 (%d edits per panel, medians; ms):\n"
-                "| panel | edit to snapshotShown | edit handling (GUI thread) | pipeline | hand-over and GUI work | repaint (SAR view + preview) |\n"
-                "|---|---:|---:|---:|---:|---:|\n", runs);
+                "| panel | edit to snapshotShown | edit handling (GUI thread) | pipeline | hand-over and GUI work | repaint (SAR view + "
+                "preview) |\n"
+                "|---|---:|---:|---:|---:|---:|\n",
+                runs);
     for (const Panel& p : panels) {
         std::vector<double> shownMs, pipeMs, paintMs, syncMs;
         for (int k = 0; k < runs + 1; ++k) {
@@ -875,7 +891,8 @@ void TestWorkbenchGui::editToDisplayAt1024()
                 if (!st.cached) ran += QString::fromStdString(st.stage) + " ";
             for (const auto& st : snap->timings)
                 if (st.stage == p.firstStage) QVERIFY2(!st.cached, qPrintable(QString("%1 ran %2").arg(p.name, ran)));
-                else if (st.stage == "planView" || st.stage == "shadows") QVERIFY2(st.cached, qPrintable(QString("%1 (edit %2) ran %3").arg(p.name).arg(k).arg(ran)));
+                else if (st.stage == "planView" || st.stage == "shadows")
+                    QVERIFY2(st.cached, qPrintable(QString("%1 (edit %2) ran %3").arg(p.name).arg(k).arg(ran)));
             QElapsedTimer paint;
             paint.start();
             w_->sarPanel()->sarView()->repaint();
@@ -905,12 +922,14 @@ void TestWorkbenchGui::editToDisplayAt1024()
         auto* corr = w_->findChild<app::CorrelationPanel*>();
         QVERIFY(corr);
         const std::vector<std::pair<const char*, std::function<void()>>> parts = {
-            {"history: add (thumbnail, keys, params hash)", [&] {
+            {"history: add (thumbnail, keys, params hash)",
+             [&] {
                  auto copy = std::make_shared<core::Snapshot>(*snap);
                  copy->request.seed += 1000; // a new entry, not the shown one again
                  w_->historyPanel()->add(copy, QDateTime::currentDateTime());
              }},
-            {"SAR panel: showSnapshot (gain, QImage, histogram)", [&] { w_->sarPanel()->showSnapshot(snap, QDateTime::currentDateTime(), "default"); }},
+            {"SAR panel: showSnapshot (gain, QImage, histogram)",
+             [&] { w_->sarPanel()->showSnapshot(snap, QDateTime::currentDateTime(), "default"); }},
             {"SAR / visual / IR panel: showSnapshot", [&] { corr->showSnapshot(snap); }},
             {"workbench: showSnapshot (noise histogram, preview, params hash)", [&] { bench_->showSnapshot(snap); }},
         };

@@ -6,8 +6,7 @@
 
 namespace sarsnap::ui {
 
-CoverageOverlay::CoverageOverlay(std::shared_ptr<const core::Coverage> coverage, int opacity)
-    : coverage_(std::move(coverage))
+CoverageOverlay::CoverageOverlay(std::shared_ptr<const core::Coverage> coverage, int opacity) : coverage_(std::move(coverage))
 {
     const cv::Mat& m = coverage_->seen;
     image_ = QImage(m.cols, m.rows, QImage::Format_ARGB32_Premultiplied);

@@ -92,7 +92,7 @@ std::vector<double> CurveEditor::preset(const QString& name, int entries)
     std::vector<double> t(static_cast<std::size_t>(std::max(2, entries)));
     const double n = static_cast<double>(t.size() - 1);
     for (std::size_t i = 0; i < t.size(); ++i) {
-        const double x = static_cast<double>(i) / n; // k2 I.N, the cosine of the incidence angle
+        const double x = static_cast<double>(i) / n;                              // k2 I.N, the cosine of the incidence angle
         if (name == "linear") t[i] = 1.0 - std::acos(x) / (std::numbers::pi / 2); // linear in the angle
         else if (name == "sqrt") t[i] = std::sqrt(x);
         // The report gives no values, only that the PROM "can be adjusted to accentuate small
@@ -220,7 +220,10 @@ void CurvePlot::mousePressEvent(QMouseEvent* e)
     double bestD = 1e9;
     for (int i = 0; i < static_cast<int>(v_.size()); ++i) {
         const double d = std::abs(pointOf(i).x() - e->position().x());
-        if (d < bestD) { bestD = d; best = i; }
+        if (d < bestD) {
+            bestD = d;
+            best = i;
+        }
     }
     dragYMax_ = yMax();
     drag_ = best;

@@ -62,9 +62,8 @@ KernelEditor::KernelEditor(QWidget* parent) : QWidget(parent)
         QSignalBlocker b(presets_);
         presets_->setCurrentIndex(0);
     });
-    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        editWeight(item->row(), item->column(), parseWeight(item->text()));
-    });
+    connect(table_, &QTableWidget::itemChanged, this,
+            [this](QTableWidgetItem* item) { editWeight(item->row(), item->column(), parseWeight(item->text())); });
     setPresets({});
     fillTable();
 }
@@ -131,7 +130,8 @@ void KernelEditor::resize(int rows, int cols)
     mean = weights_.empty() ? 1.0 : mean / static_cast<double>(weights_.size());
     std::vector<double> w(static_cast<std::size_t>(rows) * cols, mean);
     for (int r = 0; r < std::min(rows, rows_); ++r)
-        for (int c = 0; c < std::min(cols, cols_); ++c) w[static_cast<std::size_t>(r) * cols + c] = weights_[static_cast<std::size_t>(r) * cols_ + c];
+        for (int c = 0; c < std::min(cols, cols_); ++c)
+            w[static_cast<std::size_t>(r) * cols + c] = weights_[static_cast<std::size_t>(r) * cols_ + c];
     offer(rows, cols, std::move(w));
 }
 
@@ -184,7 +184,8 @@ void KernelEditor::fitHeight()
     // The table spans the editor's width (no margins).
     const int columns = table_->horizontalHeader()->length() + table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth();
     const int bar = columns > width() ? table_->horizontalScrollBar()->sizeHint().height() : 4;
-    const int h = table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth() + bar;
+    const int h =
+        table_->horizontalHeader()->height() + rows_ * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth() + bar;
     if (table_->height() != h) table_->setFixedHeight(h);
 }
 

@@ -18,10 +18,7 @@ namespace sarsnap::ui {
 
 using core::LatLon;
 
-QPointF MapViewport::projected(LatLon p) const
-{
-    return {core::wrap180(p.lonDeg - lon0) * std::cos(lat0 * core::kDegToRad), p.latDeg};
-}
+QPointF MapViewport::projected(LatLon p) const { return {core::wrap180(p.lonDeg - lon0) * std::cos(lat0 * core::kDegToRad), p.latDeg}; }
 
 QPointF MapViewport::toScreen(LatLon p) const
 {
@@ -143,7 +140,8 @@ QPolygonF MapPainter::footprint(const MapViewport& v) const
 
 QRectF MapPainter::ringLabelRect(const MapViewport& v, double nmi, const QFont& font) const
 {
-    const QString label = nmi == maxRangeNmi_ ? QCoreApplication::translate("sarsnap::ui::MapView", "limit %1").arg(nmiText(nmi)) : nmiText(nmi);
+    const QString label =
+        nmi == maxRangeNmi_ ? QCoreApplication::translate("sarsnap::ui::MapView", "limit %1").arg(nmiText(nmi)) : nmiText(nmi);
     const QFontMetricsF fm(font);
     const QSizeF size(fm.horizontalAdvance(label), fm.height());
     const QPointF own = v.toScreen(request_.ownship.position), centre = v.toScreen(request_.center);
@@ -222,7 +220,8 @@ void MapPainter::paint(QPainter& p, const MapViewport& v) const
         p.save();
         p.translate(o);
         p.rotate(own.headingDeg);
-        const QPointF plane[] = {{0, -13}, {3, -3}, {13, 2}, {13, 5}, {3, 3}, {2, 9}, {6, 13}, {-6, 13}, {-2, 9}, {-3, 3}, {-13, 5}, {-13, 2}, {-3, -3}};
+        const QPointF plane[] = {{0, -13}, {3, -3}, {13, 2}, {13, 5},  {3, 3},   {2, 9},  {6, 13},
+                                 {-6, 13}, {-2, 9}, {-3, 3}, {-13, 5}, {-13, 2}, {-3, -3}};
         p.setPen(QPen(Qt::black, 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         p.setBrush(QColor(255, 225, 0));
         p.drawPolygon(plane, 13);

@@ -200,10 +200,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e)
 
 void MapView::mouseReleaseEvent(QMouseEvent*) { drag_ = Drag::None; }
 
-void MapView::wheelEvent(QWheelEvent* e)
-{
-    zoomBy(std::pow(1.0015, e->angleDelta().y()), e->position());
-}
+void MapView::wheelEvent(QWheelEvent* e) { zoomBy(std::pow(1.0015, e->angleDelta().y()), e->position()); }
 
 void MapView::keyPressEvent(QKeyEvent* e)
 {
@@ -212,10 +209,22 @@ void MapView::keyPressEvent(QKeyEvent* e)
     case Qt::Key_Plus:
     case Qt::Key_Equal: zoomBy(1.25, QPointF(width() / 2.0, height() / 2.0)); break;
     case Qt::Key_Minus: zoomBy(0.8, QPointF(width() / 2.0, height() / 2.0)); break;
-    case Qt::Key_Left: view_.centre.rx() -= step; update(); break;
-    case Qt::Key_Right: view_.centre.rx() += step; update(); break;
-    case Qt::Key_Up: view_.centre.ry() += step; update(); break;
-    case Qt::Key_Down: view_.centre.ry() -= step; update(); break;
+    case Qt::Key_Left:
+        view_.centre.rx() -= step;
+        update();
+        break;
+    case Qt::Key_Right:
+        view_.centre.rx() += step;
+        update();
+        break;
+    case Qt::Key_Up:
+        view_.centre.ry() += step;
+        update();
+        break;
+    case Qt::Key_Down:
+        view_.centre.ry() -= step;
+        update();
+        break;
     case Qt::Key_0: fitScene(); break;
     default: QWidget::keyPressEvent(e);
     }

@@ -18,7 +18,9 @@
 #include <memory>
 #include <optional>
 
-namespace sarsnap::core { class Scene; }
+namespace sarsnap::core {
+class Scene;
+}
 
 namespace sarsnap::ui {
 
@@ -59,8 +61,8 @@ public:
     void zoomBy(double factor, QPointF anchor);
 
 signals:
-    void patchCenterPicked(sarsnap::core::LatLon centre);   ///< click or drag on the map
-    void ownshipDragged(sarsnap::core::LatLon position);    ///< the aircraft symbol dragged
+    void patchCenterPicked(sarsnap::core::LatLon centre); ///< click or drag on the map
+    void ownshipDragged(sarsnap::core::LatLon position);  ///< the aircraft symbol dragged
     void cursorMoved(sarsnap::core::LatLon position, double elevationM, bool onDem);
 
 protected:

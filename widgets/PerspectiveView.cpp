@@ -75,7 +75,8 @@ void PerspectiveView::setMultiSamples(int samples)
 QImage PerspectiveView::grabReadback()
 {
     const double dpr = devicePixelRatioF();
-    const QSize size(std::max(64, static_cast<int>(std::lround(width() * dpr))), std::max(64, static_cast<int>(std::lround(height() * dpr))));
+    const QSize size(std::max(64, static_cast<int>(std::lround(width() * dpr))),
+                     std::max(64, static_cast<int>(std::lround(height() * dpr))));
     try {
         if (!window_ || size != windowSize_ || samples_ != windowSamples_) {
             window_.reset();

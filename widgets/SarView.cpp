@@ -181,7 +181,8 @@ void SarView::paintEvent(QPaintEvent*)
         f.setPointSizeF(f.pointSizeF() * 1.2);
         p.setFont(f);
         const QString tag = tr("STALE: the request changed after this image");
-        const QRectF box(visible.left() + 8, visible.top() + 8, QFontMetricsF(f).horizontalAdvance(tag) + 16, QFontMetricsF(f).height() + 8);
+        const QRectF box(visible.left() + 8, visible.top() + 8, QFontMetricsF(f).horizontalAdvance(tag) + 16,
+                         QFontMetricsF(f).height() + 8);
         p.fillRect(box, QColor(255, 150, 30, 230));
         p.setPen(Qt::black);
         p.drawText(box, Qt::AlignCenter, tag);
@@ -250,8 +251,8 @@ void SarView::paintMarks(QPainter& p, const QRectF& img, const QRectF& frame) co
     p.drawLine(s0, s1);
     p.drawLine(s0, s0 - QPointF(0, 6));
     p.drawLine(s1, s1 - QPointF(0, 6));
-    const QString label = barM >= 1000 ? tr("%1 km").arg(loc.toString(barM / 1000, 'f', barM >= 10000 ? 0 : 1))
-                                       : tr("%1 m").arg(loc.toString(barM, 'f', 0));
+    const QString label =
+        barM >= 1000 ? tr("%1 km").arg(loc.toString(barM / 1000, 'f', barM >= 10000 ? 0 : 1)) : tr("%1 m").arg(loc.toString(barM, 'f', 0));
     outlinedText(p, s0 - QPointF(fm.horizontalAdvance(label) + 8, -4), label);
 }
 
@@ -293,8 +294,14 @@ void SarView::keyPressEvent(QKeyEvent* e)
 {
     switch (e->key()) {
     case Qt::Key_Plus:
-    case Qt::Key_Equal: zoom_ = std::min(64.0, zoom_ * 1.25); update(); break;
-    case Qt::Key_Minus: zoom_ = std::max(0.25, zoom_ / 1.25); update(); break;
+    case Qt::Key_Equal:
+        zoom_ = std::min(64.0, zoom_ * 1.25);
+        update();
+        break;
+    case Qt::Key_Minus:
+        zoom_ = std::max(0.25, zoom_ / 1.25);
+        update();
+        break;
     case Qt::Key_0: resetView(); break;
     default: QWidget::keyPressEvent(e);
     }

@@ -11,8 +11,9 @@ namespace sarsnap::ui {
 SquintDial::SquintDial(QWidget* parent) : QWidget(parent)
 {
     setMinimumSize(160, 120);
-    setToolTip(tr("Squint (angle between the look direction and the heading, folded into 0..90°; 90° is broadside): below the first threshold "
-                  "the large kernel blurs, up to the second the small one, above it none. The needle is the current squint."));
+    setToolTip(
+        tr("Squint (angle between the look direction and the heading, folded into 0..90°; 90° is broadside): below the first threshold "
+           "the large kernel blurs, up to the second the small one, above it none. The needle is the current squint."));
 }
 
 void SquintDial::setThresholds(double narrowBelowDeg, double noneAboveDeg)
@@ -47,7 +48,11 @@ void SquintDial::paintEvent(QPaintEvent*)
     const QRectF circle(o.x() - r, o.y() - r, 2 * r, 2 * r);
     // Squint 0 (looking along the heading) points up, 90 (broadside) to the right.
     auto toQt = [](double squintDeg) { return 90.0 - squintDeg; }; // Qt angles: counter-clockwise from 3 o'clock
-    struct Sector { double a, b; QColor c; QString label; };
+    struct Sector {
+        double a, b;
+        QColor c;
+        QString label;
+    };
     const Sector sectors[] = {{0, narrow_, QColor(200, 120, 60), tr("large")},
                               {narrow_, none_, QColor(90, 150, 200), tr("small")},
                               {none_, 90, QColor(90, 90, 95), tr("none")}};
@@ -73,8 +78,7 @@ void SquintDial::paintEvent(QPaintEvent*)
         p.setPen(QPen(QColor(250, 230, 90), 3));
         p.drawLine(o, QPointF(o.x() + r * std::sin(a), o.y() - r * std::cos(a)));
         p.setPen(QColor(250, 230, 90));
-        p.drawText(QRectF(o.x() + 4, o.y() + 2, width() - o.x() - 8, 18), Qt::AlignLeft,
-                   tr("squint %1°").arg(folded_, 0, 'f', 1));
+        p.drawText(QRectF(o.x() + 4, o.y() + 2, width() - o.x() - 8, 18), Qt::AlignLeft, tr("squint %1°").arg(folded_, 0, 'f', 1));
     }
 }
 

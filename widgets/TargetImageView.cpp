@@ -78,15 +78,9 @@ double TargetImageView::scale() const
     return std::min(width() / static_cast<double>(image_.cols), height() / static_cast<double>(image_.rows)) * zoom_;
 }
 
-QPointF TargetImageView::toWidget(QPointF image) const
-{
-    return QPointF(width() / 2.0, height() / 2.0) + (image - centre_) * scale();
-}
+QPointF TargetImageView::toWidget(QPointF image) const { return QPointF(width() / 2.0, height() / 2.0) + (image - centre_) * scale(); }
 
-QPointF TargetImageView::toImage(QPointF widget) const
-{
-    return centre_ + (widget - QPointF(width() / 2.0, height() / 2.0)) / scale();
-}
+QPointF TargetImageView::toImage(QPointF widget) const { return centre_ + (widget - QPointF(width() / 2.0, height() / 2.0)) / scale(); }
 
 void TargetImageView::paintEvent(QPaintEvent*)
 {

@@ -34,7 +34,11 @@ public:
     std::optional<QPointF> answer() const { return answer_; }
     void clearAnswer();
     /// Shows a mark at `image` as the answer (the instructor's review), without emitting.
-    void setAnswerMark(QPointF image) { answer_ = image; update(); }
+    void setAnswerMark(QPointF image)
+    {
+        answer_ = image;
+        update();
+    }
     /// The truth to show (instructor only), or none.
     void setTruth(std::optional<QPointF> truth);
 

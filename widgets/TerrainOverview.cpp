@@ -36,8 +36,8 @@ QImage renderTerrainOverview(const core::Scene& scene, int width)
         auto* line = reinterpret_cast<QRgb*>(img.scanLine(r));
         const double *up = row(r - 1), *mid = row(r), *dn = row(r + 1);
         for (int c = 0; c < width; ++c) {
-            const core::Gradient h = core::hornGradient(up, mid, dn, std::max(c - 1, 0), c, std::min(c + 1, width - 1),
-                                                        1 / (8 * dx), 1 / (8 * dy));
+            const core::Gradient h =
+                core::hornGradient(up, mid, dn, std::max(c - 1, 0), c, std::min(c + 1, width - 1), 1 / (8 * dx), 1 / (8 * dy));
             const double gx = h.dzdx, gy = -h.dzdy; // gy: rise towards increasing rows (south)
             const double slope = std::atan(std::hypot(gx, gy));
             const double aspectA = std::atan2(gy, -gx);

@@ -5,7 +5,9 @@
 
 #include <memory>
 
-namespace sarsnap::core { class Scene; }
+namespace sarsnap::core {
+class Scene;
+}
 
 namespace sarsnap::ui {
 

@@ -25,23 +25,21 @@ using namespace core;
 
 namespace {
 
-const char* kBatchHelp =
-    "usage: sarsnap-cli batch JOBS --out DIR [--shard K/N] [--threads T] [--layers] [--list] [--quiet]\n"
-    "JOBS is a JSON-lines file (one request per line, the snapshot request schema plus \"id\") or a\n"
-    "generator spec (one JSON object with \"generate\": see README \"Batch runs\"). Runs shard K of N\n"
-    "(every N-th job from job K, K from 0); without --shard it is read from SLURM_ARRAY_TASK_ID and\n"
-    "SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX and SARSNAP_SHARD_COUNT, else 0/1 (all jobs).\n"
-    "Each job writes DIR/<id>/snapshot.png/.tif/.json (and layers) all or nothing, then\n"
-    "DIR/<id>/done.json; a rerun skips jobs done with the same request and redoes the rest.\n"
-    "--list prints the shard's jobs in job-list order and runs nothing.\n"
-    "Exit status: 0 every job of the shard done, 4 some failed (each recorded), 1 bad options or job file.\n";
+const char* kBatchHelp = "usage: sarsnap-cli batch JOBS --out DIR [--shard K/N] [--threads T] [--layers] [--list] [--quiet]\n"
+                         "JOBS is a JSON-lines file (one request per line, the snapshot request schema plus \"id\") or a\n"
+                         "generator spec (one JSON object with \"generate\": see README \"Batch runs\"). Runs shard K of N\n"
+                         "(every N-th job from job K, K from 0); without --shard it is read from SLURM_ARRAY_TASK_ID and\n"
+                         "SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX and SARSNAP_SHARD_COUNT, else 0/1 (all jobs).\n"
+                         "Each job writes DIR/<id>/snapshot.png/.tif/.json (and layers) all or nothing, then\n"
+                         "DIR/<id>/done.json; a rerun skips jobs done with the same request and redoes the rest.\n"
+                         "--list prints the shard's jobs in job-list order and runs nothing.\n"
+                         "Exit status: 0 every job of the shard done, 4 some failed (each recorded), 1 bad options or job file.\n";
 
-const char* kReportHelp =
-    "usage: sarsnap-cli batch-report DIR [--csv FILE]\n"
-    "Every job folder of DIR (a batch --out) with its done-record as CSV (to stdout, or FILE written\n"
-    "atomically): id,index,ok,request_hash,started_utc,finished_utc,wall_ms,pipeline_ms,write_ms,\n"
-    "shadow_fraction,fallback_fraction,shard,host,error; then a summary (jobs, ok, failed,\n"
-    "unfinished, jobs/s) to stderr (stdout with --csv). Exit status 4 when any job failed or is unfinished.\n";
+const char* kReportHelp = "usage: sarsnap-cli batch-report DIR [--csv FILE]\n"
+                          "Every job folder of DIR (a batch --out) with its done-record as CSV (to stdout, or FILE written\n"
+                          "atomically): id,index,ok,request_hash,started_utc,finished_utc,wall_ms,pipeline_ms,write_ms,\n"
+                          "shadow_fraction,fallback_fraction,shard,host,error; then a summary (jobs, ok, failed,\n"
+                          "unfinished, jobs/s) to stderr (stdout with --csv). Exit status 4 when any job failed or is unfinished.\n";
 
 } // namespace
 
@@ -72,7 +70,8 @@ int batchCommand(const std::vector<std::string>& argv)
     if (!out) throw InputError("--out DIR is required");
     std::error_code ec;
     std::filesystem::create_directories(*out, ec); // every task of an array may race to make it
-    if (!std::filesystem::is_directory(*out)) throw InputError("--out " + *out + ": cannot create the folder" + (ec ? ": " + ec.message() : ""));
+    if (!std::filesystem::is_directory(*out))
+        throw InputError("--out " + *out + ": cannot create the folder" + (ec ? ": " + ec.message() : ""));
 
     BatchOptions opt;
     opt.outDir = *out;
@@ -92,8 +91,8 @@ int batchCommand(const std::vector<std::string>& argv)
     const std::size_t ran = summary.done + summary.failed;
     std::printf("batch %s of %zu jobs: %zu in shard, %zu done, %zu skipped (done before), %zu failed; %zu scene load%s; "
                 "%.2f s, %.2f jobs/s\n",
-                shard.text().c_str(), jobs.size(), summary.inShard, summary.done, summary.skipped, summary.failed,
-                summary.sceneLoads, summary.sceneLoads == 1 ? "" : "s", summary.seconds,
+                shard.text().c_str(), jobs.size(), summary.inShard, summary.done, summary.skipped, summary.failed, summary.sceneLoads,
+                summary.sceneLoads == 1 ? "" : "s", summary.seconds,
                 summary.seconds > 0 ? static_cast<double>(ran) / summary.seconds : 0.0);
     return summary.failed > 0 ? 4 : 0;
 }
@@ -123,8 +122,9 @@ int batchReportCommand(const std::vector<std::string>& argv)
         std::cout << csv << std::flush;
     }
     const auto s = summarizeReport(rows);
-    std::fprintf(summaryOut, "batch-report: %zu jobs: %zu ok, %zu failed, %zu unfinished; %.2f s from first start to last finish, "
-                             "%.2f jobs/s overall, %.1f ms per job in its process\n",
+    std::fprintf(summaryOut,
+                 "batch-report: %zu jobs: %zu ok, %zu failed, %zu unfinished; %.2f s from first start to last finish, "
+                 "%.2f jobs/s overall, %.1f ms per job in its process\n",
                  s.jobs, s.ok, s.failed, s.unfinished, s.spanSeconds, s.jobsPerSecond, s.meanWallMs);
     for (const auto& [id, err] : s.failures) std::fprintf(summaryOut, "  failed %s: %s\n", id.c_str(), err.c_str());
     return s.failed > 0 || s.unfinished > 0 ? 4 : 0;

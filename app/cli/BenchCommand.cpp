@@ -116,7 +116,7 @@ struct Row {
     std::map<std::string, double> stageMs;
     double peakMb = 0, bytesPerPixel = 0;
     double shadowDisagreementPct = 0, rmseGrey = 0, maxDiffGrey = 0, incidenceRmse = 0;
-    double speedup = 0; ///< reference total / this total
+    double speedup = 0;               ///< reference total / this total
     std::vector<std::string> skipped; ///< "stage: why" for every stage with nothing to do
     std::string skippedStages;        ///< their names, ';'-separated (the CSV column)
     double peerRatio = 0;             ///< our shadow cells/s over gdal_viewshed's (default preset; 0: not measured)
@@ -197,7 +197,10 @@ PeerTiming viewshedPeer(const std::string& demPath, const SnapshotRequest& req, 
             y1 = std::max(y1, y);
         }
     const double m = g.pixelSizeM() * 2;
-    x0 -= m; x1 += m; y0 -= m; y1 += m;
+    x0 -= m;
+    x1 += m;
+    y0 -= m;
+    y1 += m;
     const double N = g.grid();
     out.cellM = std::sqrt((x1 - x0) * (y1 - y0) / (N * N));
     out.cols = std::max(2, static_cast<int>(std::lround((x1 - x0) / out.cellM)));
@@ -211,10 +214,10 @@ PeerTiming viewshedPeer(const std::string& demPath, const SnapshotRequest& req, 
         out.error = "cannot open " + demPath;
         return out;
     }
-    GDALDatasetUniquePtr warped = warpToMemory(*src, {"-t_srs", srs, "-r", "bilinear", "-te", std::to_string(x0), std::to_string(y0),
-                                                      std::to_string(x0 + out.cols * out.cellM), std::to_string(y0 + out.rows * out.cellM),
-                                                      "-ts", std::to_string(out.cols), std::to_string(out.rows), "-ot", "Float32",
-                                                      "-dstnodata", "None"});
+    GDALDatasetUniquePtr warped =
+        warpToMemory(*src, {"-t_srs", srs, "-r", "bilinear", "-te", std::to_string(x0), std::to_string(y0),
+                            std::to_string(x0 + out.cols * out.cellM), std::to_string(y0 + out.rows * out.cellM), "-ts",
+                            std::to_string(out.cols), std::to_string(out.rows), "-ot", "Float32", "-dstnodata", "None"});
     out.warpMs = msSince(t0);
     if (!warped) {
         out.error = std::string("gdalwarp failed: ") + CPLGetLastErrorMsg();
@@ -231,8 +234,8 @@ PeerTiming viewshedPeer(const std::string& demPath, const SnapshotRequest& req, 
     for (int i = 0; i < runs; ++i) {
         t0 = Clock::now();
         GDALDatasetUniquePtr vis(GDALDataset::FromHandle(GDALViewshedGenerate(
-            GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, std::max(1.0, g.radarAltM() - under), 0.0, 255, 0, 0, -1, cc,
-            GVM_Edge, 0.0, nullptr, nullptr, GVOT_NORMAL, nullptr)));
+            GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, std::max(1.0, g.radarAltM() - under), 0.0,
+            255, 0, 0, -1, cc, GVM_Edge, 0.0, nullptr, nullptr, GVOT_NORMAL, nullptr)));
         ms.push_back(msSince(t0));
         if (!vis) {
             out.error = std::string("gdal viewshed failed: ") + CPLGetLastErrorMsg();
@@ -275,7 +278,8 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
     for (double d = lx0; d <= lx1; d += 1) {
         const int x = static_cast<int>(px(std::pow(10, d)));
         cv::line(img, {x, T}, {x, H - B}, cv::Scalar(220, 220, 220), 1);
-        cv::putText(img, std::to_string(static_cast<long>(std::pow(10, d))) + " ms", {x - 25, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1);
+        cv::putText(img, std::to_string(static_cast<long>(std::pow(10, d))) + " ms", {x - 25, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                    {0, 0, 0}, 1);
     }
     for (int k = 0; k <= 4; ++k) {
         const double e = emax * k / 4;
@@ -288,8 +292,8 @@ void drawPlot(const std::vector<Row>& rows, const std::string& path)
     }
     cv::putText(img, "whole snapshot, median (log scale)", {L + 200, H - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1);
     cv::putText(img, "shadow disagreement with reference", {L, T - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1);
-    const std::map<std::string, cv::Scalar> colour = {{"report1989", {40, 40, 200}}, {"fast", {0, 160, 230}},
-                                                      {"default", {40, 160, 40}}, {"reference", {200, 60, 60}}};
+    const std::map<std::string, cv::Scalar> colour = {
+        {"report1989", {40, 40, 200}}, {"fast", {0, 160, 230}}, {"default", {40, 160, 40}}, {"reference", {200, 60, 60}}};
     const std::map<int, int> radius = {{256, 4}, {1024, 7}, {4096, 11}};
     for (const Row& r : rows) {
         if (r.totalMs <= 0) continue;
@@ -330,7 +334,8 @@ const char* kHelp =
 
 int benchCommand(const std::vector<std::string>& argv)
 {
-    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile", "grids", "ranges", "scenes"}, {"help", "quick", "no-profile", "no-peer", "no-cancel"});
+    const CliArgs args(argv, {"runs", "csv", "plot", "data", "profile", "grids", "ranges", "scenes"},
+                       {"help", "quick", "no-profile", "no-peer", "no-cancel"});
     if (args.flag("help")) {
         std::cout << kHelp;
         return 0;
@@ -385,9 +390,11 @@ int benchCommand(const std::vector<std::string>& argv)
     };
     if (auto only = args.value("scenes")) {
         const std::string want = "," + *only + ",";
-        scenes.erase(std::remove_if(scenes.begin(), scenes.end(), [&](const BenchScene& b) { return want.find("," + b.name + ",") == std::string::npos; }),
+        scenes.erase(std::remove_if(scenes.begin(), scenes.end(),
+                                    [&](const BenchScene& b) { return want.find("," + b.name + ",") == std::string::npos; }),
                      scenes.end());
-        if (scenes.empty()) throw InputError("option --scenes " + *only + ": no such scene (default, monaco_osm, sao_tome, monaco, mt_hood)");
+        if (scenes.empty())
+            throw InputError("option --scenes " + *only + ": no such scene (default, monaco_osm, sao_tome, monaco, mt_hood)");
     }
     std::vector<int> grids;
     for (double gdim : list("grids", quick ? std::vector<double>{256, 1024} : std::vector<double>{256, 1024, 4096})) {
@@ -398,13 +405,14 @@ int benchCommand(const std::vector<std::string>& argv)
     const std::vector<Fidelity> presets = {Fidelity::Report1989, Fidelity::Fast, Fidelity::Default};
 
     std::vector<Row> rows;
-    std::printf("| scene | preset | grid | range nmi | total ms | planView | shadows | incidence | blur+noise | peak MB | B/px | shadow disagr. %% | RMSE grey | max diff | I.N RMSE | x faster than ref |\n");
+    std::printf("| scene | preset | grid | range nmi | total ms | planView | shadows | incidence | blur+noise | peak MB | B/px | shadow "
+                "disagr. %% | RMSE grey | max diff | I.N RMSE | x faster than ref |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     auto print = [](const Row& r) {
         std::printf("| %s | %s | %d | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | %.0f | %.3f | %.2f | %.0f | %.4f | %.1f |\n",
-                    r.scene.c_str(), r.preset.c_str(), r.grid, r.rangeNmi, r.totalMs, r.stageMs.at("planView"),
-                    r.stageMs.at("shadows"), r.stageMs.at("incidence"), r.stageMs.at("blur") + r.stageMs.at("noise"), r.peakMb,
-                    r.bytesPerPixel, r.shadowDisagreementPct, r.rmseGrey, r.maxDiffGrey, r.incidenceRmse, r.speedup);
+                    r.scene.c_str(), r.preset.c_str(), r.grid, r.rangeNmi, r.totalMs, r.stageMs.at("planView"), r.stageMs.at("shadows"),
+                    r.stageMs.at("incidence"), r.stageMs.at("blur") + r.stageMs.at("noise"), r.peakMb, r.bytesPerPixel,
+                    r.shadowDisagreementPct, r.rmseGrey, r.maxDiffGrey, r.incidenceRmse, r.speedup);
         std::fflush(stdout);
     };
     for (const BenchScene& s : scenes)
@@ -469,10 +477,11 @@ int benchCommand(const std::vector<std::string>& argv)
                 const double ours = static_cast<double>(grid) * grid / (it->stageMs.at("shadows") / 1000);
                 const double theirs = p.cells / (p.viewshedMs / 1000);
                 it->peerRatio = ours / theirs;
-                std::printf("  %s %d: ours %.1f ms (%.1f M px/s); gdal_viewshed %.1f ms on %d x %d cells of %.1f m (%.1f M cells/s; warp %.0f ms "
-                            "apart): ratio %.2f%s\n",
-                            s.name.c_str(), grid, it->stageMs.at("shadows"), ours / 1e6, p.viewshedMs, p.cols, p.rows, p.cellM, theirs / 1e6,
-                            p.warpMs, it->peerRatio, grid >= 1024 && it->peerRatio < 1.0 ? " (MISS: target >= 1.0)" : "");
+                std::printf(
+                    "  %s %d: ours %.1f ms (%.1f M px/s); gdal_viewshed %.1f ms on %d x %d cells of %.1f m (%.1f M cells/s; warp %.0f ms "
+                    "apart): ratio %.2f%s\n",
+                    s.name.c_str(), grid, it->stageMs.at("shadows"), ours / 1e6, p.viewshedMs, p.cols, p.rows, p.cellM, theirs / 1e6,
+                    p.warpMs, it->peerRatio, grid >= 1024 && it->peerRatio < 1.0 ? " (MISS: target >= 1.0)" : "");
             }
         }
     }
@@ -504,7 +513,8 @@ int benchCommand(const std::vector<std::string>& argv)
             }
             perf.finish(cases);
             const std::string md = profileMarkdown(cases);
-            std::printf("\nprofile (perf record, all threads, samples attributed to the stage running; top 5 per stage):\n\n%s", md.c_str());
+            std::printf("\nprofile (perf record, all threads, samples attributed to the stage running; top 5 per stage):\n\n%s",
+                        md.c_str());
             if (auto pf = args.value("profile")) {
                 std::ofstream out(*pf);
                 out << "# sarsnap-cli bench: profile summary\n\n" << md;
@@ -532,8 +542,8 @@ int benchCommand(const std::vector<std::string>& argv)
             }
             std::printf("  %s %s: our shadow stage %.1f ms; gdal_viewshed %.2f ms on its warped window (+%.1f ms to warp the DEM to AEQD "
                         "on the observer, which it needs for curvature): ours/theirs %.1f (%.2f with the warp); agreement %.3f %%\n",
-                        s.name.c_str(), fidelityName(f).c_str(), median(ours), median(theirs), median(warp),
-                        median(ours) / median(theirs), median(ours) / (median(theirs) + median(warp)), 100 * v.agreement);
+                        s.name.c_str(), fidelityName(f).c_str(), median(ours), median(theirs), median(warp), median(ours) / median(theirs),
+                        median(ours) / (median(theirs) + median(warp)), 100 * v.agreement);
         }
     }
     const std::string hood = data + "/mt_hood/lf_elev_220_mt_hood_utm.tif";
@@ -576,7 +586,8 @@ int benchCommand(const std::vector<std::string>& argv)
             const cv::Mat shown = applyGain(snap.image, 1.0 + i * 0.05, i);
             gain.push_back(msSince(t0));
         }
-        std::printf("\nre-run from a late stage at 1024 x 1024 (default): noise %.1f ms, far shore %.1f ms, blur %.1f ms (geometry change: full run); gain LUT %.2f ms\n",
+        std::printf("\nre-run from a late stage at 1024 x 1024 (default): noise %.1f ms, far shore %.1f ms, blur %.1f ms (geometry change: "
+                    "full run); gain LUT %.2f ms\n",
                     median(t["noise"]), median(t["farShore"]), median(t["blur"]), median(gain));
     }
 
@@ -600,9 +611,11 @@ int benchCommand(const std::vector<std::string>& argv)
             const char* atStart;
         };
         // The pipeline's bands: plan view 5..30 %, shadows 30..60 % (as the test stops them).
-        const Where where[] = {{"plan view start", 5, 5, "planView"}, {"plan view", 5.5, 29.5, nullptr}, {"radial shadows", 30.5, 59.5, nullptr}};
+        const Where where[] = {
+            {"plan view start", 5, 5, "planView"}, {"plan view", 5.5, 29.5, nullptr}, {"radial shadows", 30.5, 59.5, nullptr}};
         constexpr double kBoundMs = 100;
-        std::printf("\ncancellation latency, 4096 x 4096 reference, default scene (from the stop to the run's end: median of %d runs, worst; bound %.0f ms):\n",
+        std::printf("\ncancellation latency, 4096 x 4096 reference, default scene (from the stop to the run's end: median of %d runs, "
+                    "worst; bound %.0f ms):\n",
                     runs, kBoundMs);
         for (const Where& w : where) {
             std::vector<double> ms;

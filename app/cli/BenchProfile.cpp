@@ -68,11 +68,26 @@ std::string shortSymbol(const std::string& s)
     bool lambda = false;
     for (std::size_t i = 0; i < t.size(); ++i) {
         const char ch = t[i];
-        if (ch == '(' && t.compare(i, 21, "(anonymous namespace)") == 0) { i += 20; continue; }
-        if (ch == '(') { ++paren; continue; }
-        if (ch == ')') { paren = std::max(0, paren - 1); continue; }
-        if (ch == '<' && paren == 0 && t.compare(i, 2, "<=") != 0 && (out.empty() || out.back() != 'r')) { ++angle; continue; }
-        if (ch == '>') { angle = std::max(0, angle - 1); continue; }
+        if (ch == '(' && t.compare(i, 21, "(anonymous namespace)") == 0) {
+            i += 20;
+            continue;
+        }
+        if (ch == '(') {
+            ++paren;
+            continue;
+        }
+        if (ch == ')') {
+            paren = std::max(0, paren - 1);
+            continue;
+        }
+        if (ch == '<' && paren == 0 && t.compare(i, 2, "<=") != 0 && (out.empty() || out.back() != 'r')) {
+            ++angle;
+            continue;
+        }
+        if (ch == '>') {
+            angle = std::max(0, angle - 1);
+            continue;
+        }
         if (paren || angle) continue;
         if (ch == '{' && t.compare(i, 7, "{lambda") == 0) {
             lambda = true;

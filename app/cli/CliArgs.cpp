@@ -11,8 +11,7 @@ namespace sarsnap::cli {
 
 using core::InputError;
 
-CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions,
-                 const std::vector<std::string>& flags)
+CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions, const std::vector<std::string>& flags)
 {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -42,10 +41,7 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<std::st
     }
 }
 
-bool CliArgs::flag(const std::string& name) const
-{
-    return std::find(flags_.begin(), flags_.end(), name) != flags_.end();
-}
+bool CliArgs::flag(const std::string& name) const { return std::find(flags_.begin(), flags_.end(), name) != flags_.end(); }
 
 std::optional<std::string> CliArgs::value(const std::string& name) const
 {
@@ -66,8 +62,7 @@ double CliArgs::number(const std::string& option, const std::string& text)
     const char* s = text.c_str();
     char* end = nullptr;
     const double v = std::strtod(s, &end);
-    if (end == s || *end != '\0' || !std::isfinite(v))
-        throw InputError("option --" + option + ": '" + text + "' is not a number");
+    if (end == s || *end != '\0' || !std::isfinite(v)) throw InputError("option --" + option + ": '" + text + "' is not a number");
     return v;
 }
 
@@ -78,8 +73,7 @@ std::vector<double> CliArgs::numbers(const std::string& option, const std::strin
     std::string part;
     while (std::getline(ss, part, ',')) out.push_back(number(option, part));
     if (out.size() != count)
-        throw InputError("option --" + option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
-                         text + "'");
+        throw InputError("option --" + option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
     return out;
 }
 

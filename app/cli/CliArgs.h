@@ -12,8 +12,7 @@ class CliArgs {
 public:
     /// `flags` take no value; every other --option takes exactly one. Throws
     /// core::InputError for unknown options or missing values.
-    CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions,
-            const std::vector<std::string>& flags);
+    CliArgs(const std::vector<std::string>& args, const std::vector<std::string>& valueOptions, const std::vector<std::string>& flags);
     bool flag(const std::string& name) const;
     std::optional<std::string> value(const std::string& name) const;
     std::vector<std::string> values(const std::string& name) const;

@@ -17,23 +17,22 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: sarsnap-cli COMMAND [options]   (COMMAND --help for its options)\n"
-    "commands:\n"
-    "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
-    "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
-    "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
-    "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
-    "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
-    "  batch JOBS ...      one shard of a job list (Slurm / Kubernetes arrays), resumable\n"
-    "  batch-report DIR    a batch's done-records as CSV and a summary\n"
-    "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
-    "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
-    "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
-    "  bench-workbench ... re-run time of one edit in each workbench panel\n"
-    "  sweep ...           a parameter sweep: every combination of --vary values, images, contact sheet, CSV\n"
-    "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n"
-    "  params [--json]     every request field: default, allowed values, unit, stage, description\n";
+const char* kUsage = "usage: sarsnap-cli COMMAND [options]   (COMMAND --help for its options)\n"
+                     "commands:\n"
+                     "  scene info SOURCE   what a scene manifest, DEM or feature file holds\n"
+                     "  patch ...           the geometry of a request (radar position, ranges, squint, depression)\n"
+                     "  snapshot ...        simulate a SAR snapshot and write PNG, GeoTIFF, JSON (and layers)\n"
+                     "  validate ...        shadows and incidence against gdal_viewshed and gdaldem (prints agreement)\n"
+                     "  bench ...           speed against error for every fidelity preset (Markdown, CSV, plot)\n"
+                     "  batch JOBS ...      one shard of a job list (Slurm / Kubernetes arrays), resumable\n"
+                     "  batch-report DIR    a batch's done-records as CSV and a summary\n"
+                     "  coverage ...        the ground the radar sees from the ownship, as a GeoTIFF\n"
+                     "  exercise ...        exercise files: check, pre-render every trial, score trainees' results\n"
+                     "  bench-sensors ...   speed of the visual and IR plan views and their thermal tables\n"
+                     "  bench-workbench ... re-run time of one edit in each workbench panel\n"
+                     "  sweep ...           a parameter sweep: every combination of --vary values, images, contact sheet, CSV\n"
+                     "  render ...          the out-the-window perspective view (VTK, offscreen) to a PNG; --bench its frame rate\n"
+                     "  params [--json]     every request field: default, allowed values, unit, stage, description\n";
 
 } // namespace
 

@@ -15,10 +15,7 @@ namespace sarsnap::cli {
 using namespace core;
 
 std::vector<std::string> sceneOptions() { return {"scene", "dem", "features"}; }
-std::vector<std::string> requestOptions()
-{
-    return {"center", "scale", "grid", "ownship", "heading", "range", "bearing", "alt"};
-}
+std::vector<std::string> requestOptions() { return {"center", "scale", "grid", "ownship", "heading", "range", "bearing", "alt"}; }
 
 const char* const kSceneHelp =
     "  --scene MANIFEST|default   scene manifest JSON, or the embedded default scene\n"

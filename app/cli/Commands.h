@@ -18,7 +18,7 @@ int exerciseCommand(const std::vector<std::string>& args);
 int sensorBenchCommand(const std::vector<std::string>& args);
 int workbenchBenchCommand(const std::vector<std::string>& args); ///< re-run time per workbench panel
 int paramsCommand(const std::vector<std::string>& args);         ///< every request field (sar/RequestFields.h)
-int sweepCommand(const std::vector<std::string>& args); ///< parameter sweeps (study/Sweep.h)
-int renderCommand(const std::vector<std::string>& args); ///< links VTK (sarsnap_otw), no Qt
+int sweepCommand(const std::vector<std::string>& args);          ///< parameter sweeps (study/Sweep.h)
+int renderCommand(const std::vector<std::string>& args);         ///< links VTK (sarsnap_otw), no Qt
 
 } // namespace sarsnap::cli

@@ -81,23 +81,22 @@ int coverageCommand(const std::vector<std::string>& argv)
     }
     writeCoverageTiff(cov, *out);
     std::printf("coverage         %s\n", out->c_str());
-    std::printf("ownship          %.6f, %.6f, %.0f ft MSL (terrain below %.1f m)\n", req.ownship.latDeg, req.ownship.lonDeg,
-                req.altFt, cov.groundUnderOwnshipM);
+    std::printf("ownship          %.6f, %.6f, %.0f ft MSL (terrain below %.1f m)\n", req.ownship.latDeg, req.ownship.lonDeg, req.altFt,
+                cov.groundUnderOwnshipM);
     std::printf("grid             %d x %d cells of %.1f m, radius %.2f nmi\n", req.cells, req.cells, cov.geometry->pixelSizeM(),
                 req.radiusNmi);
     std::printf("earth            %s\n", req.curvature ? "curved, k-factor effective radius (radar refraction)" : "flat");
-    if (req.curvature)
-        std::printf("radio horizon    %.0f m (%.2f nmi) over sea level\n", cov.horizonM, mToNmi(cov.horizonM));
+    if (req.curvature) std::printf("radio horizon    %.0f m (%.2f nmi) over sea level\n", cov.horizonM, mToNmi(cov.horizonM));
     std::printf("seen             %.2f %% of the disc\n", 100 * cov.seenFraction);
     std::printf("rays             %d\n", cov.rays);
-    std::printf("time             %.1f ms (terrain %.1f ms, visibility %.1f ms), processor time %.1f ms\n", cov.totalMs,
-                cov.terrainMs, cov.sweepMs, cov.cpuMs);
+    std::printf("time             %.1f ms (terrain %.1f ms, visibility %.1f ms), processor time %.1f ms\n", cov.totalMs, cov.terrainMs,
+                cov.sweepMs, cov.cpuMs);
     if (repeat > 1) {
         std::sort(ms.begin(), ms.end());
         std::sort(cpu.begin(), cpu.end());
         std::printf("bench            %d runs at %d x %d cells: wall fastest %.1f ms, median %.1f ms; processor time median %.1f ms"
-                    " (%u threads)\n", repeat, req.cells, req.cells, ms.front(), ms[ms.size() / 2], cpu[cpu.size() / 2],
-                    std::thread::hardware_concurrency());
+                    " (%u threads)\n",
+                    repeat, req.cells, req.cells, ms.front(), ms[ms.size() / 2], cpu[cpu.size() / 2], std::thread::hardware_concurrency());
     }
     return 0;
 }

@@ -23,15 +23,14 @@ using namespace core;
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli exercise check FILE\n"
-    "       sarsnap-cli exercise render FILE --out DIR\n"
-    "       sarsnap-cli exercise score RESULTS.jsonl|RESULTS.csv\n"
-    "check   reads and checks an exercise file (every trial's request, scene and targets)\n"
-    "render  pre-renders every trial: DIR/NN_<trial>.png/.tif/.json and DIR/index.json (targets with their\n"
-    "        pixel positions, the parameters hash)\n"
-    "score   per-trainee and per-trial summaries of a results file: answers, median and 90th percentile\n"
-    "        ground error (m) and time to answer (s)\n";
+const char* kHelp = "usage: sarsnap-cli exercise check FILE\n"
+                    "       sarsnap-cli exercise render FILE --out DIR\n"
+                    "       sarsnap-cli exercise score RESULTS.jsonl|RESULTS.csv\n"
+                    "check   reads and checks an exercise file (every trial's request, scene and targets)\n"
+                    "render  pre-renders every trial: DIR/NN_<trial>.png/.tif/.json and DIR/index.json (targets with their\n"
+                    "        pixel positions, the parameters hash)\n"
+                    "score   per-trainee and per-trial summaries of a results file: answers, median and 90th percentile\n"
+                    "        ground error (m) and time to answer (s)\n";
 
 int check(const std::string& file)
 {
@@ -39,8 +38,8 @@ int check(const std::string& file)
     std::printf("exercise '%s': %zu trials\n", e.name.c_str(), e.trials.size());
     for (const auto& t : e.trials) {
         std::printf("  %-32s %zu target(s), grid %d, scale %.2f nmi, mode %s, seed %llu, hash %s\n", t.name.c_str(), t.targets.size(),
-                    t.request.patch.grid, t.request.patch.scaleNmi, t.request.mode.c_str(),
-                    static_cast<unsigned long long>(t.request.seed), requestHash(t.request).c_str());
+                    t.request.patch.grid, t.request.patch.scaleNmi, t.request.mode.c_str(), static_cast<unsigned long long>(t.request.seed),
+                    requestHash(t.request).c_str());
     }
     return 0;
 }
@@ -72,8 +71,10 @@ int render(const std::string& file, const std::string& dir)
             targetInPatch(t.request, g.position, &row, &col);
             targets.push_back({{"name", g.name}, {"lat", g.position.latDeg}, {"lon", g.position.lonDeg}, {"row", row}, {"col", col}});
         }
-        index["trials"].push_back({{"name", t.name}, {"image", std::filesystem::path(prefix + ".png").filename().string()},
-                                   {"paramsHash", requestHash(t.request)}, {"targets", targets}});
+        index["trials"].push_back({{"name", t.name},
+                                   {"image", std::filesystem::path(prefix + ".png").filename().string()},
+                                   {"paramsHash", requestHash(t.request)},
+                                   {"targets", targets}});
         std::printf("%-32s %s.png (%.0f ms)\n", t.name.c_str(), prefix.c_str(), snap.totalMs);
     }
     const std::string indexPath = (std::filesystem::path(dir) / "index.json").string();

@@ -13,11 +13,10 @@ namespace sarsnap::cli {
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli params [--json]\n"
-    "  Lists every field of a snapshot request (the JSON of snapshot --params and of a session):\n"
-    "  its path, type, default, allowed values and unit, the stage its change re-runs from, and\n"
-    "  what it means. --json prints the same as a JSON array of objects.\n";
+const char* kHelp = "usage: sarsnap-cli params [--json]\n"
+                    "  Lists every field of a snapshot request (the JSON of snapshot --params and of a session):\n"
+                    "  its path, type, default, allowed values and unit, the stage its change re-runs from, and\n"
+                    "  what it means. --json prints the same as a JSON array of objects.\n";
 
 } // namespace
 

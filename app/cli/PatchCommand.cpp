@@ -27,8 +27,7 @@ int patchCommand(const std::vector<std::string>& argv)
         std::cout << "usage: sarsnap-cli patch [SCENE] [REQUEST] [--flat-earth] [--max-range NMI]\n"
                      "Prints the geometry of a request: radar position, ranges to the near and far edges,\n"
                      "squint, depression and grazing angles (4/3 earth unless --flat-earth).\n"
-                  << kSceneHelp << kRequestHelp
-                  << "  --max-range NMI            range limit (default 40 nmi, the report's)\n";
+                  << kSceneHelp << kRequestHelp << "  --max-range NMI            range limit (default 40 nmi, the report's)\n";
         return 0;
     }
     if (!args.positional().empty()) throw InputError("unexpected argument '" + args.positional()[0] + "'");
@@ -52,13 +51,12 @@ int patchCommand(const std::vector<std::string>& argv)
     std::printf("radar in patch   x %.2f m, y %.2f m (cross-range, range from centre)\n", g.radarX(), g.radarY());
     std::printf("ground range     centre %.2f m (%.4f nmi), near edge %.2f m, far edge %.2f m\n", g.centerRangeM(),
                 mToNmi(g.centerRangeM()), nearM, farM);
-    std::printf("bearing          %.4f deg from the ownship; line of sight at the patch %.4f deg\n",
-                g.bearingFromOwnshipDeg(), g.losAzimuthDeg());
+    std::printf("bearing          %.4f deg from the ownship; line of sight at the patch %.4f deg\n", g.bearingFromOwnshipDeg(),
+                g.losAzimuthDeg());
     std::printf("squint           %.3f deg (folded 0..90, 90 broadside)\n", g.squintDeg());
     std::printf("earth            %s\n", earth.curved ? "curved, 4/3 effective radius (radar refraction)" : "flat (report 1989)");
     std::printf("depression       near %.4f, centre %.4f, far %.4f deg (at the centre's terrain height)\n",
-                g.depressionDeg(nearM, hC, earth), g.depressionDeg(g.centerRangeM(), hC, earth),
-                g.depressionDeg(farM, hC, earth));
+                g.depressionDeg(nearM, hC, earth), g.depressionDeg(g.centerRangeM(), hC, earth), g.depressionDeg(farM, hC, earth));
     std::printf("grazing          near %.4f, centre %.4f, far %.4f deg\n", g.grazingDeg(nearM, hC, earth),
                 g.grazingDeg(g.centerRangeM(), hC, earth), g.grazingDeg(farM, hC, earth));
     const LatLon corners[4] = {g.pixelToLatLon(0, 0), g.pixelToLatLon(0, N), g.pixelToLatLon(N, N), g.pixelToLatLon(N, 0)};

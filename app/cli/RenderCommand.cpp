@@ -30,19 +30,18 @@ using namespace core;
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli render (--scene MANIFEST|default | --dem RASTER [--features SOURCE]...)\n"
-    "    [--center LAT,LON] [--scale NMI] [--grid N]\n"
-    "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
-    "    [--params FILE.json] [--polygons N] [--correlation high-density|correlated] [--size WxH]\n"
-    "    [--drape materials|none] (--out PREFIX_otw.png | --bench [--frames N])\n"
-    "Renders the out-the-window view from the ownship at the patch offscreen (VTK, OpenGL with Mesa;\n"
-    "needs an X display: run under xvfb-run): the visual database's terrain mesh of at most --polygons\n"
-    "triangles (default 4000, the AVTS budget; up to 1000000) in material colours, buildings extruded\n"
-    "from their footprints, the patch outlined (far edge red) and the line of sight. --drape materials\n"
-    "(the default) lays the patch's plan-view materials over it at the snapshot grid.\n"
-    "--bench prints frames per second at 4,000 and 1,000,000 polygons, the mesh build time and error,\n"
-    "and the SAR image difference between correlated and high-density modes.\n";
+const char* kHelp = "usage: sarsnap-cli render (--scene MANIFEST|default | --dem RASTER [--features SOURCE]...)\n"
+                    "    [--center LAT,LON] [--scale NMI] [--grid N]\n"
+                    "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
+                    "    [--params FILE.json] [--polygons N] [--correlation high-density|correlated] [--size WxH]\n"
+                    "    [--drape materials|none] (--out PREFIX_otw.png | --bench [--frames N])\n"
+                    "Renders the out-the-window view from the ownship at the patch offscreen (VTK, OpenGL with Mesa;\n"
+                    "needs an X display: run under xvfb-run): the visual database's terrain mesh of at most --polygons\n"
+                    "triangles (default 4000, the AVTS budget; up to 1000000) in material colours, buildings extruded\n"
+                    "from their footprints, the patch outlined (far edge red) and the line of sight. --drape materials\n"
+                    "(the default) lays the patch's plan-view materials over it at the snapshot grid.\n"
+                    "--bench prints frames per second at 4,000 and 1,000,000 polygons, the mesh build time and error,\n"
+                    "and the SAR image difference between correlated and high-density modes.\n";
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -99,7 +98,8 @@ void sizeOption(const CliArgs& args, int& w, int& h)
 }
 
 /// The scene for a request: mesh, inputs, drape of the patch's plan-view materials.
-void buildScene(ui::OtwScene& otw, const Scene& scene, const SnapshotRequest& req, bool drape, std::shared_ptr<const TerrainMesh>* meshOut = nullptr)
+void buildScene(ui::OtwScene& otw, const Scene& scene, const SnapshotRequest& req, bool drape,
+                std::shared_ptr<const TerrainMesh>* meshOut = nullptr)
 {
     const PatchGeometry g(req.patch, req.limits);
     auto mesh = std::make_shared<const TerrainMesh>(buildTerrainMesh(scene, g, req.polygons));
@@ -119,7 +119,8 @@ void buildScene(ui::OtwScene& otw, const Scene& scene, const SnapshotRequest& re
 int bench(const Inputs& in, int width, int height, int frames)
 {
     std::printf("out-the-window view, %dx%d, %d frames a budget, scene %s\n", width, height, frames, in.scene->name().c_str());
-    std::printf("| polygons (budget) | terrain triangles | building triangles | mesh build ms | prepare ms | VTK build ms | fps (no MSAA) | fps (4x MSAA) | mesh max err m | RMS m | in patch max m | RMS m |\n");
+    std::printf("| polygons (budget) | terrain triangles | building triangles | mesh build ms | prepare ms | VTK build ms | fps (no MSAA) "
+                "| fps (4x MSAA) | mesh max err m | RMS m | in patch max m | RMS m |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int budget : {kAvtsPolygonBudget, kMaxPolygonBudget}) {
         SnapshotRequest req = in.request;
@@ -157,7 +158,8 @@ int bench(const Inputs& in, int width, int height, int frames)
 
     // The radar image in the two modes.
     std::printf("\nSAR image, correlated against high-density (same request, seed and noise):\n");
-    std::printf("| polygons | RMS grey | max grey | pixels differing > 16 grey %% | elevation RMS m | elevation max m | correlated snapshot ms | high-density ms |\n");
+    std::printf("| polygons | RMS grey | max grey | pixels differing > 16 grey %% | elevation RMS m | elevation max m | correlated "
+                "snapshot ms | high-density ms |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     SnapshotRequest hd = in.request;
     hd.correlation = Correlation::HighDensity;
@@ -211,10 +213,13 @@ int renderCommand(const std::vector<std::string>& argv)
         else if (*d != "materials") throw InputError("option --drape: must be 'materials' or 'none', got '" + *d + "'");
     }
     if (out) {
-        if (std::filesystem::path(*out).extension() != ".png") throw InputError("--out " + *out + ": the view is written as PNG (name it .png)");
+        if (std::filesystem::path(*out).extension() != ".png")
+            throw InputError("--out " + *out + ": the view is written as PNG (name it .png)");
         const auto dir = std::filesystem::path(*out).parent_path();
-        if (!dir.empty() && !std::filesystem::exists(dir)) throw InputError("--out " + *out + ": folder " + dir.string() + " does not exist");
-        std::vector<std::string> inputs = {args.value("params").value_or(""), args.value("scene").value_or(""), args.value("dem").value_or("")};
+        if (!dir.empty() && !std::filesystem::exists(dir))
+            throw InputError("--out " + *out + ": folder " + dir.string() + " does not exist");
+        std::vector<std::string> inputs = {args.value("params").value_or(""), args.value("scene").value_or(""),
+                                           args.value("dem").value_or("")};
         for (const auto& f : args.values("features")) inputs.push_back(f);
         refuseOutputsThatAreInputs({*out}, inputs);
     }

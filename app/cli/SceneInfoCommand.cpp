@@ -19,12 +19,11 @@ using namespace core;
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli scene info SOURCE\n"
-    "  SOURCE is a scene manifest (.json), 'default' (the embedded default scene), a DEM raster\n"
-    "  (DTED, SRTM .hgt or .hgt.zip, GeoTIFF, VRT) or a feature source (GeoPackage, Shapefile,\n"
-    "  GeoJSON, OSM .osm/.osm.gz/.pbf, SQLite).\n"
-    "  Prints CRS, extent, size, resolution, elevation range, void count and feature counts by material.\n";
+const char* kHelp = "usage: sarsnap-cli scene info SOURCE\n"
+                    "  SOURCE is a scene manifest (.json), 'default' (the embedded default scene), a DEM raster\n"
+                    "  (DTED, SRTM .hgt or .hgt.zip, GeoTIFF, VRT) or a feature source (GeoPackage, Shapefile,\n"
+                    "  GeoJSON, OSM .osm/.osm.gz/.pbf, SQLite).\n"
+                    "  Prints CRS, extent, size, resolution, elevation range, void count and feature counts by material.\n";
 
 void printDem(const Dem& dem)
 {
@@ -37,8 +36,7 @@ void printDem(const Dem& dem)
     std::printf("  size          %d x %d posts\n", dem.width(), dem.height());
     std::printf("  resolution    %.9g x %.9g %s (about %.1f m)\n", gt[1], -gt[5], dem.geographic() ? "deg" : "CRS units",
                 dem.postSpacingM());
-    if (dem.geographic())
-        std::printf("  resolution    %.3f x %.3f arc-seconds\n", gt[1] * 3600, -gt[5] * 3600);
+    if (dem.geographic()) std::printf("  resolution    %.3f x %.3f arc-seconds\n", gt[1] * 3600, -gt[5] * 3600);
     std::printf("  extent WGS84  lon %.6f .. %.6f, lat %.6f .. %.6f\n", b[0], b[2], b[1], b[3]);
     std::printf("  elevation     %.1f .. %.1f m\n", scan.minM, scan.maxM);
     std::printf("  voids         %lld posts (%.3f %%)\n", static_cast<long long>(scan.voidPosts),
@@ -58,12 +56,11 @@ void printFeatures(const Scene& scene)
         if (f.sarOnly) ++sarOnly;
     }
     for (const auto& r : scene.featureReports())
-        std::printf("features %s: %lld read, %lld SAR features, %lld unmapped, %lld heights from a default rule\n",
-                    r.path.c_str(), static_cast<long long>(r.read), static_cast<long long>(r.mapped),
-                    static_cast<long long>(r.unmapped), static_cast<long long>(r.heightFromDefault));
+        std::printf("features %s: %lld read, %lld SAR features, %lld unmapped, %lld heights from a default rule\n", r.path.c_str(),
+                    static_cast<long long>(r.read), static_cast<long long>(r.mapped), static_cast<long long>(r.unmapped),
+                    static_cast<long long>(r.heightFromDefault));
     std::printf("features by material (%zu total, %ld SAR-only):\n", scene.features().size(), sarOnly);
-    for (const auto& [name, n] : byMaterial)
-        std::printf("  %-18s %7ld  (%ld with SAR height)\n", name.c_str(), n.first, n.second);
+    for (const auto& [name, n] : byMaterial) std::printf("  %-18s %7ld  (%ld with SAR height)\n", name.c_str(), n.first, n.second);
     std::printf("features by code:\n");
     for (const auto& [code, n] : byCode) std::printf("  %-18s %7ld\n", code.c_str(), n);
     for (const auto& lc : scene.landCovers()) {
@@ -105,10 +102,9 @@ int sceneCommand(const std::vector<std::string>& argv)
         for (const auto& dem : scene->dems()) printDem(*dem);
         printFeatures(*scene);
         const auto& d = scene->defaults();
-        std::printf("default patch  %.6f, %.6f  scale %.2f nmi  grid %d\n", d.patchCenter.latDeg, d.patchCenter.lonDeg,
-                    d.scaleNmi, d.grid);
-        std::printf("default ownship %.6f, %.6f  %.0f ft  heading %.1f\n", d.ownship.position.latDeg,
-                    d.ownship.position.lonDeg, d.ownship.altFt, d.ownship.headingDeg);
+        std::printf("default patch  %.6f, %.6f  scale %.2f nmi  grid %d\n", d.patchCenter.latDeg, d.patchCenter.lonDeg, d.scaleNmi, d.grid);
+        std::printf("default ownship %.6f, %.6f  %.0f ft  heading %.1f\n", d.ownship.position.latDeg, d.ownship.position.lonDeg,
+                    d.ownship.altFt, d.ownship.headingDeg);
         for (const auto& note : scene->notes()) std::printf("note: %s\n", note.c_str());
         return 0;
     }
@@ -124,9 +120,8 @@ int sceneCommand(const std::vector<std::string>& argv)
     FeatureLoadReport rep;
     const auto features = loadFeatures(src, mapping, {}, false, &rep);
     std::printf("feature source %s (mapping '%s')\n", src.c_str(), mappingName.c_str());
-    std::printf("  %lld read, %lld SAR features, %lld unmapped, %lld heights from a default rule\n",
-                static_cast<long long>(rep.read), static_cast<long long>(rep.mapped), static_cast<long long>(rep.unmapped),
-                static_cast<long long>(rep.heightFromDefault));
+    std::printf("  %lld read, %lld SAR features, %lld unmapped, %lld heights from a default rule\n", static_cast<long long>(rep.read),
+                static_cast<long long>(rep.mapped), static_cast<long long>(rep.unmapped), static_cast<long long>(rep.heightFromDefault));
     std::map<std::string, long> byMaterial;
     for (const Feature& f : features) ++byMaterial[materials.material(f.material).name];
     for (const auto& [name, n] : byMaterial) std::printf("  %-18s %7ld\n", name.c_str(), n);

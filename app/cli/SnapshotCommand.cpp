@@ -27,29 +27,28 @@ using namespace core;
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli snapshot (--scene MANIFEST|default | --dem RASTER [--features SOURCE]...)\n"
-    "    [--center LAT,LON] [--scale NMI] [--grid N]\n"
-    "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
-    "    [--mode NAME] [--seed N] [--fidelity report1989|fast|default|reference]\n"
-    "    [--flat-earth] [--params FILE.json] [--gain SLOPE,INTERCEPT] --out PREFIX [--layers] [--threads N]\n"
-    "    [--sensors sar,visual,ir] [--time ISO8601] [--env-preset day|night] [--air-temp C] [--air-swing K]\n"
-    "    [--humidity PCT] [--wind MS] [--cloud 0..1] [--band lwir|mwir]\n"
-    "    [--correlation high-density|correlated] [--polygons N]\n"
-    "Writes PREFIX.png (8-bit, gain applied), PREFIX.tif (GeoTIFF, local azimuthal equidistant CRS),\n"
-    "PREFIX.json (request, geometry, timings); with --layers also PREFIX_elevation/height/reflectivity/\n"
-    "shadow/incidence/prenoise.tif (float32). --sensors visual adds PREFIX_visual.png/.tif (RGB, the SAR's\n"
-    "georeference), ir adds PREFIX_ir.tif (float32 surface temperature K, band radiance W/(m2 sr)) and\n"
-    "PREFIX_ir.png (white-hot, automatic gain), both PREFIX_sensors.json (sun, timings); sar is the default.\n"
-    "--time 2026-06-21T14:00Z (UTC), +HH:MM (offset) or no zone (the patch's local mean solar time);\n"
-    "--env-preset day|night sets 14:00 or 02:00 local, clear sky; --air-temp is the daily mean.\n"
-    "--correlation correlated samples the terrain from the visual database's mesh of at most --polygons\n"
-    "triangles (default 4000, up to 1000000) and leaves out SAR-only features; high-density (the default)\n"
-    "uses the full DEM and every feature.\n"
-    "--preset NAME|FILE.json applies an effect preset ('defaults', 'report 1989' or a preset file) over\n"
-    "--params; PREFIX.json records its name and the effective parameters' hash.\n"
-    "--params reads a request JSON (the GUI's session file);\n"
-    "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
+const char* kHelp = "usage: sarsnap-cli snapshot (--scene MANIFEST|default | --dem RASTER [--features SOURCE]...)\n"
+                    "    [--center LAT,LON] [--scale NMI] [--grid N]\n"
+                    "    [--ownship LAT,LON,ALT_FT --heading DEG | --range NMI --bearing DEG --alt FT --heading DEG]\n"
+                    "    [--mode NAME] [--seed N] [--fidelity report1989|fast|default|reference]\n"
+                    "    [--flat-earth] [--params FILE.json] [--gain SLOPE,INTERCEPT] --out PREFIX [--layers] [--threads N]\n"
+                    "    [--sensors sar,visual,ir] [--time ISO8601] [--env-preset day|night] [--air-temp C] [--air-swing K]\n"
+                    "    [--humidity PCT] [--wind MS] [--cloud 0..1] [--band lwir|mwir]\n"
+                    "    [--correlation high-density|correlated] [--polygons N]\n"
+                    "Writes PREFIX.png (8-bit, gain applied), PREFIX.tif (GeoTIFF, local azimuthal equidistant CRS),\n"
+                    "PREFIX.json (request, geometry, timings); with --layers also PREFIX_elevation/height/reflectivity/\n"
+                    "shadow/incidence/prenoise.tif (float32). --sensors visual adds PREFIX_visual.png/.tif (RGB, the SAR's\n"
+                    "georeference), ir adds PREFIX_ir.tif (float32 surface temperature K, band radiance W/(m2 sr)) and\n"
+                    "PREFIX_ir.png (white-hot, automatic gain), both PREFIX_sensors.json (sun, timings); sar is the default.\n"
+                    "--time 2026-06-21T14:00Z (UTC), +HH:MM (offset) or no zone (the patch's local mean solar time);\n"
+                    "--env-preset day|night sets 14:00 or 02:00 local, clear sky; --air-temp is the daily mean.\n"
+                    "--correlation correlated samples the terrain from the visual database's mesh of at most --polygons\n"
+                    "triangles (default 4000, up to 1000000) and leaves out SAR-only features; high-density (the default)\n"
+                    "uses the full DEM and every feature.\n"
+                    "--preset NAME|FILE.json applies an effect preset ('defaults', 'report 1989' or a preset file) over\n"
+                    "--params; PREFIX.json records its name and the effective parameters' hash.\n"
+                    "--params reads a request JSON (the GUI's session file);\n"
+                    "options on the command line override it; the scene's default patch and ownship fill what is omitted.\n";
 
 } // namespace
 
@@ -153,15 +152,16 @@ int snapshotCommand(const std::vector<std::string>& argv)
     const auto files = set.commit();
     if (auto sr = args.value("save-request")) writeRequestFile(req, *sr);
 
-    std::printf("snapshot %dx%d of %s in %.1f ms (squint %.1f deg, blur %s, %.2f %% on fallback elevation)\n",
-                snap.geometry->grid(), snap.geometry->grid(), scene->name().c_str(), snap.totalMs,
-                snap.geometry->squintDeg(), blurName(snap.blur), 100 * snap.planView->fallbackFraction);
+    std::printf("snapshot %dx%d of %s in %.1f ms (squint %.1f deg, blur %s, %.2f %% on fallback elevation)\n", snap.geometry->grid(),
+                snap.geometry->grid(), scene->name().c_str(), snap.totalMs, snap.geometry->squintDeg(), blurName(snap.blur),
+                100 * snap.planView->fallbackFraction);
     for (const auto& t : snap.timings)
-        std::printf("  %-12s %8.2f ms%s%s%s\n", t.stage.c_str(), t.ms, t.skipped ? "  [skipped]" : "",
-                    t.note.empty() ? "" : "  ", t.note.c_str());
+        std::printf("  %-12s %8.2f ms%s%s%s\n", t.stage.c_str(), t.ms, t.skipped ? "  [skipped]" : "", t.note.empty() ? "" : "  ",
+                    t.note.c_str());
     if (views) {
         std::printf("sensors %s at %s: sun azimuth %.2f, elevation %.2f deg; %.1f ms\n", sensorsText(sensors).c_str(),
-                    formatIsoUtc(views->sun.time).c_str(), views->sun.position.azimuthDeg, views->sun.position.elevationDeg, views->totalMs);
+                    formatIsoUtc(views->sun.time).c_str(), views->sun.position.azimuthDeg, views->sun.position.elevationDeg,
+                    views->totalMs);
         for (const auto& t : views->timings)
             std::printf("  %-13s %8.2f ms%s%s\n", t.stage.c_str(), t.ms, t.note.empty() ? "" : "  ", t.note.c_str());
     }

@@ -24,19 +24,18 @@ using namespace core;
 
 namespace {
 
-const char* kHelp =
-    "usage: sarsnap-cli sweep --params BASE.json --vary FIELD=V1,V2,... [--vary FIELD2=...] --out DIR\n"
-    "    [--preset NAME|FILE.json] [--no-cache] [--thumb PX] [--threads N]\n"
-    "Runs BASE.json (a request: the GUI's session file) and then every combination of the varied values on\n"
-    "the same request and seed. FIELD is a request JSON path: farShore.pixels, blur.noneAboveDeg,\n"
-    "noise.sigma, incidence.tlu (a [list]), shadow.rays, mode, seed, ... (a params section may be named\n"
-    "without 'params.'). Every combination is validated before any run. Writes into DIR (created):\n"
-    "base.png and run_NNN.png (gain applied, as `snapshot` writes them), contact_sheet.png (labelled\n"
-    "thumbnails), sweep.csv (one row per run: the varied values, per-stage and total ms, cached stages,\n"
-    "mean, std, shadow and saturated fractions, RMSE / max / changed fraction against the base, the\n"
-    "parameters' hash) and sweep_request.json. Runs are ordered so the latest stage's field varies\n"
-    "fastest and earlier stages are reused from the cache; --no-cache runs each from scratch.\n"
-    "--preset applies an effect preset ('defaults', 'report 1989' or a preset file) to the base first.\n";
+const char* kHelp = "usage: sarsnap-cli sweep --params BASE.json --vary FIELD=V1,V2,... [--vary FIELD2=...] --out DIR\n"
+                    "    [--preset NAME|FILE.json] [--no-cache] [--thumb PX] [--threads N]\n"
+                    "Runs BASE.json (a request: the GUI's session file) and then every combination of the varied values on\n"
+                    "the same request and seed. FIELD is a request JSON path: farShore.pixels, blur.noneAboveDeg,\n"
+                    "noise.sigma, incidence.tlu (a [list]), shadow.rays, mode, seed, ... (a params section may be named\n"
+                    "without 'params.'). Every combination is validated before any run. Writes into DIR (created):\n"
+                    "base.png and run_NNN.png (gain applied, as `snapshot` writes them), contact_sheet.png (labelled\n"
+                    "thumbnails), sweep.csv (one row per run: the varied values, per-stage and total ms, cached stages,\n"
+                    "mean, std, shadow and saturated fractions, RMSE / max / changed fraction against the base, the\n"
+                    "parameters' hash) and sweep_request.json. Runs are ordered so the latest stage's field varies\n"
+                    "fastest and earlier stages are reused from the cache; --no-cache runs each from scratch.\n"
+                    "--preset applies an effect preset ('defaults', 'report 1989' or a preset file) to the base first.\n";
 
 } // namespace
 
@@ -91,8 +90,8 @@ int sweepCommand(const std::vector<std::string>& argv)
     if (auto p = args.value("preset")) applyPreset(resolvePreset(*p), base);
 
     const SweepResult res = runSweep(scene, base, axes, *out, options);
-    std::printf("sweep of %zu runs (+ base) on %s, %dx%d, seed %llu: %.1f ms%s\n", res.runs.size(), scene->name().c_str(),
-                base.patch.grid, base.patch.grid, static_cast<unsigned long long>(base.seed), res.totalMs,
+    std::printf("sweep of %zu runs (+ base) on %s, %dx%d, seed %llu: %.1f ms%s\n", res.runs.size(), scene->name().c_str(), base.patch.grid,
+                base.patch.grid, static_cast<unsigned long long>(base.seed), res.totalMs,
                 options.reuseStages ? "" : " (every run from scratch)");
     auto line = [&](const SweepRun& r) {
         std::string values, cached;

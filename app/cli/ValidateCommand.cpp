@@ -31,9 +31,10 @@ const char* kHelp =
 
 void printViewshed(const char* label, const ViewshedComparison& v)
 {
-    std::printf("%-40s agreement %7.3f %% (%ld px, %ld excluded), all pixels %6.2f %%; lit %.1f %% vs visible %.1f %%; ours %.1f ms, viewshed %.1f ms (+%.1f ms warp)\n",
-                label, 100 * v.agreement, v.counted, v.excluded, 100 * v.rawAgreement, 100 * v.litFraction, 100 * v.visibleFraction, v.oursMs,
-                v.viewshedMs, v.warpMs);
+    std::printf("%-40s agreement %7.3f %% (%ld px, %ld excluded), all pixels %6.2f %%; lit %.1f %% vs visible %.1f %%; ours %.1f ms, "
+                "viewshed %.1f ms (+%.1f ms warp)\n",
+                label, 100 * v.agreement, v.counted, v.excluded, 100 * v.rawAgreement, 100 * v.litFraction, 100 * v.visibleFraction,
+                v.oursMs, v.viewshedMs, v.warpMs);
 }
 
 } // namespace
@@ -95,7 +96,8 @@ int validateCommand(const std::vector<std::string>& argv)
         }
         const std::string hood = data + "/mt_hood/lf_elev_220_mt_hood_utm.tif";
         const HillshadeComparison h = compareWithHillshade(hood, 270, 10, 40);
-        std::printf("mt_hood I.N vs gdaldem hillshade (az 270, alt 10): max %.3f grey, RMS %.3f; per-pixel at 40 nmi vs collimated: max %.2f, RMS %.2f grey\n",
+        std::printf("mt_hood I.N vs gdaldem hillshade (az 270, alt 10): max %.3f grey, RMS %.3f; per-pixel at 40 nmi vs collimated: max "
+                    "%.2f, RMS %.2f grey\n",
                     h.maxDiffGrey, h.rmsGrey, h.perPixelVsCollimatedMaxGrey, h.perPixelVsCollimatedRmsGrey);
         return 0;
     }

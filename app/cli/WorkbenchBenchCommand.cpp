@@ -109,13 +109,14 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
          }},
         {"noise", "params.noise.sigma", [](SnapshotRequest& r) { r.params.noise.sigma = 11.0; }},
         {"shadow smoothing", "params.shadow.smoothKernel", [](SnapshotRequest& r) { r.params.shadow.smoothKernel[0] *= 1.5; }},
-        {"fidelity (rays)", "params.shadow.rays", [](SnapshotRequest& r) { r.params.shadow.rays = r.params.shadow.rays == 0 ? 9 : r.params.shadow.rays + 1; }},
+        {"fidelity (rays)", "params.shadow.rays",
+         [](SnapshotRequest& r) { r.params.shadow.rays = r.params.shadow.rays == 0 ? 9 : r.params.shadow.rays + 1; }},
         {"gain", "params.gain.intercept", [](SnapshotRequest& r) { r.params.gain.intercept = 10.0; }},
     };
     std::vector<double> refs;
     for (int k = 0; k < 5; ++k) refs.push_back(referenceMs());
-    std::printf("bench-workbench: default scene, grid %d x %d, %d runs per panel, %d threads; full snapshot %.1f ms\n", grid, grid,
-                runs, cv::getNumThreads(), first.totalMs);
+    std::printf("bench-workbench: default scene, grid %d x %d, %d runs per panel, %d threads; full snapshot %.1f ms\n", grid, grid, runs,
+                cv::getNumThreads(), first.totalMs);
     std::printf("| panel | field | median ms | min ms | max ms | stages re-run: median ms | rest ms | median / ref |\n"
                 "|---|---|---:|---:|---:|---|---:|---:|\n");
     for (const PanelEdit& e : edits) {
@@ -175,7 +176,8 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
                 SnapshotRequest edited = base, undone = base;
                 edits[i].edit(edited);
                 if (std::string(edits[i].panel) == "blur (kernel)") undone.params.blur.noneAboveDeg = 90;
-                if (std::string(edits[i].panel) == "blur (large kernel)") undone.params.blur.narrowBelowDeg = undone.params.blur.noneAboveDeg = 90;
+                if (std::string(edits[i].panel) == "blur (large kernel)")
+                    undone.params.blur.narrowBelowDeg = undone.params.blur.noneAboveDeg = 90;
                 pipe.run(undone);
                 const StageClock clock;
                 for (int k = 0; k < runs; ++k) {
@@ -187,7 +189,8 @@ int workbenchBenchCommand(const std::vector<std::string>& argv)
             }
             perf.finish(cases);
             const std::string md = profileMarkdown(cases);
-            std::printf("\nprofile (perf record, all threads, samples attributed to the stage running; top 5 per stage):\n\n%s", md.c_str());
+            std::printf("\nprofile (perf record, all threads, samples attributed to the stage running; top 5 per stage):\n\n%s",
+                        md.c_str());
             std::ofstream out(*pf);
             out << "# sarsnap-cli bench-workbench: profile summary\n\n" << md;
             if (!out) throw InputError("--profile " + *pf + ": cannot write");

@@ -25,10 +25,7 @@ namespace sarsnap::app {
 
 namespace {
 
-QImage grey(const cv::Mat& m)
-{
-    return QImage(m.data, m.cols, m.rows, static_cast<int>(m.step), QImage::Format_Grayscale8).copy();
-}
+QImage grey(const cv::Mat& m) { return QImage(m.data, m.cols, m.rows, static_cast<int>(m.step), QImage::Format_Grayscale8).copy(); }
 
 QImage bgr(const cv::Mat& m)
 {
@@ -59,8 +56,12 @@ ABComparePanel::ABComparePanel(RequestModel* model, QWidget* parent) : QWidget(p
     auto* takeB = new QPushButton(tr("B ← current request"));
     connect(takeA, &QPushButton::clicked, this, &ABComparePanel::takeCurrentAsA);
     connect(takeB, &QPushButton::clicked, this, &ABComparePanel::takeCurrentAsB);
-    connect(aSource_, &QComboBox::activated, this, [this](int i) { if (i > 0) setA(core::builtInPreset(aSource_->itemData(i).toString().toStdString())); });
-    connect(bSource_, &QComboBox::activated, this, [this](int i) { if (i > 0) setB(core::builtInPreset(bSource_->itemData(i).toString().toStdString())); });
+    connect(aSource_, &QComboBox::activated, this, [this](int i) {
+        if (i > 0) setA(core::builtInPreset(aSource_->itemData(i).toString().toStdString()));
+    });
+    connect(bSource_, &QComboBox::activated, this, [this](int i) {
+        if (i > 0) setB(core::builtInPreset(bSource_->itemData(i).toString().toStdString()));
+    });
     top->addWidget(new QLabel(tr("<b>A</b>")), 0, 0);
     top->addWidget(aSource_, 0, 1);
     top->addWidget(takeA, 0, 2);
@@ -105,8 +106,8 @@ ABComparePanel::ABComparePanel(RequestModel* model, QWidget* parent) : QWidget(p
     statsTable_ = new QTableWidget(7, 2);
     statsTable_->setObjectName("abStats");
     statsTable_->setHorizontalHeaderLabels({tr("A"), tr("B")});
-    statsTable_->setVerticalHeaderLabels({tr("mean"), tr("std"), tr("in shadow"), tr("saturated"), tr("RMSE B − A"), tr("max |B − A|"),
-                                          tr("pixels changed")});
+    statsTable_->setVerticalHeaderLabels(
+        {tr("mean"), tr("std"), tr("in shadow"), tr("saturated"), tr("RMSE B − A"), tr("max |B − A|"), tr("pixels changed")});
     statsTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     statsTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     bl->addWidget(statsTable_, 2);
@@ -126,7 +127,8 @@ ABComparePanel::ABComparePanel(RequestModel* model, QWidget* parent) : QWidget(p
     split->setStretchFactor(1, 1);
     v->addWidget(split, 1);
 
-    auto* f = new QShortcut(QKeySequence(Qt::Key_F), this, [this] { flip(); }, Qt::WidgetWithChildrenShortcut);
+    auto* f = new QShortcut(
+        QKeySequence(Qt::Key_F), this, [this] { flip(); }, Qt::WidgetWithChildrenShortcut);
     f->setObjectName("abFlipKey");
     setA(a_);
     setB(b_);
@@ -139,7 +141,8 @@ void ABComparePanel::fillSources()
     for (QComboBox* c : {aSource_, bSource_}) {
         c->clear();
         c->addItem(tr("preset…"));
-        for (const core::EffectPreset& p : core::builtInPresets()) c->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+        for (const core::EffectPreset& p : core::builtInPresets())
+            c->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
     }
 }
 

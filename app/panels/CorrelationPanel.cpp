@@ -119,8 +119,10 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
         return true;
     });
     auto* row3 = new QHBoxLayout;
-    const std::pair<const char*, QString> weather[] = {{"environment.airTempC", tr("Air")}, {"environment.airSwingK", tr("daily swing")},
-                                                       {"environment.humidityPct", tr("humidity")}, {"environment.windMs", tr("wind")},
+    const std::pair<const char*, QString> weather[] = {{"environment.airTempC", tr("Air")},
+                                                       {"environment.airSwingK", tr("daily swing")},
+                                                       {"environment.humidityPct", tr("humidity")},
+                                                       {"environment.windMs", tr("wind")},
                                                        {"environment.cloud", tr("cloud")}};
     for (const auto& [path, title] : weather) {
         auto* label = new QLabel(title, this);
@@ -145,7 +147,8 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     watcher_ = new QFutureWatcher<Computed>(this);
     connect(watcher_, &QFutureWatcherBase::finished, this, &CorrelationPanel::onComputed);
     connect(time_, &QSlider::valueChanged, this, [this] {
-        timeLabel_->setText(tr("%1 local").arg(QString("%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0'))));
+        timeLabel_->setText(
+            tr("%1 local").arg(QString("%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0'))));
         compute();
     });
     timeLabel_->setText(tr("%1 local").arg("14:00"));
@@ -158,8 +161,12 @@ CorrelationPanel::CorrelationPanel(RequestModel* model, QWidget* parent) : QWidg
     });
     level_->setEnabled(false);
     gain_->setEnabled(false);
-    connect(level_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
-    connect(gain_, &QDoubleSpinBox::valueChanged, this, [this] { if (!autoGain_->isChecked()) refreshIr(); });
+    connect(level_, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!autoGain_->isChecked()) refreshIr();
+    });
+    connect(gain_, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!autoGain_->isChecked()) refreshIr();
+    });
     connect(mode_, &QComboBox::currentIndexChanged, this, &CorrelationPanel::applyMode);
     connect(mix_, &QSlider::valueChanged, this, [this](int v) { views_->setMix(v / 100.0); });
     connect(views_, &ui::LinkedViews::cursorMoved, this, &CorrelationPanel::updateReadout);
@@ -219,10 +226,7 @@ void CorrelationPanel::setComputeWhileHidden(bool on)
     if (on && snap_ && (!current_ || current_->planView != snap_->planView)) compute();
 }
 
-CorrelationPanel::~CorrelationPanel()
-{
-    watcher_->waitForFinished();
-}
+CorrelationPanel::~CorrelationPanel() { watcher_->waitForFinished(); }
 
 int CorrelationPanel::minutesOfDay() const { return time_->value() * 10; }
 
@@ -232,7 +236,8 @@ core::Environment CorrelationPanel::environment() const
 {
     core::Environment env = model_->request().environment;
     const std::string date = env.time.size() >= 10 ? env.time.substr(0, 10) : "2026-06-21";
-    env.time = date + QString("T%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0')).toStdString();
+    env.time =
+        date + QString("T%1:%2").arg(minutesOfDay() / 60, 2, 10, QChar('0')).arg(minutesOfDay() % 60, 2, 10, QChar('0')).toStdString();
     env.band = band_->currentData().toString() == "mwir" ? core::IrBand::Mwir : core::IrBand::Lwir;
     return env;
 }
@@ -303,10 +308,10 @@ void CorrelationPanel::onComputed()
     double tables = 0;
     for (const auto& t : v->timings)
         if (t.stage == "thermalTables" && !t.cached) tables = t.ms;
-    status_->setText(tr("Sun azimuth %1, elevation %2 deg; visual + IR in %3 ms%4")
-                         .arg(Labels::num(v->sun.position.azimuthDeg, 1), Labels::num(v->sun.position.elevationDeg, 1),
-                              Labels::num(v->totalMs, 0),
-                              tables > 0 ? tr(" (thermal tables built in %1 ms)").arg(Labels::num(tables, 0)) : tr(" (thermal tables reused)")));
+    status_->setText(
+        tr("Sun azimuth %1, elevation %2 deg; visual + IR in %3 ms%4")
+            .arg(Labels::num(v->sun.position.azimuthDeg, 1), Labels::num(v->sun.position.elevationDeg, 1), Labels::num(v->totalMs, 0),
+                 tables > 0 ? tr(" (thermal tables built in %1 ms)").arg(Labels::num(tables, 0)) : tr(" (thermal tables reused)")));
     if (views_->hasCursor()) updateReadout(views_->cursorPoint());
     emit viewsUpdated();
 }
@@ -333,14 +338,15 @@ void CorrelationPanel::updateReadout(QPointF p)
     if (r < 0 || c < 0 || r >= N || c >= N) return;
     const core::LatLon ll = snap_->geometry->pixelToLatLon(p.y(), p.x());
     const core::PlanView& pv = *snap_->planView;
-    QString text = tr("row %1 col %2  lat %3 lon %4  elevation %5 m  height %6 m  material %7  SAR %8")
-                       .arg(r)
-                       .arg(c)
-                       .arg(Labels::num(ll.latDeg, 6), Labels::num(ll.lonDeg, 6), Labels::num(pv.elevation.at<float>(r, c), 1),
-                            Labels::num(pv.height.at<float>(r, c), 1))
-                       .arg(model_->scene() ? QString::fromStdString(model_->scene()->materials().material(pv.material.at<std::uint16_t>(r, c)).name)
-                                            : QString())
-                       .arg(snap_->displayed().at<std::uint8_t>(r, c));
+    QString text =
+        tr("row %1 col %2  lat %3 lon %4  elevation %5 m  height %6 m  material %7  SAR %8")
+            .arg(r)
+            .arg(c)
+            .arg(Labels::num(ll.latDeg, 6), Labels::num(ll.lonDeg, 6), Labels::num(pv.elevation.at<float>(r, c), 1),
+                 Labels::num(pv.height.at<float>(r, c), 1))
+            .arg(model_->scene() ? QString::fromStdString(model_->scene()->materials().material(pv.material.at<std::uint16_t>(r, c)).name)
+                                 : QString())
+            .arg(snap_->displayed().at<std::uint8_t>(r, c));
     if (current_ && current_->planView == snap_->planView && !current_->visual.empty()) {
         const cv::Vec3b bgr = current_->visual.at<cv::Vec3b>(r, c);
         text += tr("\nvisual RGB %1,%2,%3  %4  IR %5 K (%6 C)  radiance %7 W/(m2 sr)")

@@ -25,7 +25,7 @@ class QSlider;
 namespace sarsnap::core {
 class SensorPipeline;
 class Scene;
-}
+} // namespace sarsnap::core
 namespace sarsnap::ui {
 class LinkedViews;
 }

@@ -136,7 +136,8 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     markOnMap_->setToolTip(tr("While ticked, a left click on the map adds a target there to the selected trial"));
     snap_ = new QCheckBox(tr("Snap to features"), trialBox);
     snap_->setChecked(true);
-    snap_->setToolTip(tr("A click within 10 pixels of a feature's vertex (a building corner, a road's junction or bend) takes that vertex"));
+    snap_->setToolTip(
+        tr("A click within 10 pixels of a feature's vertex (a building corner, a road's junction or bend) takes that vertex"));
     mark->addWidget(targetName_, 1);
     mark->addWidget(markOnMap_);
     mark->addWidget(snap_);
@@ -157,7 +158,8 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     run->addWidget(traineeId_, 1);
     run->addWidget(start_);
     results_ = new QTableWidget(0, 7, runBox);
-    results_->setHorizontalHeaderLabels({tr("trainee"), tr("trial"), tr("target"), tr("error m"), tr("error px"), tr("time s"), tr("zoom")});
+    results_->setHorizontalHeaderLabels(
+        {tr("trainee"), tr("trial"), tr("target"), tr("error m"), tr("error px"), tr("time s"), tr("zoom")});
     results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     results_->verticalHeader()->hide();
     results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -178,9 +180,8 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
     answer_ = new TrialAnswerView(controller_, this);
     row->addWidget(answer_, 1);
 
-    connect(newB, &QPushButton::clicked, this, [this] {
-        controller_->newExercise(name_->text().trimmed().isEmpty() ? tr("New exercise") : name_->text().trimmed());
-    });
+    connect(newB, &QPushButton::clicked, this,
+            [this] { controller_->newExercise(name_->text().trimmed().isEmpty() ? tr("New exercise") : name_->text().trimmed()); });
     connect(openB, &QPushButton::clicked, this, [this] {
         const QString f = QFileDialog::getOpenFileName(this, tr("Open exercise"), {}, tr("Exercise (*.json)"));
         if (!f.isEmpty()) openFile(f);
@@ -205,15 +206,25 @@ ExercisePanel::ExercisePanel(RequestModel* model, ui::MapView* map, QWidget* par
             markOnMap_->setChecked(true); // what comes next: marking its targets
         }
     });
-    connect(trials_, &QListWidget::currentRowChanged, this, [this] { refreshLists(); refreshMarks(); });
+    connect(trials_, &QListWidget::currentRowChanged, this, [this] {
+        refreshLists();
+        refreshMarks();
+    });
     connect(start_, &QPushButton::clicked, this, [this] {
         const int i = trials_->currentRow();
-        if (i < 0) { message_->setText(tr("Select a trial first.")); return; }
-        if (controller_->exercise().trials[i].targets.empty()) { message_->setText(tr("The trial has no target yet.")); return; }
+        if (i < 0) {
+            message_->setText(tr("Select a trial first."));
+            return;
+        }
+        if (controller_->exercise().trials[i].targets.empty()) {
+            message_->setText(tr("The trial has no target yet."));
+            return;
+        }
         // In front of the trainee first (the trainee's display, or the locked trainee view):
         // a trial is never run where the instructor's side shows its targets.
         if (!trialDisplay_ || !trialDisplay_()) {
-            message_->setText(tr("The trial runs on the trainee's display: set the instructor PIN (View > Set instructor PIN…) or open a trainee display."));
+            message_->setText(tr(
+                "The trial runs on the trainee's display: set the instructor PIN (View > Set instructor PIN…) or open a trainee display."));
             return;
         }
         message_->clear();
@@ -278,10 +289,11 @@ void ExercisePanel::setTrainee(bool on)
         double ar = 0, ac = 0;
         controller_->snapshot()->geometry->latLonToPixel(last.answer, ar, ac);
         view->setAnswerMark(QPointF(ac, ar));
-        if (!controller_->running()) answer_->promptLabel()->setText(tr("Trial '%1': truth (green) and answer (cyan); error %2 m, %3 px")
-                                                          .arg(QString::fromStdString(last.trial))
-                                                          .arg(last.errorM, 0, 'f', 1)
-                                                          .arg(last.errorPx, 0, 'f', 2));
+        if (!controller_->running())
+            answer_->promptLabel()->setText(tr("Trial '%1': truth (green) and answer (cyan); error %2 m, %3 px")
+                                                .arg(QString::fromStdString(last.trial))
+                                                .arg(last.errorM, 0, 'f', 1)
+                                                .arg(last.errorPx, 0, 'f', 2));
     }
     refreshMarks();
 }
@@ -349,7 +361,10 @@ void ExercisePanel::refreshLists()
     const int i = trials_->currentRow();
     if (i >= 0 && i < static_cast<int>(e.trials.size()))
         for (const auto& t : e.trials[i].targets)
-            targets_->addItem(QString("%1  (%2, %3)").arg(QString::fromStdString(t.name)).arg(t.position.latDeg, 0, 'f', 5).arg(t.position.lonDeg, 0, 'f', 5));
+            targets_->addItem(QString("%1  (%2, %3)")
+                                  .arg(QString::fromStdString(t.name))
+                                  .arg(t.position.latDeg, 0, 'f', 5)
+                                  .arg(t.position.lonDeg, 0, 'f', 5));
 }
 
 void ExercisePanel::refreshMarks()
@@ -380,9 +395,9 @@ void ExercisePanel::showResults()
     const auto& a = controller_->answers().back();
     const int r = results_->rowCount();
     results_->insertRow(r);
-    const QStringList cells = {QString::fromStdString(a.trainee), QString::fromStdString(a.trial), QString::fromStdString(a.target),
-                               QString::number(a.errorM, 'f', 1), QString::number(a.errorPx, 'f', 2),
-                               QString::number(a.timeS, 'f', 1), QString::number(a.zoom, 'f', 2)};
+    const QStringList cells = {QString::fromStdString(a.trainee), QString::fromStdString(a.trial),    QString::fromStdString(a.target),
+                               QString::number(a.errorM, 'f', 1), QString::number(a.errorPx, 'f', 2), QString::number(a.timeS, 'f', 1),
+                               QString::number(a.zoom, 'f', 2)};
     for (int c = 0; c < cells.size(); ++c) results_->setItem(r, c, new QTableWidgetItem(cells[c]));
     // The summary over the results file (every trainee so far), as `sarsnap-cli exercise score` prints it.
     try {
@@ -390,11 +405,17 @@ void ExercisePanel::showResults()
         QStringList lines;
         for (const auto& s : summarizeByTrainee(all))
             lines << tr("%1: answers %2, error median %3 m, p90 %4 m; time median %5 s")
-                         .arg(QString::fromStdString(s.key)).arg(s.answers).arg(s.medianErrorM, 0, 'f', 1)
-                         .arg(s.p90ErrorM, 0, 'f', 1).arg(s.medianTimeS, 0, 'f', 1);
+                         .arg(QString::fromStdString(s.key))
+                         .arg(s.answers)
+                         .arg(s.medianErrorM, 0, 'f', 1)
+                         .arg(s.p90ErrorM, 0, 'f', 1)
+                         .arg(s.medianTimeS, 0, 'f', 1);
         for (const auto& s : summarizeByTrial(all))
-            lines << tr("%1: answers %2, error median %3 m, p90 %4 m").arg(QString::fromStdString(s.key)).arg(s.answers)
-                         .arg(s.medianErrorM, 0, 'f', 1).arg(s.p90ErrorM, 0, 'f', 1);
+            lines << tr("%1: answers %2, error median %3 m, p90 %4 m")
+                         .arg(QString::fromStdString(s.key))
+                         .arg(s.answers)
+                         .arg(s.medianErrorM, 0, 'f', 1)
+                         .arg(s.p90ErrorM, 0, 'f', 1);
         summary_->setText(lines.join('\n') + "\n" + tr("results: %1").arg(controller_->resultsCsvPath()));
     } catch (const std::exception& e) {
         summary_->setText(QString::fromStdString(e.what()));

@@ -25,7 +25,10 @@ class QPushButton;
 class QSlider;
 class QTableWidget;
 
-namespace sarsnap::ui { class MapView; class TargetImageView; }
+namespace sarsnap::ui {
+class MapView;
+class TargetImageView;
+} // namespace sarsnap::ui
 
 namespace sarsnap::app {
 

@@ -69,8 +69,8 @@ HistoryModel::Place HistoryModel::add(std::shared_ptr<const core::Snapshot> snap
     return insert(std::move(v), 0, at);
 }
 
-HistoryModel::Place HistoryModel::addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs,
-                                              double sigma, double centerRangeM, int number)
+HistoryModel::Place HistoryModel::addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs, double sigma,
+                                              double centerRangeM, int number)
 {
     Place at = find(request);
     if (at.row >= 0 && at.variant >= 0) return at;
@@ -136,7 +136,10 @@ double HistoryModel::heldBytes() const
     return sum;
 }
 
-void HistoryModel::touch(int row, int v) { entries_.at(static_cast<std::size_t>(row)).variants.at(static_cast<std::size_t>(v)).used = ++clock_; }
+void HistoryModel::touch(int row, int v)
+{
+    entries_.at(static_cast<std::size_t>(row)).variants.at(static_cast<std::size_t>(v)).used = ++clock_;
+}
 
 void HistoryModel::enforceBudget(int keepRow, int keepVariant)
 {
@@ -181,12 +184,9 @@ QString HistoryModel::variantLabel(int row, int v) const
 {
     const Variant& var = variant(row, v);
     const core::SnapshotRequest& r = var.request;
-    const QString sigma = r.params.noise.sigma < 0 ? tr("σ %1 (from mode)").arg(Labels::num(var.sigma, 1))
-                                                   : tr("σ %1").arg(Labels::num(var.sigma, 1));
-    QString label = tr("%1, %2, seed %3, %4")
-        .arg(Labels::mode(r.mode), sigma)
-        .arg(r.seed)
-        .arg(var.time.toString("HH:mm:ss"));
+    const QString sigma =
+        r.params.noise.sigma < 0 ? tr("σ %1 (from mode)").arg(Labels::num(var.sigma, 1)) : tr("σ %1").arg(Labels::num(var.sigma, 1));
+    QString label = tr("%1, %2, seed %3, %4").arg(Labels::mode(r.mode), sigma).arg(r.seed).arg(var.time.toString("HH:mm:ss"));
     // The workbench's preset and the hash of the effective parameters.
     if (!r.preset.empty()) label += tr(", preset %1").arg(QString::fromStdString(r.preset));
     if (!var.paramsHash.empty()) label += tr(", params %1").arg(QString::fromStdString(var.paramsHash));
@@ -202,8 +202,9 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const
     switch (role) {
     case Qt::DisplayRole: {
         const QString time = e.variants.front().time.toString("HH:mm:ss");
-        QString line2 = tr("%1 · %2 · %3").arg(Labels::nmi(r.patch.scaleNmi), Labels::feet(r.patch.ownship.altFt),
-                                              tr("hdg %1").arg(Labels::degrees(r.patch.ownship.headingDeg, 0)));
+        QString line2 = tr("%1 · %2 · %3")
+                            .arg(Labels::nmi(r.patch.scaleNmi), Labels::feet(r.patch.ownship.altFt),
+                                 tr("hdg %1").arg(Labels::degrees(r.patch.ownship.headingDeg, 0)));
         QString line3 = tr("%1 at %2").arg(Labels::mode(r.mode), Labels::nmi(std::round(core::mToNmi(v.centerRangeM) * 10) / 10));
         if (e.variants.size() > 1) line3 += tr(" · %n variants", nullptr, static_cast<int>(e.variants.size()));
         return tr("#%1 %2").arg(e.number).arg(time) + "\n" + line2 + "\n" + line3;

@@ -36,18 +36,17 @@ public:
         std::string key; ///< requestKey
         double totalMs = 0, sigma = 0, centerRangeM = 0;
         std::string paramsHash; ///< of the effective parameters (study/EffectPreset.h); empty when restored
-        double bytes = 0;     ///< what its layers hold (the request's estimate)
-        QImage thumbnail;     ///< null for a restored variant never rendered here
+        double bytes = 0;       ///< what its layers hold (the request's estimate)
+        QImage thumbnail;       ///< null for a restored variant never rendered here
         std::uint64_t used = 0; ///< when it was last added or shown (larger = later)
     };
     struct Entry {
-        int number = 0; ///< #n in the order geometries were first made
+        int number = 0;       ///< #n in the order geometries were first made
         std::string geometry; ///< geometryKey
         std::vector<Variant> variants;
         int current = 0; ///< the variant shown for this row
         QImage thumbnail;
     };
-
 
     /// Adds a snapshot where it belongs; returns its row and variant, and whether it was new.
     struct Place {
@@ -63,8 +62,8 @@ public:
     void setBudgetBytes(double bytes);
     double heldBytes() const;
     /// A variant known only by its request and figures (a session restored after a crash).
-    Place addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs, double sigma,
-                      double centerRangeM, int number);
+    Place addRestored(const core::SnapshotRequest& request, const QDateTime& time, double totalMs, double sigma, double centerRangeM,
+                      int number);
     /// Gives a let-go variant its layers back (its request was re-run).
     void restoreLayers(int row, int v, std::shared_ptr<const core::Snapshot> snapshot);
 

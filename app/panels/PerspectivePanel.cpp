@@ -105,8 +105,8 @@ std::string PerspectivePanel::keyOf(const core::SnapshotRequest& r) const
     std::ostringstream k;
     k.precision(17);
     k << model_->scene().get() << ' ' << r.patch.center.latDeg << ' ' << r.patch.center.lonDeg << ' ' << r.patch.scaleNmi << ' '
-      << r.patch.grid << ' ' << r.patch.ownship.position.latDeg << ' ' << r.patch.ownship.position.lonDeg << ' '
-      << r.patch.ownship.altFt << ' ' << r.patch.ownship.headingDeg << ' ' << r.polygons;
+      << r.patch.grid << ' ' << r.patch.ownship.position.latDeg << ' ' << r.patch.ownship.position.lonDeg << ' ' << r.patch.ownship.altFt
+      << ' ' << r.patch.ownship.headingDeg << ' ' << r.polygons;
     return k.str();
 }
 

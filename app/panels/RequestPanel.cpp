@@ -259,8 +259,8 @@ void RequestPanel::sync()
     const core::SnapshotRequest& r = model_->request();
     const auto& p = r.patch;
     {
-        const QSignalBlocker b1(latSpin_), b2(lonSpin_), b3(rangeSpin_), b4(bearingSpin_), b5(altSpin_), b6(headingSpin_),
-            b7(scaleCombo_), b8(gridCombo_), b9(fidelityCombo_);
+        const QSignalBlocker b1(latSpin_), b2(lonSpin_), b3(rangeSpin_), b4(bearingSpin_), b5(altSpin_), b6(headingSpin_), b7(scaleCombo_),
+            b8(gridCombo_), b9(fidelityCombo_);
         latSpin_->setValue(p.center.latDeg);
         lonSpin_->setValue(p.center.lonDeg);
         rangeSpin_->setValue(model_->rangeNmi());
@@ -315,9 +315,6 @@ void RequestPanel::refreshEstimate()
             .arg(Labels::num(factor, 2)));
 }
 
-void RequestPanel::addBesideRequest(QWidget* w)
-{
-    beside_->addWidget(w, beside_->count() == 0 ? 0 : 1);
-}
+void RequestPanel::addBesideRequest(QWidget* w) { beside_->addWidget(w, beside_->count() == 0 ? 0 : 1); }
 
 } // namespace sarsnap::app

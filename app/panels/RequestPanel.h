@@ -17,7 +17,9 @@ class QProgressBar;
 class QPushButton;
 class QSlider;
 
-namespace sarsnap::ui { class MapView; }
+namespace sarsnap::ui {
+class MapView;
+}
 
 namespace sarsnap::app {
 

@@ -201,10 +201,11 @@ void SarPanel::setModes(const core::RadarModeTable* modes)
     if (modes)
         for (const auto& [name, mode] : modes->modes()) {
             modeCombo_->addItem(Labels::mode(name), QString::fromStdString(name));
-            modeCombo_->setItemData(modeCombo_->count() - 1,
-                                    tr("%1 (sigma %2): %3")
-                                        .arg(QString::fromStdString(name), Labels::num(mode.sigma, 1), QString::fromStdString(mode.description)),
-                                    Qt::ToolTipRole);
+            modeCombo_->setItemData(
+                modeCombo_->count() - 1,
+                tr("%1 (sigma %2): %3")
+                    .arg(QString::fromStdString(name), Labels::num(mode.sigma, 1), QString::fromStdString(mode.description)),
+                Qt::ToolTipRole);
         }
     sync();
 }
@@ -217,10 +218,9 @@ void SarPanel::showSnapshot(std::shared_ptr<const core::Snapshot> snapshot, cons
     const double rangeNmi = core::mToNmi(shown_->geometry->centerRangeM());
     const double bearing = std::fmod(shown_->geometry->bearingFromOwnshipDeg() + 360.0, 360.0);
     caption_->setText(tr("<b>%1</b> · %2<br>patch %3, %4 · range %5 at %6<br>scale %7 · %8 · heading %9 · %10 preset · %11")
-                          .arg(sceneName.toHtmlEscaped(), time.toString("HH:mm:ss"),
-                               Labels::num(p.center.latDeg, 5), Labels::num(p.center.lonDeg, 5), Labels::nmi(std::round(rangeNmi * 100) / 100),
-                               Labels::degrees(bearing, 0), Labels::nmi(p.scaleNmi), Labels::feet(p.ownship.altFt),
-                               Labels::degrees(p.ownship.headingDeg, 0))
+                          .arg(sceneName.toHtmlEscaped(), time.toString("HH:mm:ss"), Labels::num(p.center.latDeg, 5),
+                               Labels::num(p.center.lonDeg, 5), Labels::nmi(std::round(rangeNmi * 100) / 100), Labels::degrees(bearing, 0),
+                               Labels::nmi(p.scaleNmi), Labels::feet(p.ownship.altFt), Labels::degrees(p.ownship.headingDeg, 0))
                           .arg(Labels::fidelity(r.fidelity), Labels::mode(r.mode)));
     sar_->setGeometry(shown_->geometry);
     showLayer();
@@ -377,10 +377,8 @@ void SarPanel::updateReadout(int row, int col)
                                .arg(Labels::num(s.planView->height.at<float>(row, col), 1))
                                .arg(s.shadows->mask.at<std::uint8_t>(row, col) ? tr("lit") : tr("shadow"))
                                .arg(Labels::num(s.incidence->iDotN.at<float>(row, col), 3));
-    readout_->setText(tr("row %1 col %2  %3, %4  %5\n%6")
-                          .arg(row)
-                          .arg(col)
-                          .arg(Labels::num(p.latDeg, 6), Labels::num(p.lonDeg, 6), rangeAz, values));
+    readout_->setText(
+        tr("row %1 col %2  %3, %4  %5\n%6").arg(row).arg(col).arg(Labels::num(p.latDeg, 6), Labels::num(p.lonDeg, 6), rangeAz, values));
 }
 
 } // namespace sarsnap::app

@@ -83,7 +83,7 @@ signals:
 
 private:
     void showLayer();
-    void sync();            ///< model -> mode/noise/gain controls
+    void sync(); ///< model -> mode/noise/gain controls
     void updateStale();
     void updateReadout(int row, int col);
     void gainChanged();

@@ -59,7 +59,8 @@ void setCell(core::ThermalMaterial& m, int column, double v)
 bool applies(const core::ThermalMaterial& m, int column)
 {
     if (column == ThermalEditor::WaterSwing) return m.water;
-    if (column == ThermalEditor::Conductivity || column == ThermalEditor::HeatCapacity || column == ThermalEditor::Evaporative) return !m.water;
+    if (column == ThermalEditor::Conductivity || column == ThermalEditor::HeatCapacity || column == ThermalEditor::Evaporative)
+        return !m.water;
     return column == ThermalEditor::Albedo || column == ThermalEditor::Emissivity;
 }
 
@@ -71,8 +72,8 @@ ThermalEditor::ThermalEditor(RequestModel* model, std::function<bool(const core:
     auto* v = new QVBoxLayout(this);
     table_ = new QTableWidget(0, Columns);
     table_->setObjectName("thermalTable");
-    table_->setHorizontalHeaderLabels({tr("material"), tr("albedo"), tr("emissivity"), tr("k W/(m K)"), tr("ρc MJ/(m³ K)"),
-                                       tr("evaporative"), tr("water swing K")});
+    table_->setHorizontalHeaderLabels(
+        {tr("material"), tr("albedo"), tr("emissivity"), tr("k W/(m K)"), tr("ρc MJ/(m³ K)"), tr("evaporative"), tr("water swing K")});
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setStretchLastSection(true);
     v->addWidget(table_, 1);
@@ -152,7 +153,8 @@ void ThermalEditor::onCellChanged(int row, int column)
     // Text that is not a number goes to the validation as NaN, which refuses it in its words.
     setCell(m, column, ok ? v : std::numeric_limits<double>::quiet_NaN());
     const auto b = base_.entries().find(name);
-    if (b != base_.entries().end() && core::thermalMaterialJson(b->second) == core::thermalMaterialJson(m)) c.environment.thermal.erase(name);
+    if (b != base_.entries().end() && core::thermalMaterialJson(b->second) == core::thermalMaterialJson(m))
+        c.environment.thermal.erase(name);
     else c.environment.thermal[name] = m;
     if (!commit_(c)) sync();
 }

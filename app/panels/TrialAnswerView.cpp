@@ -56,7 +56,12 @@ TrialAnswerView::TrialAnswerView(ExerciseController* controller, QWidget* parent
         view_->clearAnswer();
         confirm_->setEnabled(false);
         // The controller moves on to the next target after this signal: prompt once it has.
-        QMetaObject::invokeMethod(this, [this] { if (controller_->running()) showPrompt(); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this] {
+                if (controller_->running()) showPrompt();
+            },
+            Qt::QueuedConnection);
     });
     connect(controller_, &ExerciseController::trialFinished, this, [this] {
         prompt_->setText(forTrainee_ ? tr("Trial complete. Thank you: hand back to the instructor.") : tr("Trial complete."));

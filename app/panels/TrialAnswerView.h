@@ -9,7 +9,9 @@ class QLabel;
 class QPushButton;
 class QSlider;
 
-namespace sarsnap::ui { class TargetImageView; }
+namespace sarsnap::ui {
+class TargetImageView;
+}
 
 namespace sarsnap::app {
 

@@ -71,9 +71,8 @@ WorkbenchPanel::WorkbenchPanel(RequestModel* model, QWidget* parent) : QWidget(p
     noise_ = new NoisePage(model_, commit);
     shadow_ = new ShadowPage(model_, commit);
     const std::pair<WorkbenchPage*, QString> pages[] = {
-        {presets, tr("Presets")},         {farShore_, tr("Far shore")}, {brightening_, tr("Brightening")},
-        {blur_, tr("Blur")},              {incidence_, tr("Incidence")}, {noise_, tr("Noise")},
-        {shadow_, tr("Shadows, fidelity")},
+        {presets, tr("Presets")},      {farShore_, tr("Far shore")}, {brightening_, tr("Brightening")},  {blur_, tr("Blur")},
+        {incidence_, tr("Incidence")}, {noise_, tr("Noise")},        {shadow_, tr("Shadows, fidelity")},
     };
     for (const auto& [page, title] : pages) {
         add(page, title);
@@ -160,7 +159,10 @@ QPushButton* WorkbenchPanel::modeValuesButton() const { return noise_->modeValue
 
 // ---- presets
 
-core::SnapshotRequest WorkbenchPanel::withRecordedPreset(core::SnapshotRequest r) const { return presetBar_->withRecordedPreset(std::move(r)); }
+core::SnapshotRequest WorkbenchPanel::withRecordedPreset(core::SnapshotRequest r) const
+{
+    return presetBar_->withRecordedPreset(std::move(r));
+}
 bool WorkbenchPanel::applyPresetNamed(const QString& name) { return presetBar_->applyPresetNamed(name); }
 bool WorkbenchPanel::savePresetAs(const QString& name, const QString& path) { return presetBar_->savePresetAs(name, path); }
 bool WorkbenchPanel::loadPresetFile(const QString& path) { return presetBar_->loadPresetFile(path); }

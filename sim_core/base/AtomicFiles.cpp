@@ -49,8 +49,8 @@ void refuseOutputsThatAreInputs(const std::vector<std::string>& outputs, const s
         if (!fs::exists(in, ec)) continue;
         for (const std::string& out : outputs) {
             if (fs::exists(out, ec) ? fs::equivalent(in, out, ec) : fs::weakly_canonical(in, ec) == fs::weakly_canonical(out, ec))
-                throw InputError(describe(out, "", "is an input of this run (" + in +
-                                                       "); refusing to overwrite it: choose another output name"));
+                throw InputError(
+                    describe(out, "", "is an input of this run (" + in + "); refusing to overwrite it: choose another output name"));
         }
     }
 }

@@ -18,8 +18,8 @@ void useHugePagesForLayers(std::size_t poolBytes = std::size_t(128) << 20);
 
 /// Statistics of the large-buffer allocator (zero before useHugePagesForLayers).
 struct HugePageStats {
-    std::size_t mapped = 0;   ///< mappings made
-    std::size_t reused = 0;   ///< allocations served from the pool
+    std::size_t mapped = 0; ///< mappings made
+    std::size_t reused = 0; ///< allocations served from the pool
     std::size_t pooledBytes = 0;
 };
 HugePageStats hugePageStats();

@@ -20,12 +20,11 @@ Json parseJsonText(const std::string& text, const std::string& file);
 /// A cursor into a parsed document that remembers its file and field path for error messages.
 class JsonField {
 public:
-    JsonField(const Json& value, std::string file, std::string path = "")
-        : v_(&value), file_(std::move(file)), path_(std::move(path)) {}
+    JsonField(const Json& value, std::string file, std::string path = "") : v_(&value), file_(std::move(file)), path_(std::move(path)) {}
     bool has(const std::string& key) const { return v_->is_object() && v_->contains(key); }
-    JsonField operator[](const std::string& key) const;   ///< required member
-    JsonField operator[](std::size_t index) const;         ///< array element
-    std::size_t size() const;                              ///< array size (error when not an array)
+    JsonField operator[](const std::string& key) const; ///< required member
+    JsonField operator[](std::size_t index) const;      ///< array element
+    std::size_t size() const;                           ///< array size (error when not an array)
     bool isArray() const { return v_->is_array(); }
     bool isObject() const { return v_->is_object(); }
     bool isString() const { return v_->is_string(); }

@@ -20,8 +20,8 @@ namespace sarsnap::core {
 cv::Mat normalizedKernel(int rows, int cols, const std::vector<double>& k, const char* name)
 {
     if (rows < 1 || cols < 1 || static_cast<int>(k.size()) != rows * cols)
-        throw InputError(describe("params", name, "needs rows x cols = " + std::to_string(rows * cols) + " values, got " +
-                                                      std::to_string(k.size())));
+        throw InputError(
+            describe("params", name, "needs rows x cols = " + std::to_string(rows * cols) + " values, got " + std::to_string(k.size())));
     double sum = 0;
     for (double v : k) {
         if (!std::isfinite(v)) throw InputError(describe("params", name, "holds a value that is not finite"));

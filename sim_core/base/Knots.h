@@ -18,8 +18,7 @@ inline std::vector<int> knotIndices(int n, int every)
 
 /// out[knots[j]] = exact[j], and linear in between: out[i] = lerp(exact[j], exact[j + 1], f) with
 /// f = (i - knots[j]) / (knots[j + 1] - knots[j]).
-template <typename T, typename Lerp>
-void fillBetweenKnots(const std::vector<int>& knots, const std::vector<T>& exact, T* out, Lerp&& lerp)
+template <typename T, typename Lerp> void fillBetweenKnots(const std::vector<int>& knots, const std::vector<T>& exact, T* out, Lerp&& lerp)
 {
     for (std::size_t j = 0; j < knots.size(); ++j) out[knots[j]] = exact[j];
     for (std::size_t j = 0; j + 1 < knots.size(); ++j) {

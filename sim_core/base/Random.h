@@ -30,19 +30,25 @@ constexpr double uniformAt(std::uint64_t seed, int row, int col)
 }
 
 /// Philox4x32-10 of a 128-bit counter (c0..c3) under a 64-bit key: four uniform 32-bit words.
-inline void philox4x32(std::uint32_t c0, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, std::uint32_t k0,
-                       std::uint32_t k1, std::uint32_t out[4])
+inline void philox4x32(std::uint32_t c0, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, std::uint32_t k0, std::uint32_t k1,
+                       std::uint32_t out[4])
 {
     for (int round = 0; round < 10; ++round) {
         const std::uint64_t p0 = static_cast<std::uint64_t>(0xD2511F53u) * c0;
         const std::uint64_t p1 = static_cast<std::uint64_t>(0xCD9E8D57u) * c2;
         const std::uint32_t n0 = static_cast<std::uint32_t>(p1 >> 32) ^ c1 ^ k0, n1 = static_cast<std::uint32_t>(p1);
         const std::uint32_t n2 = static_cast<std::uint32_t>(p0 >> 32) ^ c3 ^ k1, n3 = static_cast<std::uint32_t>(p0);
-        c0 = n0; c1 = n1; c2 = n2; c3 = n3;
+        c0 = n0;
+        c1 = n1;
+        c2 = n2;
+        c3 = n3;
         k0 += 0x9E3779B9u;
         k1 += 0xBB67AE85u;
     }
-    out[0] = c0; out[1] = c1; out[2] = c2; out[3] = c3;
+    out[0] = c0;
+    out[1] = c1;
+    out[2] = c2;
+    out[3] = c3;
 }
 
 /// Uniforms in (0, 1) (24-bit, centred in their bins, never 0 or 1) for pixels (row, 0..n-1)

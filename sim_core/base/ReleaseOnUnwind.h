@@ -16,8 +16,7 @@ namespace sarsnap::core {
 
 /// Frees `buffers` (moved in: vectors, cv::Mat, structs of them) on a detached thread and returns
 /// at once. Falls back to freeing them here should no thread be available.
-template <class... T>
-void releaseInBackground(T&&... buffers)
+template <class... T> void releaseInBackground(T&&... buffers)
 {
     try {
         std::thread([](std::decay_t<T>... held) { (void)sizeof...(held); }, std::forward<T>(buffers)...).detach();
@@ -29,16 +28,14 @@ void releaseInBackground(T&&... buffers)
 /// Holds references to a scope's large buffers; when the scope is left by an exception (a
 /// Cancelled), the buffers go to releaseInBackground() instead of being freed by the unwinding.
 /// Declare it after the buffers it names.
-template <class... T>
-class ReleaseOnUnwind {
+template <class... T> class ReleaseOnUnwind {
 public:
     explicit ReleaseOnUnwind(T&... held) : held_(held...), exceptions_(std::uncaught_exceptions()) {}
     ReleaseOnUnwind(const ReleaseOnUnwind&) = delete;
     ReleaseOnUnwind& operator=(const ReleaseOnUnwind&) = delete;
     ~ReleaseOnUnwind()
     {
-        if (std::uncaught_exceptions() > exceptions_)
-            std::apply([](T&... h) { releaseInBackground(std::move(h)...); }, held_);
+        if (std::uncaught_exceptions() > exceptions_) std::apply([](T&... h) { releaseInBackground(std::move(h)...); }, held_);
     }
 
 private:

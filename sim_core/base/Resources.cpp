@@ -32,7 +32,8 @@ std::string resourcePath(const std::string& relative)
         if (std::filesystem::exists(p)) return p.string();
         searched += (searched.empty() ? "" : ", ") + d;
     }
-    throw InputError(describe(relative, "", "resource not found in " + (searched.empty() ? std::string("(no folder: set SARSNAP_RESOURCES)") : searched)));
+    throw InputError(describe(
+        relative, "", "resource not found in " + (searched.empty() ? std::string("(no folder: set SARSNAP_RESOURCES)") : searched)));
 }
 
 std::string defaultDataDir()

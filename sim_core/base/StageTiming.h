@@ -6,7 +6,7 @@
 namespace sarsnap::core {
 
 struct StageTiming {
-    std::string stage;    ///< the stage's name as Progress::stage reports it
+    std::string stage; ///< the stage's name as Progress::stage reports it
     double ms = 0.0;
     bool skipped = false; ///< nothing to do in this patch (see note)
     bool cached = false;  ///< reused from the previous run (inputs unchanged)

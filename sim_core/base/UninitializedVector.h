@@ -8,29 +8,20 @@
 
 namespace sarsnap::core {
 
-template <typename T>
-struct DefaultInitAllocator : std::allocator<T> {
-    template <typename U>
-    struct rebind {
+template <typename T> struct DefaultInitAllocator : std::allocator<T> {
+    template <typename U> struct rebind {
         using other = DefaultInitAllocator<U>;
     };
     DefaultInitAllocator() = default;
-    template <typename U>
-    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+    template <typename U> DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
     /// Value-initialisation (resize(n), emplace_back()) becomes default-initialisation.
-    template <typename U>
-    void construct(U* p) noexcept(noexcept(::new (static_cast<void*>(p)) U))
-    {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <typename U, typename... Args>
-    void construct(U* p, Args&&... args)
+    template <typename U> void construct(U* p) noexcept(noexcept(::new (static_cast<void*>(p)) U)) { ::new (static_cast<void*>(p)) U; }
+    template <typename U, typename... Args> void construct(U* p, Args&&... args)
     {
         std::allocator_traits<std::allocator<T>>::construct(static_cast<std::allocator<T>&>(*this), p, std::forward<Args>(args)...);
     }
 };
 
-template <typename T>
-using UninitializedVector = std::vector<T, DefaultInitAllocator<T>>;
+template <typename T> using UninitializedVector = std::vector<T, DefaultInitAllocator<T>>;
 
 } // namespace sarsnap::core

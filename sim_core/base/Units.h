@@ -3,8 +3,8 @@
 
 namespace sarsnap::core {
 
-inline constexpr double kMetresPerNmi = 1852.0;  ///< international nautical mile
-inline constexpr double kMetresPerFt = 0.3048;   ///< international foot
+inline constexpr double kMetresPerNmi = 1852.0; ///< international nautical mile
+inline constexpr double kMetresPerFt = 0.3048;  ///< international foot
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegToRad = kPi / 180.0;
 inline constexpr double kRadToDeg = 180.0 / kPi;

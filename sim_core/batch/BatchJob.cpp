@@ -81,9 +81,11 @@ std::string describeJob(const BatchJob& job)
     char buf[512];
     if (job.generated) {
         const GeneratedParams& g = *job.generated;
-        std::snprintf(buf, sizeof buf, "%zu %s lat=%.6f lon=%.6f scale=%.3f range=%.3f bearing=%.3f alt=%.1f heading=%.3f mode=%s fidelity=%s sensor=%s seed=%llu",
-                      job.index, job.id.c_str(), g.latDeg, g.lonDeg, g.scaleNmi, g.rangeNmi, g.bearingDeg, g.altFt,
-                      g.headingDeg, g.mode.c_str(), g.fidelity.c_str(), g.sensor.c_str(), static_cast<unsigned long long>(g.seed));
+        std::snprintf(
+            buf, sizeof buf,
+            "%zu %s lat=%.6f lon=%.6f scale=%.3f range=%.3f bearing=%.3f alt=%.1f heading=%.3f mode=%s fidelity=%s sensor=%s seed=%llu",
+            job.index, job.id.c_str(), g.latDeg, g.lonDeg, g.scaleNmi, g.rangeNmi, g.bearingDeg, g.altFt, g.headingDeg, g.mode.c_str(),
+            g.fidelity.c_str(), g.sensor.c_str(), static_cast<unsigned long long>(g.seed));
         return buf;
     }
     std::snprintf(buf, sizeof buf, "%zu %s ", job.index, job.id.c_str());

@@ -55,10 +55,10 @@ std::string reportCsv(const std::vector<ReportRow>& rows)
             continue;
         }
         const DoneRecord& r = *row.record;
-        out += "," + std::to_string(r.index) + "," + (r.ok ? "1" : "0") + "," + r.requestHash + "," + r.startedUtc + "," +
-               r.finishedUtc + "," + num(r.wallMs, "%.2f") + "," + num(r.pipelineMs, "%.2f") + "," + num(r.writeMs, "%.2f") + "," +
-               (r.ok ? num(r.shadowFraction, "%.6f") : "") + "," + (r.ok ? num(r.fallbackFraction, "%.6f") : "") + "," +
-               csvCell(r.shard) + "," + csvCell(r.host) + "," + csvCell(r.error) + "\n";
+        out += "," + std::to_string(r.index) + "," + (r.ok ? "1" : "0") + "," + r.requestHash + "," + r.startedUtc + "," + r.finishedUtc +
+               "," + num(r.wallMs, "%.2f") + "," + num(r.pipelineMs, "%.2f") + "," + num(r.writeMs, "%.2f") + "," +
+               (r.ok ? num(r.shadowFraction, "%.6f") : "") + "," + (r.ok ? num(r.fallbackFraction, "%.6f") : "") + "," + csvCell(r.shard) +
+               "," + csvCell(r.host) + "," + csvCell(r.error) + "\n";
     }
     return out;
 }

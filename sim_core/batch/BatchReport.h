@@ -10,15 +10,15 @@
 namespace sarsnap::core {
 
 struct ReportRow {
-    std::string id;                  ///< the folder name
+    std::string id;                   ///< the folder name
     std::optional<DoneRecord> record; ///< nullopt: no done-record (not run yet, or interrupted)
 };
 
 struct ReportSummary {
     std::size_t jobs = 0, ok = 0, failed = 0, unfinished = 0;
-    double spanSeconds = 0;    ///< first start to last finish over all records (all shards)
-    double jobsPerSecond = 0;  ///< ok / spanSeconds: the cluster's rate
-    double meanWallMs = 0;     ///< per ok job, in its process
+    double spanSeconds = 0;                                    ///< first start to last finish over all records (all shards)
+    double jobsPerSecond = 0;                                  ///< ok / spanSeconds: the cluster's rate
+    double meanWallMs = 0;                                     ///< per ok job, in its process
     std::vector<std::pair<std::string, std::string>> failures; ///< id, error
 };
 

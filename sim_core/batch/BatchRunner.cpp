@@ -68,10 +68,7 @@ struct Resolved {
 
 } // namespace
 
-std::string jobOutputPrefix(const std::string& outDir, const std::string& id)
-{
-    return (fs::path(outDir) / id / "snapshot").string();
-}
+std::string jobOutputPrefix(const std::string& outDir, const std::string& id) { return (fs::path(outDir) / id / "snapshot").string(); }
 
 std::string jobHash(const BatchJob& job, const SnapshotRequest& request, bool layers)
 {
@@ -110,12 +107,10 @@ SnapshotRequest resolveJob(const BatchJob& job, SceneCache& scenes)
     return r;
 }
 
-BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& options,
-                      const std::function<void(const JobReport&)>& onJob)
+BatchSummary runBatch(const std::vector<BatchJob>& jobs, const BatchOptions& options, const std::function<void(const JobReport&)>& onJob)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    if (!fs::is_directory(options.outDir))
-        throw InputError("--out " + options.outDir + ": not an existing folder");
+    if (!fs::is_directory(options.outDir)) throw InputError("--out " + options.outDir + ": not an existing folder");
     BatchSummary summary;
     SceneCache scenes;
 

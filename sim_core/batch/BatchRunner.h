@@ -17,10 +17,10 @@ namespace sarsnap::core {
 class SceneCache;
 
 struct BatchOptions {
-    std::string outDir;               ///< DIR; must exist
+    std::string outDir; ///< DIR; must exist
     Shard shard;
-    bool layers = false;              ///< also every intermediate layer (snapshotOutputPaths)
-    std::vector<std::string> inputs;  ///< files no output may overwrite (the job file)
+    bool layers = false;             ///< also every intermediate layer (snapshotOutputPaths)
+    std::vector<std::string> inputs; ///< files no output may overwrite (the job file)
 };
 
 enum class JobOutcome { Done, Skipped, Failed };

@@ -13,19 +13,19 @@ namespace sarsnap::core {
 
 struct DoneRecord {
     std::string id;
-    std::size_t index = 0;      ///< position in the job list
+    std::size_t index = 0; ///< position in the job list
     bool ok = false;
-    std::string error;          ///< why it failed (empty when ok)
-    std::string requestHash;    ///< requestHash() of the resolved request and outputs
+    std::string error;                        ///< why it failed (empty when ok)
+    std::string requestHash;                  ///< requestHash() of the resolved request and outputs
     double startedUnix = 0, finishedUnix = 0; ///< seconds since 1970 UTC
     std::string startedUtc, finishedUtc;      ///< the same as ISO 8601 with milliseconds
-    double wallMs = 0;          ///< the whole job: resolve, simulate, write
-    double pipelineMs = 0;      ///< the pipeline's own total (stages)
-    double writeMs = 0;         ///< writing the outputs
-    double shadowFraction = -1; ///< shadowed pixels / all pixels, -1 when failed
-    double fallbackFraction = -1; ///< pixels on fallback elevation / all pixels, -1 when failed
-    std::vector<std::string> files; ///< output file names inside DIR/<id>/
-    std::string shard;          ///< "K/N" of the run that wrote it
+    double wallMs = 0;                        ///< the whole job: resolve, simulate, write
+    double pipelineMs = 0;                    ///< the pipeline's own total (stages)
+    double writeMs = 0;                       ///< writing the outputs
+    double shadowFraction = -1;               ///< shadowed pixels / all pixels, -1 when failed
+    double fallbackFraction = -1;             ///< pixels on fallback elevation / all pixels, -1 when failed
+    std::vector<std::string> files;           ///< output file names inside DIR/<id>/
+    std::string shard;                        ///< "K/N" of the run that wrote it
     std::string host;
     long pid = 0;
 };

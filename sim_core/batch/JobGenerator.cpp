@@ -81,11 +81,13 @@ std::vector<BatchJob> generateJobs(const Json& spec, const std::string& file, co
         if (k != "generate" && k != "request" && k != "comment" && (k.empty() || k[0] != '_'))
             root.fail("unknown field '" + k + "'; known here: generate, request");
     const JsonField g = root["generate"];
-    static const std::set<std::string> known = {"scene", "centers", "area", "scalesNmi", "rangesNmi", "bearingsDeg",
-                                                "altitudesFt", "headingsDeg", "modes", "fidelities", "sensors", "seeds", "grid"};
+    static const std::set<std::string> known = {"scene",       "centers",     "area",        "scalesNmi", "rangesNmi",
+                                                "bearingsDeg", "altitudesFt", "headingsDeg", "modes",     "fidelities",
+                                                "sensors",     "seeds",       "grid"};
     for (const auto& k : g.keys())
         if (!known.count(k) && k != "comment" && (k.empty() || k[0] != '_'))
-            g.fail("unknown field '" + k + "'; known here: scene, centers, area, scalesNmi, rangesNmi, bearingsDeg, "
+            g.fail("unknown field '" + k +
+                   "'; known here: scene, centers, area, scalesNmi, rangesNmi, bearingsDeg, "
                    "altitudesFt, headingsDeg, modes, fidelities, sensors, seeds, grid");
     if (!g.has("scene")) g.fail("scene: missing (\"default\", a manifest path, or {\"dem\": ..., \"features\": [...]})");
     const Json scene = g["scene"].raw();
@@ -116,8 +118,8 @@ std::vector<BatchJob> generateJobs(const Json& spec, const std::string& file, co
     if (g.has("grid")) base["patch"]["grid"] = g["grid"].integer();
 
     long double total = 1;
-    for (std::size_t n : {cs.size(), scales.size(), ranges.size(), bearings.size(), alts.size(), headings.size(),
-                          modes.size(), fidelities.size(), sensors.size(), seeds.size()})
+    for (std::size_t n : {cs.size(), scales.size(), ranges.size(), bearings.size(), alts.size(), headings.size(), modes.size(),
+                          fidelities.size(), sensors.size(), seeds.size()})
         total *= n;
     if (total > kMaxGeneratedJobs)
         g.fail("the product is " + std::to_string(static_cast<double>(total)) + " jobs, more than " + std::to_string(kMaxGeneratedJobs));
@@ -142,8 +144,8 @@ std::vector<BatchJob> generateJobs(const Json& spec, const std::string& file, co
                                             job.origin = file + ": job " + std::to_string(job.index) + " (" + job.id + ")";
                                             job.baseDir = baseDir;
                                             const double heading = headingGiven ? h : std::fmod(bearing + 90.0, 360.0);
-                                            job.generated = GeneratedParams{c.latDeg, c.lonDeg, scale, range, bearing, alt,
-                                                                            heading, mode, fid, sensor, seed};
+                                            job.generated = GeneratedParams{c.latDeg, c.lonDeg, scale, range,  bearing, alt,
+                                                                            heading,  mode,     fid,   sensor, seed};
                                             Json r = base;
                                             r["scene"] = scene;
                                             r["patch"]["lat"] = c.latDeg;

@@ -11,9 +11,9 @@
 namespace sarsnap::core {
 
 struct LocalityKey {
-    std::string scene;       ///< batch/SceneCache.h sceneKey; empty for a job that failed to resolve
+    std::string scene;             ///< batch/SceneCache.h sceneKey; empty for a job that failed to resolve
     double latDeg = 0, lonDeg = 0; ///< patch centre
-    std::size_t index = 0;   ///< job index (the tie-break, so the order is total and stable)
+    std::size_t index = 0;         ///< job index (the tie-break, so the order is total and stable)
 };
 
 /// A permutation of 0..keys.size()-1: the order to run the jobs in. Jobs with an empty scene go

@@ -23,10 +23,8 @@ std::optional<std::size_t> parseCount(const std::string& s)
 
 Shard checked(std::size_t k, std::size_t n, const std::string& what, const std::string& text)
 {
-    if (n < 1 || n > kMaxShards)
-        throw InputError(what + ": shard count must be 1.." + std::to_string(kMaxShards) + ", got '" + text + "'");
-    if (k >= n)
-        throw InputError(what + ": shard index must be 0.." + std::to_string(n - 1) + " (K counts from 0), got '" + text + "'");
+    if (n < 1 || n > kMaxShards) throw InputError(what + ": shard count must be 1.." + std::to_string(kMaxShards) + ", got '" + text + "'");
+    if (k >= n) throw InputError(what + ": shard index must be 0.." + std::to_string(n - 1) + " (K counts from 0), got '" + text + "'");
     return {k, n};
 }
 

@@ -24,8 +24,8 @@
 namespace sarsnap::core {
 
 struct ExerciseTarget {
-    std::string name;  ///< what the prompt names ("the north end of the bridge")
-    LatLon position;   ///< WGS84 degrees
+    std::string name; ///< what the prompt names ("the north end of the bridge")
+    LatLon position;  ///< WGS84 degrees
 };
 
 struct ExerciseTrial {

@@ -53,11 +53,22 @@ std::string csvLine(const TrialResult& r)
 
 Json toJson(const TrialResult& r)
 {
-    return {{"trainee", r.trainee}, {"exercise", r.exercise}, {"trial", r.trial}, {"target", r.target},
-            {"truthLat", r.truth.latDeg}, {"truthLon", r.truth.lonDeg}, {"answerLat", r.answer.latDeg},
-            {"answerLon", r.answer.lonDeg}, {"errorM", r.errorM}, {"errorPx", r.errorPx}, {"timeS", r.timeS},
-            {"gainSlope", r.gainSlope}, {"gainIntercept", r.gainIntercept}, {"zoom", r.zoom},
-            {"paramsHash", r.paramsHash}, {"utc", r.utc}};
+    return {{"trainee", r.trainee},
+            {"exercise", r.exercise},
+            {"trial", r.trial},
+            {"target", r.target},
+            {"truthLat", r.truth.latDeg},
+            {"truthLon", r.truth.lonDeg},
+            {"answerLat", r.answer.latDeg},
+            {"answerLon", r.answer.lonDeg},
+            {"errorM", r.errorM},
+            {"errorPx", r.errorPx},
+            {"timeS", r.timeS},
+            {"gainSlope", r.gainSlope},
+            {"gainIntercept", r.gainIntercept},
+            {"zoom", r.zoom},
+            {"paramsHash", r.paramsHash},
+            {"utc", r.utc}};
 }
 
 std::vector<std::string> splitCsv(const std::string& line)
@@ -67,8 +78,10 @@ std::vector<std::string> splitCsv(const std::string& line)
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char c = line[i];
         if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { out.back() += '"'; ++i; }
-            else if (c == '"') quoted = false;
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                out.back() += '"';
+                ++i;
+            } else if (c == '"') quoted = false;
             else out.back() += c;
         } else if (c == '"') quoted = true;
         else if (c == ',') out.emplace_back();
@@ -150,8 +163,20 @@ std::vector<TrialResult> readResults(const std::string& path)
                     throw InputError(describe(path, at, "field " + std::to_string(i + 1) + " '" + f[i] + "' is not a number"));
                 }
             };
-            r = {f[0], f[1], f[2], f[3], {number(4), number(5)}, {number(6), number(7)}, number(8), number(9), number(10),
-                 number(11), number(12), number(13), f[14], f[15]};
+            r = {f[0],
+                 f[1],
+                 f[2],
+                 f[3],
+                 {number(4), number(5)},
+                 {number(6), number(7)},
+                 number(8),
+                 number(9),
+                 number(10),
+                 number(11),
+                 number(12),
+                 number(13),
+                 f[14],
+                 f[15]};
         } else {
             Json j;
             try {

@@ -13,14 +13,14 @@ namespace sarsnap::core {
 
 struct TrialResult {
     std::string trainee, exercise, trial, target;
-    LatLon truth, answer;        ///< WGS84 degrees
-    double errorM = 0;           ///< geodesic ground distance answer -> truth, metres
-    double errorPx = 0;          ///< the same in image pixels (errorM / pixel size)
-    double timeS = 0;            ///< from the image shown to the answer confirmed, seconds
+    LatLon truth, answer;                    ///< WGS84 degrees
+    double errorM = 0;                       ///< geodesic ground distance answer -> truth, metres
+    double errorPx = 0;                      ///< the same in image pixels (errorM / pixel size)
+    double timeS = 0;                        ///< from the image shown to the answer confirmed, seconds
     double gainSlope = 1, gainIntercept = 0; ///< the display gain the trainee ended with
-    double zoom = 1;             ///< the image zoom the trainee ended with
-    std::string paramsHash;      ///< exercise/Exercise.h requestHash of the trial's request
-    std::string utc;             ///< when confirmed, ISO 8601 UTC
+    double zoom = 1;                         ///< the image zoom the trainee ended with
+    std::string paramsHash;                  ///< exercise/Exercise.h requestHash of the trial's request
+    std::string utc;                         ///< when confirmed, ISO 8601 UTC
 };
 
 /// The CSV header line (no newline).
@@ -35,7 +35,7 @@ void appendResult(const TrialResult& r, const std::string& csvPath, const std::s
 std::vector<TrialResult> readResults(const std::string& path);
 
 struct ResultSummary {
-    std::string key;   ///< trainee id, or "exercise / trial"
+    std::string key; ///< trainee id, or "exercise / trial"
     int answers = 0;
     double medianErrorM = 0, p90ErrorM = 0;
     double medianTimeS = 0, p90TimeS = 0;

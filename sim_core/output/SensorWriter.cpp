@@ -79,12 +79,22 @@ nlohmann::json sensorSummary(const SensorViews& v)
     const Environment& e = v.environment;
     nlohmann::json j = {
         {"sensors", sensorsText(v.sensors)},
-        {"environment", {{"time", e.time}, {"airTempC", e.airTempC}, {"airSwingK", e.airSwingK}, {"humidityPct", e.humidityPct},
-                         {"windMs", e.windMs}, {"cloud", e.cloud}, {"band", bandName(e.band)}}},
+        {"environment",
+         {{"time", e.time},
+          {"airTempC", e.airTempC},
+          {"airSwingK", e.airSwingK},
+          {"humidityPct", e.humidityPct},
+          {"windMs", e.windMs},
+          {"cloud", e.cloud},
+          {"band", bandName(e.band)}}},
         {"timeUtc", formatIsoUtc(v.sun.time)},
-        {"sun", {{"azimuthDeg", v.sun.position.azimuthDeg}, {"elevationDeg", v.sun.position.elevationDeg},
-                 {"declinationDeg", v.sun.position.declinationDeg}, {"equationOfTimeMin", v.sun.position.equationOfTimeMin},
-                 {"directNormalWm2", v.sun.irradiance.directNormalWm2}, {"diffuseHorizontalWm2", v.sun.irradiance.diffuseHorizontalWm2}}},
+        {"sun",
+         {{"azimuthDeg", v.sun.position.azimuthDeg},
+          {"elevationDeg", v.sun.position.elevationDeg},
+          {"declinationDeg", v.sun.position.declinationDeg},
+          {"equationOfTimeMin", v.sun.position.equationOfTimeMin},
+          {"directNormalWm2", v.sun.irradiance.directNormalWm2},
+          {"diffuseHorizontalWm2", v.sun.irradiance.diffuseHorizontalWm2}}},
         {"airK", v.sun.airK},
         {"skyEmissivity", v.sun.skyEmissivity},
         {"sunlitFraction", v.sunLit.empty() ? 0.0 : cv::countNonZero(v.sunLit) / static_cast<double>(v.sunLit.total())},
@@ -95,8 +105,11 @@ nlohmann::json sensorSummary(const SensorViews& v)
     if (!v.surfaceK.empty()) {
         double lo = 0, hi = 0;
         cv::minMaxLoc(v.surfaceK, &lo, &hi);
-        j["ir"] = {{"surfaceKMin", lo}, {"surfaceKMax", hi}, {"tableColumns", v.tableColumns},
-                   {"tableMaxResidualWm2", v.tableMaxResidualWm2}, {"tableBuildMs", v.tableBuildMs}};
+        j["ir"] = {{"surfaceKMin", lo},
+                   {"surfaceKMax", hi},
+                   {"tableColumns", v.tableColumns},
+                   {"tableMaxResidualWm2", v.tableMaxResidualWm2},
+                   {"tableBuildMs", v.tableBuildMs}};
     }
     return j;
 }

@@ -71,10 +71,16 @@ Json snapshotSummary(const Snapshot& s)
     }
     Json summary = {
         {"request", requestToJson(s.request)},
-        {"radar", {{"lat", g.request().ownship.position.latDeg}, {"lon", g.request().ownship.position.lonDeg},
-                   {"altM", g.radarAltM()}, {"patchX_m", g.radarX()}, {"patchY_m", g.radarY()}}},
-        {"groundRangeM", {{"centre", g.centerRangeM()}, {"nearEdge", g.groundRangeOfRowM(g.grid() - 1) + g.pixelSizeM() / 2},
-                          {"farEdge", g.groundRangeOfRowM(0) - g.pixelSizeM() / 2}}},
+        {"radar",
+         {{"lat", g.request().ownship.position.latDeg},
+          {"lon", g.request().ownship.position.lonDeg},
+          {"altM", g.radarAltM()},
+          {"patchX_m", g.radarX()},
+          {"patchY_m", g.radarY()}}},
+        {"groundRangeM",
+         {{"centre", g.centerRangeM()},
+          {"nearEdge", g.groundRangeOfRowM(g.grid() - 1) + g.pixelSizeM() / 2},
+          {"farEdge", g.groundRangeOfRowM(0) - g.pixelSizeM() / 2}}},
         {"bearingFromOwnshipDeg", g.bearingFromOwnshipDeg()},
         {"lineOfSightAzimuthDeg", g.losAzimuthDeg()},
         {"squintDeg", g.squintDeg()},
@@ -96,11 +102,10 @@ Json snapshotSummary(const Snapshot& s)
     // The mode and the polygon budget are in the request; the mesh the radar saw, with its error.
     summary["correlation"] = {{"mode", correlationName(s.request.correlation)}, {"polygons", s.request.polygons}};
     if (s.mesh)
-        summary["correlation"]["mesh"] = {{"triangles", s.mesh->triangles.size()}, {"vertices", s.mesh->vertices.size()},
-                                          {"gridPosts", s.mesh->gridSize}, {"postSpacingM", s.mesh->postSpacingM},
-                                          {"maxErrorM", s.mesh->maxErrorM}, {"rmsErrorM", s.mesh->rmsErrorM},
-                                          {"patchMaxErrorM", s.mesh->patchMaxErrorM}, {"patchRmsErrorM", s.mesh->patchRmsErrorM},
-                                          {"buildMs", s.mesh->buildMs}};
+        summary["correlation"]["mesh"] = {
+            {"triangles", s.mesh->triangles.size()},    {"vertices", s.mesh->vertices.size()},      {"gridPosts", s.mesh->gridSize},
+            {"postSpacingM", s.mesh->postSpacingM},     {"maxErrorM", s.mesh->maxErrorM},           {"rmsErrorM", s.mesh->rmsErrorM},
+            {"patchMaxErrorM", s.mesh->patchMaxErrorM}, {"patchRmsErrorM", s.mesh->patchRmsErrorM}, {"buildMs", s.mesh->buildMs}};
     return summary;
 }
 

@@ -97,8 +97,10 @@ Coverage computeCoverage(const Scene& scene, const CoverageRequest& request, con
                 const double fx = (c + 0.5 - nodePos[b]) / (nodePos[b + 1] - nodePos[b]);
                 const std::size_t i00 = static_cast<std::size_t>(a) * nodes + b, i10 = i00 + nodes;
                 const std::size_t i = static_cast<std::size_t>(r) * N + c;
-                pcCol[i] = (1 - fy) * ((1 - fx) * nodeCol[i00] + fx * nodeCol[i00 + 1]) + fy * ((1 - fx) * nodeCol[i10] + fx * nodeCol[i10 + 1]);
-                pcRow[i] = (1 - fy) * ((1 - fx) * nodeRow[i00] + fx * nodeRow[i00 + 1]) + fy * ((1 - fx) * nodeRow[i10] + fx * nodeRow[i10 + 1]);
+                pcCol[i] =
+                    (1 - fy) * ((1 - fx) * nodeCol[i00] + fx * nodeCol[i00 + 1]) + fy * ((1 - fx) * nodeCol[i10] + fx * nodeCol[i10 + 1]);
+                pcRow[i] =
+                    (1 - fy) * ((1 - fx) * nodeRow[i00] + fx * nodeRow[i00 + 1]) + fy * ((1 - fx) * nodeRow[i10] + fx * nodeRow[i10 + 1]);
             }
         }
     });
@@ -120,8 +122,9 @@ Coverage computeCoverage(const Scene& scene, const CoverageRequest& request, con
     out.groundUnderOwnshipM = scene.elevation(request.ownship).elevationM;
     const double altM = ftToM(request.altFt);
     if (altM <= out.groundUnderOwnshipM)
-        throw InputError(describe("coverage", "ownship.altFt", num(request.altFt) + " ft is at or below the terrain under the ownship (" +
-                                                                   num(out.groundUnderOwnshipM) + " m)"));
+        throw InputError(
+            describe("coverage", "ownship.altFt",
+                     num(request.altFt) + " ft is at or below the terrain under the ownship (" + num(out.groundUnderOwnshipM) + " m)"));
     out.terrainMs = msSince(t0);
 
     // The visibility engine, radial from the radar at the centre, stopping at the radius.
@@ -133,8 +136,8 @@ Coverage computeCoverage(const Scene& scene, const CoverageRequest& request, con
     sp.intrapatchGrid = 0;
     sp.reportDistance = false;
     const double radiusM = nmiToM(request.radiusNmi);
-    const RadialShadowResult rad = radialShadows(scene, *g, out.elevation, sp, progress, 30, 100,
-                                                  RadialOptions{radiusM, 0.5 * g->pixelSizeM()});
+    const RadialShadowResult rad =
+        radialShadows(scene, *g, out.elevation, sp, progress, 30, 100, RadialOptions{radiusM, 0.5 * g->pixelSizeM()});
     out.rays = rad.rays;
     out.seen = rad.mask;
     long inside = 0, seen = 0;
@@ -144,7 +147,10 @@ Coverage computeCoverage(const Scene& scene, const CoverageRequest& request, con
         const double y = (half - r - 0.5) * p;
         for (int c = 0; c < N; ++c) {
             const double x = (c + 0.5 - half) * p;
-            if (x * x + y * y > radiusM * radiusM) { s[c] = kCoverageOutside; continue; }
+            if (x * x + y * y > radiusM * radiusM) {
+                s[c] = kCoverageOutside;
+                continue;
+            }
             ++inside;
             seen += s[c];
         }

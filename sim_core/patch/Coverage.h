@@ -20,11 +20,11 @@ namespace sarsnap::core {
 inline constexpr std::uint8_t kCoverageOutside = 255;
 
 struct CoverageRequest {
-    LatLon ownship;          ///< WGS84 degrees
-    double altFt = 15000;    ///< ownship altitude, feet MSL
-    double radiusNmi = 40;   ///< 1..40 nmi (the report's range limit)
-    int cells = 512;         ///< cells a side, 64..4096 (the grid spans 2 x radius)
-    bool curvature = true;   ///< false: flat earth (no radio horizon)
+    LatLon ownship;             ///< WGS84 degrees
+    double altFt = 15000;       ///< ownship altitude, feet MSL
+    double radiusNmi = 40;      ///< 1..40 nmi (the report's range limit)
+    int cells = 512;            ///< cells a side, 64..4096 (the grid spans 2 x radius)
+    bool curvature = true;      ///< false: flat earth (no radio horizon)
     double kFactor = 4.0 / 3.0; ///< effective earth radius factor (radar refraction)
 };
 
@@ -36,11 +36,11 @@ struct Coverage {
     /// North-up frame centred on the ownship (AEQD, x east, y north; row 0 north), cells of
     /// sideM / N; the GeoTIFF's CRS and geotransform come from it (output/CoverageWriter.h).
     std::shared_ptr<const PatchGeometry> geometry;
-    cv::Mat seen;        ///< CV_8U: 1 seen, 0 hidden, kCoverageOutside beyond the radius
-    cv::Mat elevation;   ///< CV_32F, terrain at the cell centres, metres MSL
-    double seenFraction = 0;     ///< of the cells inside the radius
+    cv::Mat seen;            ///< CV_8U: 1 seen, 0 hidden, kCoverageOutside beyond the radius
+    cv::Mat elevation;       ///< CV_32F, terrain at the cell centres, metres MSL
+    double seenFraction = 0; ///< of the cells inside the radius
     double groundUnderOwnshipM = 0;
-    double horizonM = 0;         ///< radio horizon over sea level, sqrt(2 k R H), metres (0: flat earth)
+    double horizonM = 0; ///< radio horizon over sea level, sqrt(2 k R H), metres (0: flat earth)
     int rays = 0;
     double terrainMs = 0, sweepMs = 0, totalMs = 0; ///< wall-clock
     double cpuMs = 0; ///< processor time of the whole process over the run (all threads): less sensitive to a loaded machine

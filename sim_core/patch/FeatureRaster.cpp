@@ -124,7 +124,8 @@ void drawLineCentres(cv::Mat& ids, const std::vector<cv::Point2d>& pts, double w
         constexpr int kShift = 8;
         std::vector<cv::Point> q;
         for (const auto& p : pts)
-            q.emplace_back(static_cast<int>(std::lround((p.x - 0.5) * (1 << kShift))), static_cast<int>(std::lround((p.y - 0.5) * (1 << kShift))));
+            q.emplace_back(static_cast<int>(std::lround((p.x - 0.5) * (1 << kShift))),
+                           static_cast<int>(std::lround((p.y - 0.5) * (1 << kShift))));
         if (q.size() == 1) q.push_back(q.front());
         cv::polylines(ids, std::vector<std::vector<cv::Point>>{q}, false, cv::Scalar(value), 1, cv::LINE_8, kShift);
         return;

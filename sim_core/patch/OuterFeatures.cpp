@@ -71,7 +71,8 @@ void fillRings(const std::vector<std::vector<Pt>>& rings, const std::array<int, 
             // Rows whose centre line y = r + 0.5 the edge crosses: (a.r <= y) != (b.r <= y).
             const double lo = std::min(a.r, b.r), hi = std::max(a.r, b.r);
             if (!(lo <= hi) || hi < r0 - 1.0 || lo > r1 + 1.0) continue; // NaN, or no row of the frame
-            const int ra = std::max(r0, static_cast<int>(std::floor(lo - 0.5)) - 1), rb = std::min(r1, static_cast<int>(std::ceil(hi - 0.5)) + 1);
+            const int ra = std::max(r0, static_cast<int>(std::floor(lo - 0.5)) - 1),
+                      rb = std::min(r1, static_cast<int>(std::ceil(hi - 0.5)) + 1);
             for (int r = ra; r <= rb; ++r) {
                 const double y = r + 0.5;
                 if ((a.r <= y) == (b.r <= y)) continue;
@@ -155,7 +156,8 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
         }
     // Terrain under a frame pixel: lat/lon from the patch's local affine map (second-order error
     // about r^2 / 2R: under a metre over a few kilometres, far below a DEM post).
-    const LatLon c0 = g.pixelToLatLon(N / 2.0, N / 2.0), cr = g.pixelToLatLon(N / 2.0 + 1, N / 2.0), cc = g.pixelToLatLon(N / 2.0, N / 2.0 + 1);
+    const LatLon c0 = g.pixelToLatLon(N / 2.0, N / 2.0), cr = g.pixelToLatLon(N / 2.0 + 1, N / 2.0),
+                 cc = g.pixelToLatLon(N / 2.0, N / 2.0 + 1);
     auto latLonOf = [&](double r, double c) {
         const double dr = r - N / 2.0, dc = c - N / 2.0;
         return LatLon{c0.latDeg + dr * (cr.latDeg - c0.latDeg) + dc * (cc.latDeg - c0.latDeg),
@@ -241,7 +243,8 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
                 const Pt p = toPt(f.rings.front().front());
                 const double rad = std::max(f.widthM, pix) / 2 / pix;
                 rings.emplace_back();
-                for (int k = 0; k < 16; ++k) rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
+                for (int k = 0; k < 16; ++k)
+                    rings.back().push_back({p.r + rad * std::sin(k * 0.3926990817), p.c + rad * std::cos(k * 0.3926990817)});
             }
             auto& b = bounds[static_cast<std::size_t>(j)];
             if (!ringBounds(rings, N, M, b[0], b[1], b[2], b[3])) b = {0, -1, 0, -1};
@@ -274,8 +277,8 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
     return out;
 }
 
-double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe,
-                    double ux, double uy, double t0, double stepM, double tangent)
+double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe, double ux,
+                    double uy, double t0, double stepM, double tangent)
 {
     if (outer.empty()) return tangent;
     const double pix = g.pixelSizeM(), cN = g.grid() / 2.0;

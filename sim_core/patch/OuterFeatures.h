@@ -27,9 +27,9 @@ struct OuterFeatures {
         return t < 0 ? kNone : tiles[static_cast<std::size_t>(t) * kTile * kTile + (r % kTile) * kTile + c % kTile];
     }
     int margin = 0;
-    int features = 0;   ///< features with a pixel in the frame
-    long pixels = 0;    ///< frame pixels covered
-    double reachM = 0;  ///< the longest possible shadow (before the cap)
+    int features = 0;    ///< features with a pixel in the frame
+    long pixels = 0;     ///< frame pixels covered
+    double reachM = 0;   ///< the longest possible shadow (before the cap)
     bool capped = false; ///< reach limited to half the patch side
     static constexpr float kNone = -1e9f;
     bool empty() const { return pixels == 0; }
@@ -51,7 +51,7 @@ OuterFeatures outerFeatureTops(const Scene& scene, const PatchGeometry& g, const
 /// (patch frame (ox, oy), altitude altM; unit direction (ux, uy)) meets in the frame before it
 /// enters the patch at distance t0: nearest frame pixel at steps of stepM, from where the ray
 /// can first meet the frame.
-double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe,
-                    double ux, double uy, double t0, double stepM, double tangent);
+double outerHorizon(const OuterFeatures& outer, const PatchGeometry& g, double ox, double oy, double altM, double twoRe, double ux,
+                    double uy, double t0, double stepM, double tangent);
 
 } // namespace sarsnap::core

@@ -47,34 +47,34 @@ PatchRequest patchAtRangeBearing(LatLon centre, double scaleNmi, int grid, doubl
     return r;
 }
 
-PatchGeometry::PatchGeometry(const PatchRequest& request, const GeometryLimits& limits)
-    : req_(request)
+PatchGeometry::PatchGeometry(const PatchRequest& request, const GeometryLimits& limits) : req_(request)
 {
     const auto& r = req_;
     if (!std::isfinite(r.center.latDeg) || std::abs(r.center.latDeg) > 90 || !std::isfinite(r.center.lonDeg))
-        throw InputError(describe("request", "center", "latitude must be -90..90 and longitude finite, got " +
-                                                          num(r.center.latDeg) + "," + num(r.center.lonDeg)));
-    if (!std::isfinite(r.ownship.position.latDeg) || std::abs(r.ownship.position.latDeg) > 90 ||
-        !std::isfinite(r.ownship.position.lonDeg))
+        throw InputError(
+            describe("request", "center",
+                     "latitude must be -90..90 and longitude finite, got " + num(r.center.latDeg) + "," + num(r.center.lonDeg)));
+    if (!std::isfinite(r.ownship.position.latDeg) || std::abs(r.ownship.position.latDeg) > 90 || !std::isfinite(r.ownship.position.lonDeg))
         throw InputError(describe("request", "ownship", "latitude must be -90..90 and longitude finite"));
     if (r.grid < limits.minGrid || r.grid > limits.maxGrid)
-        throw InputError(describe("request", "grid", "must be " + std::to_string(limits.minGrid) + ".." +
-                                                         std::to_string(limits.maxGrid) + ", got " + std::to_string(r.grid)));
+        throw InputError(describe("request", "grid",
+                                  "must be " + std::to_string(limits.minGrid) + ".." + std::to_string(limits.maxGrid) + ", got " +
+                                      std::to_string(r.grid)));
     if (!std::isfinite(r.scaleNmi) || r.scaleNmi < limits.minScaleNmi || r.scaleNmi > limits.maxScaleNmi)
-        throw InputError(describe("request", "scaleNmi", "must be " + num(limits.minScaleNmi) + ".." +
-                                                             num(limits.maxScaleNmi) + " nmi, got " + num(r.scaleNmi)));
+        throw InputError(describe("request", "scaleNmi",
+                                  "must be " + num(limits.minScaleNmi) + ".." + num(limits.maxScaleNmi) + " nmi, got " + num(r.scaleNmi)));
     if (!std::isfinite(r.ownship.altFt) || r.ownship.altFt <= 0)
         throw InputError(describe("request", "ownship.altFt", "must be > 0 ft MSL, got " + num(r.ownship.altFt)));
-    if (!std::isfinite(r.ownship.headingDeg))
-        throw InputError(describe("request", "ownship.headingDeg", "must be finite"));
+    if (!std::isfinite(r.ownship.headingDeg)) throw InputError(describe("request", "ownship.headingDeg", "must be finite"));
 
     sideM_ = nmiToM(r.scaleNmi);
     pixelM_ = sideM_ / r.grid;
     const GeodesicInverse g = geodesicInverse(r.ownship.position, r.center);
     rangeM_ = g.distanceM;
     if (rangeM_ > nmiToM(limits.maxRangeNmi) + 1e-3) // a millimetre of slack for ranges placed at the limit
-        throw InputError(describe("request", "range", "ground range to the patch centre is " + num(mToNmi(rangeM_)) +
-                                                          " nmi; the limit is " + num(limits.maxRangeNmi) + " nmi"));
+        throw InputError(describe("request", "range",
+                                  "ground range to the patch centre is " + num(mToNmi(rangeM_)) + " nmi; the limit is " +
+                                      num(limits.maxRangeNmi) + " nmi"));
     if (rangeM_ < 1.0) {
         // Radar directly above the patch centre: no line of sight azimuth, so the patch is
         // oriented along the heading.
@@ -86,9 +86,9 @@ PatchGeometry::PatchGeometry(const PatchRequest& request, const GeometryLimits& 
     }
     squintDeg_ = foldSquintDeg(bearingDeg_, r.ownship.headingDeg);
     const double a = losAzDeg_ * kDegToRad;
-    uy_e_ = std::sin(a);  // y: away from the radar
+    uy_e_ = std::sin(a); // y: away from the radar
     uy_n_ = std::cos(a);
-    ux_e_ = std::cos(a);  // x: to the right of the line of sight
+    ux_e_ = std::cos(a); // x: to the right of the line of sight
     ux_n_ = -std::sin(a);
     latLonToXY(r.ownship.position, radarX_, radarY_);
 }
@@ -154,10 +154,7 @@ double PatchGeometry::groundRangeM(int row, int col) const
 
 double PatchGeometry::crossRangeOfColumnM(int col) const { return (col + 0.5 - req_.grid / 2.0) * pixelM_; }
 
-double PatchGeometry::effectiveRadiusM(const EarthModel& earth) const
-{
-    return earth.kFactor * gaussianRadiusM(req_.center.latDeg);
-}
+double PatchGeometry::effectiveRadiusM(const EarthModel& earth) const { return earth.kFactor * gaussianRadiusM(req_.center.latDeg); }
 
 double PatchGeometry::depressionDeg(double s, double h, const EarthModel& earth) const
 {

@@ -37,7 +37,7 @@ struct PatchRequest {
 
 /// Earth model for depression and grazing angles.
 struct EarthModel {
-    bool curved = true;     ///< false: the report's flat earth
+    bool curved = true;         ///< false: the report's flat earth
     double kFactor = 4.0 / 3.0; ///< effective-radius factor for radar refraction (4/3 earth)
 };
 

@@ -19,8 +19,8 @@ inline const char* sweepKindName(SweepKind s)
 }
 
 struct PlanViewParams {
-    int supersample = 1;        ///< plan view computed at grid x supersample, then area-averaged
-    bool texture = true;        ///< SAR-only texture modulation per material (world-anchored)
+    int supersample = 1; ///< plan view computed at grid x supersample, then area-averaged
+    bool texture = true; ///< SAR-only texture modulation per material (world-anchored)
     /// Terrain normals continuous across post lines where pixels are finer than posts (gradients
     /// at the posts interpolated, PlanView::terrainSlope); false: Horn on the bilinear pixels,
     /// which shows every post cell as a facet (kept to compare).

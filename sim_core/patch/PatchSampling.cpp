@@ -15,8 +15,8 @@ namespace sarsnap::core {
 
 namespace {
 constexpr int kLatticeStep = 16;
-constexpr double kTolerancePosts = 1e-3;  // interpolation error allowed in DEM post coordinates
-constexpr double kToleranceEcefM = 1e-2;  // and in position, metres
+constexpr double kTolerancePosts = 1e-3; // interpolation error allowed in DEM post coordinates
+constexpr double kToleranceEcefM = 1e-2; // and in position, metres
 
 struct Node {
     double col, row;
@@ -27,8 +27,8 @@ struct Node {
 /// parallel, then one batched DEM coordinate conversion. With `band`: asks every 1024 nodes
 /// whether to stop (the lattice of a 4096 grid is 130,000 geodesic projections before the first
 /// row, too long for a cancel to wait for) and throws Cancelled after the loop.
-std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::vector<std::pair<double, double>>& rc,
-                             double scale, const std::array<double, 3>& origin, ProgressBand* band = nullptr)
+std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::vector<std::pair<double, double>>& rc, double scale,
+                             const std::array<double, 3>& origin, ProgressBand* band = nullptr)
 {
     std::vector<LatLon> ll(rc.size());
     std::vector<Node> out(rc.size());
@@ -53,8 +53,9 @@ std::vector<Node> exactNodes(const PatchGeometry& g, const Dem& dem, const std::
 /// One row of a lattice cell's pixels, bilinear between its corner nodes: interpAt in
 /// pixelCoordinates operation for operation (the same values), in a loop the compiler
 /// vectorises (restrict parameters: the outputs do not overlap).
-SARSNAP_VECTOR_CLONES void interpolateRow(int count, const double* __restrict fxs, double fy, const Node& n00, const Node& n01, const Node& n10, const Node& n11,
-                    double* __restrict col, double* __restrict row, std::array<float, 3>* __restrict ecef)
+SARSNAP_VECTOR_CLONES void interpolateRow(int count, const double* __restrict fxs, double fy, const Node& n00, const Node& n01,
+                                          const Node& n10, const Node& n11, double* __restrict col, double* __restrict row,
+                                          std::array<float, 3>* __restrict ecef)
 {
     const Node a = n00, b = n01, c = n10, d = n11; // locals: the stores cannot alias them
     for (int k = 0; k < count; ++k) {
@@ -62,8 +63,7 @@ SARSNAP_VECTOR_CLONES void interpolateRow(int count, const double* __restrict fx
         const double w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
         col[k] = w00 * a.col + w01 * b.col + w10 * c.col + w11 * d.col;
         row[k] = w00 * a.row + w01 * b.row + w10 * c.row + w11 * d.row;
-        for (int e = 0; e < 3; ++e)
-            ecef[k][e] = static_cast<float>(w00 * a.ecef[e] + w01 * b.ecef[e] + w10 * c.ecef[e] + w11 * d.ecef[e]);
+        for (int e = 0; e < 3; ++e) ecef[k][e] = static_cast<float>(w00 * a.ecef[e] + w01 * b.ecef[e] + w10 * c.ecef[e] + w11 * d.ecef[e]);
     }
 }
 
@@ -93,7 +93,7 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
     pc.demCol.resize(total);
     pc.demRow.resize(total);
     pc.ecef.resize(total);
-    const ReleaseOnUnwind release(pc); // a cancel frees it off this thread (base/ReleaseOnUnwind.h)
+    const ReleaseOnUnwind release(pc);                      // a cancel frees it off this thread (base/ReleaseOnUnwind.h)
     const double scale = static_cast<double>(g.grid()) / n; // fine pixel -> geometry pixel
     const auto origin = ecefOf(g.request().center);
     const int cells = (n + kLatticeStep - 1) / kLatticeStep;
@@ -128,16 +128,15 @@ PixelCoordinates pixelCoordinates(const PatchGeometry& g, const Dem& dem, int n,
                     Node o{};
                     o.col = w00 * n00.col + w01 * n01.col + w10 * n10.col + w11 * n11.col;
                     o.row = w00 * n00.row + w01 * n01.row + w10 * n10.row + w11 * n11.row;
-                    for (int k = 0; k < 3; ++k)
-                        o.ecef[k] = w00 * n00.ecef[k] + w01 * n01.ecef[k] + w10 * n10.ecef[k] + w11 * n11.ecef[k];
+                    for (int k = 0; k < 3; ++k) o.ecef[k] = w00 * n00.ecef[k] + w01 * n01.ecef[k] + w10 * n10.ecef[k] + w11 * n11.ecef[k];
                     return o;
                 };
                 const double rm = (r0 + r1) / 2, cm = (c0 + c1) / 2;
                 const Node& e = centres[static_cast<std::size_t>(a) * cells + b];
                 const Node i = interpAt(fractionY(rm), fractionX(cm));
-                const bool ok = std::abs(e.col - i.col) < tolPosts && std::abs(e.row - i.row) < tolPosts &&
-                                std::abs(e.ecef[0] - i.ecef[0]) + std::abs(e.ecef[1] - i.ecef[1]) +
-                                        std::abs(e.ecef[2] - i.ecef[2]) < tolEcefM;
+                const bool ok =
+                    std::abs(e.col - i.col) < tolPosts && std::abs(e.row - i.row) < tolPosts &&
+                    std::abs(e.ecef[0] - i.ecef[0]) + std::abs(e.ecef[1] - i.ecef[1]) + std::abs(e.ecef[2] - i.ecef[2]) < tolEcefM;
                 if (!ok) ++localExact;
                 const int ra = a * kLatticeStep, rb = std::min(n, ra + kLatticeStep);
                 const int ca = b * kLatticeStep, cb = std::min(n, ca + kLatticeStep);

@@ -17,9 +17,9 @@ namespace sarsnap::core {
 /// centre of an n x n grid covering the patch (n = grid x supersample).
 struct PixelCoordinates {
     int n = 0;
-    UninitializedVector<double> demCol, demRow; ///< post coordinates in the DEM (row-major n x n)
+    UninitializedVector<double> demCol, demRow;     ///< post coordinates in the DEM (row-major n x n)
     UninitializedVector<std::array<float, 3>> ecef; ///< ECEF minus the patch centre's ECEF, metres
-    int exactCells = 0;                 ///< lattice cells computed exactly per pixel
+    int exactCells = 0;                             ///< lattice cells computed exactly per pixel
 };
 
 /// With `band`: stops per row of lattice cells once a stop is asked for (throws Cancelled).

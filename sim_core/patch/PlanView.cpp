@@ -84,8 +84,8 @@ bool pixelsFinerThanPosts(const PixelCoordinates& pc)
 /// The extent of the finite post coordinates of pixels [from, to): lo/hi of columns and rows,
 /// in eight lanes with selects, which GCC vectorises (an `if (!finite) continue` and a running
 /// std::min it does not; the least and greatest values are the same in any order).
-SARSNAP_VECTOR_CLONES [[gnu::noinline]] void finiteExtent(const double* __restrict col, const double* __restrict row, std::size_t from, std::size_t to,
-                                    double& cLo, double& cHi, double& rLo, double& rHi)
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] void finiteExtent(const double* __restrict col, const double* __restrict row, std::size_t from,
+                                                          std::size_t to, double& cLo, double& cHi, double& rLo, double& rHi)
 {
     constexpr int kLanes = 8;
     constexpr double kFinite = std::numeric_limits<double>::max();
@@ -140,10 +140,10 @@ struct TerrainRow {
     // The pointers as restrict parameters: GCC vectorises the gathers only when it can see that
     // they do not alias the stores, which it takes from parameters, not from restrict locals.
     template <bool kSlope, bool kFallback>
-    SARSNAP_VECTOR_CLONES static void bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v,
-                            const float* __restrict gc, const float* __restrict gr, const float* __restrict fp, int W, int H, double col0,
-                            double row0, double* __restrict e, double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in,
-                            std::uint8_t* __restrict fb)
+    SARSNAP_VECTOR_CLONES static void
+    bilinearRow(int n, const double* __restrict col, const double* __restrict row, const float* __restrict v, const float* __restrict gc,
+                const float* __restrict gr, const float* __restrict fp, int W, int H, double col0, double row0, double* __restrict e,
+                double* __restrict sc, double* __restrict sr, std::uint8_t* __restrict in, std::uint8_t* __restrict fb)
     {
         const int Wm2 = std::max(0, W - 2), Hm2 = std::max(0, H - 2);
         const double wMax = W - 1, hMax = H - 1;
@@ -178,10 +178,11 @@ struct TerrainRow {
     /// outside the window, and pixels at sea level under the sea rule.
     /// Returns whether any is marked. The same values as the per-pixel rules, in a loop without
     /// branches that the compiler vectorises.
-    SARSNAP_VECTOR_CLONES static bool commonPixels(int n, const double* __restrict col, const double* __restrict row, const double* __restrict e,
-                             const std::uint8_t* __restrict in, const std::uint8_t* __restrict postFb, double demW, double demH,
-                             double fallbackM, bool all, bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb,
-                             std::uint8_t* __restrict sea, std::uint8_t* __restrict fix)
+    SARSNAP_VECTOR_CLONES static bool commonPixels(int n, const double* __restrict col, const double* __restrict row,
+                                                   const double* __restrict e, const std::uint8_t* __restrict in,
+                                                   const std::uint8_t* __restrict postFb, double demW, double demH, double fallbackM,
+                                                   bool all, bool seaRule, float* __restrict elev, std::uint8_t* __restrict fb,
+                                                   std::uint8_t* __restrict sea, std::uint8_t* __restrict fix)
     {
         // Bitwise & and |, not && and ||: short-circuits would make loads and stores conditional
         // and keep the loop scalar.
@@ -225,7 +226,8 @@ struct TerrainRow {
             const double dcdy = (colU[c] - colD[c]) * yScale, drdy = (rowU[c] - rowD[c]) * yScale;
             const double sx = sc[c] * dcdx + sr[c] * drdx, sy = sc[c] * dcdy + sr[c] * drdy;
             // |v| <= max is isfinite (false for NaN), in a form that vectorises.
-            const bool ok = in[c] && std::abs(sx) <= std::numeric_limits<double>::max() && std::abs(sy) <= std::numeric_limits<double>::max();
+            const bool ok =
+                in[c] && std::abs(sx) <= std::numeric_limits<double>::max() && std::abs(sy) <= std::numeric_limits<double>::max();
             s[2 * c] = ok ? static_cast<float>(sx) : 0.0f;
             s[2 * c + 1] = ok ? static_cast<float>(sy) : 0.0f;
         };
@@ -273,7 +275,7 @@ struct TextureRow {
 private:
     // Restrict parameters: the buffers do not overlap, which GCC takes from parameters only.
     SARSNAP_VECTOR_CLONES static void noiseRow(int n, const double* __restrict px, const double* __restrict py, const double* __restrict pz,
-                         const double* __restrict w, double* __restrict out)
+                                               const double* __restrict w, double* __restrict out)
     {
         for (int c = 0; c < n; ++c) {
             const double xs = px[c] / w[c], ys = py[c] / w[c], zs = pz[c] / w[c];
@@ -309,8 +311,8 @@ namespace {
 
 /// The feature-id layer of an n x n grid (see PlanView::featureId): cull by bounding box, then
 /// rasterise in priority order.
-cv::Mat rasteriseFeatures(const Scene& scene, const PatchGeometry& g, int n, const PlanViewSource& source, ProgressBand& band,
-                          int& drawn, int& culled)
+cv::Mat rasteriseFeatures(const Scene& scene, const PatchGeometry& g, int n, const PlanViewSource& source, ProgressBand& band, int& drawn,
+                          int& culled)
 {
     const double scale = static_cast<double>(g.grid()) / n;
     // Features: cull by bounding box, then rasterise in priority order into a feature-id layer.
@@ -319,8 +321,10 @@ cv::Mat rasteriseFeatures(const Scene& scene, const PatchGeometry& g, int n, con
     for (double fr : {0.0, 0.5, 1.0})
         for (double fc : {0.0, 0.5, 1.0}) {
             const LatLon p = g.pixelToLatLon(fr * g.grid(), fc * g.grid());
-            box[0] = std::min(box[0], wrap180(p.lonDeg - lonC)); box[2] = std::max(box[2], wrap180(p.lonDeg - lonC));
-            box[1] = std::min(box[1], p.latDeg); box[3] = std::max(box[3], p.latDeg);
+            box[0] = std::min(box[0], wrap180(p.lonDeg - lonC));
+            box[2] = std::max(box[2], wrap180(p.lonDeg - lonC));
+            box[1] = std::min(box[1], p.latDeg);
+            box[3] = std::max(box[3], p.latDeg);
         }
     const bool polar = std::abs(g.request().center.latDeg) > 88.0;
     std::vector<int> order;
@@ -329,9 +333,7 @@ cv::Mat rasteriseFeatures(const Scene& scene, const PatchGeometry& g, int n, con
         if (mayIntersect(scene.features()[i], box, lonC, polar)) order.push_back(static_cast<int>(i));
         else ++culled;
     }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return scene.features()[a].priority < scene.features()[b].priority;
-    });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scene.features()[a].priority < scene.features()[b].priority; });
     cv::Mat ids(n, n, CV_32S, cv::Scalar(0));
     auto toPt = [&](LatLon p) {
         double row = 0, col = 0;
@@ -425,7 +427,7 @@ FeatureRasterCache& featureRasterCache()
 /// MaterialTable lookups), so the loop gathers them by material index.
 struct MaterialLooks {
     std::vector<double> reflectivity8, amplitude, wavelengthM; // amplitude 0: untextured
-    std::vector<int> reflIndex, water; // int, not bytes: gathered (AVX-512 has no byte gather)
+    std::vector<int> reflIndex, water;                         // int, not bytes: gathered (AVX-512 has no byte gather)
     MaterialLooks(const MaterialTable& mats, bool texture, std::string scenePath) : scenePath_(std::move(scenePath))
     {
         for (const Material& m : mats.materials()) {
@@ -460,8 +462,9 @@ struct AttributeRow {
     /// where the sea rule holds, else the default material at height 0.
     // Not inlined: inlined into the row loop, GCC turns the gathers into masked ones it cannot
     // vectorise (GCC 12).
-    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void materials(int n, const int* __restrict ids, const std::uint8_t* __restrict sea, const int* __restrict featureMat,
-                          const double* __restrict featureH, int defaultMat, int seaMat, int* __restrict mat, double* __restrict h)
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void materials(int n, const int* __restrict ids, const std::uint8_t* __restrict sea,
+                                                                  const int* __restrict featureMat, const double* __restrict featureH,
+                                                                  int defaultMat, int seaMat, int* __restrict mat, double* __restrict h)
     {
         for (int c = 0; c < n; ++c) {
             const int id = ids[c];
@@ -488,11 +491,11 @@ struct AttributeRow {
 private:
     // Two loops, by the width of what they gather: in one loop, bytes set the vector length and
     // GCC 12 finds no gather of doubles that long. Not inlined: see materials().
-    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static bool wideRow(int n, const int* __restrict mat, const double* __restrict h, const float* __restrict ecef,
-                                          double ox, double oy, double oz, const double* __restrict lRefl, const double* __restrict lAmp,
-                                          const double* __restrict lWl, float* __restrict height, double* __restrict value,
-                                          double* __restrict amplitude, double* __restrict tx, double* __restrict ty,
-                                          double* __restrict tz, double* __restrict tw)
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static bool
+    wideRow(int n, const int* __restrict mat, const double* __restrict h, const float* __restrict ecef, double ox, double oy, double oz,
+            const double* __restrict lRefl, const double* __restrict lAmp, const double* __restrict lWl, float* __restrict height,
+            double* __restrict value, double* __restrict amplitude, double* __restrict tx, double* __restrict ty, double* __restrict tz,
+            double* __restrict tw)
     {
         int textured = 0;
         for (int c = 0; c < n; ++c) {
@@ -509,9 +512,10 @@ private:
         }
         return textured != 0;
     }
-    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void narrowRow(int n, const int* __restrict mat, const int* __restrict ids, const std::uint8_t* __restrict sea,
-                                            const int* __restrict lIndex, const int* __restrict lWater, std::uint16_t* __restrict matOut,
-                                            std::uint8_t* __restrict index, std::uint8_t* __restrict water)
+    SARSNAP_VECTOR_CLONES [[gnu::noinline]] static void narrowRow(int n, const int* __restrict mat, const int* __restrict ids,
+                                                                  const std::uint8_t* __restrict sea, const int* __restrict lIndex,
+                                                                  const int* __restrict lWater, std::uint16_t* __restrict matOut,
+                                                                  std::uint8_t* __restrict index, std::uint8_t* __restrict water)
     {
         for (int c = 0; c < n; ++c) {
             const int m = mat[c];
@@ -528,7 +532,9 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
                  const PlanViewSource& source)
 {
     // A cancelled band stops the row loops early; the throw happens here, outside parallel_for_.
-    auto stopIfCancelled = [&] { if (band.stopped()) throw Cancelled(); };
+    auto stopIfCancelled = [&] {
+        if (band.stopped()) throw Cancelled();
+    };
     const double scale = static_cast<double>(g.grid()) / n;
     const Dem& dem = demForPatch(scene, g);
     const MaterialTable& mats = scene.materials();
@@ -548,7 +554,10 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
             finiteExtent(pc.demCol.data(), pc.demRow.data(), static_cast<std::size_t>(rows.start) * n,
                          static_cast<std::size_t>(rows.end) * n, lc0, lc1, lr0, lr1);
             std::lock_guard lock(m);
-            cmin = std::min(cmin, lc0); cmax = std::max(cmax, lc1); rmin = std::min(rmin, lr0); rmax = std::max(rmax, lr1);
+            cmin = std::min(cmin, lc0);
+            cmax = std::max(cmax, lc1);
+            rmin = std::min(rmin, lr0);
+            rmax = std::max(rmax, lr1);
         });
     }
     const int c0 = static_cast<int>(std::floor(std::max(cmin, -2.0))) - 1, r0 = static_cast<int>(std::floor(std::max(rmin, -2.0))) - 1;
@@ -688,9 +697,9 @@ PlanView buildAt(const Scene& scene, const PatchGeometry& g, const PlanViewParam
                         attributes.heightM[c] = lc.heightM;
                     }
                 }
-            const bool anyTexture = attributes.looksOf(n, looks, idRow, seaRow, pc.ecef[static_cast<std::size_t>(r) * n].data(), origin,
-                                                       height.ptr<float>(r), material.ptr<std::uint16_t>(r), index.ptr<std::uint8_t>(r),
-                                                       water.ptr<std::uint8_t>(r), texture);
+            const bool anyTexture =
+                attributes.looksOf(n, looks, idRow, seaRow, pc.ecef[static_cast<std::size_t>(r) * n].data(), origin, height.ptr<float>(r),
+                                   material.ptr<std::uint16_t>(r), index.ptr<std::uint8_t>(r), water.ptr<std::uint8_t>(r), texture);
             if (anyTexture) texture.row(n);
             float* reflRow = refl.ptr<float>(r);
             for (int c = 0; c < n; ++c) {

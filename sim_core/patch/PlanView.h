@@ -38,8 +38,8 @@ struct PlanView {
     int featuresCulled = 0;        ///< features skipped without rasterising (outside the patch)
     int exactLatticeCells = 0;     ///< see PatchSampling.h
     bool anyWater = false;
-    bool any3d = false;            ///< any feature height > 0 in the patch
-    bool noHeight = false;         ///< every feature height in the patch is 0 m (the surface is the terrain)
+    bool any3d = false;    ///< any feature height > 0 in the patch
+    bool noHeight = false; ///< every feature height in the patch is 0 m (the surface is the terrain)
 };
 
 /// The DEM of the scene that holds the patch centre (the first one when none does).
@@ -47,8 +47,8 @@ const Dem& demForPatch(const Scene& scene, const PatchGeometry& g);
 
 /// Builds the plan view at the geometry's grid (computed at grid x supersample, area-averaged).
 /// With `progress`: cancellable per row (throws Cancelled), reporting fromPercent..toPercent.
-PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params,
-                       const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100);
+PlanView buildPlanView(const Scene& scene, const PatchGeometry& g, const PlanViewParams& params, const Progress* progress = nullptr,
+                       double fromPercent = 0, double toPercent = 100);
 
 /// Where the plan view's terrain and features come from. The default is the report's
 /// "high-density" mode: the full DEM and every feature, SAR-only ones included. The "correlated"

@@ -87,7 +87,10 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
             amin = std::min(amin, a);
             amax = std::max(amax, a);
         }
-    if (inside) { amin = -kPi; amax = kPi; }
+    if (inside) {
+        amin = -kPi;
+        amax = kPi;
+    }
     if (maxDistanceM > 0) dmax = std::min(dmax, maxDistanceM);
     // One pixel at the far edge or corner (at infinity: one pixel across the light).
     const double spacing = inf ? pix : below ? pix / (half - oy) : pix / dmax;
@@ -101,25 +104,26 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     std::vector<int> rayOf(wave ? 0 : static_cast<std::size_t>(N) * N);
     std::vector<float> distOf(rayOf.size());
     std::vector<int> count(rays + 1, 0);
-    if (!wave) cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rr) {
-        for (int r = rr.start; r < rr.end; ++r) {
-            double x = 0, y = 0;
-            g.pixelToXY(r + 0.5, 0.5, x, y);
-            const double dy = y - oy;
-            for (int c = 0; c < N; ++c) {
-                const double dx = x + c * pix - ox;
-                const std::size_t i = static_cast<std::size_t>(r) * N + c;
-                if (inf) {
-                    const double px = x + c * pix;
-                    rayOf[i] = std::clamp(static_cast<int>(std::lround((px * nx + y * ny - amin) / step)), 0, rays - 1);
-                    distOf[i] = static_cast<float>(px * lx + y * ly - s0);
-                    continue;
+    if (!wave)
+        cv::parallel_for_(cv::Range(0, N), [&](const cv::Range& rr) {
+            for (int r = rr.start; r < rr.end; ++r) {
+                double x = 0, y = 0;
+                g.pixelToXY(r + 0.5, 0.5, x, y);
+                const double dy = y - oy;
+                for (int c = 0; c < N; ++c) {
+                    const double dx = x + c * pix - ox;
+                    const std::size_t i = static_cast<std::size_t>(r) * N + c;
+                    if (inf) {
+                        const double px = x + c * pix;
+                        rayOf[i] = std::clamp(static_cast<int>(std::lround((px * nx + y * ny - amin) / step)), 0, rays - 1);
+                        distOf[i] = static_cast<float>(px * lx + y * ly - s0);
+                        continue;
+                    }
+                    rayOf[i] = rayOfSlope(below ? dx / dy : std::atan2(dx, dy));
+                    distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
                 }
-                rayOf[i] = rayOfSlope(below ? dx / dy : std::atan2(dx, dy));
-                distOf[i] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
             }
-        }
-    });
+        });
     for (int k : rayOf) ++count[k + 1];
     std::partial_sum(count.begin(), count.end(), count.begin());
     std::vector<int> order(rayOf.size());
@@ -156,8 +160,8 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
     const double demStep = dem.postSpacingM() / p.raySamplesPerPost; // 0.1..8, checked by validateRequest
     // Inside the patch: half-pixel steps (or half-post, on a DEM finer than the pixels), and
     // finer again with raySamplesPerPost > 1 (the reference).
-    const double inStep = options.surfaceStepM > 0 ? options.surfaceStepM
-                                                   : std::min(pix, dem.postSpacingM()) * 0.5 / std::max(1.0, p.raySamplesPerPost);
+    const double inStep =
+        options.surfaceStepM > 0 ? options.surfaceStepM : std::min(pix, dem.postSpacingM()) * 0.5 / std::max(1.0, p.raySamplesPerPost);
     RadialShadowResult res;
     res.rays = rays;
     res.mask.create(N, N, CV_8U);
@@ -252,8 +256,8 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 rayDir(k, ux, uy, rox, roy);
                 const int n = inf ? static_cast<int>(std::ceil(maxBackM / demStep)) : static_cast<int>(std::floor(t0 / demStep));
                 if (n <= 0) continue;
-                const RayTerrain::Trace t = inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0)
-                                                : terrain.trace(ux, uy, demStep, n);
+                const RayTerrain::Trace t =
+                    inf ? terrain.traceFrom(rox + t0 * ux, roy + t0 * uy, -ux, -uy, demStep, n, t0) : terrain.trace(ux, uy, demStep, n);
                 entryTan[k] = t.tanMin;
                 offLen[k] = t.offDemM;
                 totLen[k] = n * demStep;
@@ -434,7 +438,10 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 const int i = order[q];
                 const double dp = distOf[i];
                 if (maxDistanceM > 0 && dp > maxDistanceM) break; // the bin is sorted by distance
-                if (dp < 1e-6 && !inf) { maskData[i] = 1; continue; }
+                if (dp < 1e-6 && !inf) {
+                    maskData[i] = 1;
+                    continue;
+                }
                 const long K = std::clamp(static_cast<long>(std::ceil((dp - 0.5 * inStep - dStart) / inStep)), 0L, nS);
                 const double tanMin = K > 0 ? tanPrefix[K - 1] : eTan;
                 // The pixel is judged at the ray's own point at its distance (within half a pixel
@@ -442,7 +449,8 @@ RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, co
                 // against a laterally offset profile would shadow pixels on side slopes by
                 // themselves.
                 const double h = bilinearClamped(sdata, sstride, N, N, r0 + dp * dr, c0 + dp * dc);
-                const double t = inf ? sunTangent(h, rox + dp * ux, roy + dp * uy, dp, src.tanElevation, twoRe) : depressionTangent(A, h, dp, twoRe);
+                const double t =
+                    inf ? sunTangent(h, rox + dp * ux, roy + dp * uy, dp, src.tanElevation, twoRe) : depressionTangent(A, h, dp, twoRe);
                 const bool lit = t <= tanMin + 1e-12;
                 maskData[i] = lit ? 1 : 0;
                 if (!lit && t > eTan) ++hidden[k];

@@ -21,19 +21,19 @@ namespace sarsnap::core {
 struct OuterFeatures;
 
 struct RadialShadowResult {
-    cv::Mat mask;               ///< CV_8U, 1 lit, 0 shadow
+    cv::Mat mask; ///< CV_8U, 1 lit, 0 shadow
     int rays = 0;
-    double offDemFraction = 0;  ///< of intervening ray length off the DEM
-    int hiddenByIntervening = 0; ///< pixels already below the horizon on entering the patch
-    int samples = 0;            ///< intervening samples taken
-    int skippedSamples = 0;     ///< intervening samples not needed (rays stopped early)
-    int interveningRays = 0;    ///< rays traced over the DEM (one every rayStride of the pixel rays)
-    int rayStride = 1;          ///< > 1: intervening horizons traced for one ray in rayStride, linear between
+    double offDemFraction = 0;      ///< of intervening ray length off the DEM
+    int hiddenByIntervening = 0;    ///< pixels already below the horizon on entering the patch
+    int samples = 0;                ///< intervening samples taken
+    int skippedSamples = 0;         ///< intervening samples not needed (rays stopped early)
+    int interveningRays = 0;        ///< rays traced over the DEM (one every rayStride of the pixel rays)
+    int rayStride = 1;              ///< > 1: intervening horizons traced for one ray in rayStride, linear between
     bool intrapatchSkipped = false; ///< the patch cannot shade itself (see intrapatchCanShadow)
-    long intrapatchSamples = 0; ///< surface samples taken inside the patch
-    int raysShadedByOuter = 0;  ///< rays whose entry horizon a feature outside the patch raised
-    int fanCells = 0;           ///< cells of the rays' knot lattice (0: knots projected one by one)
-    int fanFailedCells = 0;     ///< of them, cells projected exactly (off the lattice's tolerance)
+    long intrapatchSamples = 0;     ///< surface samples taken inside the patch
+    int raysShadedByOuter = 0;      ///< rays whose entry horizon a feature outside the patch raised
+    int fanCells = 0;               ///< cells of the rays' knot lattice (0: knots projected one by one)
+    int fanFailedCells = 0;         ///< of them, cells projected exactly (off the lattice's tolerance)
 };
 
 /// False when no point of `surface` (CV_32F, metres, the patch grid) can shade another seen from
@@ -69,7 +69,7 @@ RadialShadowResult radialShadows(const Scene& scene, const PatchGeometry& g, con
 /// light, each traced back from the patch edge towards the source over the DEM (until no terrain
 /// could rise above it) and on through the patch's surface; the earth model of `p` applies.
 RadialShadowResult visibilityMask(const Scene& scene, const PatchGeometry& g, const cv::Mat& surface, const VisibilitySource& source,
-                                  const ShadowParams& p, const Progress* progress = nullptr, double fromPercent = 0,
-                                  double toPercent = 100, const RadialOptions& options = {});
+                                  const ShadowParams& p, const Progress* progress = nullptr, double fromPercent = 0, double toPercent = 100,
+                                  const RadialOptions& options = {});
 
 } // namespace sarsnap::core

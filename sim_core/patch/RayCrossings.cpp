@@ -88,7 +88,8 @@ struct Crossing8 {
 
 SARSNAP_AVX512_TARGET inline __m512d tangentOf8(const RayLine& L, int k, __m512d h)
 {
-    const __m512d t = _mm512_mul_pd(_mm512_mul_pd(_mm512_sub_pd(_mm512_set1_pd(L.A), h), _mm512_set1_pd(L.invDy)), _mm512_loadu_pd(L.invLength + k));
+    const __m512d t =
+        _mm512_mul_pd(_mm512_mul_pd(_mm512_sub_pd(_mm512_set1_pd(L.A), h), _mm512_set1_pd(L.invDy)), _mm512_loadu_pd(L.invLength + k));
     return _mm512_add_pd(t, _mm512_mul_pd(_mm512_set1_pd(L.curve), _mm512_loadu_pd(L.length + k)));
 }
 
@@ -110,13 +111,15 @@ SARSNAP_VECTOR_CLONES void tangentsAlong(const RayLine& L, int ka, int kb, const
     for (int k = ka; k < kb; ++k) T[k] = tangentOf(L, k, heightAlong(a, n, L.uo + L.slope[k] * L.dy));
 }
 
-SARSNAP_VECTOR_CLONES void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
+SARSNAP_VECTOR_CLONES void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n,
+                                           const double* T, double* H)
 {
     for (int k = ka; k < kb; ++k) joinHorizon(k, join, tangentOf(L, k, heightBetween(a, b, n, L.uo + L.slope[k] * L.dy)), T, H);
 }
 
-SARSNAP_VECTOR_CLONES int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* __restrict T,
-                 const double* __restrict H, const double* __restrict E, std::uint8_t* __restrict m)
+SARSNAP_VECTOR_CLONES int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb,
+                                       const double* __restrict T, const double* __restrict H, const double* __restrict E,
+                                       std::uint8_t* __restrict m)
 {
     // Restrict and no branch: GCC vectorises this loop (a byte store could alias the doubles).
     int hidden = 0;
@@ -144,7 +147,8 @@ SARSNAP_AVX512_TARGET void tangentsAlong(const RayLine& L, int ka, int kb, const
     exact::tangentsAlong(L, k, kb, a, n, T);
 }
 
-SARSNAP_AVX512_TARGET void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n, const double* T, double* H)
+SARSNAP_AVX512_TARGET void horizonsBetween(const RayLine& L, int ka, int kb, bool join, const float* a, const float* b, int n,
+                                           const double* T, double* H)
 {
     int k = ka;
     if (n >= 16)
@@ -154,24 +158,26 @@ SARSNAP_AVX512_TARGET void horizonsBetween(const RayLine& L, int ka, int kb, boo
             const __m512d t = tangentOf8(L, k, h);
             __m512d before = _mm512_loadu_pd(H + k);
             if (join) before = _mm512_min_pd(_mm512_loadu_pd(T + k), before); // T < H ? T : H
-            _mm512_storeu_pd(H + k, _mm512_min_pd(t, before));                 // t < before ? t : before
+            _mm512_storeu_pd(H + k, _mm512_min_pd(t, before));                // t < before ? t : before
         }
     exact::horizonsBetween(L, k, kb, join, a, b, n, T, H);
 }
 
-SARSNAP_AVX512_TARGET int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T, const double* H,
-                 const double* E, std::uint8_t* m)
+SARSNAP_AVX512_TARGET int judgeColumns(int lo, int hi, double kAt0, double kPerColumn, int kLast, int ka, int kb, const double* T,
+                                       const double* H, const double* E, std::uint8_t* m)
 {
     // The windows stay inside ka..kb, the rays of the caller's band that cross this line: the
     // other bands' threads write their own rays' T and H meanwhile.
     int hidden = 0, c = lo;
     if (kb - ka >= 15) {
         const __m512d iota = _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0);
-        const __m256i zero = _mm256_setzero_si256(), last = _mm256_set1_epi32(kLast), lo8 = _mm256_set1_epi32(ka), hi8 = _mm256_set1_epi32(kb);
+        const __m256i zero = _mm256_setzero_si256(), last = _mm256_set1_epi32(kLast), lo8 = _mm256_set1_epi32(ka),
+                      hi8 = _mm256_set1_epi32(kb);
         for (; c + 8 <= hi; c += 8) {
             // rayOfColumn, then the clamp to ka..kb (ka <= kb).
-            const __m512d x = _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(kAt0), _mm512_mul_pd(_mm512_add_pd(_mm512_set1_pd(c), iota), _mm512_set1_pd(kPerColumn))),
-                                            _mm512_set1_pd(0.5));
+            const __m512d x = _mm512_add_pd(
+                _mm512_add_pd(_mm512_set1_pd(kAt0), _mm512_mul_pd(_mm512_add_pd(_mm512_set1_pd(c), iota), _mm512_set1_pd(kPerColumn))),
+                _mm512_set1_pd(0.5));
             __m256i k = _mm256_min_epi32(_mm256_max_epi32(_mm512_cvttpd_epi32(x), zero), last);
             k = _mm256_min_epi32(_mm256_max_epi32(k, lo8), hi8);
             const int base = std::min(_mm256_cvtsi256_si32(k), kb - 15);

@@ -44,7 +44,7 @@ public:
 
 private:
     double x0_ = 0, y0_ = 0, h_ = 1;
-    int ni_ = 1, nj_ = 1; ///< cells along x and y
+    int ni_ = 1, nj_ = 1;           ///< cells along x and y
     std::vector<double> col_, row_; ///< (nj + 1) x (ni + 1) nodes
     std::vector<char> ok_;          ///< nj x ni cells
     int failed_ = 0;

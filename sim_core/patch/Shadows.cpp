@@ -62,7 +62,10 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
                     // The report's Dp is the range-only distance; the true distance adds cross-range.
                     const double dy = std::abs(y - g.radarY());
                     const double d = p.reportDistance ? dy : std::hypot(x - g.radarX(), dy);
-                    if (d <= 1e-6) { res.mask.at<std::uint8_t>(r, c) = 1; continue; } // under the radar
+                    if (d <= 1e-6) {
+                        res.mask.at<std::uint8_t>(r, c) = 1;
+                        continue;
+                    } // under the radar
                     const double t = depressionTangent(altM, surface.at<float>(r, c), d, twoRe);
                     if (t > tanMin) {
                         res.mask.at<std::uint8_t>(r, c) = 0;
@@ -78,7 +81,6 @@ void parallelSweep(const PatchGeometry& g, const cv::Mat& surface, const ShadowP
         }
     });
     for (int c = 0; c < N; ++c) res.shadowedByIntervening += byIntervening[c];
-
 }
 
 /// Ray samples per chunk: between the early-stop checks, and one vectorised pass each.
@@ -88,8 +90,8 @@ constexpr int kChunk = 128;
 /// the tangents in one loop and their least in eight lanes, both of which GCC vectorises (a running
 /// std::min over doubles it does not: NaN and signed zero make the order matter to it; here there
 /// is no NaN, and the least value is the same in any order).
-SARSNAP_VECTOR_CLONES [[gnu::noinline]] double lowestDepressionTangent(const ElevationSample* __restrict el, int m, int k0, double step, double altM,
-                                                 double twoRe)
+SARSNAP_VECTOR_CLONES [[gnu::noinline]] double lowestDepressionTangent(const ElevationSample* __restrict el, int m, int k0, double step,
+                                                                       double altM, double twoRe)
 {
     double tan[kChunk];
     for (int k = 0; k < m; ++k) tan[k] = depressionTangent(altM, el[k].elevationM, (k0 + k + 1) * step, twoRe);
@@ -204,8 +206,7 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
                 const double px = ox + d * ux, py = oy + d * uy;
                 t.tanMin = std::min(t.tanMin, sunTangent(el[k].elevationM, px, py, sAtOrigin - d, tanElev_, twoRe_));
             }
-        else
-            t.tanMin = std::min(t.tanMin, lowestDepressionTangent(el.data(), m, k0, step, altM_, twoRe_));
+        else t.tanMin = std::min(t.tanMin, lowestDepressionTangent(el.data(), m, k0, step, altM_, twoRe_));
         for (int k = 0; k < m; ++k)
             if (!el[k].onDem) t.offDemM += step;
         t.samples += m;
@@ -214,8 +215,7 @@ RayTerrain::Trace RayTerrain::traceFrom(double ox, double oy, double ux, double 
     return t;
 }
 
-void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
-               std::vector<LatLon>& out)
+void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n, std::vector<LatLon>& out)
 {
     out.resize(n);
     if (n <= 0) return;
@@ -245,8 +245,7 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
     // Ray end points on the near edge (y = -half): the report's equally spaced rays span the
     // edge corner to corner; one ray per column ends at each column centre.
     std::vector<double> endX(rays);
-    for (int j = 0; j < rays; ++j)
-        endX[j] = p.rays <= 0 ? g.crossRangeOfColumnM(j) : -half + j * (2 * half) / (rays - 1);
+    for (int j = 0; j < rays; ++j) endX[j] = p.rays <= 0 ? g.crossRangeOfColumnM(j) : -half + j * (2 * half) / (rays - 1);
     std::vector<double> offLen(rays, 0.0), totalLen(rays, 0.0);
     std::vector<int> samples(rays, 0);
     const RayTerrain terrain(scene, g, altM, twoRe);
@@ -277,7 +276,10 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
     // Interpolate the ray tangents to the column centres (linear across the near edge).
     res.columnTangents.resize(N);
     for (int c = 0; c < N; ++c) {
-        if (p.rays <= 0) { res.columnTangents[c] = res.rayTangents[c]; continue; }
+        if (p.rays <= 0) {
+            res.columnTangents[c] = res.rayTangents[c];
+            continue;
+        }
         const double x = g.crossRangeOfColumnM(c);
         const double f = (x + half) / (2 * half) * (rays - 1);
         const int a = std::clamp(static_cast<int>(std::floor(f)), 0, rays - 2);
@@ -288,8 +290,8 @@ InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, c
     return res;
 }
 
-ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const PlanView& pv, const ShadowParams& p,
-                            const Progress* progress, double fromPercent, double toPercent)
+ShadowResult computeShadows(const Scene& scene, const PatchGeometry& g, const PlanView& pv, const ShadowParams& p, const Progress* progress,
+                            double fromPercent, double toPercent)
 {
     const int N = g.grid();
     ShadowResult res;

@@ -26,20 +26,20 @@ struct InterveningResult {
 
 struct ShadowResult {
     InterveningResult intervening;
-    cv::Mat mask;     ///< CV_8U, 1 lit, 0 shadow (before smoothing)
-    cv::Mat smoothed; ///< CV_32F 0..1, the mask after the low-pass kernel
+    cv::Mat mask;              ///< CV_8U, 1 lit, 0 shadow (before smoothing)
+    cv::Mat smoothed;          ///< CV_32F 0..1, the mask after the low-pass kernel
     cv::Mat intrapatchTerrain; ///< CV_32F, the terrain the sweep used (32x32 expanded, or full)
     int shadowedPixels = 0;
-    int shadowedByIntervening = 0; ///< shadow pixels already hidden at the sweep's start tangent
+    int shadowedByIntervening = 0;    ///< shadow pixels already hidden at the sweep's start tangent
     bool interveningOccludes = false; ///< false: nothing in the radar's path rises above the rays
-    bool intrapatchSkipped = false; ///< radial: the radar above every back-facing slope, no sweep inside the patch
-    int rayStride = 1;              ///< radial: one pixel ray in rayStride traced over the DEM
-    long intrapatchSamples = 0;     ///< radial: surface samples inside the patch
-    int outerFeatures = 0;          ///< radial: 3-D features outside the patch within their longest shadow
-    int outerMarginPx = 0;          ///< radial: the frame around the patch they were rasterised in
-    double outerReachM = 0;         ///< radial: the longest shadow they can cast, metres
-    bool outerCapped = false;       ///< radial: the frame was limited to half the patch side
-    int raysShadedByOuter = 0;      ///< radial: rays whose horizon they raised
+    bool intrapatchSkipped = false;   ///< radial: the radar above every back-facing slope, no sweep inside the patch
+    int rayStride = 1;                ///< radial: one pixel ray in rayStride traced over the DEM
+    long intrapatchSamples = 0;       ///< radial: surface samples inside the patch
+    int outerFeatures = 0;            ///< radial: 3-D features outside the patch within their longest shadow
+    int outerMarginPx = 0;            ///< radial: the frame around the patch they were rasterised in
+    double outerReachM = 0;           ///< radial: the longest shadow they can cast, metres
+    bool outerCapped = false;         ///< radial: the frame was limited to half the patch side
+    int raysShadedByOuter = 0;        ///< radial: rays whose horizon they raised
 };
 
 /// Depression tangent from the radar (altitude altM) to a point at ground distance d and
@@ -91,9 +91,9 @@ public:
     /// the sun-ray family, h - r^2 / twoRe + s tan(elevation), s the coordinate along the light.
     RayTerrain(const Scene& scene, const PatchGeometry& g, const VisibilitySource& source, double twoRe);
     struct Trace {
-        double tanMin = 1e300;  ///< minimum depression tangent over the samples taken
-        double offDemM = 0;     ///< length of the ray off the DEM (fallback elevation)
-        double lengthM = 0;     ///< length traced (up to the stop)
+        double tanMin = 1e300;        ///< minimum depression tangent over the samples taken
+        double offDemM = 0;           ///< length of the ray off the DEM (fallback elevation)
+        double lengthM = 0;           ///< length traced (up to the stop)
         int samples = 0, skipped = 0; ///< samples taken; samples not needed after the early stop
     };
     /// Samples at distances step, 2 step, ..., n step from the radar along (ux, uy).
@@ -119,11 +119,9 @@ private:
 /// WGS84 points at distances step, 2 step, ..., n step from (x0, y0) along the unit direction
 /// (ux, uy) of the patch frame: exact every 32 samples and at the end, linear in between (the
 /// projection is smooth over such spans; the error is far below a DEM post).
-void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n,
-               std::vector<LatLon>& out);
+void rayPoints(const PatchGeometry& g, double x0, double y0, double ux, double uy, double step, int n, std::vector<LatLon>& out);
 
-InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p,
-                                   const Progress* progress = nullptr);
+InterveningResult traceIntervening(const Scene& scene, const PatchGeometry& g, const ShadowParams& p, const Progress* progress = nullptr);
 
 /// The direction at infinity of a source seen across the patch, in the patch frame.
 inline VisibilitySource VisibilitySource::sunAt(const PatchGeometry& g, double azimuthDeg, double elevationDeg)

@@ -99,7 +99,7 @@ inline double side(double ox, double oy, double dx, double dy, double px, double
 double terrainMeshSideM(const PatchGeometry& g)
 {
     const double patch = g.sideM();
-    const double wanted = 2.0 * (g.centerRangeM() + patch) ; // the ownship inside, as much beyond
+    const double wanted = 2.0 * (g.centerRangeM() + patch); // the ownship inside, as much beyond
     return std::clamp(wanted, 3.0 * patch, std::max(200e3, 3.0 * patch));
 }
 
@@ -186,11 +186,15 @@ TerrainMesh buildTerrainMesh(const Scene& scene, const PatchGeometry& g, int pol
     double cmin = 1e300, cmax = -1e300, rmin = 1e300, rmax = -1e300;
     for (std::size_t i = 0; i < count; ++i) {
         if (!std::isfinite(col[i]) || !std::isfinite(row[i])) continue;
-        cmin = std::min(cmin, col[i]); cmax = std::max(cmax, col[i]);
-        rmin = std::min(rmin, row[i]); rmax = std::max(rmax, row[i]);
+        cmin = std::min(cmin, col[i]);
+        cmax = std::max(cmax, col[i]);
+        rmin = std::min(rmin, row[i]);
+        rmax = std::max(rmax, row[i]);
     }
-    cmin = std::max(cmin, -2.0); rmin = std::max(rmin, -2.0);
-    cmax = std::min(cmax, dem.width() + 1.0); rmax = std::min(rmax, dem.height() + 1.0);
+    cmin = std::max(cmin, -2.0);
+    rmin = std::max(rmin, -2.0);
+    cmax = std::min(cmax, dem.width() + 1.0);
+    rmax = std::min(rmax, dem.height() + 1.0);
     std::vector<std::uint8_t> viaScene(count, 1);
     if (cmax > cmin && rmax > rmin && (cmax - cmin) * (rmax - rmin) < 6000.0 * 6000.0) {
         const int c0 = static_cast<int>(std::floor(cmin)) - 1, r0 = static_cast<int>(std::floor(rmin)) - 1;
@@ -212,7 +216,10 @@ TerrainMesh buildTerrainMesh(const Scene& scene, const PatchGeometry& g, int pol
     std::vector<LatLon> rest;
     std::vector<std::size_t> restIndex;
     for (std::size_t i = 0; i < count; ++i)
-        if (viaScene[i]) { rest.push_back(pts[i]); restIndex.push_back(i); }
+        if (viaScene[i]) {
+            rest.push_back(pts[i]);
+            restIndex.push_back(i);
+        }
     if (!rest.empty()) {
         std::vector<ElevationSample> e(rest.size());
         scene.elevations(rest.data(), rest.size(), e.data());
@@ -241,13 +248,26 @@ TerrainMesh buildTerrainMesh(const Scene& scene, const PatchGeometry& g, int pol
         if ((i & 0xFFFF) == 0) checkCancel(progress);
         long id = i + 2;
         int ax = 0, ay = 0, bx = 0, by = 0, cx = 0, cy = 0;
-        if (id & 1) { bx = by = cx = kTile; }
-        else { ax = ay = cy = kTile; }
+        if (id & 1) {
+            bx = by = cx = kTile;
+        } else {
+            ax = ay = cy = kTile;
+        }
         while ((id >>= 1) > 1) {
             const int mx = (ax + bx) >> 1, my = (ay + by) >> 1;
-            if (id & 1) { bx = ax; by = ay; ax = cx; ay = cy; }
-            else { ax = bx; ay = by; bx = cx; by = cy; }
-            cx = mx; cy = my;
+            if (id & 1) {
+                bx = ax;
+                by = ay;
+                ax = cx;
+                ay = cy;
+            } else {
+                ax = bx;
+                ay = by;
+                bx = cx;
+                by = cy;
+            }
+            cx = mx;
+            cy = my;
         }
         const int mx = (ax + bx) >> 1, my = (ay + by) >> 1;
         const int rx = mx + my - ay, ry = my + ax - mx; // the right-angle corner

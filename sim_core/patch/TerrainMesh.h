@@ -39,15 +39,15 @@ struct TerrainMesh {
     std::vector<float> errors; ///< weighted bisection error per post (RTIN), metres
     float threshold = 0;       ///< posts with errors > threshold are bisection vertices of the mesh
 
-    std::vector<std::array<float, 3>> vertices;  ///< x, y (patch frame) and z (metres MSL)
-    std::vector<std::array<std::int32_t, 3>> triangles; ///< counter-clockwise seen from above (+z)
+    std::vector<std::array<float, 3>> vertices;          ///< x, y (patch frame) and z (metres MSL)
+    std::vector<std::array<std::int32_t, 3>> triangles;  ///< counter-clockwise seen from above (+z)
     std::vector<std::array<std::int32_t, 2>> vertexPost; ///< (col, row) of each vertex
 
-    int budget = 0;            ///< the polygon budget asked for (triangles)
+    int budget = 0;                                ///< the polygon budget asked for (triangles)
     double maxErrorM = 0, rmsErrorM = 0;           ///< |mesh - DEM| at every post of the region
     double patchMaxErrorM = 0, patchRmsErrorM = 0; ///< the same over the posts inside the patch
-    double patchSideM = 0;     ///< side of the patch the mesh was built for, metres
-    double buildMs = 0;        ///< time to sample the DEM and build the mesh
+    double patchSideM = 0;                         ///< side of the patch the mesh was built for, metres
+    double buildMs = 0;                            ///< time to sample the DEM and build the mesh
 
     /// Half the side of the square the mesh covers, metres.
     double halfSideM() const { return 0.5 * (gridSize - 1) * postSpacingM; }

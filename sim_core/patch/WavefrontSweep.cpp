@@ -139,7 +139,10 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
             auto crossing = [&](int& ka, int& kb) {
                 ka = k0;
                 kb = k1;
-                auto out = [&](int k) { const double u = f.u(k); return u < -1.0 || u > N; };
+                auto out = [&](int k) {
+                    const double u = f.u(k);
+                    return u < -1.0 || u > N;
+                };
                 while (ka < kb && out(ka)) ++ka;
                 while (kb > ka && out(kb - 1)) --kb;
             };
@@ -192,7 +195,10 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
                 hi = std::clamp(hi, 0, N);
                 // rayOf is monotonic in c, so the columns of this band are one interval:
                 // trim the ends, and the loop has no branch (the compiler vectorises it).
-                auto outside = [&](int c) { const int kc = rayOf(c); return kc < k0 || kc >= k1; };
+                auto outside = [&](int c) {
+                    const int kc = rayOf(c);
+                    return kc < k0 || kc >= k1;
+                };
                 while (lo < hi && outside(lo)) ++lo;
                 while (hi > lo && outside(hi - 1)) --hi;
                 std::uint8_t* m = mask.ptr<std::uint8_t>(r);
@@ -216,10 +222,7 @@ WavefrontResult sweepRows(const Rays& family, const cv::Mat& S, double y0, doubl
 
 } // namespace
 
-bool wavefrontApplies(const PatchGeometry& g, bool atInfinity, double oy)
-{
-    return atInfinity || oy < -g.sideM() / 2 - g.pixelSizeM();
-}
+bool wavefrontApplies(const PatchGeometry& g, bool atInfinity, double oy) { return atInfinity || oy < -g.sideM() / 2 - g.pixelSizeM(); }
 
 WavefrontResult wavefrontSweep(const WavefrontInput& in, cv::Mat& mask, ProgressBand& band, long units)
 {

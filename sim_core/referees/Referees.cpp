@@ -65,8 +65,10 @@ GDALDatasetUniquePtr voidFilledWindow(const Dem& dem, const std::vector<LatLon>&
     for (const LatLon& p : cover) {
         double c = 0, r = 0;
         dem.toPost(p, c, r);
-        c0 = std::min(c0, c); c1 = std::max(c1, c);
-        r0 = std::min(r0, r); r1 = std::max(r1, r);
+        c0 = std::min(c0, c);
+        c1 = std::max(c1, c);
+        r0 = std::min(r0, r);
+        r1 = std::max(r1, r);
     }
     const int margin = 8;
     const int x0 = std::max(0, static_cast<int>(std::floor(c0)) - margin), y0 = std::max(0, static_cast<int>(std::floor(r0)) - margin);
@@ -83,8 +85,8 @@ GDALDatasetUniquePtr voidFilledWindow(const Dem& dem, const std::vector<LatLon>&
     srs.importFromWkt(dem.crsWkt().c_str());
     srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER); // geotransforms are x = lon/easting first
     ds->SetSpatialRef(&srs);
-    if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w.width, w.height, const_cast<float*>(w.values.data()), w.width,
-                                       w.height, GDT_Float32, 0, 0) != CE_None)
+    if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w.width, w.height, const_cast<float*>(w.values.data()), w.width, w.height,
+                                       GDT_Float32, 0, 0) != CE_None)
         throw InputError(describe(dem.path(), "", "cannot copy the DEM window"));
     return ds;
 }
@@ -107,8 +109,7 @@ GDALDatasetUniquePtr grassViewshed(GDALDataset& dem, double observerHeightM, dou
         << " observer_elevation=" << observerHeightM << " target_elevation=0 max_distance=" << maxDistM
         << " refraction_coeff=" << 1.0 - curvatureCoeff << " --quiet && r.out.gdal input=vis output='" << out
         << "' format=GTiff --quiet\" > '" << dir << "/grass.log' 2>&1";
-    if (std::system(cmd.str().c_str()) != 0)
-        throw InputError("validate: GRASS r.viewshed failed (see " + std::string(dir) + "/grass.log)");
+    if (std::system(cmd.str().c_str()) != 0) throw InputError("validate: GRASS r.viewshed failed (see " + std::string(dir) + "/grass.log)");
     GDALDatasetUniquePtr vis(GDALDataset::Open(out.c_str(), GDAL_OF_RASTER));
     if (!vis) throw InputError("validate: GRASS wrote no " + out);
     // Read into memory so the folder can go.
@@ -208,7 +209,10 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
     must(GDALInvGeoTransform(wgt, inv), "the warped DEM's geotransform is not invertible");
     const int ox = static_cast<int>(inv[0]), oy = static_cast<int>(inv[3]);
     if (ox < 0 || oy < 0 || ox >= warped->GetRasterXSize() || oy >= warped->GetRasterYSize())
-        throw InputError(describe(demPath, "", "the observer lies outside the warped DEM (pixel " + std::to_string(ox) + ", " + std::to_string(oy) + " of " + std::to_string(warped->GetRasterXSize()) + " x " + std::to_string(warped->GetRasterYSize()) + ")"));
+        throw InputError(describe(demPath, "",
+                                  "the observer lies outside the warped DEM (pixel " + std::to_string(ox) + ", " + std::to_string(oy) +
+                                      " of " + std::to_string(warped->GetRasterXSize()) + " x " + std::to_string(warped->GetRasterYSize()) +
+                                      ")"));
     float under = 0;
     must(warped->GetRasterBand(1)->RasterIO(GF_Read, ox, oy, 1, 1, &under, 1, 1, GDT_Float32, 0, 0), "reading the warped DEM");
     const double oz = g.radarAltM() - under;
@@ -219,9 +223,9 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
     GDALDatasetUniquePtr vis;
     std::uint8_t visibleValue = 255;
     if (referee == Referee::GdalViewshed) {
-        vis.reset(GDALDataset::FromHandle(GDALViewshedGenerate(
-            GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0, 0.0, oz, 0.0, 255, 0, 0, -1, cc,
-            GVM_Edge, maxDist, nullptr, nullptr, GVOT_NORMAL, nullptr)));
+        vis.reset(GDALDataset::FromHandle(GDALViewshedGenerate(GDALRasterBand::ToHandle(warped->GetRasterBand(1)), "MEM", "", nullptr, 0.0,
+                                                               0.0, oz, 0.0, 255, 0, 0, -1, cc, GVM_Edge, maxDist, nullptr, nullptr,
+                                                               GVOT_NORMAL, nullptr)));
         if (!vis) throw InputError(describe(demPath, "", std::string("gdal viewshed failed: ") + CPLGetLastErrorMsg()));
     } else {
         vis = grassViewshed(*warped, oz, cc, maxDist);
@@ -255,7 +259,10 @@ ViewshedComparison compareWithViewshed(const std::string& demPath, const Snapsho
     for (int r = 0; r < N; ++r)
         for (int c = 0; c < N; ++c) {
             rawAgree += ours.mask.at<std::uint8_t>(r, c) == theirs.at<std::uint8_t>(r, c);
-            if (near.at<std::uint8_t>(r, c)) { ++out.excluded; continue; }
+            if (near.at<std::uint8_t>(r, c)) {
+                ++out.excluded;
+                continue;
+            }
             ++out.counted;
             agree += ours.mask.at<std::uint8_t>(r, c) == theirs.at<std::uint8_t>(r, c);
         }
@@ -277,12 +284,17 @@ int quarterTurnBringingToBottom(double azimuthDeg)
     const long q = std::lround(a / 90.0);
     if (std::abs(a - 90.0 * q) > 1e-9)
         throw InputError("validate hillshade: --azimuth must be 0, 90, 180 or 270 degrees (the patch grid is the DEM's own "
-                         "grid turned by quarter turns), got " + [&] { std::ostringstream o; o << azimuthDeg; return o.str(); }());
+                         "grid turned by quarter turns), got " +
+                         [&] {
+                             std::ostringstream o;
+                             o << azimuthDeg;
+                             return o.str();
+                         }());
     switch (q % 4) {
-    case 0: return cv::ROTATE_180;                  // north to the bottom
-    case 1: return cv::ROTATE_90_CLOCKWISE;         // east (right) to the bottom
-    case 3: return cv::ROTATE_90_COUNTERCLOCKWISE;  // west (left) to the bottom
-    default: return -1;                             // south is the bottom already
+    case 0: return cv::ROTATE_180;                 // north to the bottom
+    case 1: return cv::ROTATE_90_CLOCKWISE;        // east (right) to the bottom
+    case 3: return cv::ROTATE_90_COUNTERCLOCKWISE; // west (left) to the bottom
+    default: return -1;                            // south is the bottom already
     }
 }
 
@@ -348,7 +360,8 @@ HillshadeComparison compareWithHillshade(const std::string& demPath, double azim
     argv.push_back(nullptr);
     GDALDEMProcessingOptions* o = GDALDEMProcessingOptionsNew(argv.data(), nullptr);
     auto t0 = Clock::now();
-    GDALDatasetUniquePtr hs(GDALDataset::FromHandle(GDALDEMProcessing("", GDALDataset::ToHandle(ds.get()), "hillshade", nullptr, o, nullptr)));
+    GDALDatasetUniquePtr hs(
+        GDALDataset::FromHandle(GDALDEMProcessing("", GDALDataset::ToHandle(ds.get()), "hillshade", nullptr, o, nullptr)));
     out.gdaldemMs = msSince(t0);
     GDALDEMProcessingOptionsFree(o);
     if (!hs) throw InputError(describe(demPath, "", std::string("gdaldem hillshade failed: ") + CPLGetLastErrorMsg()));

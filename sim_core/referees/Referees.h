@@ -12,15 +12,15 @@
 namespace sarsnap::core {
 
 struct ViewshedComparison {
-    double agreement = 0;     ///< fraction of counted patch pixels where lit == visible
-    double rawAgreement = 0;  ///< the same over all pixels, boundaries included
-    long counted = 0;         ///< pixels compared (those near a boundary in either mask excluded)
+    double agreement = 0;    ///< fraction of counted patch pixels where lit == visible
+    double rawAgreement = 0; ///< the same over all pixels, boundaries included
+    long counted = 0;        ///< pixels compared (those near a boundary in either mask excluded)
     long excluded = 0;
-    double litFraction = 0;   ///< ours, over all pixels
+    double litFraction = 0;     ///< ours, over all pixels
     double visibleFraction = 0; ///< the viewshed's, over all pixels
-    double oursMs = 0;        ///< our shadow stage
-    double viewshedMs = 0;    ///< GDALViewshedGenerate on the warped window
-    double warpMs = 0;        ///< preparing its DEM (void-filled, warped to AEQD on the observer)
+    double oursMs = 0;          ///< our shadow stage
+    double viewshedMs = 0;      ///< GDALViewshedGenerate on the warped window
+    double warpMs = 0;          ///< preparing its DEM (void-filled, warped to AEQD on the observer)
 };
 
 /// `gdalwarp -of MEM ARGS` of `src` through GDAL's library API (the referees' and the bench's
@@ -36,8 +36,7 @@ enum class Referee {
     GdalViewshed, ///< GDAL's viewshed (gdal_viewshed), -cc 1 - 1/k
     GrassViewshed ///< GRASS r.viewshed -c -r refraction_coeff = 1 - 1/k, in a temporary location
 };
-ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request,
-                                       Referee referee = Referee::GdalViewshed);
+ViewshedComparison compareWithViewshed(const std::string& demPath, const SnapshotRequest& request, Referee referee = Referee::GdalViewshed);
 /// True when GRASS GIS (`grass`) is on the PATH.
 bool grassAvailable();
 
@@ -45,7 +44,7 @@ bool grassAvailable();
 /// from the sea to the south, Mt Hood at 5 nmi; 5 to 40 nmi, 500 to 30,000 ft.
 struct ViewshedCase {
     std::string name;
-    std::string dem;   ///< relative to the data folder; "/vsizip/{DATA}/..." for zipped SRTM
+    std::string dem; ///< relative to the data folder; "/vsizip/{DATA}/..." for zipped SRTM
     LatLon centre;
     double scaleNmi, rangeNmi, bearingDeg, altFt;
     std::string demPath(const std::string& dataDir) const;
@@ -54,7 +53,7 @@ struct ViewshedCase {
 const std::vector<ViewshedCase>& standardViewshedCases();
 
 struct HillshadeComparison {
-    double maxDiffGrey = 0;   ///< max |ours - gdaldem| over interior pixels, grey levels of 255
+    double maxDiffGrey = 0; ///< max |ours - gdaldem| over interior pixels, grey levels of 255
     double rmsGrey = 0;
     long pixels = 0;
     double perPixelVsCollimatedMaxGrey = 0; ///< the pipeline's per-pixel radar direction vs collimated
@@ -69,7 +68,6 @@ struct HillshadeComparison {
 /// 180 or 270 degrees (InputError otherwise). With `radarRangeNmi` > 0 it also states how far
 /// incidenceDot's per-pixel direction to a radar at that range (4/3 earth, as snapshots use) is
 /// from collimated light over a 2.6 nmi patch at the DEM's centre.
-HillshadeComparison compareWithHillshade(const std::string& demPath, double azimuthDeg, double altitudeDeg,
-                                         double radarRangeNmi = 40.0);
+HillshadeComparison compareWithHillshade(const std::string& demPath, double azimuthDeg, double altitudeDeg, double radarRangeNmi = 40.0);
 
 } // namespace sarsnap::core

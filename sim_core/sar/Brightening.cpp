@@ -14,8 +14,7 @@ namespace sarsnap::core {
 namespace {
 
 /// The walk up one column band, the count per column in T (uint8 when `pixels` fits).
-template <typename T>
-SARSNAP_VECTOR_CLONES void brightBand(const cv::Mat& height, float stepF, int pixels, int c0, int c1, cv::Mat& mask)
+template <typename T> SARSNAP_VECTOR_CLONES void brightBand(const cv::Mat& height, float stepF, int pixels, int c0, int c1, cv::Mat& mask)
 {
     const int N = height.rows, n = c1 - c0;
     std::vector<T> pending(static_cast<std::size_t>(n), 0);

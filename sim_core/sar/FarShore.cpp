@@ -14,7 +14,8 @@ namespace {
 /// The walk in one column band, with the count per column in T (uint8 when `pixels` fits, so
 /// the loops run on 16 pixels per vector).
 template <typename T>
-SARSNAP_VECTOR_CLONES void shoreBand(const cv::Mat& water, const cv::Mat& reflectivity, float wt, std::uint8_t flagBits, int pixels, int c0, int c1, cv::Mat& mask)
+SARSNAP_VECTOR_CLONES void shoreBand(const cv::Mat& water, const cv::Mat& reflectivity, float wt, std::uint8_t flagBits, int pixels, int c0,
+                                     int c1, cv::Mat& mask)
 {
     const int N = water.rows, n = c1 - c0;
     std::vector<T> pending(static_cast<std::size_t>(n), 0);

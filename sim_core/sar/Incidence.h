@@ -17,11 +17,11 @@
 namespace sarsnap::core {
 
 struct IncidenceResult {
-    cv::Mat iDotN;       ///< CV_32F, I.N per pixel (-1..1)
-    cv::Mat incidence;   ///< CV_32F, Ro before brightening and shadow (0..255)
-    cv::Mat brightMask;  ///< CV_8U, 1 where vertical-surface brightening applied
-    cv::Mat shoreMask;   ///< CV_8U, 1 where far-shore enhancement applied
-    cv::Mat image;       ///< CV_32F, after brightening, far shore and shadow merge (0..255)
+    cv::Mat iDotN;                   ///< CV_32F, I.N per pixel (-1..1)
+    cv::Mat incidence;               ///< CV_32F, Ro before brightening and shadow (0..255)
+    cv::Mat brightMask;              ///< CV_8U, 1 where vertical-surface brightening applied
+    cv::Mat shoreMask;               ///< CV_8U, 1 where far-shore enhancement applied
+    cv::Mat image;                   ///< CV_32F, after brightening, far shore and shadow merge (0..255)
     bool brighteningSkipped = false; ///< no 3-D features in the patch
     bool farShoreSkipped = false;    ///< no water in the patch
 };

@@ -31,8 +31,9 @@ struct NoiseInUse {
 };
 inline NoiseInUse noiseInUse(double requestSigma, double requestThreshold, const RadarMode& mode)
 {
-    return {requestSigma >= 0 ? requestSigma : mode.sigma,
-            requestThreshold >= 0 ? requestThreshold : mode.threshold >= 0 ? mode.threshold : kDefaultNoiseThreshold};
+    return {requestSigma >= 0 ? requestSigma : mode.sigma, requestThreshold >= 0 ? requestThreshold
+                                                           : mode.threshold >= 0 ? mode.threshold
+                                                                                 : kDefaultNoiseThreshold};
 }
 
 /// resources/radar_modes.json (or a given file).

@@ -14,13 +14,12 @@ namespace sarsnap::core {
 namespace {
 
 /// The member a field reads and writes; a generic lambda serves const and non-const requests.
-#define AT(member) [](auto& r) -> auto& { return r.member; }
+#define AT(member)                                                                                                                         \
+    [](auto& r) -> auto& { return r.member; }
 
-template <class Ref>
-using ValueOf = std::remove_cvref_t<decltype(std::declval<Ref>()(std::declval<SnapshotRequest&>()))>;
+template <class Ref> using ValueOf = std::remove_cvref_t<decltype(std::declval<Ref>()(std::declval<SnapshotRequest&>()))>;
 
-template <class>
-inline constexpr bool kUnsupported = false;
+template <class> inline constexpr bool kUnsupported = false;
 
 std::string num(double v)
 {
@@ -33,8 +32,7 @@ std::string num(double v)
 std::string orList(const std::vector<std::string>& names)
 {
     std::string s;
-    for (std::size_t i = 0; i < names.size(); ++i)
-        s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("'" + names[i] + "'");
+    for (std::size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("'" + names[i] + "'");
     return s;
 }
 
@@ -71,8 +69,7 @@ struct Decl {
 };
 
 /// A field of a plain type: the type, JSON mapping and numeric access follow from the member's.
-template <class Ref>
-Decl field(std::string path, Ref ref, Stage stage, std::string description)
+template <class Ref> Decl field(std::string path, Ref ref, Stage stage, std::string description)
 {
     using T = ValueOf<Ref>;
     Decl d;
@@ -114,8 +111,7 @@ Decl field(std::string path, Ref ref, Stage stage, std::string description)
 }
 
 /// An enum stored as one of `names` (in the order of the enum's values).
-template <class Ref>
-Decl choice(std::string path, Ref ref, std::vector<std::string> names, Stage stage, std::string description)
+template <class Ref> Decl choice(std::string path, Ref ref, std::vector<std::string> names, Stage stage, std::string description)
 {
     using E = ValueOf<Ref>;
     Decl d;
@@ -148,8 +144,8 @@ Decl choice(std::string path, Ref ref, std::vector<std::string> names, Stage sta
 }
 
 /// A field with its own JSON form.
-Decl custom(std::string path, FieldType type, Stage stage, std::string description,
-            std::function<Json(const SnapshotRequest&)> toJson, std::function<void(const JsonField&, SnapshotRequest&)> fromJson)
+Decl custom(std::string path, FieldType type, Stage stage, std::string description, std::function<Json(const SnapshotRequest&)> toJson,
+            std::function<void(const JsonField&, SnapshotRequest&)> fromJson)
 {
     Decl d;
     d.f.path = std::move(path);
@@ -161,8 +157,7 @@ Decl custom(std::string path, FieldType type, Stage stage, std::string descripti
     return d;
 }
 
-template <class E, std::size_t N, class NameOf>
-std::vector<std::string> namesOf(const E (&values)[N], NameOf name)
+template <class E, std::size_t N, class NameOf> std::vector<std::string> namesOf(const E (&values)[N], NameOf name)
 {
     std::vector<std::string> v;
     for (E e : values) v.push_back(name(e));
@@ -243,6 +238,8 @@ std::vector<RequestField> declare()
     const IrBand bands[] = {IrBand::Lwir, IrBand::Mwir};
     const Correlation correlations[] = {Correlation::HighDensity, Correlation::Correlated};
     const std::string grey = "grey levels";
+    // One line per field (clang-format off keeps it so).
+    // clang-format off
     // Why these bounds (they are user-facing): ray sampling <= 8 and supersampling <= 4, beyond
     // which the cost grows without a visible change; kernels up to 9 x 15, the largest the
     // editor offers; sigma up to the whole 8-bit range. They also bound a request's cost.
@@ -359,6 +356,7 @@ std::vector<RequestField> declare()
             return RequestField(std::move(d));
         }(),
     };
+    // clang-format on
 }
 
 } // namespace
@@ -435,8 +433,7 @@ bool inRange(const RequestField& f, double v)
 
 namespace {
 
-template <class Pred>
-std::string keyOf(const SnapshotRequest& r, Pred take)
+template <class Pred> std::string keyOf(const SnapshotRequest& r, Pred take)
 {
     std::string key;
     for (const RequestField& f : requestFields()) {

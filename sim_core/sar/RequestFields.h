@@ -20,8 +20,8 @@ namespace sarsnap::core {
 class JsonField;
 
 enum class FieldType {
-    Number,     ///< a real number in [min, max] (or the special value)
-    Integer,    ///< a whole number in [min, max] (or the special value)
+    Number,  ///< a real number in [min, max] (or the special value)
+    Integer, ///< a whole number in [min, max] (or the special value)
     Boolean,
     Choice,     ///< one of `choices` (a string in the JSON)
     Text,       ///< a string, checked by its own rule
@@ -37,16 +37,16 @@ enum class Stage { Geometry, TerrainMesh, PlanView, Shadows, Incidence, Blur, No
 const char* stageName(Stage s);
 
 struct RequestField {
-    std::string path;           ///< as the request JSON names it: "params.noise.sigma"
+    std::string path; ///< as the request JSON names it: "params.noise.sigma"
     FieldType type = FieldType::Number;
-    double min = 0, max = 0;    ///< inclusive, in `unit` (Number, Integer)
-    std::string unit;           ///< "nmi", "ft", "deg", "m", "grey levels", "px", "" (a pure number)
-    std::optional<double> special; ///< one more allowed value outside [min, max] (e.g. -1)
-    std::string specialMeaning;    ///< what that value means ("the radar mode's value")
+    double min = 0, max = 0;          ///< inclusive, in `unit` (Number, Integer)
+    std::string unit;                 ///< "nmi", "ft", "deg", "m", "grey levels", "px", "" (a pure number)
+    std::optional<double> special;    ///< one more allowed value outside [min, max] (e.g. -1)
+    std::string specialMeaning;       ///< what that value means ("the radar mode's value")
     std::vector<std::string> choices; ///< Choice: the names, in the order of the enum's values
-    double step = 1;            ///< a meaningful increment for an editor (Number)
+    double step = 1;                  ///< a meaningful increment for an editor (Number)
     Stage stage = Stage::Geometry;
-    std::string description;    ///< one line, for tooltips and `sarsnap-cli params`
+    std::string description; ///< one line, for tooltips and `sarsnap-cli params`
     /// Written only when it differs from the default (so requests without it keep their JSON).
     bool optional = false;
 

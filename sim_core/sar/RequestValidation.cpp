@@ -62,8 +62,7 @@ public:
             }
             sum += k[i];
         }
-        if (!(sum > 1e-9))
-            fail(field, "weights sum to " + num(sum) + "; a low-pass kernel needs a positive sum (it is normalised to 1)");
+        if (!(sum > 1e-9)) fail(field, "weights sum to " + num(sum) + "; a low-pass kernel needs a positive sum (it is normalised to 1)");
     }
 
     void tlu(const std::vector<double>& t)
@@ -124,31 +123,31 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     const RequestField& tr = requestField("params.noise.threshold");
     for (const auto& [name, v] : r.radarModes) {
         if (!(v.sigma >= sr.min && v.sigma <= sr.max))
-            c.fail("radarModes." + name + ".sigma", num(v.sigma) + " is not allowed: must be " + num(sr.min) + ".." + num(sr.max) + " " + sr.unit);
+            c.fail("radarModes." + name + ".sigma",
+                   num(v.sigma) + " is not allowed: must be " + num(sr.min) + ".." + num(sr.max) + " " + sr.unit);
         if (!(v.threshold < 0 || (v.threshold >= tr.min && v.threshold <= tr.max)) || std::isnan(v.threshold))
-            c.fail("radarModes." + name + ".threshold", num(v.threshold) + " is not allowed: must be " + num(tr.min) + ".." + num(tr.max) + " " +
-                                                             tr.unit + ", or -1 for the default");
+            c.fail("radarModes." + name + ".threshold", num(v.threshold) + " is not allowed: must be " + num(tr.min) + ".." + num(tr.max) +
+                                                            " " + tr.unit + ", or -1 for the default");
     }
 
     checkFields(false);
     // The plan view is rendered at grid x supersample a side: cap it at the largest grid.
     if (inRange(requestField("params.planView.supersample"), q.planView.supersample) && p.grid > 0 &&
         static_cast<long long>(p.grid) * q.planView.supersample > 2LL * GeometryLimits{}.maxGrid)
-        c.fail("params.planView.supersample", std::to_string(q.planView.supersample) + " at grid " + std::to_string(p.grid) +
-                                                  " renders " + std::to_string(static_cast<long long>(p.grid) * q.planView.supersample) +
+        c.fail("params.planView.supersample", std::to_string(q.planView.supersample) + " at grid " + std::to_string(p.grid) + " renders " +
+                                                  std::to_string(static_cast<long long>(p.grid) * q.planView.supersample) +
                                                   " pixels a side; at most " + std::to_string(2 * GeometryLimits{}.maxGrid));
     const ShadowParams& s = q.shadow;
     if (s.intrapatchGrid > p.grid && p.grid > 0)
-        c.fail("params.shadow.intrapatchGrid", std::to_string(s.intrapatchGrid) + " is finer than the grid (" +
-                                                   std::to_string(p.grid) + " px); use at most the grid, or 0 for the DEM");
+        c.fail("params.shadow.intrapatchGrid", std::to_string(s.intrapatchGrid) + " is finer than the grid (" + std::to_string(p.grid) +
+                                                   " px); use at most the grid, or 0 for the DEM");
     c.kernel("params.shadow.smoothKernel", s.smoothRows, s.smoothCols, s.smoothKernel);
 
     c.tlu(q.incidence.tlu);
 
     const BlurParams& b = q.blur;
     if (b.narrowBelowDeg > b.noneAboveDeg)
-        c.fail("params.blur", "narrowBelowDeg (" + num(b.narrowBelowDeg) + ") must not exceed noneAboveDeg (" +
-                                  num(b.noneAboveDeg) + ")");
+        c.fail("params.blur", "narrowBelowDeg (" + num(b.narrowBelowDeg) + ") must not exceed noneAboveDeg (" + num(b.noneAboveDeg) + ")");
     // Both kernels are checked whatever the squint: a request must not be valid only because the
     // stage that would read its bad kernel happens to be skipped at this geometry.
     c.kernel("params.blur.largeKernel", b.largeRows, b.largeCols, b.largeKernel);
@@ -156,8 +155,10 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
 
     const Environment& e = r.environment;
     for (const auto& [name, m] : e.thermal) {
-        if (name.empty() || name.size() > 100) c.fail("environment.thermal", "'" + name.substr(0, 40) + "': a material name must have 1..100 characters");
-        for (const std::string& p : thermalMaterialProblems(m, "environment.thermal." + name)) c.problems.push_back(describe("request", "", p));
+        if (name.empty() || name.size() > 100)
+            c.fail("environment.thermal", "'" + name.substr(0, 40) + "': a material name must have 1..100 characters");
+        for (const std::string& p : thermalMaterialProblems(m, "environment.thermal." + name))
+            c.problems.push_back(describe("request", "", p));
     }
     try {
         parseIsoTime(e.time, std::isfinite(p.center.lonDeg) ? p.center.lonDeg : 0.0, "environment.time");
@@ -166,7 +167,8 @@ std::vector<std::string> requestProblems(const SnapshotRequest& r, const RadarMo
     }
     if (!r.sensors.sar && !r.sensors.visual && !r.sensors.ir) c.fail("sensors", "is empty: give at least one of sar, visual, ir");
     // The preset's name is a label shown in lists and file summaries: one printable line.
-    if (r.preset.size() > 200 || std::any_of(r.preset.begin(), r.preset.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
+    if (r.preset.size() > 200 ||
+        std::any_of(r.preset.begin(), r.preset.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
         c.fail("preset", "'" + r.preset.substr(0, 40) + (r.preset.size() > 40 ? "...'" : "'") +
                              " is not allowed: a preset name is one line of at most 200 characters");
     return c.problems;
@@ -188,8 +190,7 @@ void validateAgainstScene(const PatchRequest& patch, const Scene& scene)
     const double altM = ftToM(own.altFt);
     if (e.onDem && altM <= e.elevationM) {
         std::ostringstream s;
-        s << "the ownship at " << own.altFt << " ft (" << altM << " m) MSL is below the terrain at its position ("
-          << e.elevationM << " m)";
+        s << "the ownship at " << own.altFt << " ft (" << altM << " m) MSL is below the terrain at its position (" << e.elevationM << " m)";
         throw InputError(describe("request", "ownship.altFt", s.str()));
     }
 }

@@ -58,20 +58,40 @@ void applyFidelity(Fidelity f, SnapshotParams& p)
     ShadowParams& s = p.shadow;
     switch (f) {
     case Fidelity::Report1989: // the report: 9 rays, 32x32 intrapatch grid, flat earth, range-only distance
-        s.rays = 9; s.intrapatchGrid = 32; s.curvature = false; s.reportDistance = true; s.sweep = SweepKind::Parallel;
-        s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
+        s.rays = 9;
+        s.intrapatchGrid = 32;
+        s.curvature = false;
+        s.reportDistance = true;
+        s.sweep = SweepKind::Parallel;
+        s.raySamplesPerPost = 1.0;
+        p.planView.supersample = 1;
         break;
     case Fidelity::Fast: // report-like sampling, but the earth is curved and distances are true
-        s.rays = 33; s.intrapatchGrid = 64; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Parallel;
-        s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
+        s.rays = 33;
+        s.intrapatchGrid = 64;
+        s.curvature = true;
+        s.reportDistance = false;
+        s.sweep = SweepKind::Parallel;
+        s.raySamplesPerPost = 1.0;
+        p.planView.supersample = 1;
         break;
     case Fidelity::Default: // radial rays visited in row order on full-resolution intrapatch terrain, rays at post spacing
-        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Wavefront;
-        s.raySamplesPerPost = 1.0; p.planView.supersample = 1;
+        s.rays = 0;
+        s.intrapatchGrid = 0;
+        s.curvature = true;
+        s.reportDistance = false;
+        s.sweep = SweepKind::Wavefront;
+        s.raySamplesPerPost = 1.0;
+        p.planView.supersample = 1;
         break;
     case Fidelity::Reference: // the exact path: radial sweeps, rays at half-post spacing, supersampled plan view
-        s.rays = 0; s.intrapatchGrid = 0; s.curvature = true; s.reportDistance = false; s.sweep = SweepKind::Radial;
-        s.raySamplesPerPost = 2.0; p.planView.supersample = 2;
+        s.rays = 0;
+        s.intrapatchGrid = 0;
+        s.curvature = true;
+        s.reportDistance = false;
+        s.sweep = SweepKind::Radial;
+        s.raySamplesPerPost = 2.0;
+        p.planView.supersample = 2;
         break;
     }
 }

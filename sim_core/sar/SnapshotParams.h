@@ -13,8 +13,8 @@ namespace sarsnap::core {
 std::vector<double> defaultTlu();
 
 struct IncidenceParams {
-    double k1 = 0.3;            ///< ambient illumination
-    double k2 = 1.0;            ///< multiplicative illumination
+    double k1 = 0.3; ///< ambient illumination
+    double k2 = 1.0; ///< multiplicative illumination
     /// TLU: values at equally spaced inputs over [0, 1] (linear in between; inputs clamped to
     /// [0, 1]). The default, sqrt, accentuates small angles (low grazing).
     std::vector<double> tlu = defaultTlu();
@@ -25,9 +25,9 @@ struct IncidenceParams {
 
 struct BrighteningParams {
     bool enabled = true;
-    double stepM = 2.0;         ///< a feature-height rise of at least this much is a leading edge
-    int pixels = 2;             ///< pixels brightened beyond each edge (away from the radar)
-    int shift = 1;              ///< multiplied by 2^shift, limited to 255
+    double stepM = 2.0; ///< a feature-height rise of at least this much is a leading edge
+    int pixels = 2;     ///< pixels brightened beyond each edge (away from the radar)
+    int shift = 1;      ///< multiplied by 2^shift, limited to 255
 };
 
 /// What far-shore enhancement takes as water. Either (the default): the plan view's water flag
@@ -39,17 +39,17 @@ enum class WaterSource { Either, Flag, Reflectivity };
 struct FarShoreParams {
     bool enabled = true;
     WaterSource waterSource = WaterSource::Either;
-    int waterThreshold = 3;     ///< pre-shadow reflectivity 0..threshold is water (report: 0..3)
-    int pixels = 3;             ///< land pixels behind a water-to-land transition
-    int shift = 1;              ///< multiplied by 2^shift, limited to 255
+    int waterThreshold = 3; ///< pre-shadow reflectivity 0..threshold is water (report: 0..3)
+    int pixels = 3;         ///< land pixels behind a water-to-land transition
+    int shift = 1;          ///< multiplied by 2^shift, limited to 255
 };
 
 struct BlurParams {
-    double narrowBelowDeg = 15.0; ///< squint below this: the large kernel (report: 15)
-    double noneAboveDeg = 60.0;   ///< squint above this: no blur (report: 60)
-    int largeRows = 4, largeCols = 8;  ///< report: 4 rows x 8 columns
+    double narrowBelowDeg = 15.0;     ///< squint below this: the large kernel (report: 15)
+    double noneAboveDeg = 60.0;       ///< squint above this: no blur (report: 60)
+    int largeRows = 4, largeCols = 8; ///< report: 4 rows x 8 columns
     std::vector<double> largeKernel = std::vector<double>(32, 1.0 / 32.0);
-    int smallRows = 1, smallCols = 4;  ///< report: 1 row x 4 columns
+    int smallRows = 1, smallCols = 4; ///< report: 1 row x 4 columns
     std::vector<double> smallKernel = std::vector<double>(4, 0.25);
 };
 
@@ -62,8 +62,8 @@ struct NoiseParams {
 };
 
 struct GainParams {
-    double slope = 1.0;         ///< output grey levels per input level
-    double intercept = 0.0;     ///< input level mapped to 0 (the moving x-intercept)
+    double slope = 1.0;     ///< output grey levels per input level
+    double intercept = 0.0; ///< input level mapped to 0 (the moving x-intercept)
 };
 
 struct SnapshotParams {

@@ -131,8 +131,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
              << " samples skipped (rays stopped once they could no longer rise); " << sh->shadowedPixels << " shadow pixels";
         if (sh->rayStride > 1) note << " (one per " << sh->rayStride << " pixel rays, horizons interpolated between)";
         if (sh->outerFeatures > 0)
-            note << "; " << sh->outerFeatures << " features outside the patch within their longest shadow (" << sh->outerReachM
-                 << " m" << (sh->outerCapped ? ", frame capped at half the patch side" : "") << ") raise " << sh->raysShadedByOuter
+            note << "; " << sh->outerFeatures << " features outside the patch within their longest shadow (" << sh->outerReachM << " m"
+                 << (sh->outerCapped ? ", frame capped at half the patch side" : "") << ") raise " << sh->raysShadedByOuter
                  << " rays' horizons";
         if (sh->intrapatchSkipped) note << "; intrapatch sweep skipped (radar above every back-facing slope)";
         if (!sh->interveningOccludes) note << "; intervening terrain casts no shadow into the patch";
@@ -154,11 +154,10 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
     const std::string brighteningSkip = req.params.brightening.enabled ? "no 3-D features in the patch" : "switched off";
     const std::string farShoreSkip = !req.params.farShore.enabled || req.params.farShore.pixels <= 0
                                          ? "switched off"
-                                         : "no water in the patch (water source: " +
-                                               waterSourceName(req.params.farShore.waterSource) + ")";
+                                         : "no water in the patch (water source: " + waterSourceName(req.params.farShore.waterSource) + ")";
     stage("incidence", incidenceCached, [&](StageTiming& t) {
-        const std::string dotKey = pKey + (req.params.incidence.collimated ? "c" : "r") + (earth.curved ? "k" : "f") +
-                                   std::to_string(earth.kFactor);
+        const std::string dotKey =
+            pKey + (req.params.incidence.collimated ? "c" : "r") + (earth.curved ? "k" : "f") + std::to_string(earth.kFactor);
         if (dotKey != c.dotKey) {
             c.iDotN = incidenceDot(g, *c.planView, req.params.incidence, earth);
             c.dotKey = dotKey;
@@ -196,7 +195,8 @@ Snapshot SnapshotPipeline::run(const SnapshotRequest& req, const Progress* progr
         c.sigma = n.sigma;
         c.threshold = n.threshold;
         if (c.sigma != 0) {
-            const std::string fieldKey = std::to_string(req.seed) + "/" + std::to_string(c.prenoise.rows) + "x" + std::to_string(c.prenoise.cols);
+            const std::string fieldKey =
+                std::to_string(req.seed) + "/" + std::to_string(c.prenoise.rows) + "x" + std::to_string(c.prenoise.cols);
             if (fieldKey != c.fieldKey) {
                 c.rayleighField = rayleighUnitField(req.seed, c.prenoise.rows, c.prenoise.cols);
                 c.fieldKey = fieldKey;

@@ -81,11 +81,14 @@ void refuseUnknownKeys(const Json& given, const Json& schema, const std::string&
             std::string best;
             std::size_t bestD = 3; // suggest only close names
             for (auto c = schema.begin(); c != schema.end(); ++c)
-                if (const std::size_t d = editDistance(k, c.key()); d < bestD) { bestD = d; best = c.key(); }
+                if (const std::size_t d = editDistance(k, c.key()); d < bestD) {
+                    bestD = d;
+                    best = c.key();
+                }
             std::string known;
             for (auto c = schema.begin(); c != schema.end(); ++c) known += (known.empty() ? "" : ", ") + c.key();
-            throw InputError(describe(file, field, "unknown field" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
-                                                       "; known here: " + known));
+            throw InputError(describe(
+                file, field, "unknown field" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; known here: " + known));
         }
         refuseUnknownKeys(*it, *s, file, field);
     }

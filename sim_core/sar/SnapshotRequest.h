@@ -34,8 +34,8 @@ struct SnapshotRequest {
     Fidelity fidelity = Fidelity::Default;
     SnapshotParams params = paramsFor(Fidelity::Default);
     GeometryLimits limits;
-    SensorSet sensors;        ///< "sensors": which plan views to make ("sar,visual,ir")
-    Environment environment;  ///< "environment": time, air, humidity, wind, cloud, IR band
+    SensorSet sensors;       ///< "sensors": which plan views to make ("sar,visual,ir")
+    Environment environment; ///< "environment": time, air, humidity, wind, cloud, IR band
     Correlation correlation = Correlation::HighDensity;
     /// Triangle budget of the visual database's terrain mesh (out-the-window view; correlated
     /// mode's plan view). The AVTS image generator's 4,000 by default.

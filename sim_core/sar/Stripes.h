@@ -16,8 +16,7 @@ namespace sarsnap::core {
 inline double rowStripes(int rows) { return std::max(1, rows / 64); }
 
 /// Calls work(c0, c1) for column bands [c0, c1) covering 0..cols, in parallel.
-template <typename Work>
-void forColumnBands(int cols, Work&& work)
+template <typename Work> void forColumnBands(int cols, Work&& work)
 {
     constexpr int kBand = 128; // a multiple of the vector width; 8 bands at 1024
     const int bands = (cols + kBand - 1) / kBand;

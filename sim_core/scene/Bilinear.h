@@ -10,8 +10,7 @@ namespace sarsnap::core {
 /// Bilinear at fractional post coordinates (c, r), already inside [0, w - 1] x [0, h - 1], over a
 /// w x h grid whose post(ci, ri, PostState&) returns the value. The result is flagged fallback
 /// when any post with a non-zero weight is a fallback post.
-template <typename PostFn>
-ElevationSample bilinearPosts(double c, double r, int w, int h, PostFn&& post)
+template <typename PostFn> ElevationSample bilinearPosts(double c, double r, int w, int h, PostFn&& post)
 {
     const int c0 = std::min(static_cast<int>(c), std::max(0, w - 2)), r0 = std::min(static_cast<int>(r), std::max(0, h - 2));
     const int c1 = std::min(c0 + 1, w - 1), r1 = std::min(r0 + 1, h - 1);

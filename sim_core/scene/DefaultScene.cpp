@@ -25,9 +25,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // ---- the recipe (units: km in a local east/north frame from the south-west corner) ----
-constexpr double kLat0 = 46.6, kLon0 = -40.6;  // south-west corner, open Atlantic (no real land)
+constexpr double kLat0 = 46.6, kLon0 = -40.6; // south-west corner, open Atlantic (no real land)
 constexpr double kSpanLatDeg = 1.4, kSpanLonDeg = 2.0;
-constexpr int kPostsPerDeg = 1200;             // 3 arc-second posts, as DTED level 1
+constexpr int kPostsPerDeg = 1200; // 3 arc-second posts, as DTED level 1
 constexpr double kKmPerDegLat = 111.2;
 const double kKmPerDegLon = 111.32 * std::cos((kLat0 + kSpanLatDeg / 2) * kDegToRad);
 
@@ -110,7 +110,10 @@ double distToRiver(double x, double y, double* along = nullptr)
         const double t = std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0);
         const double d = std::hypot(x - ax - t * dx, y - ay - t * dy);
         const double len = std::sqrt(len2);
-        if (d < best) { best = d; bestT = (acc + t * len) / total; }
+        if (d < best) {
+            best = d;
+            bestT = (acc + t * len) / total;
+        }
         acc += len;
     }
     if (along) *along = bestT;
@@ -247,8 +250,7 @@ void addPolygon(OGRLayer* l, const std::vector<std::pair<double, double>>& km,
     mustOk(l->CreateFeature(&f), "CreateFeature");
 }
 
-void addLine(OGRLayer* l, const std::vector<std::pair<double, double>>& km, const char* key, const char* value,
-             const char* name = "")
+void addLine(OGRLayer* l, const std::vector<std::pair<double, double>>& km, const char* key, const char* value, const char* name = "")
 {
     OGRFeature f(l->GetLayerDefn());
     f.SetField(key, value);
@@ -334,8 +336,7 @@ void writeFeatures(const std::string& path, LatLon& patchCentre)
     }
     mustOk(roads->CommitTransaction(), "CommitTransaction");
 
-    OGRLayer* bld = w.layer("buildings", wkbPolygon,
-                            {{"building", OFTString}, {"height", OFTString}, {"building:levels", OFTString}});
+    OGRLayer* bld = w.layer("buildings", wkbPolygon, {{"building", OFTString}, {"height", OFTString}, {"building:levels", OFTString}});
     static const char* kClasses[] = {"house", "apartments", "commercial", "industrial", "residential"};
     for (int i = 0; i < kBlocksX; ++i)
         for (int j = 0; j < kBlocksY; ++j) {
@@ -364,8 +365,7 @@ void writeFeatures(const std::string& path, LatLon& patchCentre)
         }
     // A church with a tall spire by the main square, and a harbour warehouse row.
     addPolygon(bld, rect(tx0 + kBlocksX * kBlock / 2 + 0.03, ty0 - 0.08, 0.03, 0.05), {{"building", "church"}, {"height", "45"}});
-    for (int k = 0; k < 6; ++k)
-        addPolygon(bld, rect(tx0 - 0.9, ty0 + 0.2 + k * 0.12, 0.05, 0.09), {{"building", "warehouse"}});
+    for (int k = 0; k < 6; ++k) addPolygon(bld, rect(tx0 - 0.9, ty0 + 0.2 + k * 0.12, 0.05, 0.09), {{"building", "warehouse"}});
     mustOk(bld->CommitTransaction(), "CommitTransaction");
 
     // Land use: fields on the plain around the town, forest on the mountain flanks.

@@ -57,7 +57,7 @@ bool isVoidValue(double v, bool hasNoData, double noData)
 
 /// One cached block of void-handled posts (clipped at the raster edge).
 struct DemBlockData {
-    std::vector<float> values;   // kBlockPosts^2 (clipped at the raster edge), void-handled
+    std::vector<float> values; // kBlockPosts^2 (clipped at the raster edge), void-handled
     std::vector<PostState> state;
     int x0 = 0, y0 = 0, w = 0, h = 0;
     bool anyFallback = false;        // a fallback post in the block
@@ -119,8 +119,9 @@ std::shared_ptr<DemBlockData> Dem::Impl::readBlock(int bx, int by)
     const int ww = wx1 - wx0, wh = wy1 - wy0;
     std::vector<double> raw(static_cast<std::size_t>(ww) * wh);
     if (band->RasterIO(GF_Read, wx0, wy0, ww, wh, raw.data(), ww, wh, GDT_Float64, 0, 0) != CE_None)
-        throw InputError(describe(owner->path_, "", "GDAL read failed at posts (" + std::to_string(wx0) + ", " +
-                                                        std::to_string(wy0) + "): " + CPLGetLastErrorMsg()));
+        throw InputError(
+            describe(owner->path_, "",
+                     "GDAL read failed at posts (" + std::to_string(wx0) + ", " + std::to_string(wy0) + "): " + CPLGetLastErrorMsg()));
     std::vector<float> values(raw.size());
     std::vector<std::uint8_t> isVoid(raw.size());
     bool anyVoid = false;
@@ -237,8 +238,9 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     dem->width_ = im.ds->GetRasterXSize();
     dem->height_ = im.ds->GetRasterYSize();
     if (dem->width_ < 2 || dem->height_ < 2)
-        throw InputError(describe(path, "", "raster is " + std::to_string(dem->width_) + "x" +
-                                                std::to_string(dem->height_) + " posts; a DEM needs at least 2x2"));
+        throw InputError(
+            describe(path, "",
+                     "raster is " + std::to_string(dem->width_) + "x" + std::to_string(dem->height_) + " posts; a DEM needs at least 2x2"));
     im.band = im.ds->GetRasterBand(1);
     int ok = 0;
     im.noData = im.band->GetNoDataValue(&ok);
@@ -249,8 +251,7 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
 
     if (im.ds->GetGeoTransform(dem->gt_.data()) != CE_None)
         throw InputError(describe(path, "geotransform", "the raster has no georeference"));
-    if (!GDALInvGeoTransform(dem->gt_.data(), im.invGt.data()))
-        throw InputError(describe(path, "geotransform", "is not invertible"));
+    if (!GDALInvGeoTransform(dem->gt_.data(), im.invGt.data())) throw InputError(describe(path, "geotransform", "is not invertible"));
     const OGRSpatialReference* srs = im.ds->GetSpatialRef();
     if (!srs) throw InputError(describe(path, "CRS", "the raster has no coordinate reference system"));
     char* wkt = nullptr;
@@ -266,8 +267,7 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     if (!(dem->geographic_ && demSrs.IsSameGeogCS(&wgs84))) {
         im.toDem.reset(OGRCreateCoordinateTransformation(&wgs84, &demSrs));
         im.fromDem.reset(OGRCreateCoordinateTransformation(&demSrs, &wgs84));
-        if (!im.toDem || !im.fromDem)
-            throw InputError(describe(path, "CRS", "no transformation to WGS84 is available"));
+        if (!im.toDem || !im.fromDem) throw InputError(describe(path, "CRS", "no transformation to WGS84 is available"));
     }
     im.lonWraps = dem->geographic_;
     const std::size_t blockBytes = kBlockPosts * kBlockPosts * (sizeof(float) + sizeof(PostState));
@@ -277,12 +277,16 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     double west = 1e9, south = 1e9, east = -1e9, north = -1e9;
     for (int k = 0; k <= 16; ++k) {
         const double t = k / 16.0;
-        const double edge[4][2] = {{t * (dem->width_ - 1), 0}, {t * (dem->width_ - 1), dem->height_ - 1.0},
-                                   {0, t * (dem->height_ - 1)}, {dem->width_ - 1.0, t * (dem->height_ - 1)}};
+        const double edge[4][2] = {{t * (dem->width_ - 1), 0},
+                                   {t * (dem->width_ - 1), dem->height_ - 1.0},
+                                   {0, t * (dem->height_ - 1)},
+                                   {dem->width_ - 1.0, t * (dem->height_ - 1)}};
         for (const auto& e : edge) {
             const LatLon p = dem->fromPost(e[0], e[1]);
-            west = std::min(west, p.lonDeg); east = std::max(east, p.lonDeg);
-            south = std::min(south, p.latDeg); north = std::max(north, p.latDeg);
+            west = std::min(west, p.lonDeg);
+            east = std::max(east, p.lonDeg);
+            south = std::min(south, p.latDeg);
+            north = std::max(north, p.latDeg);
         }
     }
     dem->bounds_ = {west, south, east, north};
@@ -302,10 +306,8 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     GDALRasterIOExtraArg extra;
     INIT_RASTERIO_EXTRA_ARG(extra);
     extra.eResampleAlg = GRIORA_NearestNeighbour;
-    if (im.band->RasterIO(GF_Read, 0, 0, dem->width_, dem->height_, ov.data(), im.seaW, im.seaH, GDT_Float64, 0, 0,
-                          &extra) != CE_None)
-        throw InputError(describe(path, "", std::string("cannot read elevations (file truncated or corrupt?): ") +
-                                                CPLGetLastErrorMsg()));
+    if (im.band->RasterIO(GF_Read, 0, 0, dem->width_, dem->height_, ov.data(), im.seaW, im.seaH, GDT_Float64, 0, 0, &extra) != CE_None)
+        throw InputError(describe(path, "", std::string("cannot read elevations (file truncated or corrupt?): ") + CPLGetLastErrorMsg()));
     std::int64_t valid = 0;
     double mn = 1e300, mx = -1e300;
     std::vector<std::uint8_t> low(ov.size());
@@ -347,10 +349,19 @@ std::shared_ptr<Dem> Dem::open(const std::string& path, const VoidPolicy& policy
     std::deque<int> q;
     auto seed = [&](int x, int y) {
         const int i = y * im.seaW + x;
-        if (low[i] && !im.sea[i]) { im.sea[i] = 1; q.push_back(i); }
+        if (low[i] && !im.sea[i]) {
+            im.sea[i] = 1;
+            q.push_back(i);
+        }
     };
-    for (int x = 0; x < im.seaW; ++x) { seed(x, 0); seed(x, im.seaH - 1); }
-    for (int y = 0; y < im.seaH; ++y) { seed(0, y); seed(im.seaW - 1, y); }
+    for (int x = 0; x < im.seaW; ++x) {
+        seed(x, 0);
+        seed(x, im.seaH - 1);
+    }
+    for (int y = 0; y < im.seaH; ++y) {
+        seed(0, y);
+        seed(im.seaW - 1, y);
+    }
     while (!q.empty()) {
         const int i = q.front();
         q.pop_front();
@@ -420,8 +431,8 @@ void Dem::sampleMany(const LatLon* points, std::size_t count, ElevationSample* o
     for (std::size_t k = 0; k < count; ++k) {
         ElevationSample& s = out[k];
         double col = 0, row = 0;
-        if (!im.toPostLocked(points[k].lonDeg, points[k].latDeg, col, row) || !std::isfinite(col) ||
-            !std::isfinite(row) || col < -0.5 || row < -0.5 || col > width_ - 0.5 || row > height_ - 0.5) {
+        if (!im.toPostLocked(points[k].lonDeg, points[k].latDeg, col, row) || !std::isfinite(col) || !std::isfinite(row) || col < -0.5 ||
+            row < -0.5 || col > width_ - 0.5 || row > height_ - 0.5) {
             s = {policy_.fallbackElevationM, false, true};
             continue;
         }
@@ -560,7 +571,10 @@ DemScan scanDem(const std::string& path)
         if (band->RasterIO(GF_Read, 0, y0, W, h, row.data(), W, h, GDT_Float64, 0, 0) != CE_None)
             throw InputError(describe(path, "", std::string("read failed: ") + CPLGetLastErrorMsg()));
         for (std::size_t i = 0; i < static_cast<std::size_t>(W) * h; ++i) {
-            if (isVoidValue(row[i], hasNd, nd)) { ++scan.voidPosts; continue; }
+            if (isVoidValue(row[i], hasNd, nd)) {
+                ++scan.voidPosts;
+                continue;
+            }
             ++scan.validPosts;
             const double m = row[i] * scale + offset;
             scan.minM = std::min(scan.minM, m);
@@ -655,7 +669,7 @@ void DemSampler::atMany(int m, const double* col, const double* row, ElevationSa
     auto pointByPoint = [&](int k0, int n) {
         for (int k = k0; k < k0 + n; ++k)
             out[k] = std::isfinite(col[k]) && std::isfinite(row[k]) ? at(col[k], row[k])
-                                                                   : ElevationSample{dem_.voidPolicy().fallbackElevationM, false, true};
+                                                                    : ElevationSample{dem_.voidPolicy().fallbackElevationM, false, true};
     };
     // A run whose cells (their far posts included) lie inside the raster's interior and in one
     // block goes through the loop; one across a block edge is halved (a ray crosses a block edge

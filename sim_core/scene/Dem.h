@@ -54,8 +54,7 @@ class Dem {
 public:
     /// Opens a DEM. Throws InputError naming the file when GDAL cannot read it, it has no
     /// georeference, or it holds no valid elevation at all.
-    static std::shared_ptr<Dem> open(const std::string& path, const VoidPolicy& policy = {},
-                                     std::size_t cacheBytes = 256u << 20);
+    static std::shared_ptr<Dem> open(const std::string& path, const VoidPolicy& policy = {}, std::size_t cacheBytes = 256u << 20);
     ~Dem();
     Dem(const Dem&) = delete;
     Dem& operator=(const Dem&) = delete;

@@ -126,7 +126,10 @@ std::optional<MappedFeature> FeatureMapping::map(const AttributeLookup& attr) co
     for (const Rule& rule : rules_) {
         bool ok = true;
         for (const auto& [key, pattern] : rule.match)
-            if (!matches(pattern, attr(key))) { ok = false; break; }
+            if (!matches(pattern, attr(key))) {
+                ok = false;
+                break;
+            }
         if (!ok) continue;
         MappedFeature out = rule.out;
         if (rule.hasHeightRule) {

@@ -54,8 +54,7 @@ void appendRing(const OGRLineString* ls, std::vector<LatLon>& ring, bool dropClo
 {
     const int n = ls->getNumPoints();
     for (int i = 0; i < n; ++i) ring.push_back({ls->getY(i), ls->getX(i)});
-    if (dropClosing && ring.size() > 1 && ring.front().latDeg == ring.back().latDeg &&
-        ring.front().lonDeg == ring.back().lonDeg)
+    if (dropClosing && ring.size() > 1 && ring.front().latDeg == ring.back().latDeg && ring.front().lonDeg == ring.back().lonDeg)
         ring.pop_back();
 }
 
@@ -132,8 +131,8 @@ std::string gdalPathFor(const std::string& path)
     return path;
 }
 
-std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping& mapping,
-                                  const std::vector<std::string>& layers, bool sarOnly, FeatureLoadReport* report)
+std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping& mapping, const std::vector<std::string>& layers,
+                                  bool sarOnly, FeatureLoadReport* report)
 {
     GDALAllRegister();
     FeatureLoadReport rep;
@@ -142,8 +141,7 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
     GDALDatasetUniquePtr ds(GDALDataset::Open(gdalPathFor(path).c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
     if (!ds) throwOpenError(path, gdalPathFor(path), "a vector feature source");
     for (const auto& name : layers)
-        if (!ds->GetLayerByName(name.c_str()))
-            throw InputError(describe(path, "layers", "no layer named '" + name + "'"));
+        if (!ds->GetLayerByName(name.c_str())) throw InputError(describe(path, "layers", "no layer named '" + name + "'"));
 
     OGRSpatialReference wgs84;
     wgs84.SetWellKnownGeogCS("WGS84");
@@ -155,7 +153,8 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
     // interleaved.
     ds->ResetReading();
     OGRLayer* layer = nullptr;
-    for (OGRFeatureUniquePtr f(ds->GetNextFeature(&layer, nullptr, nullptr, nullptr)); f; f.reset(ds->GetNextFeature(&layer, nullptr, nullptr, nullptr))) {
+    for (OGRFeatureUniquePtr f(ds->GetNextFeature(&layer, nullptr, nullptr, nullptr)); f;
+         f.reset(ds->GetNextFeature(&layer, nullptr, nullptr, nullptr))) {
         if (!layer) continue;
         const std::string layerName = layer->GetName();
         if (!layers.empty() && std::find(layers.begin(), layers.end(), layerName) == layers.end()) continue;
@@ -172,9 +171,15 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
             return it == other.end() ? "" : it->second;
         };
         const auto mapped = mapping.map(attr);
-        if (!mapped) { ++rep.unmapped; continue; }
+        if (!mapped) {
+            ++rep.unmapped;
+            continue;
+        }
         OGRGeometry* g = f->GetGeometryRef();
-        if (!g || g->IsEmpty()) { ++rep.unmapped; continue; }
+        if (!g || g->IsEmpty()) {
+            ++rep.unmapped;
+            continue;
+        }
         const OGRSpatialReference* srs = g->getSpatialReference();
         if (!srs) srs = layer->GetSpatialRef();
         std::unique_ptr<OGRGeometry> geom(g->clone());
@@ -187,7 +192,10 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
                 ct.reset(OGRCreateCoordinateTransformation(&src, &wgs84));
                 if (!ct) throw InputError(describe(path, layerName, "no transformation from the layer's CRS to WGS84"));
             }
-            if (geom->transform(ct.get()) != OGRERR_NONE) { ++rep.unmapped; continue; }
+            if (geom->transform(ct.get()) != OGRERR_NONE) {
+                ++rep.unmapped;
+                continue;
+            }
         }
         std::vector<std::pair<GeometryKind, std::vector<std::vector<LatLon>>>> parts;
         collectParts(geom.get(), parts);
@@ -199,8 +207,9 @@ std::vector<Feature> loadFeatures(const std::string& path, const FeatureMapping&
             feat.sarOnly = sarOnly || mapped->sarOnly;
             feat.kind = kind;
             feat.priority = mapped->priority;
-            feat.widthM = kind == GeometryKind::Line ? (mapped->widthM > 0 ? mapped->widthM : 5.0)
-                        : kind == GeometryKind::Point ? mapped->footprintM : 0.0;
+            feat.widthM = kind == GeometryKind::Line    ? (mapped->widthM > 0 ? mapped->widthM : 5.0)
+                          : kind == GeometryKind::Point ? mapped->footprintM
+                                                        : 0.0;
             feat.rings = std::move(rings);
             updateBounds(feat);
             out.push_back(std::move(feat));

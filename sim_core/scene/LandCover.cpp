@@ -75,7 +75,10 @@ std::shared_ptr<LandCover> LandCover::open(const std::string& path, const LandCo
             double y = side < 2 ? (side == 0 ? 0 : lc->h_) : t * lc->h_;
             double gx = gt[0] + gt[1] * x + gt[2] * y, gy = gt[3] + gt[4] * x + gt[5] * y;
             back->Transform(1, &gx, &gy);
-            w = std::min(w, gx); e = std::max(e, gx); s = std::min(s, gy); n = std::max(n, gy);
+            w = std::min(w, gx);
+            e = std::max(e, gx);
+            s = std::min(s, gy);
+            n = std::max(n, gy);
         }
     lc->bounds_ = {w, s, e, n};
     return lc;

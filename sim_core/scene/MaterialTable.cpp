@@ -51,10 +51,7 @@ MaterialTable MaterialTable::load(const std::string& materialsPath, const std::s
     return t;
 }
 
-MaterialTable MaterialTable::loadDefault()
-{
-    return load(resourcePath("materials.json"), resourcePath("reflectivity.json"));
-}
+MaterialTable MaterialTable::loadDefault() { return load(resourcePath("materials.json"), resourcePath("reflectivity.json")); }
 
 int MaterialTable::find(const std::string& name) const
 {

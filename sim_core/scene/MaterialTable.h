@@ -11,8 +11,8 @@ namespace sarsnap::core {
 
 struct Material {
     std::string name;
-    int reflectivityIndex = 0; ///< 0..31
-    bool water = false;        ///< counts as water for the water flag (far-shore enhancement)
+    int reflectivityIndex = 0;      ///< 0..31
+    bool water = false;             ///< counts as water for the water flag (far-shore enhancement)
     double textureAmplitude = 0.0;  ///< relative modulation of the SAR-only texture, 0..1
     double textureWavelengthM = 20; ///< dominant wavelength of the texture, metres
 };

@@ -76,15 +76,14 @@ std::shared_ptr<Scene> Scene::loadManifest(const std::string& manifestPath)
             const std::string p = resolve(base, f["path"].str());
             try {
                 const std::string mappingName = f.has("mapping") ? f["mapping"].str() : guessMappingName(p);
-                const std::string mappingPath =
-                    mappingName.find('/') != std::string::npos || mappingName.find('.') != std::string::npos
-                        ? resolve(base, mappingName) : mappingName;
+                const std::string mappingPath = mappingName.find('/') != std::string::npos || mappingName.find('.') != std::string::npos
+                                                    ? resolve(base, mappingName)
+                                                    : mappingName;
                 const FeatureMapping mapping = FeatureMapping::loadNamedOrFile(mappingPath, s->materials_);
                 const std::vector<std::string> layers = f.has("layers") ? stringList(f["layers"]) : std::vector<std::string>{};
                 FeatureLoadReport rep;
                 auto loaded = loadFeatures(p, mapping, layers, f.boolOr("sarOnly", false), &rep);
-                s->features_.insert(s->features_.end(), std::make_move_iterator(loaded.begin()),
-                                    std::make_move_iterator(loaded.end()));
+                s->features_.insert(s->features_.end(), std::make_move_iterator(loaded.begin()), std::make_move_iterator(loaded.end()));
                 s->featureReports_.push_back(rep);
             } catch (const InputError& e) {
                 throw InputError(describe(manifestPath, f.path(), e.what()));
@@ -210,8 +209,7 @@ bool Scene::isSea(LatLon p) const
     if (!terrain_.seaRule) return false;
     for (const auto& dem : dems_) {
         double c = 0, r = 0;
-        if (dem->toPost(p, c, r) && c >= -0.5 && r >= -0.5 && c <= dem->width() - 0.5 && r <= dem->height() - 0.5)
-            return dem->isSea(p);
+        if (dem->toPost(p, c, r) && c >= -0.5 && r >= -0.5 && c <= dem->width() - 0.5 && r <= dem->height() - 0.5) return dem->isSea(p);
     }
     return false;
 }

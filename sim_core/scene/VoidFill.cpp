@@ -6,9 +6,8 @@
 
 namespace sarsnap::core {
 
-VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint8_t>& isVoid,
-                         int width, int height, const VoidPolicy& policy, unsigned openSides,
-                         std::vector<PostState>& state)
+VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint8_t>& isVoid, int width, int height,
+                         const VoidPolicy& policy, unsigned openSides, std::vector<PostState>& state)
 {
     VoidFillResult result;
     const std::size_t n = static_cast<std::size_t>(width) * height;
@@ -32,10 +31,12 @@ VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint
             queue.pop_front();
             region.push_back(idx);
             const int x = idx % width, y = idx / width;
-            minX = std::min(minX, x); maxX = std::max(maxX, x);
-            minY = std::min(minY, y); maxY = std::max(maxY, y);
-            if ((x == 0 && (openSides & 1u)) || (x == width - 1 && (openSides & 2u)) ||
-                (y == 0 && (openSides & 4u)) || (y == height - 1 && (openSides & 8u)))
+            minX = std::min(minX, x);
+            maxX = std::max(maxX, x);
+            minY = std::min(minY, y);
+            maxY = std::max(maxY, y);
+            if ((x == 0 && (openSides & 1u)) || (x == width - 1 && (openSides & 2u)) || (y == 0 && (openSides & 4u)) ||
+                (y == height - 1 && (openSides & 8u)))
                 touchesOpen = true;
             const int nx[4] = {x - 1, x + 1, x, x};
             const int ny[4] = {y, y, y - 1, y + 1};
@@ -55,8 +56,8 @@ VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint
         // Rim posts were marked 2 only to deduplicate; clear the mark for later regions.
         for (int j : rim) seen[j] = 0;
 
-        const bool small = !touchesOpen && !rim.empty() && (maxX - minX + 1) <= policy.maxFillSpanPosts &&
-                           (maxY - minY + 1) <= policy.maxFillSpanPosts;
+        const bool small =
+            !touchesOpen && !rim.empty() && (maxX - minX + 1) <= policy.maxFillSpanPosts && (maxY - minY + 1) <= policy.maxFillSpanPosts;
         if (small) {
             for (int idx : region) {
                 const double x = idx % width, y = idx / width;

@@ -19,8 +19,7 @@ struct VoidFillResult {
 /// when its bounding box spans at most maxFillSpanPosts in both directions and it does not touch a
 /// window side listed in `openSides` (bit 0 west, 1 east, 2 north, 3 south): those sides continue
 /// into unread raster, so a region reaching them may be larger than it looks.
-VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint8_t>& isVoid,
-                         int width, int height, const VoidPolicy& policy, unsigned openSides,
-                         std::vector<PostState>& state);
+VoidFillResult fillVoids(std::vector<float>& values, const std::vector<std::uint8_t>& isVoid, int width, int height,
+                         const VoidPolicy& policy, unsigned openSides, std::vector<PostState>& state);
 
 } // namespace sarsnap::core

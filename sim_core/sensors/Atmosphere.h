@@ -34,19 +34,19 @@ double airTemperatureK(const Environment& env, double solarHour);
 struct ForcingStep {
     double sunE = 0, sunN = 0, sunU = -1; ///< unit vector to the sun (east, north, up)
     double directNormalWm2 = 0, diffuseHorizontalWm2 = 0, globalHorizontalWm2 = 0;
-    double airK = 293.15;       ///< air temperature
-    double skyLongwaveWm2 = 0;  ///< downwelling long wave on a horizontal plane, eps_sky sigma Ta^4
+    double airK = 293.15;      ///< air temperature
+    double skyLongwaveWm2 = 0; ///< downwelling long wave on a horizontal plane, eps_sky sigma Ta^4
     double skyEmissivity = 0.8;
-    double solarHour = 0;       ///< local apparent solar time, hours
+    double solarHour = 0; ///< local apparent solar time, hours
 };
 
 /// One day of forcing at a fixed step, periodic (the spin-up repeats it).
 struct DayForcing {
-    double dayStartUnixS = 0;  ///< local mean solar midnight (UTC seconds)
-    double stepS = 120;        ///< seconds between steps
+    double dayStartUnixS = 0;       ///< local mean solar midnight (UTC seconds)
+    double stepS = 120;             ///< seconds between steps
     std::vector<ForcingStep> steps; ///< 86400 / stepS of them
-    double meanAirK = 293.15;  ///< daily mean air temperature
-    double deepK = 293.15;     ///< temperature held at the bottom of the subsurface column
+    double meanAirK = 293.15;       ///< daily mean air temperature
+    double deepK = 293.15;          ///< temperature held at the bottom of the subsurface column
     double windMs = 3;
 };
 

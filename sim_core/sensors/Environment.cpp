@@ -17,8 +17,13 @@ IrBand parseBand(const std::string& s, const std::string& field)
 
 void bandLimitsUm(IrBand b, double& fromUm, double& toUm)
 {
-    if (b == IrBand::Mwir) { fromUm = 3.0; toUm = 5.0; }
-    else { fromUm = 8.0; toUm = 12.0; }
+    if (b == IrBand::Mwir) {
+        fromUm = 3.0;
+        toUm = 5.0;
+    } else {
+        fromUm = 8.0;
+        toUm = 12.0;
+    }
 }
 
 Environment environmentPreset(const std::string& preset, const Environment& base, const std::string& field)

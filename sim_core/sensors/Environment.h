@@ -14,11 +14,11 @@ struct Environment {
     /// ISO 8601 date and time: "2026-06-21T14:00Z" (UTC), "...+02:00" (an offset), or no zone for
     /// the patch's local mean solar time (sensors/SolarPosition.h).
     std::string time = "2026-06-21T14:00";
-    double airTempC = 20;     ///< daily mean air temperature, degrees Celsius
-    double airSwingK = 10;    ///< diurnal range of the air temperature (max - min), kelvin
-    double humidityPct = 50;  ///< relative humidity, percent
-    double windMs = 3;        ///< wind speed at about 2 m, metres per second
-    double cloud = 0;         ///< cloud cover fraction 0 (clear) .. 1 (overcast)
+    double airTempC = 20;       ///< daily mean air temperature, degrees Celsius
+    double airSwingK = 10;      ///< diurnal range of the air temperature (max - min), kelvin
+    double humidityPct = 50;    ///< relative humidity, percent
+    double windMs = 3;          ///< wind speed at about 2 m, metres per second
+    double cloud = 0;           ///< cloud cover fraction 0 (clear) .. 1 (overcast)
     IrBand band = IrBand::Lwir; ///< 8-12 um (lwir) or 3-5 um (mwir)
     /// Thermal-table entries in place of resources/thermal.json's, by material name (request
     /// JSON environment.thermal, in that file's format; the experimenter's IR edits).

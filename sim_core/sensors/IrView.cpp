@@ -44,7 +44,11 @@ void autoLevelGain(const cv::Mat& values, double& level, double& gain)
     v.reserve(values.total() / 16 + 1);
     for (int r = 0; r < values.rows; r += 4)
         for (int c = 0; c < values.cols; c += 4) v.push_back(values.at<float>(r, c));
-    if (v.empty()) { level = 0; gain = 1; return; }
+    if (v.empty()) {
+        level = 0;
+        gain = 1;
+        return;
+    }
     auto pct = [&](double p) {
         const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1)));
         std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());

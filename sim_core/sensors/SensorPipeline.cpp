@@ -128,8 +128,7 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
     c.slotThermal.clear();
     for (const std::string& m : c.surface->slotMaterials) c.slotThermal.push_back(thermal.forMaterial(m));
 
-    if (which.visual)
-        stage("visual", false, [&](StageTiming&) { v.visual = renderVisual(*c.surface, c.slotColours, c.sunLit, v.sun); });
+    if (which.visual) stage("visual", false, [&](StageTiming&) { v.visual = renderVisual(*c.surface, c.slotColours, c.sunLit, v.sun); });
 
     if (which.ir) {
         // Tables: per local solar day, place (0.1 degree) and weather, for the patch's materials.
@@ -142,7 +141,8 @@ SensorViews SensorPipeline::run(std::shared_ptr<const PatchGeometry> geometry, s
         for (const std::string& m : c.surface->slotMaterials) tk << ' ' << m;
         for (const auto& [name, m] : env.thermal) tk << ' ' << name << thermalMaterialJson(m).dump();
         stage("thermalTables", tk.str() == c.tableKey, [&](StageTiming& t) {
-            const DayForcing f = buildDayForcing(env, v.sun.time, std::round(ctr.latDeg * 10) / 10, std::round(ctr.lonDeg * 10) / 10, probe.stepS);
+            const DayForcing f =
+                buildDayForcing(env, v.sun.time, std::round(ctr.latDeg * 10) / 10, std::round(ctr.lonDeg * 10) / 10, probe.stepS);
             c.tables = ThermalTables::build(c.slotThermal, f);
             c.tableKey = tk.str();
             std::ostringstream n;

@@ -31,7 +31,7 @@ SensorSurface buildSensorSurface(const Scene& scene, const PatchGeometry& g, con
             if (slotOf[id] < 0) {
                 slotOf[id] = static_cast<int>(s.slotMaterials.size());
                 s.slotMaterials.push_back(id < static_cast<int>(scene.materials().materials().size()) ? scene.materials().material(id).name
-                                                                                                       : "default");
+                                                                                                      : "default");
             }
             o[c] = static_cast<std::uint16_t>(slotOf[id]);
         }
@@ -65,11 +65,12 @@ SensorSurface buildSensorSurface(const Scene& scene, const PatchGeometry& g, con
                 const int a0 = static_cast<int>(std::floor(fa));
                 const double wa = fa - a0;
                 const std::size_t i = static_cast<std::size_t>(r) * N + c;
-                s.classes[i] = {static_cast<std::uint8_t>(OrientationClasses::id(s0, a0)), static_cast<std::uint8_t>(OrientationClasses::id(s0, a0 + 1)),
+                s.classes[i] = {static_cast<std::uint8_t>(OrientationClasses::id(s0, a0)),
+                                static_cast<std::uint8_t>(OrientationClasses::id(s0, a0 + 1)),
                                 static_cast<std::uint8_t>(OrientationClasses::id(s0 + 1, a0)),
                                 static_cast<std::uint8_t>(OrientationClasses::id(s0 + 1, a0 + 1))};
-                s.weights[i] = {static_cast<float>((1 - ws) * (1 - wa)), static_cast<float>((1 - ws) * wa), static_cast<float>(ws * (1 - wa)),
-                                static_cast<float>(ws * wa)};
+                s.weights[i] = {static_cast<float>((1 - ws) * (1 - wa)), static_cast<float>((1 - ws) * wa),
+                                static_cast<float>(ws * (1 - wa)), static_cast<float>(ws * wa)};
             }
         }
     });

@@ -16,9 +16,9 @@
 namespace sarsnap::core {
 
 struct SensorSurface {
-    cv::Mat normalE, normalN, normalU; ///< CV_32F unit normal components
-    cv::Mat skyView;                   ///< CV_32F sky view factor (1 + cos slope) / 2
-    cv::Mat slot;                      ///< CV_16U material slot
+    cv::Mat normalE, normalN, normalU;      ///< CV_32F unit normal components
+    cv::Mat skyView;                        ///< CV_32F sky view factor (1 + cos slope) / 2
+    cv::Mat slot;                           ///< CV_16U material slot
     std::vector<std::string> slotMaterials; ///< scene material name of each slot
     /// Per pixel: four orientation classes and bilinear weights (slope x aspect).
     std::vector<std::array<std::uint8_t, 4>> classes;

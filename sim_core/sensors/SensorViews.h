@@ -38,7 +38,7 @@ struct SensorViews {
     cv::Mat radiance; ///< CV_32F band radiance, W/(m^2 sr), empty unless IR
     std::vector<StageTiming> timings;
     double totalMs = 0;
-    double tableBuildMs = 0;   ///< of the thermal tables (0 when cached)
+    double tableBuildMs = 0; ///< of the thermal tables (0 when cached)
     int tableColumns = 0;
     double tableMaxResidualWm2 = 0;
 };

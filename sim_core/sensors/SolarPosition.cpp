@@ -46,9 +46,10 @@ UtcTime parseIsoTime(const std::string& text, double lonDeg, const std::string& 
     static const std::regex re(R"(^(\d{4})-(\d{2})-(\d{2})[T ](\d{2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?(Z|[+-]\d{2}:?\d{2})?$)");
     std::smatch m;
     auto bad = [&](const std::string& why) -> UtcTime {
-        throw InputError(describe("request", field, "'" + text + "' " + why +
-                                                       " (ISO 8601: YYYY-MM-DDTHH:MM[:SS] then Z, +HH:MM, or nothing for the "
-                                                       "patch's local mean solar time)"));
+        throw InputError(describe("request", field,
+                                  "'" + text + "' " + why +
+                                      " (ISO 8601: YYYY-MM-DDTHH:MM[:SS] then Z, +HH:MM, or nothing for the "
+                                      "patch's local mean solar time)"));
     };
     if (!std::regex_match(text, m, re)) return bad("is not a date and time");
     const int y = std::stoi(m[1]), mo = std::stoi(m[2]), d = std::stoi(m[3]), h = std::stoi(m[4]), mi = std::stoi(m[5]);
@@ -89,8 +90,8 @@ std::string formatIsoUtc(UtcTime t)
 SolarPosition solarPosition(UtcTime t, double latDeg, double lonDeg)
 {
     // The NOAA spreadsheet's columns, in its order (names kept so it can be checked line by line).
-    const double jd = t.unixSeconds / 86400.0 + 2440587.5;          // Julian day
-    const double jc = (jd - 2451545.0) / 36525.0;                  // Julian century
+    const double jd = t.unixSeconds / 86400.0 + 2440587.5; // Julian day
+    const double jc = (jd - 2451545.0) / 36525.0;          // Julian century
     const double geomMeanLong = std::fmod(280.46646 + jc * (36000.76983 + jc * 0.0003032), 360.0);
     const double geomMeanAnom = 357.52911 + jc * (35999.05029 - 0.0001537 * jc);
     const double ecc = 0.016708634 - jc * (0.000042037 + 0.0000001267 * jc);
@@ -115,8 +116,8 @@ SolarPosition solarPosition(UtcTime t, double latDeg, double lonDeg)
     const double cosZen = std::clamp(std::sin(phi) * std::sin(dec) + std::cos(phi) * std::cos(dec) * std::cos(ha), -1.0, 1.0);
     const double zenith = deg(std::acos(cosZen));
     // Azimuth clockwise from north (the spreadsheet's formula, with atan2 for the poles).
-    const double az = std::fmod(deg(std::atan2(std::sin(ha), std::cos(ha) * std::sin(phi) - std::tan(dec) * std::cos(phi))) + 180.0 + 360.0,
-                                360.0);
+    const double az =
+        std::fmod(deg(std::atan2(std::sin(ha), std::cos(ha) * std::sin(phi) - std::tan(dec) * std::cos(phi))) + 180.0 + 360.0, 360.0);
     const double elev = 90 - zenith;
     double refr = 0; // NOAA's approximate atmospheric refraction, degrees
     if (elev <= 85) {

@@ -21,12 +21,12 @@ UtcTime parseIsoTime(const std::string& text, double lonDeg, const std::string& 
 std::string formatIsoUtc(UtcTime t);
 
 struct SolarPosition {
-    double azimuthDeg = 0;     ///< degrees true, clockwise from north, 0..360
-    double elevationDeg = 0;   ///< apparent (refracted) elevation above the horizon, degrees
+    double azimuthDeg = 0;            ///< degrees true, clockwise from north, 0..360
+    double elevationDeg = 0;          ///< apparent (refracted) elevation above the horizon, degrees
     double elevationGeometricDeg = 0; ///< without refraction, degrees
-    double declinationDeg = 0; ///< apparent declination, degrees
-    double equationOfTimeMin = 0; ///< apparent minus mean solar time, minutes
-    double earthSunAu = 1;     ///< Earth-sun distance, astronomical units
+    double declinationDeg = 0;        ///< apparent declination, degrees
+    double equationOfTimeMin = 0;     ///< apparent minus mean solar time, minutes
+    double earthSunAu = 1;            ///< Earth-sun distance, astronomical units
     /// UTC hour of solar noon at the longitude, hours 0..24 (for the day of the instant).
     double solarNoonUtcHours = 12;
 };

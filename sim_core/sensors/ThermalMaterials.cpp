@@ -58,8 +58,9 @@ std::vector<std::string> thermalMaterialProblems(const ThermalMaterial& m, const
 ThermalMaterial parseThermalMaterial(const JsonField& m, const std::string& name)
 {
     if (!m.isObject()) m.fail("must be an object of thermal properties");
-    static const std::vector<std::string> known = {"comment", "albedo", "emissivity", "conductivityWmK", "heatCapacityMJm3K",
-                                                   "evaporativeFraction", "water", "waterSwingK", "waterLagH", "maxTempK"};
+    static const std::vector<std::string> known = {
+        "comment", "albedo",      "emissivity", "conductivityWmK", "heatCapacityMJm3K", "evaporativeFraction",
+        "water",   "waterSwingK", "waterLagH",  "maxTempK"};
     for (const std::string& k : m.keys())
         if (std::find(known.begin(), known.end(), k) == known.end())
             m[k].fail("unknown field; known here: albedo, emissivity, conductivityWmK, heatCapacityMJm3K, evaporativeFraction, water, "

@@ -13,14 +13,14 @@ namespace sarsnap::core {
 
 struct ThermalMaterial {
     std::string name;
-    double albedo = 0.25;          ///< broadband solar reflectance, 0..1 (absorptivity 1 - albedo)
-    double emissivity = 0.94;      ///< thermal-infrared emissivity, 0..1
-    double conductivityWmK = 0.4;  ///< k, W/(m K)
-    double heatCapacityJm3K = 1.28e6; ///< rho c, J/(m^3 K) (the file gives MJ/(m^3 K))
-    double evaporativeFraction = 0; ///< of the positive net radiation, 0..1
-    bool water = false;            ///< held near the daily mean air temperature
-    double waterSwingK = 1.0;      ///< half the water's diurnal range, kelvin
-    double waterLagH = 3.0;        ///< its maximum lags the air's (15:00 solar) by this, hours
+    double albedo = 0.25;                                      ///< broadband solar reflectance, 0..1 (absorptivity 1 - albedo)
+    double emissivity = 0.94;                                  ///< thermal-infrared emissivity, 0..1
+    double conductivityWmK = 0.4;                              ///< k, W/(m K)
+    double heatCapacityJm3K = 1.28e6;                          ///< rho c, J/(m^3 K) (the file gives MJ/(m^3 K))
+    double evaporativeFraction = 0;                            ///< of the positive net radiation, 0..1
+    bool water = false;                                        ///< held near the daily mean air temperature
+    double waterSwingK = 1.0;                                  ///< half the water's diurnal range, kelvin
+    double waterLagH = 3.0;                                    ///< its maximum lags the air's (15:00 solar) by this, hours
     double maxTempK = std::numeric_limits<double>::infinity(); ///< surface clamp (melting snow: 273.15)
 };
 

@@ -102,7 +102,9 @@ ColumnRun runColumn(const ThermalMaterial& m, const SurfaceClass& cls, const Day
                 }
                 d[N - 1] += K[N - 1] * f.deepK;
                 if (clamped) { // the surface held at its maximum: a fixed value
-                    b[0] = 1; c[0] = 0; d[0] = m.maxTempK;
+                    b[0] = 1;
+                    c[0] = 0;
+                    d[0] = m.maxTempK;
                 } else {
                     b[0] -= dF;
                     d[0] += F - dF * Ts;
@@ -119,7 +121,11 @@ ColumnRun runColumn(const ThermalMaterial& m, const SurfaceClass& cls, const Day
                 for (int i = N - 2; i >= 0; --i) Tn[i] = dp[i] - cp[i] * Tn[i + 1];
                 const double change = std::abs(Tn[0] - Ts);
                 Ts = Tn[0];
-                if (!clamped && Ts > m.maxTempK) { clamped = true; Ts = m.maxTempK; continue; }
+                if (!clamped && Ts > m.maxTempK) {
+                    clamped = true;
+                    Ts = m.maxTempK;
+                    continue;
+                }
                 if (change < p.newtonTolK || clamped) break;
             }
             run.newtonIterationsMax = std::max(run.newtonIterationsMax, it + 1);

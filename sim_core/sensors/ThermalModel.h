@@ -20,16 +20,16 @@ namespace sarsnap::core {
 
 /// One surface class: orientation and whether it sees the sun.
 struct SurfaceClass {
-    double slopeDeg = 0;   ///< 0 horizontal .. 90 vertical
-    double aspectDeg = 0;  ///< azimuth the slope faces (downhill), degrees true
-    bool sunlit = true;    ///< false: no direct sun all day (shadowed)
+    double slopeDeg = 0;  ///< 0 horizontal .. 90 vertical
+    double aspectDeg = 0; ///< azimuth the slope faces (downhill), degrees true
+    bool sunlit = true;   ///< false: no direct sun all day (shadowed)
 };
 
 struct ColumnParams {
-    int layers = 16;       ///< 10..20
-    double depthM = 0.5;   ///< to the held deep temperature
-    double stretch = 1.2;  ///< each layer this much thicker than the one above
-    int spinUpDays = 3;    ///< repeats of the day before the recorded one
+    int layers = 16;      ///< 10..20
+    double depthM = 0.5;  ///< to the held deep temperature
+    double stretch = 1.2; ///< each layer this much thicker than the one above
+    int spinUpDays = 3;   ///< repeats of the day before the recorded one
     double newtonTolK = 1e-7;
 };
 
@@ -45,7 +45,7 @@ struct ColumnRun {
     /// over every step (spin-up included), W/m^2.
     double maxResidualWm2 = 0;
     int newtonIterationsMax = 0;
-    std::vector<double> layerTopM;  ///< depth of each layer's top, metres
+    std::vector<double> layerTopM;     ///< depth of each layer's top, metres
     std::vector<double> finalProfileK; ///< layer temperatures at the end
     std::vector<SurfaceFluxes> fluxes; ///< per step of the recorded day
 };

@@ -57,7 +57,8 @@ std::vector<float> ThermalTables::slice(double secondsIntoDay) const
     std::vector<float> out(static_cast<std::size_t>(materials_) * OrientationClasses::kCount * 2);
     for (int m = 0; m < materials_; ++m)
         for (int o = 0; o < OrientationClasses::kCount; ++o)
-            for (int l = 0; l < 2; ++l) out[(m * OrientationClasses::kCount + o) * 2 + l] = static_cast<float>(at(m, o, l == 1, secondsIntoDay));
+            for (int l = 0; l < 2; ++l)
+                out[(m * OrientationClasses::kCount + o) * 2 + l] = static_cast<float>(at(m, o, l == 1, secondsIntoDay));
     return out;
 }
 

@@ -11,9 +11,9 @@
 namespace sarsnap::core {
 
 struct OrientationClasses {
-    static constexpr int kSlopes = 5;         ///< 0, 15, 30, 45, 60 degrees
+    static constexpr int kSlopes = 5; ///< 0, 15, 30, 45, 60 degrees
     static constexpr double kSlopeStepDeg = 15;
-    static constexpr int kAspects = 8;        ///< 0, 45, .. 315 degrees
+    static constexpr int kAspects = 8; ///< 0, 45, .. 315 degrees
     static constexpr int kCount = 1 + (kSlopes - 1) * kAspects;
     /// Class id of slope class s (0..4) and aspect class a (0..7); slope 0 has one class.
     static int id(int s, int a) { return s == 0 ? 0 : 1 + (s - 1) * kAspects + ((a % kAspects) + kAspects) % kAspects; }

@@ -22,7 +22,8 @@ cv::Mat renderVisual(const SensorSurface& s, const std::vector<std::array<unsign
     constexpr int kEnc = 4096;
     std::vector<std::uint8_t> enc(kEnc + 1);
     for (int i = 0; i <= kEnc; ++i) enc[i] = static_cast<std::uint8_t>(std::lround(255 * linearToSrgb(static_cast<double>(i) / kEnc)));
-    const double el = sun.position.elevationDeg * 3.14159265358979323846 / 180.0, az = sun.position.azimuthDeg * 3.14159265358979323846 / 180.0;
+    const double el = sun.position.elevationDeg * 3.14159265358979323846 / 180.0,
+                 az = sun.position.azimuthDeg * 3.14159265358979323846 / 180.0;
     const float sE = static_cast<float>(std::cos(el) * std::sin(az)), sN = static_cast<float>(std::cos(el) * std::cos(az)),
                 sU = static_cast<float>(std::sin(el));
     const bool up = sun.position.elevationDeg > 0;

@@ -141,10 +141,7 @@ Json effectParamsJson(const SnapshotParams& p)
 
 Json presetToJson(const EffectPreset& p) { return {{"preset", p.name}, {"params", effectParamsJson(p.params)}}; }
 
-std::vector<std::string> presetProblems(const SnapshotParams& params, const std::string& file)
-{
-    return paramsProblems(params, file);
-}
+std::vector<std::string> presetProblems(const SnapshotParams& params, const std::string& file) { return paramsProblems(params, file); }
 
 EffectPreset presetFromJson(const Json& j, const std::string& file)
 {

@@ -42,10 +42,7 @@ ImageStats imageStats(const cv::Mat& image, const cv::Mat& shadowMask)
     return st;
 }
 
-ImageStats snapshotStats(const Snapshot& s)
-{
-    return imageStats(s.displayed(), s.shadows ? s.shadows->mask : cv::Mat());
-}
+ImageStats snapshotStats(const Snapshot& s) { return imageStats(s.displayed(), s.shadows ? s.shadows->mask : cv::Mat()); }
 
 namespace {
 

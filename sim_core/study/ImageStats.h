@@ -23,11 +23,11 @@ namespace sarsnap::core {
 
 struct ImageStats {
     long long pixels = 0;
-    double mean = 0.0;              ///< grey levels
-    double stdDev = 0.0;            ///< population standard deviation, grey levels
+    double mean = 0.0;                          ///< grey levels
+    double stdDev = 0.0;                        ///< population standard deviation, grey levels
     std::array<std::uint64_t, 256> histogram{}; ///< pixel count per grey level
-    double saturatedFraction = 0.0; ///< fraction of pixels at 255
-    double shadowFraction = 0.0;    ///< fraction with shadow mask 0; NaN when no mask was given
+    double saturatedFraction = 0.0;             ///< fraction of pixels at 255
+    double shadowFraction = 0.0;                ///< fraction with shadow mask 0; NaN when no mask was given
 };
 
 /// Statistics of a CV_8UC1 image; `shadowMask` (CV_8U, 1 lit / 0 shadow, the image's size) is

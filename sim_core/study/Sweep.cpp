@@ -169,8 +169,7 @@ int sweepStageRank(const std::string& path)
 SweepAxis parseSweepAxis(const std::string& spec)
 {
     const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw InputError("--vary " + spec + ": needs FIELD=V1,V2,... (e.g. farShore.pixels=1,3,5)");
+    if (eq == std::string::npos || eq == 0) throw InputError("--vary " + spec + ": needs FIELD=V1,V2,... (e.g. farShore.pixels=1,3,5)");
     SweepAxis a;
     a.field = trim(spec.substr(0, eq));
     a.path = sweepFieldPath(a.field);
@@ -204,7 +203,8 @@ SweepAxis parseSweepAxis(const std::string& spec)
         a.values.push_back(v);
         a.texts.push_back(t);
     }
-    if (a.values.size() > kMaxRuns) throw InputError("--vary " + a.field + ": " + std::to_string(a.values.size()) + " values; at most 1000");
+    if (a.values.size() > kMaxRuns)
+        throw InputError("--vary " + a.field + ": " + std::to_string(a.values.size()) + " values; at most 1000");
     return a;
 }
 
@@ -248,7 +248,8 @@ std::vector<SweepCombination> sweepCombinations(const SnapshotRequest& base, con
         const std::vector<std::string> problems = requestProblems(c.request, modes);
         if (!problems.empty()) {
             std::string all;
-            for (const std::string& p : problems) all += (all.empty() ? "" : "\n") + label + ": " + (p.rfind("request: ", 0) == 0 ? p.substr(9) : p);
+            for (const std::string& p : problems)
+                all += (all.empty() ? "" : "\n") + label + ": " + (p.rfind("request: ", 0) == 0 ? p.substr(9) : p);
             throw InputError(all);
         }
         out.push_back(std::move(c));
@@ -346,10 +347,9 @@ std::string sweepCsv(const SweepResult& res)
             o << "," << (t == r.timings.end() ? std::string() : fmt("%.3f", t->ms));
             if (t != r.timings.end() && t->cached) cached += (cached.empty() ? "" : ";") + s;
         }
-        o << "," << cached << "," << fmt("%.3f", r.totalMs) << "," << fmt("%.6f", r.stats.mean) << "," << fmt("%.6f", r.stats.stdDev)
-          << "," << fmt("%.8f", r.stats.shadowFraction) << "," << fmt("%.8f", r.stats.saturatedFraction) << ","
-          << fmt("%.6f", r.vsBase.rmse) << "," << fmt("%.0f", r.vsBase.maxAbs) << "," << fmt("%.8f", r.vsBase.changedFraction) << ","
-          << r.paramsHash;
+        o << "," << cached << "," << fmt("%.3f", r.totalMs) << "," << fmt("%.6f", r.stats.mean) << "," << fmt("%.6f", r.stats.stdDev) << ","
+          << fmt("%.8f", r.stats.shadowFraction) << "," << fmt("%.8f", r.stats.saturatedFraction) << "," << fmt("%.6f", r.vsBase.rmse)
+          << "," << fmt("%.0f", r.vsBase.maxAbs) << "," << fmt("%.8f", r.vsBase.changedFraction) << "," << r.paramsHash;
         for (int b = 0; b < 256; b += kBand) {
             std::uint64_t n = 0;
             for (int g = b; g < b + kBand; ++g) n += r.stats.histogram[static_cast<std::size_t>(g)];

@@ -37,10 +37,10 @@ class RadarModeTable;
 
 /// One varied field.
 struct SweepAxis {
-    std::string field;                ///< as given ("farShore.pixels"): the CSV column and label
-    std::string path;                 ///< the request path ("params.farShore.pixels")
+    std::string field; ///< as given ("farShore.pixels"): the CSV column and label
+    std::string path;  ///< the request path ("params.farShore.pixels")
     std::vector<nlohmann::json> values;
-    std::vector<std::string> texts;   ///< the values as given, for labels and the CSV
+    std::vector<std::string> texts; ///< the values as given, for labels and the CSV
 };
 
 /// Reads "FIELD=V1,V2,...". Commas inside [...] belong to a list value. Throws InputError for a
@@ -68,29 +68,29 @@ std::vector<SweepCombination> sweepCombinations(const SnapshotRequest& base, con
                                                 const RadarModeTable* modes = nullptr);
 
 struct SweepOptions {
-    bool reuseStages = true; ///< one pipeline for every run (false: a fresh pipeline per run)
-    int thumbnailPx = 256;   ///< contact-sheet thumbnail side, pixels
+    bool reuseStages = true;       ///< one pipeline for every run (false: a fresh pipeline per run)
+    int thumbnailPx = 256;         ///< contact-sheet thumbnail side, pixels
     double changedTolerance = 0.0; ///< |difference| above this counts as changed, grey levels
 };
 
 struct SweepRun {
-    std::string name;                   ///< "base", "run_001", ...
-    std::vector<std::string> values;    ///< the axes' value texts (the base: its own values)
+    std::string name;                ///< "base", "run_001", ...
+    std::vector<std::string> values; ///< the axes' value texts (the base: its own values)
     SnapshotRequest request;
-    cv::Mat image;                      ///< CV_8U, displayed (gain applied): what its PNG holds
+    cv::Mat image; ///< CV_8U, displayed (gain applied): what its PNG holds
     std::vector<StageTiming> timings;
     double totalMs = 0.0;
     ImageStats stats;
-    ImageDifference vsBase;             ///< image - base image (zero for the base; NaN for another grid)
-    std::string paramsHash;             ///< snapshotParamsHash
+    ImageDifference vsBase; ///< image - base image (zero for the base; NaN for another grid)
+    std::string paramsHash; ///< snapshotParamsHash
 };
 
 struct SweepResult {
     std::vector<SweepAxis> axes;
     SweepRun base;
-    std::vector<SweepRun> runs;         ///< in run order
-    cv::Mat contactSheet;               ///< CV_8UC3
-    std::vector<std::string> files;     ///< written, when an output folder was given
+    std::vector<SweepRun> runs;     ///< in run order
+    cv::Mat contactSheet;           ///< CV_8UC3
+    std::vector<std::string> files; ///< written, when an output folder was given
     double totalMs = 0.0;
 };
 

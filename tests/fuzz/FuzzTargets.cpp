@@ -32,8 +32,7 @@ namespace {
 
 /// Runs `body`; InputError is the only acceptable way to refuse. Anything else aborts, so both
 /// libFuzzer and the replay test report it with the input that caused it.
-template <typename F>
-void expectOnlyInputErrors(const char* target, F&& body)
+template <typename F> void expectOnlyInputErrors(const char* target, F&& body)
 {
     try {
         body();
@@ -66,7 +65,10 @@ const std::string& workDir()
         if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 16, 16, v.data(), 16, 16, GDT_Float32, 0, 0) != CE_None) std::abort();
         // The folder's name outlives the statics (atexit handlers run after their destructors).
         static const std::string* keep = new std::string(d);
-        std::atexit([] { std::error_code ec; std::filesystem::remove_all(*keep, ec); });
+        std::atexit([] {
+            std::error_code ec;
+            std::filesystem::remove_all(*keep, ec);
+        });
         return d;
     }();
     return dir;
@@ -189,9 +191,14 @@ void osm(const std::uint8_t* data, std::size_t size) { features("osm", "fuzz.osm
 const std::vector<NamedTarget>& targets()
 {
     static const std::vector<NamedTarget> t = {
-        {"request", request},           {"manifest", manifest}, {"mapping", mapping},
-        {"materials", materialTable},   {"reflectivity", reflectivityTable},
-        {"radar_modes", radarModes},    {"dem", dem},           {"geojson", geojson},
+        {"request", request},
+        {"manifest", manifest},
+        {"mapping", mapping},
+        {"materials", materialTable},
+        {"reflectivity", reflectivityTable},
+        {"radar_modes", radarModes},
+        {"dem", dem},
+        {"geojson", geojson},
         {"osm", osm},
     };
     return t;

@@ -46,8 +46,7 @@ int pixels(GDALDataset& ds)
 {
     const int w = ds.GetRasterXSize(), h = ds.GetRasterYSize(), n = ds.GetRasterCount();
     std::printf("sarsnap raster pixels v1\n%d x %d, %d bands\n", w, h, n);
-    for (int b = 1; b <= n; ++b)
-        std::printf("band %d: %s\n", b, GDALGetDataTypeName(ds.GetRasterBand(b)->GetRasterDataType()));
+    for (int b = 1; b <= n; ++b) std::printf("band %d: %s\n", b, GDALGetDataTypeName(ds.GetRasterBand(b)->GetRasterDataType()));
     for (int b = 1; b <= n; ++b) {
         GDALRasterBand* band = ds.GetRasterBand(b);
         const GDALDataType t = band->GetRasterDataType();
@@ -80,8 +79,7 @@ int georef(GDALDataset& ds)
     double gt[6];
     if (ds.GetGeoTransform(gt) == CE_None)
         std::printf("geotransform %.17g %.17g %.17g %.17g %.17g %.17g\n", gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]);
-    else
-        std::printf("geotransform none\n");
+    else std::printf("geotransform none\n");
     // Whether the geotransform names pixel corners or centres.
     const char* areaOrPoint = ds.GetMetadataItem("AREA_OR_POINT");
     std::printf("area_or_point %s\n", areaOrPoint ? areaOrPoint : "-");

@@ -84,7 +84,7 @@ void BlurPage::sync()
     psf_->setKernel(1, b.smallRows, b.smallCols, b.smallKernel, tr("small"));
     const int regime = dial_->regime();
     psf_->setActive(regime == 0 ? 0 : regime == 1 ? 1 : -1);
-    now_->setText(regime == -2 ? QString()
+    now_->setText(regime == -2   ? QString()
                   : regime == -1 ? tr("At the current geometry (squint %1°) no blur applies.").arg(dial_->foldedSquintDeg(), 0, 'f', 1)
                                  : tr("At the current geometry (squint %1°) the %2 kernel applies.")
                                        .arg(dial_->foldedSquintDeg(), 0, 'f', 1)

@@ -26,8 +26,9 @@ FarShorePage::FarShorePage(RequestModel* model, Commit offer, QWidget* parent)
     row->addWidget(factor_, 1);
     f->addRow(tr("Factor"), row);
     f->addRow(tr("Pixels behind the transition"), fields().integer("params.farShore.pixels"));
-    waterSource_ = narrow(fields().choice("params.farShore.waterSource", {tr("water flag or reflectivity test"), tr("water flag only (features, sea rule)"),
-                                                                    tr("pre-shadow reflectivity only (the report's test)")}));
+    waterSource_ = narrow(
+        fields().choice("params.farShore.waterSource", {tr("water flag or reflectivity test"), tr("water flag only (features, sea rule)"),
+                                                        tr("pre-shadow reflectivity only (the report's test)")}));
     f->addRow(tr("Water source"), waterSource_);
     f->addRow(tr("Water threshold (pre-shadow reflectivity)"), fields().integer("params.farShore.waterThreshold"));
     overlay_ = new QCheckBox(tr("Mark the pixels it touched (cyan)"));

@@ -26,7 +26,8 @@ NoisePage::NoisePage(RequestModel* model, Commit offer, QWidget* parent)
                          "the current mode's become the request's own noise values (%1 and %2); another row's become the request's "
                          "copy of the mode table (radarModes, bold), used when that mode is chosen and saved with the session.")
                           .arg(rangeTip("params.noise.sigma"), rangeTip("params.noise.threshold"))));
-    modes_ = new RadarModeTableModel(model, [this](const core::SnapshotRequest& c) { return commit(c); }, this);
+    modes_ = new RadarModeTableModel(
+        model, [this](const core::SnapshotRequest& c) { return commit(c); }, this);
     view_ = new QTableView;
     view_->setObjectName("modeTable");
     view_->setModel(modes_);

@@ -74,8 +74,9 @@ void PresetBar::fillCombo()
 
 void PresetBar::list(const core::EffectPreset& p)
 {
-    presets_.erase(std::remove_if(presets_.begin(), presets_.end(), [&](const core::EffectPreset& q) { return !q.builtIn && q.name == p.name; }),
-                   presets_.end());
+    presets_.erase(
+        std::remove_if(presets_.begin(), presets_.end(), [&](const core::EffectPreset& q) { return !q.builtIn && q.name == p.name; }),
+        presets_.end());
     presets_.push_back(p);
     fillCombo();
     combo_->setCurrentIndex(combo_->findData(QString::fromStdString(p.name)));

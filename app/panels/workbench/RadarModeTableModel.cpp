@@ -128,7 +128,8 @@ QVariant RadarModeTableModel::data(const QModelIndex& index, int role) const
         if (col != Sigma && col != Threshold) return {};
         if (row.current) {
             if (col == Sigma)
-                return model_->sigmaFromMode() ? tr("the mode's value") : tr("the request's own value (the mode's is %1)").arg(row.fileSigma);
+                return model_->sigmaFromMode() ? tr("the mode's value")
+                                               : tr("the request's own value (the mode's is %1)").arg(row.fileSigma);
             return model_->thresholdFromMode() ? tr("the mode's value") : tr("the request's own value");
         }
         if (row.boldSigma) return tr("the request's value for this mode (radarModes)");

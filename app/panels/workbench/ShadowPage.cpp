@@ -36,7 +36,7 @@ ShadowPage::ShadowPage(RequestModel* model, Commit offer, QWidget* parent)
     f->addRow(tr("Intervening rays"), fields().integer("params.shadow.rays"));
     f->addRow(tr("Intrapatch grid"), fields().integer("params.shadow.intrapatchGrid"));
     sweep_ = narrow(fields().choice("params.shadow.sweep", {tr("parallel (the report's columns)"), tr("radial (rays from the radar)"),
-                                                     tr("radial in row order (fast, the default)")}));
+                                                            tr("radial in row order (fast, the default)")}));
     f->addRow(tr("Sweep"), sweep_);
     f->addRow(fields().check("params.shadow.reportDistance", tr("The report's range-only distance in the sweep's tangent")));
     f->addRow(fields().check("params.shadow.curvature", tr("Earth curvature with refraction")));
