@@ -19,8 +19,6 @@ namespace {
 
 template <class Ref> using ValueOf = std::remove_cvref_t<decltype(std::declval<Ref>()(std::declval<SnapshotRequest&>()))>;
 
-template <class> inline constexpr bool kUnsupported = false;
-
 std::string num(double v)
 {
     std::ostringstream s;
@@ -105,7 +103,7 @@ template <class Ref> Decl field(std::string path, Ref ref, Stage stage, std::str
             ref(r) = std::move(v);
         };
     } else {
-        static_assert(kUnsupported<T>, "declare this field with choice() or custom()");
+        static_assert(sizeof(T) == 0, "declare this field with choice() or custom()"); // false, but only when instantiated
     }
     return d;
 }
